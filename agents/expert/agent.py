@@ -1,0 +1,151 @@
+"""ExpertAgent: follows the dense route with pure pursuit; IDM speed over every hazard ahead."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from agents.base import Agent, RoutePlan, SensorSpec
+from agents.expert.controller import ControllerParams, control_from, pure_pursuit_steer
+from agents.expert.hazards import Obstacle, actors_in_corridor, yield_conflict
+from drivebench.world.ego import Control, VehicleParams
+from drivebench.world.geometry import to_local
+from drivebench.world.towns import load_town
+from drivebench.world.traffic import DriverParams, idm_accel
+
+LIGHT_RED, LIGHT_YELLOW = 3, 2
+WALKER_TIMES = (0.0, 1.0, 2.0, 3.0)  # [s] walkers are checked where they will be
+
+
+@dataclass(frozen=True)
+class ExpertParams:
+    speed_factor: float = 0.9        # of the lane's limit
+    comfort_dec: float = 2.5         # [m/s^2] when slowing for a slower lane ahead
+    stop_margin: float = 3.0         # [m] ego centre stops this far before a stop line
+    vehicle_gap: float = 4.0         # [m] jam distance to a leader
+    walker_gap: float = 3.0          # [m] from the walker to our front bumper
+    horizon: int = 70                # [m] of route checked for hazards
+    stop_sign_wait: float = 1.0      # [s] standing still at a stop sign before going
+
+
+class ExpertAgent(Agent):
+    """Privileged rule-based driver: obeys lights and stop signs, yields, keeps its gap."""
+
+    privileged = True
+
+    def __init__(self, params: ExpertParams = ExpertParams(), control: ControllerParams = ControllerParams(),
+                 vehicle: VehicleParams = VehicleParams()) -> None:
+        super().__init__()
+        self.params, self.ctl, self.vehicle = params, control, vehicle
+        self.idm = DriverParams(comfort_acc=2.0, comfort_dec=3.0, distance_wanted=params.vehicle_gap,
+                                time_wanted=1.2)
+        self.predicted: np.ndarray | None = None
+
+    def sensors(self) -> list[SensorSpec]:
+        return [SensorSpec("measurements", "sensor.other.measurements"),
+                SensorSpec("privileged", "sensor.other.privileged")]
+
+    def reset(self, route: RoutePlan) -> None:
+        self.route = route.dense
+        self.town = load_town(route.town)
+        self.progress = 0
+        self.time = 0.0
+        self.stopped: dict[int, float] = {}   # stop-sign gate -> time we came to a stop there
+        self.committed: set[int] = set()      # gates we passed the decision point of
+        self.limits = np.array([self.town.lanes[u].speed_limit for u in self.route.lane_of_point])
+        self.route_index = {uid: k for k, uid in enumerate(self.route.lanes)}
+
+    # -- per step ------------------------------------------------------------------------
+    def run_step(self, obs: dict) -> Control:
+        pos = np.asarray(obs["position"], dtype=float)
+        heading, speed = float(obs["heading"][0]), float(obs["speed"][0])
+        self.time += 0.1
+        self.localize(pos)
+        steer = pure_pursuit_steer(to_local(self.lookahead_point(speed), pos, heading), self.vehicle)
+        accel = self.plan_accel(obs, speed)
+        return control_from(accel, steer, speed, self.vehicle)
+
+    def localize(self, pos: np.ndarray) -> None:
+        lo, hi = max(self.progress - 2, 0), min(self.progress + 30, len(self.route.points))
+        k = lo + int(np.argmin(np.linalg.norm(self.route.points[lo:hi] - pos, axis=1)))
+        self.progress = max(self.progress, k)
+
+    def lookahead_point(self, speed: float) -> np.ndarray:
+        c = self.ctl
+        dist = min(c.lookahead_base + c.lookahead_gain * speed, c.lookahead_max)
+        k = min(self.progress + int(round(dist)), len(self.route.points) - 1)
+        self.predicted = self.route.points[self.progress:k + 1:max(1, int(dist) // 4)]
+        return self.route.points[k]
+
+    # -- speed ---------------------------------------------------------------------------
+    def speed_limit(self, speed: float) -> float:
+        p = self.params
+        end = min(self.progress + p.horizon, len(self.limits))
+        lim = self.limits[self.progress:end] * p.speed_factor
+        d = np.arange(len(lim), dtype=float)
+        return float(np.min(np.sqrt(lim ** 2 + 2 * p.comfort_dec * d)))
+
+    def plan_accel(self, obs: dict, speed: float) -> float:
+        v0 = self.speed_limit(speed)
+        acc = float(idm_accel(speed, v0, np.inf, 0.0, self.idm))
+        for ob in self.obstacles(obs, speed):
+            gap = ob.distance if ob.reason == "vehicle" else ob.distance + self.idm.distance_wanted
+            a = float(idm_accel(speed, v0, max(gap, 0.05), speed - ob.speed, self.idm))
+            if ob.distance < 0.5 and ob.reason != "vehicle":
+                a = -self.idm.max_brake
+            acc = min(acc, a)
+        return acc
+
+    def obstacles(self, obs: dict, speed: float) -> list[Obstacle]:
+        p, veh = self.params, self.vehicle
+        out: list[Obstacle] = []
+        priv = obs["privileged"]
+        nv, nw = int(priv["vehicle_count"][0]), int(priv["walker_count"][0])
+        V, W = priv["vehicles"][:nv].astype(float), priv["walkers"][:nw].astype(float)
+        for k, v_along, i in actors_in_corridor(self.route, self.progress, V[:, 1:3], V[:, 3], V[:, 4],
+                                                V[:, 6] / 2, veh.width / 2, p.horizon):
+            out.append(Obstacle(k - (V[i, 5] + veh.length) / 2, max(v_along, 0.0), "vehicle"))
+        for k, _, i in actors_in_corridor(self.route, self.progress, W[:, 1:3], W[:, 3], W[:, 4],
+                                          np.full(len(W), 0.3), veh.width / 2, 40, WALKER_TIMES):
+            out.append(Obstacle(k - veh.length / 2 - p.walker_gap, 0.0, "walker"))
+        out += self.gate_obstacles(obs, speed, V)
+        out.append(Obstacle(len(self.route.points) - 1 - self.progress - 2.0, 0.0, "route end"))
+        return out
+
+    def gate_obstacles(self, obs: dict, speed: float, V: np.ndarray) -> list[Obstacle]:
+        p, town = self.params, self.town
+        out = []
+        lights = obs["privileged"]["lights"]
+        for dist, gid in self.route.gates:
+            d = dist - self.progress
+            if d < -1.0 or d > p.horizon or gid in self.committed:
+                continue
+            gate = town.gates[gid]
+            stop_at = d - p.stop_margin
+            if gate.kind == "signal":
+                state = int(lights[gate.light])
+                if state == LIGHT_RED or (state == LIGHT_YELLOW and stop_at > speed ** 2 / (2 * 4.0)):
+                    out.append(Obstacle(stop_at, 0.0, "red light"))
+                elif d < 1.0:
+                    self.committed.add(gid)
+            elif gate.kind == "stop":
+                if gid not in self.stopped:
+                    if speed < 0.05 and stop_at < 2.5:
+                        self.stopped[gid] = self.time
+                    out.append(Obstacle(stop_at, 0.0, "stop sign"))
+                elif self.time - self.stopped[gid] < p.stop_sign_wait or self.junction_busy(gate.junction, V):
+                    out.append(Obstacle(stop_at, 0.0, "stop sign"))
+                else:
+                    self.committed.add(gid)
+            elif gate.kind == "yield":
+                k = self.route_index.get(gate.lane)
+                nxt = self.route.lanes[k + 1] if k is not None and k + 1 < len(self.route.lanes) else None
+                if nxt is not None and yield_conflict(town, nxt, V[:, 1:3], V[:, 3], V[:, 4]):
+                    out.append(Obstacle(stop_at, 0.0, "yield"))
+                elif d < 1.0:
+                    self.committed.add(gid)
+        return out
+
+    def junction_busy(self, junction: str, V: np.ndarray) -> bool:
+        j = self.town.junctions[junction]
+        return bool(len(V)) and bool((np.linalg.norm(V[:, 1:3] - j.center, axis=1) < j.radius + 1.0).any())

@@ -1,0 +1,75 @@
+"""What the expert must stop for, as distances along its route: leaders, walkers, signals, yields.
+
+All inputs are the privileged observation (world coordinates) and the town map;
+all outputs are (distance along the route to the stop point [m], speed of what is there [m/s]).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from drivebench.routing.planner import DenseRoute
+from drivebench.world.road_kit import Town
+
+CORRIDOR_MARGIN = 0.5     # [m] added to half-widths when deciding what is in our way
+PREDICTION_TIME = 1.5     # [s] crossing actors are also checked where they will be
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    distance: float   # [m] along the route from the ego's centre to where its centre must stop
+    speed: float      # [m/s] along the route
+    reason: str
+
+
+def route_window(route: DenseRoute, progress: int, horizon: int) -> tuple[np.ndarray, np.ndarray]:
+    end = min(progress + horizon, len(route.points))
+    return route.points[progress:end], route.headings[progress:end]
+
+
+def actors_in_corridor(route: DenseRoute, progress: int, xy: np.ndarray, heading: np.ndarray,
+                       speed: np.ndarray, half_width: np.ndarray, ego_half_width: float,
+                       horizon: int = 60, times: tuple[float, ...] = (0.0, PREDICTION_TIME)
+                       ) -> list[tuple[float, float, int]]:
+    """Actors whose footprint, now or at the predicted `times` [s], lies on the route ahead.
+
+    Returns (index offset along the route, speed along the route, actor row)."""
+    pts, hds = route_window(route, progress, horizon)
+    if len(pts) < 2 or len(xy) == 0:
+        return []
+    out = []
+    for t in times:
+        pos = xy + t * speed[:, None] * np.stack([np.cos(heading), np.sin(heading)], 1)
+        d = np.linalg.norm(pos[:, None, :] - pts[None], axis=2)   # (N, W)
+        k = d.argmin(1)
+        lat = d[np.arange(len(xy)), k]
+        inside = lat < half_width + ego_half_width + CORRIDOR_MARGIN
+        ahead = (pos - pts[0]) @ np.array([np.cos(hds[0]), np.sin(hds[0])]) > 0
+        inside &= ahead
+        for i in np.flatnonzero(inside):
+            along = speed[i] * np.cos(heading[i] - hds[k[i]])
+            out.append((float(k[i]), float(along if t == 0.0 else 0.0), int(i)))
+    return out
+
+
+def yield_conflict(town: Town, connector: int, xy: np.ndarray, heading: np.ndarray, speed: np.ndarray,
+                   gap_time: float = 4.0) -> bool:
+    """Priority traffic near this connector's merge point (same rule NPCs obey)."""
+    lanes, length = town.lanes, town.table.length
+    pri = set(lanes[connector].yield_to)
+    chain = {p: 0.0 for p in pri}
+    for p in list(pri):
+        for q in lanes[p].predecessors:
+            chain[q] = length[p]
+    out_lane = lanes[connector].successors[0]
+    for i in range(len(xy)):
+        found = town.table.project(xy[i], heading[i], radius=3.0, max_angle=np.radians(60))
+        for uid, s, lat, _ in found:
+            if uid == out_lane and s < 12.0:
+                return True
+            if uid in chain:
+                d = length[uid] - s + chain[uid]
+                if d < 15.0 or d < speed[i] * gap_time:
+                    return True
+    return False

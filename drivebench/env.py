@@ -1,0 +1,145 @@
+"""DriveEnv: one route of a suite as a gymnasium environment.
+
+Observations: measurements (speed, position, heading), the next route target
+in the ego frame and, for privileged agents, a world view (nearby vehicles and
+walkers, every light's state). Sensors plug into the same dict. `info["events"]`
+carries the step's raw world events, which the scoring criteria consume.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from drivebench.routing.planner import DenseRoute, plan_route
+from drivebench.routing.route_file import RouteSpec
+from drivebench.routing.suites import load_suite, select_routes
+from drivebench.world.ego import Control
+from drivebench.world.geometry import to_local
+from drivebench.world.towns import load_town
+from drivebench.world.world import LIGHT_CODES, World, WorldConfig
+
+MAX_VEHICLES = 64      # rows of the privileged vehicle table
+MAX_WALKERS = 64
+MAX_LIGHTS = 128
+VIEW_RADIUS = 80.0     # [m] of the privileged view
+TARGET_MIN_DISTANCE = 7.5  # [m] a target closer than this is skipped (as CARLA's route planner)
+VEHICLE_COLUMNS = ("id", "x", "y", "heading", "speed", "length", "width", "height", "braking")
+WALKER_COLUMNS = ("id", "x", "y", "heading", "speed", "crossing")
+
+
+@dataclass(frozen=True)
+class EnvOptions:
+    privileged: bool = True          # include the privileged world view in observations
+    world: WorldConfig = WorldConfig()
+
+
+def _box(shape, low=-1e6, high=1e6) -> spaces.Box:
+    return spaces.Box(low=low, high=high, shape=shape, dtype=np.float32)
+
+
+class DriveEnv(gym.Env):
+    """Closed-loop driving of one route; action = (steer, throttle, brake), CARLA ranges."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, route: RouteSpec, seed: int = 0, options: EnvOptions = EnvOptions()) -> None:
+        self.route, self.options, self.base_seed = route, options, seed
+        self.town = load_town(route.town)
+        self.dense: DenseRoute = plan_route(self.town, route.waypoints, name=f"route {route.id}")
+        self.sparse_index = np.array([int(np.argmin(np.linalg.norm(self.dense.points - wp[:2], axis=1)))
+                                      for wp in route.waypoints])
+        self.timeout = int(0.8 * route.length + 5.0)  # [s] the leaderboard's route budget
+        self.action_space = spaces.Box(np.array([-1, 0, 0], np.float32), np.array([1, 1, 1], np.float32))
+        obs = {"speed": _box((1,), 0.0, 100.0), "position": _box((2,)),
+               "heading": _box((1,), -np.pi, np.pi), "target_point": _box((2,))}
+        if options.privileged:
+            obs["privileged"] = spaces.Dict({
+                "vehicles": _box((MAX_VEHICLES, len(VEHICLE_COLUMNS))),
+                "vehicle_count": spaces.Box(0, MAX_VEHICLES, (1,), np.int32),
+                "walkers": _box((MAX_WALKERS, len(WALKER_COLUMNS))),
+                "walker_count": spaces.Box(0, MAX_WALKERS, (1,), np.int32),
+                "lights": spaces.Box(0, 3, (MAX_LIGHTS,), np.int8)})
+        self.observation_space = spaces.Dict(obs)
+        self.world: World | None = None
+        self.progress = 0  # index of the last dense route point passed
+
+    # -- gymnasium API ---------------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        world_seed = self.base_seed if seed is None else seed
+        self.world = World(self.town, world_seed, self.options.world)
+        p, h = self.dense.points[0], self.dense.headings[0]
+        self.world.reset(float(p[0]), float(p[1]), float(h))
+        self.progress = 0
+        return self._observe(), {"route_id": self.route.id, "town": self.route.town, "seed": world_seed}
+
+    def step(self, action):
+        if self.world is None:
+            raise RuntimeError("call reset() before step()")
+        control = action if isinstance(action, Control) else Control(*(float(a) for a in np.asarray(action)))
+        if not control.is_finite():
+            raise ValueError(f"non-finite control {control}: the agent produced NaN or inf")
+        clipped, out_of_range = control.clipped()
+        before = self.progress
+        events = self.world.step(clipped)
+        self._advance_progress()
+        done = self.progress >= 0.99 * (len(self.dense.points) - 1) and \
+            np.linalg.norm(self.world.ego.position - self.dense.points[-1]) < 10.0
+        truncated = events.time > self.timeout and not done
+        info = {"events": events, "control": clipped, "clipped": out_of_range,
+                "route_completion": 100.0 * self.progress / max(len(self.dense.points) - 1, 1)}
+        return self._observe(), float(self.progress - before), bool(done), bool(truncated), info
+
+    # -- helpers ---------------------------------------------------------------------------
+    def _advance_progress(self) -> None:
+        """Pass route points whose forward direction the ego has crossed (2-point window)."""
+        pts, hd = self.dense.points, self.dense.headings
+        ego = self.world.ego.position
+        while self.progress + 1 < len(pts):
+            k = self.progress + 1
+            window = range(k, min(k + 2, len(pts)))
+            passed = [i for i in window if np.dot(ego - pts[i], [np.cos(hd[i]), np.sin(hd[i])]) > 0]
+            if not passed:
+                break
+            self.progress = passed[-1]
+
+    def target_point(self) -> np.ndarray:
+        """Next sparse waypoint ahead (ego frame, metres), skipping those closer than 7.5 m."""
+        ego = self.world.ego
+        ahead = [i for i in self.sparse_index if i > self.progress]
+        for i in ahead:
+            p = self.dense.points[i]
+            if np.linalg.norm(p - ego.position) >= TARGET_MIN_DISTANCE or i == ahead[-1]:
+                return to_local(p, ego.position, ego.heading)
+        return to_local(self.dense.points[-1], ego.position, ego.heading)
+
+    def _observe(self) -> dict:
+        ego = self.world.ego
+        obs = {"speed": np.array([ego.speed], np.float32), "position": ego.position.astype(np.float32),
+               "heading": np.array([ego.heading], np.float32),
+               "target_point": self.target_point().astype(np.float32)}
+        if self.options.privileged:
+            near = self.world.actors_near(VIEW_RADIUS)
+            veh = np.zeros((MAX_VEHICLES, len(VEHICLE_COLUMNS)), np.float32)
+            wal = np.zeros((MAX_WALKERS, len(WALKER_COLUMNS)), np.float32)
+            nv, nw = min(len(near["vehicles"]), MAX_VEHICLES), min(len(near["walkers"]), MAX_WALKERS)
+            veh[:nv], wal[:nw] = near["vehicles"][:nv], near["walkers"][:nw]
+            lights = np.zeros(MAX_LIGHTS, np.int8)
+            for ident, state in self.world.light_states().items():
+                lights[ident] = LIGHT_CODES[state]
+            obs["privileged"] = {"vehicles": veh, "vehicle_count": np.array([nv], np.int32), "walkers": wal,
+                                 "walker_count": np.array([nw], np.int32), "lights": lights}
+        return obs
+
+
+def make_env(suite: str = "mini", route: int | str = 0, seed: int = 0, **options) -> DriveEnv:
+    """The env for one route of a suite (name or XML path). Options: fields of EnvOptions."""
+    unknown = set(options) - set(EnvOptions.__dataclass_fields__)
+    if unknown:
+        raise TypeError(f"make_env: unknown option(s) {sorted(unknown)}; "
+                        f"known: {sorted(EnvOptions.__dataclass_fields__)}")
+    spec = select_routes(load_suite(suite), str(route), source=suite)[0]
+    return DriveEnv(spec, seed, EnvOptions(**options))

@@ -1,0 +1,1 @@
+"""Drawing: every module that imports cv2 lives here."""

@@ -1,0 +1,1 @@
+"""Routes: CARLA leaderboard route XML, weathers, dense lane planning, suites."""

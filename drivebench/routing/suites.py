@@ -1,0 +1,48 @@
+"""Named route suites shipped in routes/, and lookup of a suite name or path."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from drivebench.routing.route_file import RouteFileError, RouteSpec, read_routes
+
+ROUTES_DIR = Path(__file__).resolve().parents[2] / "routes"
+SUITES = {"longest6-like": "longest6-like.xml", "mini": "mini.xml", "training": "training.xml"}
+
+# per-town length ranges [m] of Longest6 (../shared/reference/scoring.md)
+LONGEST6_LENGTHS = {"Town01": (700, 1100), "Town02": (800, 1000), "Town03": (1400, 2300),
+                    "Town04": (1900, 2400), "Town05": (1000, 2100), "Town06": (1400, 2800)}
+MINI_LENGTHS = (300, 500)
+
+
+def suite_path(suite: str) -> Path:
+    if suite in SUITES:
+        return ROUTES_DIR / SUITES[suite]
+    path = Path(suite)
+    if path.suffix.lower() != ".xml" and not path.exists():
+        raise RouteFileError(f"unknown suite {suite!r}: use one of {', '.join(SUITES)} or a route XML path")
+    return path
+
+
+def load_suite(suite: str) -> list[RouteSpec]:
+    return read_routes(suite_path(suite))
+
+
+def select_routes(routes: list[RouteSpec], selection: str | None, source: str = "suite") -> list[RouteSpec]:
+    """Routes picked by '0,3-5' (route ids), in suite order; None picks all."""
+    if not selection:
+        return routes
+    ids: list[str] = []
+    for part in selection.split(","):
+        part = part.strip()
+        if "-" in part and all(p.strip().isdigit() for p in part.split("-", 1)):
+            a, b = (int(p) for p in part.split("-", 1))
+            ids += [str(i) for i in range(a, b + 1)]
+        elif part:
+            ids.append(part)
+    known = {r.id: r for r in routes}
+    missing = [i for i in ids if i not in known]
+    if missing:
+        raise RouteFileError(f"{source}: unknown route id(s) {', '.join(missing)}; "
+                             f"this suite has ids {routes[0].id}..{routes[-1].id}")
+    wanted = set(ids)
+    return [r for r in routes if r.id in wanted]

@@ -1,0 +1,93 @@
+"""Pure planar geometry on numpy arrays: frames, boxes, polylines, curves.
+
+Everything here is a function of its arguments only, so it can be tested with
+hand-made inputs whose answers are known.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+
+def wrap_angle(angle: np.ndarray | float) -> np.ndarray | float:
+    """Wrap an angle [rad] to (-pi, pi]."""
+    return (np.asarray(angle) + np.pi) % (2 * np.pi) - np.pi
+
+
+def to_local(points: np.ndarray, origin: np.ndarray, heading: float) -> np.ndarray:
+    """World points (..., 2) into the frame at `origin` facing `heading` (x forward, y left)."""
+    c, s = np.cos(heading), np.sin(heading)
+    d = np.asarray(points, dtype=float) - origin
+    return np.stack([d[..., 0] * c + d[..., 1] * s, -d[..., 0] * s + d[..., 1] * c], axis=-1)
+
+
+def to_world(points: np.ndarray, origin: np.ndarray, heading: float) -> np.ndarray:
+    """Inverse of `to_local`."""
+    c, s = np.cos(heading), np.sin(heading)
+    p = np.asarray(points, dtype=float)
+    return np.stack([p[..., 0] * c - p[..., 1] * s, p[..., 0] * s + p[..., 1] * c], axis=-1) + origin
+
+
+def box_corners(center: np.ndarray, heading: np.ndarray | float, length: np.ndarray | float,
+                width: np.ndarray | float) -> np.ndarray:
+    """Corners (N, 4, 2) of oriented boxes, counter-clockwise from front-left."""
+    center = np.atleast_2d(np.asarray(center, dtype=float))
+    n = center.shape[0]
+    heading = np.broadcast_to(np.asarray(heading, dtype=float), (n,))
+    hl = np.broadcast_to(np.asarray(length, dtype=float), (n,)) / 2
+    hw = np.broadcast_to(np.asarray(width, dtype=float), (n,)) / 2
+    c, s = np.cos(heading), np.sin(heading)
+    fwd = np.stack([c, s], -1) * hl[:, None]
+    left = np.stack([-s, c], -1) * hw[:, None]
+    return np.stack([center + fwd + left, center - fwd + left, center - fwd - left, center + fwd - left], 1)
+
+
+def boxes_overlap(box: np.ndarray, others: np.ndarray) -> np.ndarray:
+    """Separating-axis test of one box (4, 2) against boxes (N, 4, 2) -> bool (N,)."""
+    if len(others) == 0:
+        return np.zeros(0, dtype=bool)
+    def axes(b: np.ndarray) -> np.ndarray:  # (N, 2, 2): the two edge normals of each box
+        e = np.stack([b[:, 1] - b[:, 0], b[:, 2] - b[:, 1]], 1)
+        return np.stack([-e[..., 1], e[..., 0]], -1)
+    a = np.concatenate([np.broadcast_to(axes(box[None])[0], (len(others), 2, 2)), axes(others)], 1)
+    pa = np.einsum("nkd,cd->nkc", a, box)           # (N, 4 axes, 4 corners)
+    pb = np.einsum("nkd,ncd->nkc", a, others)
+    separated = (pa.max(-1) < pb.min(-1)) | (pb.max(-1) < pa.min(-1))
+    return ~separated.any(1)
+
+
+def polyline_lengths(points: np.ndarray) -> np.ndarray:
+    """Cumulative arc length at each vertex of a polyline (N, 2)."""
+    seg = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    return np.concatenate([[0.0], np.cumsum(seg)])
+
+
+def resample_polyline(points: np.ndarray, spacing: float) -> np.ndarray:
+    """Points every `spacing` metres along a polyline (keeps both ends)."""
+    s = polyline_lengths(points)
+    n = max(int(np.ceil(s[-1] / spacing)), 1)
+    t = np.linspace(0.0, s[-1], n + 1)
+    return np.stack([np.interp(t, s, points[:, 0]), np.interp(t, s, points[:, 1])], 1)
+
+
+def cubic_bezier(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray, p3: np.ndarray, n: int) -> np.ndarray:
+    """n points on the cubic Bezier curve with control points p0..p3."""
+    t = np.linspace(0.0, 1.0, n)[:, None]
+    return ((1 - t) ** 3) * p0 + 3 * ((1 - t) ** 2) * t * p1 + 3 * (1 - t) * t ** 2 * p2 + t ** 3 * p3
+
+
+def segment_crossed(p_prev: np.ndarray, p_now: np.ndarray, a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether the move p_prev -> p_now crosses segment a-b (proper or touching)."""
+    def orient(p, q, r):
+        return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+    d1, d2 = orient(a, b, p_prev), orient(a, b, p_now)
+    d3, d4 = orient(p_prev, p_now, a), orient(p_prev, p_now, b)
+    return (d1 * d2 <= 0) and (d3 * d4 <= 0) and not (d1 == 0 and d2 == 0)
+
+
+def point_segment_distance(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distance from points (N, 2) to segments a-b (M, 2) -> (N, M)."""
+    ab = b - a
+    ap = points[:, None, :] - a[None]
+    t = np.clip((ap * ab[None]).sum(-1) / np.maximum((ab * ab).sum(-1), 1e-12)[None], 0, 1)
+    closest = a[None] + t[..., None] * ab[None]
+    return np.linalg.norm(points[:, None, :] - closest, axis=-1)

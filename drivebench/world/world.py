@@ -1,0 +1,323 @@
+"""The world: one town, its signals, NPC traffic, walkers and the ego, stepped at 20 Hz.
+
+It knows nothing of routes, sensors or scores: each agent step it returns the
+raw events (contacts, stop-line crossings, lane status, distance) that the
+scoring criteria consume.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from drivebench.world.ego import Control, EgoState, VehicleParams, step_ego
+from drivebench.world.geometry import box_corners, boxes_overlap, to_local, wrap_angle
+from drivebench.world.road_kit import Town
+from drivebench.world.signals import GREEN, RED, SignalTiming, light_state
+from drivebench.world.traffic import Occupancy, Traffic, TrafficConfig, TrafficContext
+from drivebench.world.walkers import WALKER_SIZE, WalkerConfig, Walkers
+
+EGO_ID = 1
+LIGHT_CODES = {GREEN: 1, "yellow": 2, RED: 3}
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    physics_dt: float = 0.05         # [s] 20 Hz physics
+    substeps: int = 2                # physics ticks per agent step: the agent acts at 10 Hz
+    populate_period: float = 0.5     # [s] between NPC / walker spawn-and-retire passes
+    traffic: TrafficConfig = field(default_factory=TrafficConfig)
+    walkers: WalkerConfig = field(default_factory=WalkerConfig)
+    signals: SignalTiming = field(default_factory=SignalTiming)
+    ego: VehicleParams = field(default_factory=VehicleParams)
+
+    @property
+    def agent_dt(self) -> float:
+        return self.physics_dt * self.substeps
+
+
+@dataclass(frozen=True)
+class Contact:
+    other_type: str                  # vehicle | walker | layout (CARLA: vehicle.*, walker.*, static.*)
+    other_id: int
+    other_kind: str                  # car, suv, ..., pedestrian, sidewalk, barrier, pole, ...
+    position: tuple[float, float]    # ego position at contact
+
+
+@dataclass(frozen=True)
+class LineCrossing:
+    kind: str                        # light | stop
+    id: int                          # light or stop-sign id
+    state: str                       # light state when crossed (stop signs: "stop")
+    position: tuple[float, float]
+
+
+@dataclass(frozen=True)
+class LaneStatus:
+    lane: int                        # nearest lane uid (-1: none within 8 m)
+    lateral: float                   # [m] from its centre line
+    width: float                     # [m]
+    angle: float                     # [deg] between ego heading and lane direction
+    in_junction: bool
+
+
+@dataclass(frozen=True)
+class StepEvents:
+    time: float                      # [s] simulated time after the step
+    contacts: tuple[Contact, ...]
+    crossings: tuple[LineCrossing, ...]
+    stop_zones: tuple[int, ...]      # stop signs whose zone holds the ego
+    lane: LaneStatus
+    distance: float                  # [m] driven in this step
+
+
+class BoxGrid:
+    """Uniform grid over static boxes, for the ego's layout-contact checks."""
+
+    def __init__(self, boxes: np.ndarray, cell: float = 10.0) -> None:
+        self.boxes, self.cell = boxes, cell
+        self.cells: dict[tuple[int, int], list[int]] = {}
+        for k, b in enumerate(boxes):
+            lo, hi = np.floor(b.min(0) / cell).astype(int), np.floor(b.max(0) / cell).astype(int)
+            for i in range(lo[0], hi[0] + 1):
+                for j in range(lo[1], hi[1] + 1):
+                    self.cells.setdefault((i, j), []).append(k)
+
+    def near(self, point: np.ndarray, radius: float) -> np.ndarray:
+        lo = np.floor((point - radius) / self.cell).astype(int)
+        hi = np.floor((point + radius) / self.cell).astype(int)
+        found = {k for i in range(lo[0], hi[0] + 1) for j in range(lo[1], hi[1] + 1) for k in self.cells.get((i, j), ())}
+        return np.array(sorted(found), dtype=int)
+
+
+class World:
+    """Steps one town with its actors; deterministic for a given seed."""
+
+    def __init__(self, town: Town, seed: int, config: WorldConfig = WorldConfig()) -> None:
+        self.town, self.config = town, config
+        self.rng = np.random.default_rng(seed)
+        traffic_cfg = TrafficConfig(**{**config.traffic.__dict__, "spacing": town.spec.npc_spacing})
+        walker_cfg = WalkerConfig(**{**config.walkers.__dict__, "count": town.spec.pedestrians})
+        self.traffic = Traffic(town, np.random.default_rng(self.rng.integers(2 ** 32)), traffic_cfg)
+        self.walkers = Walkers(town, np.random.default_rng(self.rng.integers(2 ** 32)), walker_cfg)
+        self.time = 0.0
+        self.ego = EgoState(0.0, 0.0, 0.0, 0.0)
+        self.layout = BoxGrid(town.object_boxes)
+        self.junction_lanes = {name: np.array(j.connectors) for name, j in town.junctions.items()}
+        self._lines, self._line_dir, self._line_meta = self._stop_lines()
+        self._zones = self._stop_zones()
+        self._light_cache: tuple[float, dict[int, str]] = (-1.0, {})
+        self._next_populate = 0.0
+
+    # -- static tables -----------------------------------------------------------------
+    def _stop_lines(self):
+        lines, dirs, meta = [], [], []
+        for kind, items in (("light", self.town.lights), ("stop", self.town.stop_signs)):
+            for item in items:
+                lane = self.town.lanes[item.lanes[0]]
+                lines.append(item.stop_line)
+                dirs.append(lane.geom.heading_at(lane.length))
+                meta.append((kind, item.id))
+        return np.array(lines, dtype=float).reshape(-1, 2, 2), np.array(dirs), meta
+
+    def _stop_zones(self) -> list[tuple[int, np.ndarray, float, float, float]]:
+        zones = []
+        for sign in self.town.stop_signs:
+            a, b = (np.array(p) for p in sign.stop_line)
+            lane = self.town.lanes[sign.lanes[0]]
+            h = lane.geom.heading_at(lane.length)
+            d = np.array([np.cos(h), np.sin(h)])
+            center = (a + b) / 2 - d * sign.zone_length / 2
+            zones.append((sign.id, center, h, sign.zone_length, float(np.linalg.norm(b - a))))
+        return zones
+
+    # -- state ---------------------------------------------------------------------------
+    def reset(self, x: float, y: float, heading: float, speed: float = 0.0) -> None:
+        self.ego = EgoState(x, y, heading, speed)
+        self.time = 0.0
+        self._next_populate = 0.0
+        self._populate(initial=True)
+
+    def light_states(self) -> dict[int, str]:
+        if self._light_cache[0] != self.time:
+            town, timing = self.town, self.config.signals
+            states = {l.id: light_state(self.time, l.phase, town.junctions[l.junction].phases, l.junction, timing)
+                      for l in town.lights}
+            self._light_cache = (self.time, states)
+        return self._light_cache[1]
+
+    def ego_lanes(self, margin: float = 0.6) -> list[tuple[int, float]]:
+        """Lanes the ego's centre overlaps (uid, s): how NPCs see the ego as a leader."""
+        e = self.ego
+        out = []
+        for uid, s, lat, ang in self.town.table.project(e.position, e.heading, radius=4.0, max_angle=np.radians(60)):
+            if abs(lat) < self.town.lanes[uid].width / 2 + margin:
+                out.append((uid, s))
+        return out
+
+    def _occupancy(self) -> Occupancy:
+        occ = Occupancy(self.traffic.lane_length)
+        self.traffic.fill_occupancy(occ)
+        for uid, s in self.ego_lanes():
+            occ.add(uid, s, self.config.ego.length / 2, self.ego.speed, EGO_ID)
+        return occ
+
+    def _populate(self, initial: bool = False) -> None:
+        self.traffic.populate(self.ego.position, [self.ego.position], initial)
+        self.walkers.populate(self.ego.position)
+
+    def _crossing_allowed(self, cw: int) -> bool:
+        crosswalk = self.town.crosswalks[cw]
+        if crosswalk.phase is None:
+            return True
+        j = self.town.junctions[crosswalk.junction]
+        states = self.light_states()
+        return all(states[l] == RED for l in j.lights if self.town.lights[l].phase == crosswalk.phase)
+
+    def _vehicle_centres(self) -> np.ndarray:
+        xy, _ = self.traffic.poses()
+        return np.vstack([xy, self.ego.position[None]])
+
+    def _road_clear(self, point: np.ndarray, radius: float = 30.0) -> bool:
+        return bool((np.linalg.norm(self._vehicle_centres() - point, axis=1) > radius).all())
+
+    def _walkers_paused(self) -> np.ndarray | None:
+        if not self.walkers.on_road.any():
+            return None
+        return self.walkers.blocked_by(self._vehicle_centres())
+
+    # -- stepping ------------------------------------------------------------------------
+    def step(self, control: Control) -> StepEvents:
+        """One agent step (`substeps` physics ticks) under a held control."""
+        contacts: dict[tuple[str, int], Contact] = {}
+        crossings: list[LineCrossing] = []
+        start = self.ego.position
+        dt = self.config.physics_dt
+        for _ in range(self.config.substeps):
+            occ = self._occupancy()
+            busy = self._busy_junctions(occ)
+            walkers_xy = self.walkers.positions[self.walkers.on_road]
+            states = self.light_states()
+            ctx = TrafficContext(self.time, states.__getitem__, walkers_xy,
+                                 lambda j, actor: bool(busy.get(j, set()) - {actor}))
+            self.traffic.step(dt, ctx, occ)
+            self.walkers.step(dt, self._crossing_allowed, self._road_clear, self._walkers_paused())
+            prev = self.ego.position
+            self.ego = step_ego(self.ego, control, dt, self.config.ego)
+            self.time = round(self.time + dt, 6)
+            crossings += self._line_crossings(prev, self.ego.position, states)
+            for c in self._contacts():
+                contacts.setdefault((c.other_type, c.other_id), c)
+        if self.time >= self._next_populate:
+            self._populate()
+            self._next_populate = self.time + self.config.populate_period
+        return StepEvents(self.time, tuple(contacts.values()), tuple(crossings), self._in_stop_zones(),
+                          self.lane_status(), float(np.linalg.norm(self.ego.position - start)))
+
+    def _busy_junctions(self, occ: Occupancy) -> dict[str, set[int]]:
+        busy: dict[str, set[int]] = {}
+        lanes = self.town.lanes
+        for uid, items in occ.by_lane.items():
+            j = lanes[uid].junction
+            if j is not None and items:
+                busy.setdefault(j, set()).update(a for *_, a in items)
+        return busy
+
+    def _contacts(self) -> list[Contact]:
+        e, p = self.ego, self.config.ego
+        box = box_corners(e.position, e.heading, p.length, p.width)[0]
+        pos = (float(e.x), float(e.y))
+        out = []
+        npcs = self.traffic.npcs
+        if npcs:
+            xy, hd = self.traffic.poses()
+            near = np.flatnonzero(np.linalg.norm(xy - e.position, axis=1) < 12.0)
+            if len(near):
+                boxes = box_corners(xy[near], hd[near], [npcs[i].length for i in near], [npcs[i].width for i in near])
+                for i in near[boxes_overlap(box, boxes)]:
+                    out.append(Contact("vehicle", npcs[i].id, npcs[i].kind, pos))
+                    npcs[i].speed = 0.0
+        w = self.walkers
+        if len(w.ids):
+            wxy = w.positions
+            near = np.flatnonzero(np.linalg.norm(wxy - e.position, axis=1) < 4.0)
+            if len(near):
+                boxes = box_corners(wxy[near], w.headings[near], WALKER_SIZE, WALKER_SIZE)
+                for i in near[boxes_overlap(box, boxes)]:
+                    out.append(Contact("walker", int(w.ids[i]), "pedestrian", pos))
+                    w.hit[i] = True
+        cand = self.layout.near(e.position, 4.0)
+        if len(cand):
+            for k in cand[boxes_overlap(box, self.town.object_boxes[cand])]:
+                obj = self.town.objects[k]
+                out.append(Contact("layout", obj.id, obj.kind, pos))
+        if any(c.other_type != "layout" or c.other_kind != "sidewalk" for c in out):
+            self.ego = EgoState(e.x, e.y, e.heading, e.speed * 0.2, e.wheel, e.accel)  # an impact
+        return out
+
+    def _line_crossings(self, prev: np.ndarray, now: np.ndarray, states: dict[int, str]) -> list[LineCrossing]:
+        if len(self._lines) == 0 or np.allclose(prev, now):
+            return []
+        a, b = self._lines[:, 0], self._lines[:, 1]
+        def side(p):
+            return (b[:, 0] - a[:, 0]) * (p[1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (p[0] - a[:, 0])
+        s0, s1 = side(prev), side(now)
+        ab = b - a
+        t = ((now - a) * ab).sum(1) / np.maximum((ab * ab).sum(1), 1e-9)
+        move = now - prev
+        forward = move[0] * np.cos(self._line_dir) + move[1] * np.sin(self._line_dir) > 0
+        hit = (s0 * s1 <= 0) & (s0 != s1) & (t >= -0.05) & (t <= 1.05) & forward
+        out = []
+        for k in np.flatnonzero(hit):
+            kind, ident = self._line_meta[k]
+            state = states[ident] if kind == "light" else "stop"
+            out.append(LineCrossing(kind, ident, state, (float(now[0]), float(now[1]))))
+        return out
+
+    def _in_stop_zones(self) -> tuple[int, ...]:
+        e = self.ego.position
+        inside = []
+        for ident, center, h, length, width in self._zones:
+            local = to_local(e, center, h)
+            if abs(local[0]) <= length / 2 and abs(local[1]) <= width / 2:
+                inside.append(ident)
+        return tuple(inside)
+
+    def lane_status(self) -> LaneStatus:
+        e = self.ego
+        found = self.town.table.project(e.position, e.heading, radius=8.0)
+        if not found:
+            return LaneStatus(-1, float("inf"), 0.0, 180.0, False)
+        # prefer a lane going our way among those containing us
+        best = min(found, key=lambda f: (abs(f[2]) > self.town.lanes[f[0]].width / 2, f[3] > np.radians(90), abs(f[2])))
+        uid, s, lat, ang = best
+        lane = self.town.lanes[uid]
+        return LaneStatus(uid, float(lat), lane.width, float(np.degrees(ang)), lane.junction is not None)
+
+    # -- privileged view -------------------------------------------------------------------
+    def actors_near(self, radius: float) -> dict[str, np.ndarray]:
+        """Vehicles and walkers within radius of the ego, nearest first, in world coordinates."""
+        e = self.ego.position
+        out = {}
+        npcs = self.traffic.npcs
+        if npcs:
+            xy, hd = self.traffic.poses()
+            d = np.linalg.norm(xy - e, axis=1)
+            order = [i for i in np.argsort(d, kind="stable") if d[i] <= radius]
+            out["vehicles"] = np.array([[npcs[i].id, xy[i, 0], xy[i, 1], hd[i], npcs[i].speed, npcs[i].length,
+                                         npcs[i].width, npcs[i].height, npcs[i].accel < -1.0] for i in order],
+                                       dtype=float).reshape(-1, 9)
+        else:
+            out["vehicles"] = np.zeros((0, 9))
+        w = self.walkers
+        if len(w.ids):
+            wxy = w.positions
+            d = np.linalg.norm(wxy - e, axis=1)
+            order = [i for i in np.argsort(d, kind="stable") if d[i] <= radius]
+            hd = w.headings
+            sp = np.where((w.mode == 1) | w.hit, 0.0, w.speed)
+            out["walkers"] = np.array([[w.ids[i], wxy[i, 0], wxy[i, 1], hd[i], sp[i], w.on_road[i]] for i in order],
+                                      dtype=float).reshape(-1, 6)
+        else:
+            out["walkers"] = np.zeros((0, 6))
+        return out
