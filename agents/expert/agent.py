@@ -104,15 +104,17 @@ class ExpertAgent(Agent):
         V, W = priv["vehicles"][:nv].astype(float), priv["walkers"][:nw].astype(float)
         for k, v_along, i in actors_in_corridor(self.route, self.progress, V[:, 1:3], V[:, 3], V[:, 4],
                                                 V[:, 6] / 2, veh.width / 2, p.horizon):
-            out.append(Obstacle(k - (V[i, 5] + veh.length) / 2, max(v_along, 0.0), "vehicle"))
+            rel = V[i, 3] - self.route.headings[min(self.progress + int(k), len(self.route.headings) - 1)]
+            extent = abs(np.cos(rel)) * V[i, 5] / 2 + abs(np.sin(rel)) * V[i, 6] / 2  # along our route
+            out.append(Obstacle(k - extent - veh.length / 2, max(v_along, 0.0), "vehicle"))
         for k, _, i in actors_in_corridor(self.route, self.progress, W[:, 1:3], W[:, 3], W[:, 4],
                                           np.full(len(W), 0.3), veh.width / 2, 40, WALKER_TIMES):
             out.append(Obstacle(k - veh.length / 2 - p.walker_gap, 0.0, "walker"))
-        out += self.gate_obstacles(obs, speed, V)
+        out += self.gate_obstacles(obs, speed, V, out)
         out.append(Obstacle(len(self.route.points) - 1 - self.progress - 2.0, 0.0, "route end"))
         return out
 
-    def gate_obstacles(self, obs: dict, speed: float, V: np.ndarray) -> list[Obstacle]:
+    def gate_obstacles(self, obs: dict, speed: float, V: np.ndarray, ahead: list[Obstacle]) -> list[Obstacle]:
         p, town = self.params, self.town
         out = []
         lights = obs["privileged"]["lights"]
@@ -122,6 +124,10 @@ class ExpertAgent(Agent):
                 continue
             gate = town.gates[gid]
             stop_at = d - p.stop_margin
+            box = 2 * town.junctions[gate.junction].stop_distance + 8.0
+            if any(o.reason == "vehicle" and o.speed < 1.0 and d < o.distance < d + box for o in ahead):
+                out.append(Obstacle(stop_at, 0.0, "blocked junction"))  # don't block the box
+                continue
             if gate.kind == "signal":
                 state = int(lights[gate.light])
                 if state == LIGHT_RED or (state == LIGHT_YELLOW and stop_at > speed ** 2 / (2 * 4.0)):

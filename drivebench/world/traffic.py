@@ -13,6 +13,7 @@ from typing import Callable
 
 import numpy as np
 from highway_env.vehicle.behavior import IDMVehicle
+from highway_env.vehicle.controller import ControlledVehicle
 
 from drivebench.world.road_kit import Town
 from drivebench.world.signals import GREEN, RED, YELLOW
@@ -23,7 +24,9 @@ class DriverParams:
     """IDM + MOBIL parameters; defaults from highway-env's IDMVehicle class."""
     comfort_acc: float = float(IDMVehicle.COMFORT_ACC_MAX)      # [m/s^2]
     comfort_dec: float = float(-IDMVehicle.COMFORT_ACC_MIN)     # [m/s^2]
-    distance_wanted: float = float(IDMVehicle.DISTANCE_WANTED)  # [m] jam distance s0
+    # highway-env measures gaps centre to centre (its DISTANCE_WANTED includes a car length);
+    # here gaps are bumper to bumper, so the jam distance s0 is DISTANCE_WANTED - LENGTH
+    distance_wanted: float = float(IDMVehicle.DISTANCE_WANTED - ControlledVehicle.LENGTH)  # [m] s0
     time_wanted: float = float(IDMVehicle.TIME_WANTED)          # [s] headway T
     delta: float = float(IDMVehicle.DELTA)
     politeness: float = float(IDMVehicle.POLITENESS)
@@ -126,6 +129,7 @@ class TrafficContext:
     light_state: Callable[[int], str]
     walkers_xy: np.ndarray          # (M, 2) walkers on the road (crossing)
     junction_busy: Callable[[str, int], bool]  # any other actor inside junction (name, asking actor)
+    junction_conflict: Callable[[str, tuple, int], bool]  # an actor from another approach inside
 
 
 class Traffic:
@@ -218,6 +222,8 @@ class Traffic:
         for k, uid in enumerate(path[:2]):
             dist += self.lane_length[uid]
             lane = lanes[uid]
+            if lane.kind == "road" and self.exit_blocked(path[k + 1:], npc):
+                return dist  # don't block the box: wait until the exit has room
             if lane.gate is None:
                 if dist > self.driver.look_ahead:
                     return np.inf
@@ -227,9 +233,11 @@ class Traffic:
                 state = ctx.light_state(gate.light)
                 if state == RED or (state == YELLOW and dist > npc.speed ** 2 / (2 * self.driver.comfort_dec) + 2):
                     return dist
+                if k == 0 and ctx.junction_conflict(gate.junction, lane.road, npc.id):
+                    return dist  # stragglers of the last phase still inside: let them clear
             elif gate.kind == "stop":
                 if npc.stopped_gate != gate.id:
-                    if k == 0 and dist < 3.0 and npc.speed < 0.3:
+                    if k == 0 and dist - npc.length / 2 < 3.0 and npc.speed < 0.3:  # front at the line
                         npc.stopped_gate = gate.id
                     else:
                         return dist
@@ -241,6 +249,15 @@ class Traffic:
                     return dist
             return np.inf
         return np.inf
+
+    def exit_blocked(self, ahead: list[int], npc: NPC) -> bool:
+        """The road lane after the next junction has a slow actor too close to its start."""
+        lanes = self.town.lanes
+        for uid in ahead[:3]:
+            if lanes[uid].kind == "road":
+                return any(so - hl < npc.length + 2.0 and v < 2.0 and aid != npc.id
+                           for (so, hl, v, aid) in self._occ.on(uid))
+        return False
 
     def must_yield(self, connector: int, occ: Occupancy, actor: int) -> bool:
         """Priority traffic closer than the accepted gap to this connector's merge point."""
@@ -275,6 +292,7 @@ class Traffic:
         """One physics tick for every NPC."""
         if not self.npcs:
             return
+        self._occ = occ
         p = self.driver
         xy, heading = self.poses()
         n = len(self.npcs)
@@ -287,10 +305,12 @@ class Traffic:
             lead_d, lead_v, _ = occ.leader(path, npc.s, npc.id, p.look_ahead)
             g = lead_d - half[i]
             dvi = npc.speed - lead_v
-            stop = self.gate_gap(npc, ctx, occ) - half[i] - 1.0
+            # stop points (lines, walkers): the IDM jam distance is added back so that the
+            # front bumper comes to rest 1 m (lines) or 2 m (walkers) before them
+            stop = self.gate_gap(npc, ctx, occ) - half[i] - 1.0 + p.distance_wanted
             if stop < g:
                 g, dvi = stop, npc.speed
-            w = wgap[i] - half[i] - 2.0
+            w = wgap[i] - half[i] - 2.0 + p.distance_wanted
             if w < g:
                 g, dvi = w, npc.speed
             gap[i], dv[i] = g, dvi

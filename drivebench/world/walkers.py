@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from drivebench.world.geometry import point_segment_distance
 from drivebench.world.road_kit import SIDEWALK_WIDTH, Town
 
 WALKER_SIZE = 0.6    # [m] footprint side
@@ -40,6 +41,7 @@ class Walkers:
         self.toward_end = np.zeros(0, dtype=bool)
         self.crosswalk = np.full(0, -1)
         self.hit = np.zeros(0, dtype=bool)       # struck by the ego: stands still
+        self.paused_for = np.zeros(0)            # [s] a vehicle has stood in its way
         sw = town.sidewalks
         self.sw_start = np.array([s.start for s in sw]).reshape(-1, 2)
         self.sw_end = np.array([s.end for s in sw]).reshape(-1, 2)
@@ -66,9 +68,11 @@ class Walkers:
         self.mode = np.append(self.mode, mode); self.sidewalk = np.append(self.sidewalk, sidewalk)
         self.toward_end = np.append(self.toward_end, toward_end); self.crosswalk = np.append(self.crosswalk, crosswalk)
         self.hit = np.append(self.hit, False)
+        self.paused_for = np.append(self.paused_for, 0.0)
 
     def _keep(self, mask: np.ndarray) -> None:
-        for name in ("ids", "p0", "p1", "t", "length", "speed", "mode", "sidewalk", "toward_end", "crosswalk", "hit"):
+        for name in ("ids", "p0", "p1", "t", "length", "speed", "mode", "sidewalk", "toward_end", "crosswalk", "hit",
+                     "paused_for"):
             setattr(self, name, getattr(self, name)[mask])
 
     def populate(self, ego_xy: np.ndarray) -> None:
@@ -114,21 +118,36 @@ class Walkers:
         moving = (self.mode != WAITING) & ~self.hit
         if paused is not None:
             moving &= ~paused
+            self.paused_for = np.where(paused, self.paused_for + dt, 0.0)
+            for i in np.flatnonzero(self.paused_for > 2.0):  # give way: walk back to where it came from
+                here = self.positions[i].copy()
+                self.p1[i], self.p0[i] = self.p0[i].copy(), here
+                self.t[i], self.length[i] = 0.0, float(np.linalg.norm(self.p1[i] - here))
+                self.paused_for[i] = 0.0
+                self.sidewalk[i] = self.nearest_sidewalk(self.p1[i])
         self.t = np.where(moving, self.t + self.speed * dt, self.t)
         for i in np.flatnonzero((self.t >= self.length) | (self.mode == WAITING)):
             self._next_leg(int(i), crossing_allowed, road_clear)
 
-    def blocked_by(self, boxes_xy: np.ndarray, radius: float = 2.8) -> np.ndarray:
-        """Crossing walkers with a vehicle centre (boxes_xy) close ahead of them."""
+    def nearest_sidewalk(self, point: np.ndarray) -> int:
+        return int(np.argmin(point_segment_distance(point[None], self.sw_start, self.sw_end)[0]))
+
+    def blocked_by(self, centres: np.ndarray, headings: np.ndarray, half_lengths: np.ndarray,
+                   half_widths: np.ndarray, probe: float = 0.8, margin: float = 0.4) -> np.ndarray:
+        """Crossing walkers whose next `probe` metres would enter a vehicle's footprint."""
         out = np.zeros(len(self.ids), dtype=bool)
-        if len(boxes_xy) == 0:
+        crossing = np.flatnonzero(self.mode == CROSSING)
+        if len(centres) == 0 or len(crossing) == 0:
             return out
-        for i in np.flatnonzero(self.mode == CROSSING):
-            d = self.p1[i] - self.p0[i]
-            u = d / max(np.linalg.norm(d), 1e-6)
-            rel = boxes_xy - self.positions[i]
-            along = rel @ u
-            out[i] = bool(((along > 0) & (np.linalg.norm(rel, axis=1) < radius)).any())
+        d = self.p1[crossing] - self.p0[crossing]
+        u = d / np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-6)
+        tip = self.positions[crossing] + probe * u                    # (C, 2)
+        rel = tip[:, None, :] - centres[None]                          # (C, V, 2)
+        c, s = np.cos(headings)[None], np.sin(headings)[None]
+        along = rel[..., 0] * c + rel[..., 1] * s
+        lat = -rel[..., 0] * s + rel[..., 1] * c
+        inside = (np.abs(along) < half_lengths[None] + margin) & (np.abs(lat) < half_widths[None] + margin)
+        out[crossing] = inside.any(1)
         return out
 
     def _next_leg(self, i: int, crossing_allowed, road_clear) -> None:
@@ -169,9 +188,7 @@ class Walkers:
     def _start_crossing(self, i: int, here: np.ndarray, cw: int) -> None:
         a, b = (np.array(p) for p in self.town.crosswalks[cw].walk)
         far = b if np.linalg.norm(here - a) < np.linalg.norm(here - b) else a
-        # the sidewalk on the far side: the one whose end is nearest to `far`
-        ends = np.concatenate([self.sw_start, self.sw_end])
-        k = int(np.argmin(np.linalg.norm(ends - far, axis=1)) % len(self.sw_start))
+        k = self.nearest_sidewalk(far)  # the sidewalk on the far side
         self._set_leg(i, here, far, CROSSING, k, bool(self.rng.random() < 0.5), cw)
 
     def _set_leg(self, i, p0, p1, mode, sidewalk, toward_end, crosswalk=-1) -> None:

@@ -103,7 +103,7 @@ class World:
         self.time = 0.0
         self.ego = EgoState(0.0, 0.0, 0.0, 0.0)
         self.layout = BoxGrid(town.object_boxes)
-        self.junction_lanes = {name: np.array(j.connectors) for name, j in town.junctions.items()}
+        self._source_road = [town.lanes[l.predecessors[0]].road if l.predecessors else None for l in town.lanes]
         self._lines, self._line_dir, self._line_meta = self._stop_lines()
         self._zones = self._stop_zones()
         self._light_cache: tuple[float, dict[int, str]] = (-1.0, {})
@@ -182,9 +182,17 @@ class World:
         return bool((np.linalg.norm(self._vehicle_centres() - point, axis=1) > radius).all())
 
     def _walkers_paused(self) -> np.ndarray | None:
+        """Crossing walkers stop for the ego and for moving NPCs (they step around stopped ones)."""
         if not self.walkers.on_road.any():
             return None
-        return self.walkers.blocked_by(self._vehicle_centres())
+        xy, hd = self.traffic.poses()
+        npcs, e, p = self.traffic.npcs, self.ego, self.config.ego
+        moving = np.array([n.speed > 0.5 for n in npcs], dtype=bool)
+        half_l = np.array([n.length / 2 for n in npcs] + [p.length / 2])
+        half_w = np.array([n.width / 2 for n in npcs] + [p.width / 2])
+        keep = np.append(moving, True)
+        return self.walkers.blocked_by(np.vstack([xy, e.position[None]])[keep], np.append(hd, e.heading)[keep],
+                                       half_l[keep], half_w[keep])
 
     # -- stepping ------------------------------------------------------------------------
     def step(self, control: Control) -> StepEvents:
@@ -199,7 +207,9 @@ class World:
             walkers_xy = self.walkers.positions[self.walkers.on_road]
             states = self.light_states()
             ctx = TrafficContext(self.time, states.__getitem__, walkers_xy,
-                                 lambda j, actor: bool(busy.get(j, set()) - {actor}))
+                                 lambda j, actor: any(a != actor for a in busy.get(j, {})),
+                                 lambda j, road, actor: any(a != actor and r != road
+                                                            for a, r in busy.get(j, {}).items()))
             self.traffic.step(dt, ctx, occ)
             self.walkers.step(dt, self._crossing_allowed, self._road_clear, self._walkers_paused())
             prev = self.ego.position
@@ -214,13 +224,15 @@ class World:
         return StepEvents(self.time, tuple(contacts.values()), tuple(crossings), self._in_stop_zones(),
                           self.lane_status(), float(np.linalg.norm(self.ego.position - start)))
 
-    def _busy_junctions(self, occ: Occupancy) -> dict[str, set[int]]:
-        busy: dict[str, set[int]] = {}
+    def _busy_junctions(self, occ: Occupancy) -> dict[str, dict[int, tuple | None]]:
+        """Actors inside each junction, with the road they came from."""
+        busy: dict[str, dict[int, tuple | None]] = {}
         lanes = self.town.lanes
         for uid, items in occ.by_lane.items():
             j = lanes[uid].junction
             if j is not None and items:
-                busy.setdefault(j, set()).update(a for *_, a in items)
+                src = self._source_road[uid]
+                busy.setdefault(j, {}).update({a: src for *_, a in items})
         return busy
 
     def _contacts(self) -> list[Contact]:
