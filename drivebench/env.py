@@ -26,7 +26,7 @@ MAX_WALKERS = 64
 MAX_LIGHTS = 128
 VIEW_RADIUS = 80.0     # [m] of the privileged view
 TARGET_MIN_DISTANCE = 7.5  # [m] a target closer than this is skipped (as CARLA's route planner)
-VEHICLE_COLUMNS = ("id", "x", "y", "heading", "speed", "length", "width", "height", "braking")
+VEHICLE_COLUMNS = ("id", "x", "y", "heading", "speed", "length", "width", "height", "braking", "level")
 WALKER_COLUMNS = ("id", "x", "y", "heading", "speed", "crossing")
 
 

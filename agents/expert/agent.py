@@ -53,6 +53,7 @@ class ExpertAgent(Agent):
         self.stopped: dict[int, float] = {}   # stop-sign gate -> time we came to a stop there
         self.committed: set[int] = set()      # gates we passed the decision point of
         self.limits = np.array([self.town.lanes[u].speed_limit for u in self.route.lane_of_point])
+        self.levels = np.array([self.town.lanes[u].level for u in self.route.lane_of_point])
         self.route_index = {uid: k for k, uid in enumerate(self.route.lanes)}
 
     # -- per step ------------------------------------------------------------------------
@@ -102,6 +103,8 @@ class ExpertAgent(Agent):
         priv = obs["privileged"]
         nv, nw = int(priv["vehicle_count"][0]), int(priv["walker_count"][0])
         V, W = priv["vehicles"][:nv].astype(float), priv["walkers"][:nw].astype(float)
+        level = self.levels[self.progress]
+        V = V[V[:, 9] == level]  # flyovers: what passes under (or over) us is not in our way
         for k, v_along, i in actors_in_corridor(self.route, self.progress, V[:, 1:3], V[:, 3], V[:, 4],
                                                 V[:, 6] / 2, veh.width / 2, p.horizon):
             rel = V[i, 3] - self.route.headings[min(self.progress + int(k), len(self.route.headings) - 1)]

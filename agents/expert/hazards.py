@@ -57,6 +57,8 @@ def yield_conflict(town: Town, connector: int, xy: np.ndarray, heading: np.ndarr
                    gap_time: float = 4.0) -> bool:
     """Priority traffic near this connector's merge point (same rule NPCs obey)."""
     lanes, length = town.lanes, town.table.length
+    if not lanes[connector].yield_to:
+        return False
     pri = set(lanes[connector].yield_to)
     chain = {p: 0.0 for p in pri}
     for p in list(pri):

@@ -92,6 +92,32 @@ def _is_neighbour(town: Town, a: int, b: int) -> bool:
     return b in (town.lanes[a].left, town.lanes[a].right)
 
 
+def _pieces(town: Town, seq: list[int], s_start: float, end_snap: tuple[int, float]) -> list[list]:
+    """Split the lane sequence into (lane, s_from, s_to, change_to, blend) pieces.
+
+    A run of k lane changes on one road is spread evenly over the road's remaining length,
+    each blending over at most LANE_CHANGE_LENGTH metres."""
+    pieces, s_in, k = [], s_start, 0
+    while k < len(seq):
+        run = [seq[k]]
+        while k + len(run) < len(seq) and _is_neighbour(town, run[-1], seq[k + len(run)]):
+            run.append(seq[k + len(run)])
+        end = float(town.table.length[run[-1]])
+        # n changes at s_in + step * (i + 1), step = room / (n + 1): blends never overlap
+        step = (end - s_in) / len(run)
+        blend = min(LANE_CHANGE_LENGTH, 0.8 * step)
+        cuts = [s_in + step * (i + 1) for i in range(len(run) - 1)]
+        bounds = [s_in] + cuts + [end]
+        for i, uid in enumerate(run):
+            change_to = run[i + 1] if i + 1 < len(run) else None
+            pieces.append([uid, bounds[i], bounds[i + 1], change_to, blend if change_to is not None else 0.0])
+        s_in = 0.0
+        k += len(run)
+    if seq[-1] == end_snap[0]:
+        pieces[-1][2] = end_snap[1]
+    return pieces
+
+
 def plan_route(town: Town, waypoints: np.ndarray, name: str = "route") -> DenseRoute:
     """Expand sparse (x, y, yaw_deg) waypoints into a dense lane route."""
     snaps = [snap(town, *wp, where=f"{name} waypoint #{k}") for k, wp in enumerate(waypoints)]
@@ -100,40 +126,26 @@ def plan_route(town: Town, waypoints: np.ndarray, name: str = "route") -> DenseR
         if ua == ub and sb >= sa:
             continue
         seq += lane_path(town, ua, ub)[1:]
-    # pieces: (lane, s_from, s_to); a lane change leaves at s_c and joins the neighbour at s_c
-    pieces: list[list] = []
-    s_in = snaps[0][1]
-    for k, uid in enumerate(seq):
-        end = town.table.length[uid]
-        if k + 1 < len(seq) and _is_neighbour(town, uid, seq[k + 1]):
-            room = end - s_in
-            s_c = s_in + min(max(room - LANE_CHANGE_LENGTH, 0.0), max(room * 0.5, LANE_CHANGE_LENGTH))
-            s_c = float(np.clip(s_c, s_in, end))
-            pieces.append([uid, s_in, s_c, seq[k + 1]])
-            s_in = s_c
-        else:
-            pieces.append([uid, s_in, end, None])
-            s_in = 0.0
-    pieces[-1][2] = snaps[-1][1] if seq[-1] == snaps[-1][0] else pieces[-1][2]
+    pieces = _pieces(town, seq, snaps[0][1], snaps[-1])
     pts, owners, gates_at, junctions = [], [], [], []
     travelled = 0.0
     prev_blend = None
-    for uid, s0, s1, change_to in pieces:
+    for uid, s0, s1, change_to, blend in pieces:
         n = max(int(np.ceil((s1 - s0) / 0.5)), 1)
         s = np.linspace(s0, s1, n + 1)
         p, _ = town.table.pose(np.full(len(s), uid), s)
         if prev_blend is not None:  # second half of a lane change: blend in from the old lane
-            old, s_c = prev_blend
+            old, s_c, half = prev_blend
             q, _ = town.table.pose(np.full(len(s), old), s)
-            a = np.clip((s - s_c) / (LANE_CHANGE_LENGTH / 2), 0, 1)
+            a = np.clip((s - s_c) / half, 0, 1)
             a = 0.5 + 0.5 * (a * a * (3 - 2 * a))
-            p = np.where((s < s_c + LANE_CHANGE_LENGTH / 2)[:, None], q * (1 - a[:, None]) + p * a[:, None], p)
+            p = np.where((s < s_c + half)[:, None], q * (1 - a[:, None]) + p * a[:, None], p)
         if change_to is not None:   # first half of a lane change: blend toward the new lane
             q, _ = town.table.pose(np.full(len(s), change_to), s)
-            a = np.clip((s - (s1 - LANE_CHANGE_LENGTH / 2)) / (LANE_CHANGE_LENGTH / 2), 0, 1)
+            a = np.clip((s - (s1 - blend / 2)) / (blend / 2), 0, 1)
             a = 0.5 * (a * a * (3 - 2 * a))
             p = p * (1 - a[:, None]) + q * a[:, None]
-            prev_blend = (uid, s1)
+            prev_blend = (uid, s1, blend / 2)
         else:
             prev_blend = None
         if pts:

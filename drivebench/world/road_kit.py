@@ -379,6 +379,8 @@ class _Builder:
                     elif turn == "right" and main_out and not main_in:  # on-ramp, every lane
                         shift = len(a_out.lanes_out) - len(a_in.lanes_in)
                         pairs = [(i, i + shift) for i in range(len(a_in.lanes_in)) if i + shift >= 0]
+                    elif turn == "left" and main_in != main_out:  # left-hand ramps: flyovers
+                        pairs = [(0, 0)]
                     else:
                         continue
                 elif turn == "straight":
@@ -388,13 +390,22 @@ class _Builder:
                 else:
                     pairs = [(len(a_in.lanes_in) - 1, len(a_out.lanes_out) - 1)]
                 for slot_in, slot_out in pairs:
-                    self.connector(j, a_in, slot_in, a_out, slot_out, turn)
-        if j.control == "interchange":  # ramps merging into the main road yield to it
+                    lane = self.connector(j, a_in, slot_in, a_out, slot_out, turn)
+                    if j.control == "interchange" and turn == "left":
+                        lane.level = 1
+        if j.control == "interchange":  # ramps merging into the main road, and flyovers, yield
             for uid in j.connectors:
                 lane = self.lanes[uid]
                 out = lane.successors[0]
-                if self.road_kind(lane.predecessors[0]) != "highway":
+                if self.road_kind(lane.predecessors[0]) != "highway" or lane.level == 1:
                     lane.yield_to = [c for c in self.lanes[out].predecessors if c != uid]
+            for arm in j.arms:  # main-road lanes with a flyover exit yield only for that exit
+                if arm.road.kind == "highway" and arm.lanes_in:
+                    first = self.lanes[arm.lanes_in[0]]
+                    if any(self.lanes[c].yield_to for c in first.successors):
+                        gate = Gate(len(self.gates), first.uid, j.name, "yield")
+                        self.gates.append(gate)
+                        first.gate = gate.id
         self.make_controls(j)
 
     def road_kind(self, uid: int) -> str:

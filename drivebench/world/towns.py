@@ -74,12 +74,12 @@ def _town04() -> TownSpec:
 
 
 def _town05() -> TownSpec:
-    xs = [0, 120, 240, 360, 480]
+    xs = [0, 150, 300, 450, 600]
     south_n, south_r = _grid("S", xs, [0, 110], lanes=lambda a, b: 2)
     north_n, north_r = _grid("N", xs, [0, 110], lanes=lambda a, b: 2, y0=330)
     mids = [NodeSpec(f"M{i}", x, 220, "interchange") for i, x in enumerate(xs)]
     loop = [NodeSpec("MW", -150, 220, "curve"), NodeSpec("TW", -150, 600, "curve"),
-            NodeSpec("TE", 630, 600, "curve"), NodeSpec("ME", 630, 220, "curve")]
+            NodeSpec("TE", 750, 600, "curve"), NodeSpec("ME", 750, 220, "curve")]
     chain = ["MW"] + [m.name for m in mids] + ["ME", "TE", "TW"]
     roads = [RoadSpec(chain[k], chain[(k + 1) % len(chain)], 3, 3, "highway") for k in range(len(chain))]
     for i in range(len(xs)):

@@ -262,6 +262,8 @@ class Traffic:
     def must_yield(self, connector: int, occ: Occupancy, actor: int) -> bool:
         """Priority traffic closer than the accepted gap to this connector's merge point."""
         lanes = self.town.lanes
+        if not lanes[connector].yield_to:
+            return False
         out = lanes[connector].successors[0]
         for (so, hl, v, aid) in occ.on(out):  # the merge target is occupied near its start
             if aid != actor and so - hl < 10.0:

@@ -26,6 +26,8 @@ class WorldConfig:
     physics_dt: float = 0.05         # [s] 20 Hz physics
     substeps: int = 2                # physics ticks per agent step: the agent acts at 10 Hz
     populate_period: float = 0.5     # [s] between NPC / walker spawn-and-retire passes
+    traffic_density: float = 1.0     # x the town's NPC density (0: no NPC vehicles)
+    pedestrian_density: float = 1.0  # x the town's walker count (0: no walkers)
     traffic: TrafficConfig = field(default_factory=TrafficConfig)
     walkers: WalkerConfig = field(default_factory=WalkerConfig)
     signals: SignalTiming = field(default_factory=SignalTiming)
@@ -96,8 +98,11 @@ class World:
     def __init__(self, town: Town, seed: int, config: WorldConfig = WorldConfig()) -> None:
         self.town, self.config = town, config
         self.rng = np.random.default_rng(seed)
-        traffic_cfg = TrafficConfig(**{**config.traffic.__dict__, "spacing": town.spec.npc_spacing})
-        walker_cfg = WalkerConfig(**{**config.walkers.__dict__, "count": town.spec.pedestrians})
+        traffic_cfg = TrafficConfig(**{**config.traffic.__dict__,
+                                       "spacing": town.spec.npc_spacing / max(config.traffic_density, 1e-9),
+                                       "max_vehicles": config.traffic.max_vehicles if config.traffic_density > 0 else 0})
+        walker_cfg = WalkerConfig(**{**config.walkers.__dict__,
+                                     "count": int(round(town.spec.pedestrians * config.pedestrian_density))})
         self.traffic = Traffic(town, np.random.default_rng(self.rng.integers(2 ** 32)), traffic_cfg)
         self.walkers = Walkers(town, np.random.default_rng(self.rng.integers(2 ** 32)), walker_cfg)
         self.time = 0.0
@@ -154,6 +159,9 @@ class World:
             if abs(lat) < self.town.lanes[uid].width / 2 + margin:
                 out.append((uid, s))
         return out
+
+    def ego_level(self) -> int:
+        return max((self.town.lanes[uid].level for uid, _ in self.ego_lanes()), default=0)
 
     def _occupancy(self) -> Occupancy:
         occ = Occupancy(self.traffic.lane_length)
@@ -240,10 +248,12 @@ class World:
         box = box_corners(e.position, e.heading, p.length, p.width)[0]
         pos = (float(e.x), float(e.y))
         out = []
-        npcs = self.traffic.npcs
+        npcs, lanes = self.traffic.npcs, self.town.lanes
         if npcs:
             xy, hd = self.traffic.poses()
-            near = np.flatnonzero(np.linalg.norm(xy - e.position, axis=1) < 12.0)
+            level = self.ego_level()  # flyovers pass over level-0 traffic without contact
+            near = np.flatnonzero((np.linalg.norm(xy - e.position, axis=1) < 12.0) &
+                                  (np.array([lanes[n.lane].level for n in npcs]) == level))
             if len(near):
                 boxes = box_corners(xy[near], hd[near], [npcs[i].length for i in near], [npcs[i].width for i in near])
                 for i in near[boxes_overlap(box, boxes)]:
@@ -316,11 +326,12 @@ class World:
             xy, hd = self.traffic.poses()
             d = np.linalg.norm(xy - e, axis=1)
             order = [i for i in np.argsort(d, kind="stable") if d[i] <= radius]
+            lanes = self.town.lanes
             out["vehicles"] = np.array([[npcs[i].id, xy[i, 0], xy[i, 1], hd[i], npcs[i].speed, npcs[i].length,
-                                         npcs[i].width, npcs[i].height, npcs[i].accel < -1.0] for i in order],
-                                       dtype=float).reshape(-1, 9)
+                                         npcs[i].width, npcs[i].height, npcs[i].accel < -1.0,
+                                         lanes[npcs[i].lane].level] for i in order], dtype=float).reshape(-1, 10)
         else:
-            out["vehicles"] = np.zeros((0, 9))
+            out["vehicles"] = np.zeros((0, 10))
         w = self.walkers
         if len(w.ids):
             wxy = w.positions

@@ -1,0 +1,1 @@
+"""Human-readable outputs: tables, comparisons, regression gates, pictures."""

@@ -1,0 +1,35 @@
+"""Shared helpers: quiet worlds where a test places actors itself."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from drivebench.world.towns import load_town
+from drivebench.world.world import World, WorldConfig
+
+EMPTY = WorldConfig(traffic_density=0.0, pedestrian_density=0.0)
+
+
+def empty_world(town_name: str = "Town01", seed: int = 0) -> World:
+    return World(load_town(town_name), seed, EMPTY)
+
+
+def place_ego(world: World, lane_uid: int, s: float, speed: float = 0.0) -> None:
+    lane = world.town.lanes[lane_uid]
+    p = lane.geom.position(s, 0.0)
+    world.reset(float(p[0]), float(p[1]), float(lane.geom.heading_at(s)), speed)
+
+
+@pytest.fixture
+def town01():
+    return load_town("Town01")
+
+
+def signal_lane(town, kind: str = "signal") -> int:
+    """A road lane ending at a gate of this kind."""
+    return next(l.uid for l in town.lanes if l.gate is not None and town.gates[l.gate].kind == kind)
+
+
+def far_lane(town, point: np.ndarray, distance: float = 150.0) -> int:
+    return next(l.uid for l in town.lanes if l.kind == "road"
+                and np.linalg.norm(l.geom.position(0, 0) - point) > distance)

@@ -1,0 +1,29 @@
+import numpy as np
+
+from drivebench.world.geometry import (box_corners, boxes_overlap, point_segment_distance, resample_polyline,
+                                       segment_crossed, to_local, to_world, wrap_angle)
+
+
+def test_local_world_roundtrip():
+    p = np.array([[3.0, 4.0], [-2.0, 7.5]])
+    origin, h = np.array([1.0, -2.0]), 0.7
+    assert np.allclose(to_world(to_local(p, origin, h), origin, h), p)
+    # a point straight ahead of a vehicle facing +y is at local (d, 0)
+    assert np.allclose(to_local(np.array([0.0, 5.0]), np.zeros(2), np.pi / 2), [5.0, 0.0])
+
+
+def test_box_overlap_separating_axis():
+    a = box_corners(np.zeros(2), 0.0, 4.0, 2.0)[0]
+    others = box_corners(np.array([[3.9, 0.0], [4.1, 0.0], [0.0, 2.1], [3.0, 3.0], [2.5, 2.5]]),
+                         np.array([0.0, 0.0, 0.0, np.pi / 4, np.pi / 4]), 4.0, 2.0)
+    assert boxes_overlap(a, others).tolist() == [True, False, False, False, True]
+
+
+def test_wrap_and_segments():
+    assert np.isclose(wrap_angle(3 * np.pi), np.pi) or np.isclose(wrap_angle(3 * np.pi), -np.pi)
+    assert segment_crossed(np.array([0, -1.0]), np.array([0, 1.0]), np.array([-1, 0.0]), np.array([1, 0.0]))
+    assert not segment_crossed(np.array([2, -1.0]), np.array([2, 1.0]), np.array([-1, 0.0]), np.array([1, 0.0]))
+    d = point_segment_distance(np.array([[0.0, 3.0]]), np.array([[-1.0, 0.0]]), np.array([[1.0, 0.0]]))
+    assert np.isclose(d[0, 0], 3.0)
+    pts = resample_polyline(np.array([[0.0, 0.0], [10.0, 0.0]]), 1.0)
+    assert len(pts) == 11 and np.allclose(np.diff(pts[:, 0]), 1.0)
