@@ -5,9 +5,13 @@ import numpy as np
 import pytest
 
 from drivebench.world.towns import load_town
+from drivebench.world.traffic import TrafficConfig
+from drivebench.world.walkers import WalkerConfig
 from drivebench.world.world import World, WorldConfig
 
-EMPTY = WorldConfig(traffic_density=0.0, pedestrian_density=0.0)
+# no spawning, and actors a test places are never retired
+EMPTY = WorldConfig(traffic_density=0.0, pedestrian_density=0.0, traffic=TrafficConfig(retire_radius=1e6),
+                    walkers=WalkerConfig(retire_radius=1e6))
 
 
 def empty_world(town_name: str = "Town01", seed: int = 0) -> World:

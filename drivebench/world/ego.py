@@ -34,7 +34,7 @@ class VehicleParams:
     max_accel: float = 3.5         # [m/s^2] at full throttle from standstill
     max_brake: float = 8.0         # [m/s^2] at full brake
     top_speed: float = 30.0        # [m/s]
-    drag: float = 0.35             # [1/s] speed-proportional deceleration off throttle (engine, rolling)
+    drag: float = 0.05             # [1/s] speed-proportional deceleration off throttle (engine, rolling)
 
 
 @dataclass

@@ -237,7 +237,7 @@ class Traffic:
                     return dist  # stragglers of the last phase still inside: let them clear
             elif gate.kind == "stop":
                 if npc.stopped_gate != gate.id:
-                    if k == 0 and dist - npc.length / 2 < 3.0 and npc.speed < 0.3:  # front at the line
+                    if k == 0 and dist - npc.length / 2 < 3.0 and npc.speed < 0.1:  # a full stop, front at the line
                         npc.stopped_gate = gate.id
                     else:
                         return dist

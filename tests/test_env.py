@@ -1,0 +1,74 @@
+"""The gymnasium env: conformance, determinism, input errors."""
+import subprocess
+import sys
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import drivebench
+from drivebench.world.ego import Control
+
+
+def test_check_env_passes():
+    env = drivebench.make_env("mini", 0, seed=0)
+    check_env(env, skip_render_check=True)
+
+
+def test_registered_id():
+    env = gym.make("drivebench/Route-v0", suite="mini", route=2, seed=1)
+    obs, info = env.reset(seed=1)
+    assert info["town"] == "Town03" and obs["target_point"].shape == (2,)
+
+
+def _trajectory(seed: int, steps: int = 120) -> np.ndarray:
+    env = drivebench.make_env("mini", 2, seed=seed)
+    obs, _ = env.reset(seed=seed)
+    out = []
+    for k in range(steps):
+        obs, *_ = env.step(Control(steer=0.05 * np.sin(k / 10), throttle=0.4))
+        v = obs["privileged"]["vehicles"][: int(obs["privileged"]["vehicle_count"][0])]
+        out.append(np.concatenate([obs["position"], obs["speed"], v[:, 1:3].ravel()]))
+    return np.concatenate(out)
+
+
+TRAJECTORY_SCRIPT = """
+import sys; sys.path.insert(0, {root!r})
+from tests.test_env import _trajectory
+import numpy as np, hashlib
+print(hashlib.sha256(_trajectory(5).tobytes()).hexdigest())
+"""
+
+
+def test_same_seed_same_trajectory_in_one_and_many_processes():
+    import hashlib
+    from pathlib import Path
+    a, b = _trajectory(5), _trajectory(5)
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a, _trajectory(6)) if len(a) == len(_trajectory(6)) else True
+    root = str(Path(__file__).resolve().parents[1])
+    out = subprocess.run([sys.executable, "-c", TRAJECTORY_SCRIPT.format(root=root)], capture_output=True,
+                         text=True, check=True).stdout.strip()
+    assert out == hashlib.sha256(a.tobytes()).hexdigest()
+
+
+def test_bad_inputs_are_named():
+    with pytest.raises(TypeError, match="privilegd"):
+        drivebench.make_env("mini", 0, privilegd=True)
+    env = drivebench.make_env("mini", 0)
+    env.reset()
+    with pytest.raises(ValueError, match="non-finite"):
+        env.step(np.array([np.nan, 0.0, 0.0]))
+    _, _, _, _, info = env.step(np.array([2.0, 0.5, 0.0]))
+    assert info["clipped"] and info["control"].steer == 1.0
+
+
+def test_events_and_target_point():
+    env = drivebench.make_env("mini", 5, seed=0)
+    obs, _ = env.reset()
+    assert obs["target_point"][0] > 0  # ahead of the ego
+    _, reward, _, _, info = env.step(Control(throttle=1.0))
+    ev = info["events"]
+    assert ev.lane.lane >= 0 and ev.lane.angle < 10 and ev.time == pytest.approx(0.1)
+    assert ev.distance >= 0 and reward >= 0

@@ -1,0 +1,81 @@
+"""Pedestrians cross; NPCs yield to them; contact events name each actor type."""
+import numpy as np
+
+from drivebench.world.ego import Control
+from drivebench.world.walkers import CROSSING, WALKER_HEIGHT
+from drivebench.world.world import World
+from drivebench.world.towns import load_town
+from tests.conftest import EMPTY, empty_world, far_lane, place_ego
+
+
+def test_walkers_cross_at_crosswalks_and_midblock():
+    world = World(load_town("Town01"), seed=3)
+    lane = next(l for l in world.town.lanes if l.kind == "road")
+    place_ego(world, lane.uid, 10.0)
+    crossed_at_crosswalk = crossed_midblock = 0
+    for _ in range(600):
+        world.step(Control(brake=1.0))
+        w = world.walkers
+        crossing = w.mode == CROSSING
+        crossed_at_crosswalk += int((crossing & (w.crosswalk >= 0)).sum())
+        crossed_midblock += int((crossing & (w.crosswalk < 0)).sum())
+    assert crossed_at_crosswalk > 0 and crossed_midblock > 0
+    assert WALKER_HEIGHT == 1.8 and len(set(world.walkers.ids)) == len(world.walkers.ids)
+
+
+def test_npc_yields_to_crossing_walker():
+    world = empty_world("Town01")
+    lane = next(l for l in world.town.lanes if l.kind == "road" and l.length > 70)
+    place_ego(world, far_lane(world.town, lane.geom.position(0, 0)), 5.0)
+    npc = world.traffic.new_npc(lane.uid, 5.0, 10.0)
+    world.traffic.npcs.append(npc)
+    p = lane.geom.position(45.0, 0.0)
+    n = np.array([-np.sin(lane.geom.heading_at(45.0)), np.cos(lane.geom.heading_at(45.0))])
+    w = world.walkers
+    w._append(p - 1.5 * n, p + 6 * n, CROSSING, 0, True)
+    w.speed[:] = 0.2  # slow, so it stays on the lane for a while
+    fronts = []
+    for _ in range(100):
+        world.step(Control(brake=1.0))
+        fronts.append(npc.s + npc.length / 2)
+    assert max(fronts) < 45.0 - 0.3 and npc.speed < 0.3
+
+
+def _ego_on(world, xy, heading=0.0):
+    world.reset(float(xy[0]), float(xy[1]), heading)
+
+
+def test_contact_with_vehicle_walker_and_layout():
+    world = empty_world("Town01")
+    lane = next(l for l in world.town.lanes if l.kind == "road" and l.length > 40)
+    place_ego(world, lane.uid, 20.0)
+    npc = world.traffic.new_npc(lane.uid, 23.0, 0.0)
+    world.traffic.npcs.append(npc)
+    ev = world.step(Control(brake=1.0))
+    assert [(c.other_type, c.other_id) for c in ev.contacts] == [("vehicle", npc.id)]
+
+    world = empty_world("Town01")
+    place_ego(world, lane.uid, 20.0)
+    p = lane.geom.position(21.5, 0.0)
+    world.walkers._append(p, p + 0.01, CROSSING, 0, True)
+    ev = world.step(Control(brake=1.0))
+    assert [c.other_type for c in ev.contacts] == ["walker"] and ev.contacts[0].other_kind == "pedestrian"
+
+    world = empty_world("Town01")
+    sidewalk = next(o for o in world.town.objects if o.kind == "sidewalk")
+    _ego_on(world, np.array(sidewalk.center), sidewalk.heading)
+    ev = world.step(Control(brake=1.0))
+    assert ("layout", sidewalk.id, "sidewalk") in {(c.other_type, c.other_id, c.other_kind) for c in ev.contacts}
+
+
+def test_red_light_crossing_event_carries_state():
+    world = empty_world("Town01")
+    town = world.town
+    light = town.lights[0]
+    lane = town.lanes[light.lanes[0]]
+    place_ego(world, lane.uid, lane.length - 6.0, speed=8.0)
+    crossings = []
+    for _ in range(20):
+        crossings += world.step(Control(throttle=0.5)).crossings
+    assert [(c.kind, c.id) for c in crossings] == [("light", light.id)]
+    assert crossings[0].state in ("red", "yellow", "green")
