@@ -1,0 +1,60 @@
+"""Agent steps per second (10 Hz steps, sensors off) with the expert driving, per town.
+
+    python benchmarks/world_step.py [--steps 1500] [--suite longest6-like]
+
+Runs in one process (one core). Prints, per town: agent steps/s of the whole loop
+(world + env + expert), of the world step alone, and the mean NPC / walker count.
+Target (issue 2): >= 200 agent steps/s per core in every town.
+"""
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+import drivebench
+from agents.base import RoutePlan
+from agents.expert import ExpertAgent
+from drivebench.routing.suites import load_suite
+
+
+def run_town(suite: str, route_id: str, steps: int) -> dict:
+    env = drivebench.make_env(suite, route_id, seed=0)
+    obs, _ = env.reset()
+    agent = ExpertAgent()
+    agent.reset(RoutePlan(env.route.id, env.route.town, env.route.waypoints, env.dense))
+    world_time, npcs, walkers, n = 0.0, [], [], 0
+    start = time.perf_counter()
+    for n in range(1, steps + 1):
+        control = agent.act(obs)
+        t0 = time.perf_counter()
+        obs, _, done, truncated, _ = env.step(control)
+        world_time += time.perf_counter() - t0
+        npcs.append(len(env.world.traffic.npcs))
+        walkers.append(len(env.world.walkers.ids))
+        if done or truncated:
+            break
+    total = time.perf_counter() - start
+    return {"town": env.route.town, "route": route_id, "steps": n, "loop_sps": n / total,
+            "env_sps": n / world_time, "npcs": float(np.mean(npcs)), "walkers": float(np.mean(walkers))}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--steps", type=int, default=1500, help="agent steps per town (10 Hz)")
+    parser.add_argument("--suite", default="longest6-like")
+    args = parser.parse_args()
+    first = {}
+    for r in load_suite(args.suite):
+        first.setdefault(r.town, r.id)
+    print(f"{'town':8s} {'route':>5s} {'steps':>6s} {'loop steps/s':>13s} {'env steps/s':>12s} {'NPCs':>6s} {'walkers':>8s}")
+    rows = [run_town(args.suite, rid, args.steps) for rid in first.values()]
+    for r in rows:
+        print(f"{r['town']:8s} {r['route']:>5s} {r['steps']:6d} {r['loop_sps']:13.0f} {r['env_sps']:12.0f} "
+              f"{r['npcs']:6.1f} {r['walkers']:8.1f}")
+    print(f"slowest town: {min(r['loop_sps'] for r in rows):.0f} agent steps/s (target >= 200)")
+
+
+if __name__ == "__main__":
+    main()
