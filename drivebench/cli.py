@@ -27,6 +27,33 @@ def _routes(args: argparse.Namespace) -> int:
     return 0
 
 
+def _evaluate(args: argparse.Namespace) -> int:
+    from drivebench.reports.tables import load_run, per_route_text, summary_text
+    from drivebench.runner.evaluate import RunConfig, evaluate
+    cfg = RunConfig(agent=args.agent, suite=args.suite, routes=args.routes, repetitions=args.repetitions,
+                    seed=args.seed, workers=args.workers, shard=args.shard, out=args.out, resume=args.resume,
+                    video=args.video, checkpoint=args.checkpoint, preset=args.preset,
+                    step_timeout=args.step_timeout, retries=args.retries)
+    evaluate(cfg, progress=not args.quiet)
+    results, run, records = load_run(args.out)
+    print(per_route_text(records))
+    print(summary_text(results, run, records))
+    print(f"results: {args.out}/results.json, {args.out}/routes.csv, traces in {args.out}/traces/")
+    return 0
+
+
+def _report(args: argparse.Namespace) -> int:
+    from drivebench.reports.tables import load_run, per_route_text, summary_text
+    results, run, records = load_run(args.results)
+    print(per_route_text(records))
+    print(summary_text(results, run, records))
+    if args.png:
+        from drivebench.reports.plots import write_plots
+        for path in write_plots(records, args.png):
+            print(f"wrote {path}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="drivebench", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -41,6 +68,29 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--suite", default="longest6-like", help="longest6-like | mini | training | PATH.xml")
     p.add_argument("--routes", default=None, help="route ids, e.g. 0,3-5")
     p.set_defaults(run=_routes)
+
+    p = sub.add_parser("evaluate", help="drive a suite with an agent and score it like the CARLA leaderboard")
+    p.add_argument("--agent", required=True, help="registered name (expert, ...) or package.module:Class")
+    p.add_argument("--suite", default="longest6-like", help="longest6-like | mini | training | PATH.xml")
+    p.add_argument("--routes", default=None, help="route ids, e.g. 0,3-5 (default: all)")
+    p.add_argument("--repetitions", type=int, default=1, help="runs of every route, each with its own seed")
+    p.add_argument("--seed", type=int, default=0, help="base seed; per-route seeds derive from it")
+    p.add_argument("--workers", type=int, default=1, help="routes run in parallel (one process each)")
+    p.add_argument("--shard", default=None, help="i/n: run every n-th job starting at i (merge with `merge`)")
+    p.add_argument("--out", default="runs/latest", help="results folder")
+    p.add_argument("--resume", action="store_true", help="skip finished routes of the run in --out")
+    p.add_argument("--video", action="store_true", help="write an MP4 per route")
+    p.add_argument("--checkpoint", default=None, help="model weights for learned agents")
+    p.add_argument("--preset", default="longest6", help="penalty preset: longest6 | leaderboard-1.0")
+    p.add_argument("--step-timeout", type=float, default=120.0, help="[s] watchdog for a hung agent")
+    p.add_argument("--retries", type=int, default=2, help="re-runs of a route whose worker died")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(run=_evaluate)
+
+    p = sub.add_parser("report", help="summary and per-route table of a results folder")
+    p.add_argument("results", help="results folder (or its results.json)")
+    p.add_argument("--png", default=None, help="folder for town maps with infractions and a bar chart")
+    p.set_defaults(run=_report)
     return parser
 
 

@@ -14,6 +14,7 @@ import numpy as np
 from gymnasium import spaces
 
 from drivebench.routing.planner import DenseRoute, plan_route
+from drivebench.routing.progress import advance_progress
 from drivebench.routing.route_file import RouteSpec
 from drivebench.routing.suites import load_suite, select_routes
 from drivebench.world.ego import Control
@@ -95,16 +96,8 @@ class DriveEnv(gym.Env):
 
     # -- helpers ---------------------------------------------------------------------------
     def _advance_progress(self) -> None:
-        """Pass route points whose forward direction the ego has crossed (2-point window)."""
-        pts, hd = self.dense.points, self.dense.headings
-        ego = self.world.ego.position
-        while self.progress + 1 < len(pts):
-            k = self.progress + 1
-            window = range(k, min(k + 2, len(pts)))
-            passed = [i for i in window if np.dot(ego - pts[i], [np.cos(hd[i]), np.sin(hd[i])]) > 0]
-            if not passed:
-                break
-            self.progress = passed[-1]
+        self.progress = advance_progress(self.dense.points, self.dense.headings, self.progress,
+                                         self.world.ego.position)
 
     def target_point(self) -> np.ndarray:
         """Next sparse waypoint ahead (ego frame, metres), skipping those closer than 7.5 m."""

@@ -1,0 +1,1 @@
+"""Evaluation runner: jobs, one worker process per route, orchestration, merging."""

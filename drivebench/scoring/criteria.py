@@ -1,0 +1,258 @@
+"""One small class per leaderboard-1.0 rule. Each reads one agent step (`Tick`) at a time.
+
+A criterion returns the infractions the step produced and sets `failure` (the
+status reason) when its rule ends the route. All thresholds are the leaderboard's
+(see ../shared/reference/scoring.md).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from drivebench.routing.planner import DenseRoute
+from drivebench.routing.progress import advance_progress
+from drivebench.world.geometry import polyline_lengths
+from drivebench.world.world import StepEvents
+
+INFRACTION_KEYS = ("collisions_layout", "collisions_pedestrian", "collisions_vehicle", "outside_route_lanes",
+                   "red_light", "route_dev", "route_timeout", "stop_infraction", "vehicle_blocked")
+
+
+def at(pos) -> str:
+    """The location suffix tools parse: 'at (x=..., y=..., z=...)'."""
+    return f"at (x={pos[0]:.3f}, y={pos[1]:.3f}, z=0.000)"
+
+
+@dataclass(frozen=True)
+class Tick:
+    time: float               # [s] simulated, after the step
+    position: np.ndarray      # ego (x, y) [m]
+    heading: float            # [rad]
+    speed: float              # [m/s]
+    events: StepEvents
+
+
+@dataclass(frozen=True)
+class Infraction:
+    key: str                  # one of INFRACTION_KEYS
+    message: str
+    position: tuple[float, float]
+    time: float
+
+
+class Criterion:
+    failure: str | None = None
+
+    def update(self, tick: Tick) -> list[Infraction]:
+        return []
+
+    def finish(self, tick: Tick) -> list[Infraction]:
+        return []
+
+
+class RouteCompletion(Criterion):
+    """RC = 100 x route distance up to the last passed point (1 m points, 2-point window) /
+    route length; exactly 100 once > 99 % is passed and the ego is within 10 m of the end."""
+
+    def __init__(self, route: DenseRoute) -> None:
+        self.route = route
+        self.s = polyline_lengths(route.points)
+        self.progress = 0
+        self.completed = False
+
+    @property
+    def distance(self) -> float:
+        return float(self.s[self.progress])
+
+    @property
+    def percentage(self) -> float:
+        return 100.0 if self.completed else 100.0 * self.distance / self.s[-1]
+
+    def update(self, tick: Tick) -> list[Infraction]:
+        self.progress = advance_progress(self.route.points, self.route.headings, self.progress, tick.position)
+        if self.distance > 0.99 * self.s[-1] and np.linalg.norm(tick.position - self.route.points[-1]) < 10.0:
+            self.completed = True
+        return []
+
+
+class OutsideRouteLanes(Criterion):
+    """Outside = farther than lane_width/2 + 1.3 m from the nearest lane's centre, or against its
+    direction (> 120 degrees). Route distance advanced while outside is summed; one event at the
+    end with its percentage of the completed route; IS x (1 - percentage / 100)."""
+
+    MARGIN = 1.3       # [m]
+    MAX_ANGLE = 120.0  # [deg]
+
+    def __init__(self, completion: RouteCompletion) -> None:
+        self.completion = completion
+        self.last = 0.0
+        self.outside = 0.0
+        self.percentage = 0.0
+
+    def update(self, tick: Tick) -> list[Infraction]:
+        lane = tick.events.lane
+        out = lane.lane < 0 or abs(lane.lateral) > lane.width / 2 + self.MARGIN or lane.angle > self.MAX_ANGLE
+        advanced = self.completion.distance - self.last
+        self.last = self.completion.distance
+        if out:
+            self.outside += advanced
+        return []
+
+    def finish(self, tick: Tick) -> list[Infraction]:
+        driven = self.completion.distance
+        if self.outside <= 0.0 or driven <= 0.0:
+            return []
+        self.percentage = 100.0 * self.outside / driven
+        msg = (f"Agent went outside its route lanes for about {self.outside:.3f} meters "
+               f"({self.percentage:.2f}% of the completed route)")
+        return [Infraction("outside_route_lanes", msg, tuple(tick.position), tick.time)]
+
+
+class RouteDeviation(Criterion):
+    """Fails when >= 30 m from the closest of the next 5 route points, or after driving more than
+    30 % of the route length while >= 15 m away from it."""
+
+    MAX_DISTANCE, OFF_DISTANCE, OFF_FRACTION = 30.0, 15.0, 0.30
+
+    def __init__(self, completion: RouteCompletion, route_length: float) -> None:
+        self.completion, self.route_length = completion, route_length
+        self.off_driven = 0.0
+
+    def update(self, tick: Tick) -> list[Infraction]:
+        pts = self.completion.route.points
+        k = self.completion.progress
+        d = float(np.min(np.linalg.norm(pts[k + 1:k + 6] - tick.position, axis=1))) if k + 1 < len(pts) else 0.0
+        if d >= self.OFF_DISTANCE:
+            self.off_driven += tick.events.distance
+        if d >= self.MAX_DISTANCE or self.off_driven > self.OFF_FRACTION * self.route_length:
+            self.failure = "Agent deviated from the route"
+            return [Infraction("route_dev", f"Agent deviated from the route {at(tick.position)}",
+                               tuple(tick.position), tick.time)]
+        return []
+
+
+class AgentBlocked(Criterion):
+    """Fails after 180 s of simulated time below 0.1 m/s."""
+
+    MIN_SPEED, MAX_TIME = 0.1, 180.0
+
+    def __init__(self) -> None:
+        self.since: float | None = None
+
+    def update(self, tick: Tick) -> list[Infraction]:
+        if tick.speed >= self.MIN_SPEED:
+            self.since = None
+            return []
+        self.since = tick.time if self.since is None else self.since
+        if tick.time - self.since >= self.MAX_TIME:
+            self.failure = "Agent got blocked"
+            return [Infraction("vehicle_blocked", f"Agent got blocked {at(tick.position)}",
+                               tuple(tick.position), tick.time)]
+        return []
+
+
+def route_timeout(route_length: float) -> int:
+    """Simulated-time budget [s] of a route: int(0.8 s/m x length + 5 s)."""
+    return int(0.8 * route_length + 5.0)
+
+
+class RouteTimeout(Criterion):
+    def __init__(self, route_length: float) -> None:
+        self.budget = route_timeout(route_length)
+
+    def update(self, tick: Tick) -> list[Infraction]:
+        if tick.time > self.budget:
+            self.failure = "Agent timed out"
+            return [Infraction("route_timeout", "Route timeout.", tuple(tick.position), tick.time)]
+        return []
+
+
+COLLISION_KEYS = {"vehicle": "collisions_vehicle", "walker": "collisions_pedestrian", "layout": "collisions_layout"}
+
+
+class Collisions(Criterion):
+    """One event per new contact. Not counted again: the same actor as the previous collision
+    within 5 s, or within 3 m of a remembered collision spot (forgotten beyond 5 m)."""
+
+    SAME_ACTOR_TIME, SPOT_RADIUS, SPOT_FORGET = 5.0, 3.0, 5.0
+
+    def __init__(self) -> None:
+        self.last: tuple[str, int, float] | None = None   # (type, id, time)
+        self.spots: list[np.ndarray] = []
+
+    def update(self, tick: Tick) -> list[Infraction]:
+        self.spots = [s for s in self.spots if np.linalg.norm(tick.position - s) <= self.SPOT_FORGET]
+        out = []
+        for c in tick.events.contacts:
+            if self.last and self.last[:2] == (c.other_type, c.other_id) and tick.time - self.last[2] < self.SAME_ACTOR_TIME:
+                continue
+            if any(np.linalg.norm(tick.position - s) < self.SPOT_RADIUS for s in self.spots):
+                continue
+            self.last = (c.other_type, c.other_id, tick.time)
+            self.spots.append(np.array(tick.position, dtype=float))
+            type_id = {"vehicle": f"vehicle.{c.other_kind}", "walker": "walker.pedestrian"}.get(
+                c.other_type, f"static.{c.other_kind}")
+            msg = f"Agent collided against object with type={type_id} and id={c.other_id} {at(c.position)}"
+            out.append(Infraction(COLLISION_KEYS[c.other_type], msg, c.position, tick.time))
+        return out
+
+
+class RedLight(Criterion):
+    """Crossing a signal's stop line while it shows red."""
+
+    def update(self, tick: Tick) -> list[Infraction]:
+        return [Infraction("red_light", f"Agent ran a red light {c.id} {at(c.position)}", c.position, tick.time)
+                for c in tick.events.crossings if c.kind == "light" and c.state == "red"]
+
+
+class StopSign(Criterion):
+    """Leaving a stop sign's zone without ever going below 0.1 m/s inside it."""
+
+    MIN_SPEED = 0.1
+
+    def __init__(self) -> None:
+        self.inside: dict[int, bool] = {}  # sign id -> stopped while inside
+
+    def update(self, tick: Tick) -> list[Infraction]:
+        out = []
+        now = set(tick.events.stop_zones)
+        for sign in now:
+            stopped = self.inside.get(sign, False) or tick.speed < self.MIN_SPEED
+            self.inside[sign] = stopped
+        for sign in [s for s in self.inside if s not in now]:
+            if not self.inside.pop(sign):
+                out.append(Infraction("stop_infraction", f"Agent ran a stop with id={sign} {at(tick.position)}",
+                                      tuple(tick.position), tick.time))
+        return out
+
+
+@dataclass
+class RouteCriteria:
+    """All criteria of one route, updated together."""
+    route: DenseRoute
+    route_length: float                     # leaderboard length (sparse waypoints) [m]
+    infractions: list[Infraction] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.completion = RouteCompletion(self.route)
+        self.outside = OutsideRouteLanes(self.completion)
+        self.criteria: list[Criterion] = [self.completion, self.outside,
+                                          RouteDeviation(self.completion, self.route_length), AgentBlocked(),
+                                          RouteTimeout(self.route_length), Collisions(), RedLight(), StopSign()]
+
+    def update(self, tick: Tick) -> None:
+        for c in self.criteria:
+            self.infractions += c.update(tick)
+
+    @property
+    def failure(self) -> str | None:
+        return next((c.failure for c in self.criteria if c.failure), None)
+
+    @property
+    def done(self) -> bool:
+        return self.completion.completed or self.failure is not None
+
+    def finish(self, tick: Tick) -> None:
+        for c in self.criteria:
+            self.infractions += c.finish(tick)

@@ -1,0 +1,149 @@
+"""Route records and the leaderboard-1.0 checkpoint JSON, key for key.
+
+Layout (sorted keys, indent 4) as in ../shared/reference/data/autopilot_longest6.json:
+{"_checkpoint": {"global_record", "progress": [done, total], "records": [...]},
+ "entry_status", "eligible", "labels", "sensors", "values"}.
+"""
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from drivebench.scoring.criteria import INFRACTION_KEYS, Infraction
+from drivebench.scoring.penalties import Penalties
+
+STATUS_COMPLETED = "Completed"
+STATUS_FAILED = "Failed"
+STATUS_AGENT_CRASHED = "Failed - Agent crashed"
+STATUS_SIM_CRASHED = "Failed - Simulation crashed"
+
+LABELS = ["Avg. driving score", "Avg. route completion", "Avg. infraction penalty", "Collisions with pedestrians",
+          "Collisions with vehicles", "Collisions with layout", "Red lights infractions", "Stop sign infractions",
+          "Off-road infractions", "Route deviations", "Route timeouts", "Agent blocked"]
+VALUE_KEYS = ["collisions_pedestrian", "collisions_vehicle", "collisions_layout", "red_light", "stop_infraction",
+              "outside_route_lanes", "route_dev", "route_timeout", "vehicle_blocked"]
+
+
+@dataclass
+class RouteRecord:
+    """The outcome of one (route, repetition)."""
+    route_id: str
+    index: int                      # position in the run's job list
+    repetition: int
+    seed: int
+    town: str
+    weather: str
+    daylight: str
+    status: str
+    route_length: float             # [m] leaderboard length (sparse waypoints)
+    score_route: float              # RC
+    score_penalty: float            # IS
+    duration_game: float            # [s] simulated
+    duration_system: float          # [s] wall
+    infractions: list[dict] = field(default_factory=list)  # {key, message, position, time}
+    outside_percentage: float = 0.0
+    clipped_controls: int = 0
+    message: str = ""               # what went wrong (crashes)
+
+    @property
+    def score_composed(self) -> float:
+        return max(self.score_route * self.score_penalty, 0.0)
+
+    @property
+    def km_driven(self) -> float:
+        return self.score_route / 100.0 * self.route_length / 1000.0
+
+    def count(self, key: str) -> int:
+        return sum(1 for i in self.infractions if i["key"] == key)
+
+    def to_leaderboard(self) -> dict:
+        return {"index": self.index, "route_id": f"RouteScenario_{self.route_id}", "status": self.status,
+                "infractions": {k: [i["message"] for i in self.infractions if i["key"] == k] for k in INFRACTION_KEYS},
+                "scores": {"score_route": self.score_route, "score_penalty": self.score_penalty,
+                           "score_composed": self.score_composed},
+                "meta": {"route_length": self.route_length, "duration_game": self.duration_game,
+                         "duration_system": self.duration_system}}
+
+    def to_json(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_json(cls, data: dict) -> "RouteRecord":
+        return cls(**data)
+
+
+def infraction_score(infractions: list[Infraction], outside_percentage: float, p: Penalties) -> float:
+    """IS = product of one coefficient per event, times (1 - off-route percentage / 100)."""
+    score = 1.0
+    for inf in infractions:
+        if inf.key != "outside_route_lanes":
+            score *= p.coefficient(inf.key)
+    return score * (1.0 - outside_percentage / 100.0)
+
+
+def route_status(completed: bool, failure: str | None) -> str:
+    if failure:
+        return f"{STATUS_FAILED} - {failure}"
+    return STATUS_COMPLETED if completed else STATUS_FAILED
+
+
+def global_record(records: list[RouteRecord], total_jobs: int) -> dict:
+    """Means over every job of the run (a job that never ran counts 0) and infractions per km."""
+    n = max(total_jobs, 1)
+    ds = sum(r.score_composed for r in records) / n
+    rc = sum(r.score_route for r in records) / n
+    is_ = (sum(r.score_penalty for r in records) + 0.0 * (n - len(records))) / n
+    km = sum(r.km_driven for r in records)
+    per_km = {}
+    for key in INFRACTION_KEYS:
+        if key == "outside_route_lanes":  # reported as % of the distance driven
+            off = sum(r.outside_percentage / 100.0 * r.km_driven for r in records)
+            per_km[key] = 100.0 * off / km if km > 0 else 0.0
+        else:
+            per_km[key] = sum(r.count(key) for r in records) / km if km > 0 else 0.0
+    all_done = len(records) == total_jobs and all(r.status == STATUS_COMPLETED for r in records)
+    return {"index": -1, "route_id": -1, "status": STATUS_COMPLETED if all_done else STATUS_FAILED,
+            "infractions": per_km,
+            "scores": {"score_composed": ds, "score_route": rc, "score_penalty": is_},
+            "meta": {"exceptions": [[f"RouteScenario_{r.route_id}", r.index, r.status] for r in records]}}
+
+
+def checkpoint(records: list[RouteRecord], total_jobs: int, sensors: list[str], privileged: bool) -> dict:
+    """The whole leaderboard-1.0 results file."""
+    records = sorted(records, key=lambda r: r.index)
+    g = global_record(records, total_jobs)
+    if len(records) < total_jobs:
+        entry = "Finished with missing data"
+    elif any(r.status != STATUS_COMPLETED for r in records):
+        entry = "Finished with agent errors"
+    else:
+        entry = "Finished"
+    values = [g["scores"]["score_composed"], g["scores"]["score_route"], g["scores"]["score_penalty"]]
+    values += [g["infractions"][k] for k in VALUE_KEYS]
+    return {"_checkpoint": {"global_record": g, "progress": [len(records), total_jobs],
+                            "records": [r.to_leaderboard() for r in records]},
+            "entry_status": entry, "eligible": not privileged, "sensors": sensors,
+            "values": [f"{v:.3f}" for v in values], "labels": LABELS}
+
+
+def write_json_atomic(path: str | Path, data: dict) -> None:
+    """Write JSON with sorted keys and indent 4, via a temporary file and a rename."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp")
+    with open(tmp, "w") as f:
+        json.dump(data, f, indent=4, sort_keys=True, default=_plain)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def _plain(value):
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    raise TypeError(f"cannot serialise {type(value).__name__}")
