@@ -7,7 +7,7 @@ import numpy as np
 
 from agents.base import Agent, RoutePlan, SensorSpec
 from agents.expert.controller import ControllerParams, control_from, pure_pursuit_steer
-from agents.expert.hazards import Obstacle, actors_in_corridor, yield_conflict
+from agents.expert.hazards import Obstacle, actors_in_corridor, swept_conflict, yield_conflict
 from drivebench.world.ego import Control, VehicleParams
 from drivebench.world.geometry import to_local
 from drivebench.world.towns import load_town
@@ -113,6 +113,9 @@ class ExpertAgent(Agent):
         for k, _, i in actors_in_corridor(self.route, self.progress, W[:, 1:3], W[:, 3], W[:, 4],
                                           np.full(len(W), 0.3), veh.width / 2, 40, WALKER_TIMES):
             out.append(Obstacle(k - veh.length / 2 - p.walker_gap, 0.0, "walker"))
+        if swept_conflict(self.route, self.progress, speed, veh.length, veh.width, V[:, 1:3], V[:, 3], V[:, 4],
+                          V[:, 5], V[:, 6], np.asarray(obs["position"], float), float(obs["heading"][0])):
+            out.append(Obstacle(0.0, 0.0, "vehicle"))  # something is about to be where we will be
         out += self.gate_obstacles(obs, speed, V, out)
         out.append(Obstacle(len(self.route.points) - 1 - self.progress - 2.0, 0.0, "route end"))
         return out

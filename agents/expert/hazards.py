@@ -75,3 +75,26 @@ def yield_conflict(town: Town, connector: int, xy: np.ndarray, heading: np.ndarr
                 if d < 15.0 or d < speed[i] * gap_time:
                     return True
     return False
+
+
+def swept_conflict(route: DenseRoute, progress: int, speed: float, ego_length: float, ego_width: float,
+                   xy: np.ndarray, heading: np.ndarray, speed_v: np.ndarray, length: np.ndarray,
+                   width: np.ndarray, ego_xy: np.ndarray, ego_heading: float,
+                   times: tuple[float, ...] = (0.5, 1.0), margin: float = 0.4) -> bool:
+    """Whether our footprint, carried along the route for `times` seconds at the current speed,
+    would overlap a vehicle (constant velocity) that is not behind us."""
+    from drivebench.world.geometry import box_corners, boxes_overlap, to_local
+    if len(xy) == 0:
+        return False
+    rel = to_local(xy, ego_xy, ego_heading)
+    keep = (rel[:, 0] > -1.0) & (np.linalg.norm(rel, axis=1) < 30.0)
+    if not keep.any():
+        return False
+    xy, heading, speed_v, length, width = xy[keep], heading[keep], speed_v[keep], length[keep], width[keep]
+    for t in times:
+        k = min(progress + int(round(max(speed, 1.0) * t)), len(route.points) - 1)
+        ego = box_corners(route.points[k], route.headings[k], ego_length + margin, ego_width + margin)[0]
+        pos = xy + t * speed_v[:, None] * np.stack([np.cos(heading), np.sin(heading)], 1)
+        if boxes_overlap(ego, box_corners(pos, heading, length, width)).any():
+            return True
+    return False

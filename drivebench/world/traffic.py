@@ -48,6 +48,8 @@ class TrafficConfig:
     max_vehicles: int = 60
 
 
+EGO_CLEARANCE = 15.0  # [m] no NPC lane change this close to the ego
+
 # (name, length, width, height, probability): a few sizes, as CARLA's blueprint mix
 VEHICLE_TYPES = (("car", 4.5, 1.9, 1.5, 0.55), ("suv", 4.9, 2.0, 1.8, 0.25),
                  ("van", 5.6, 2.1, 2.3, 0.12), ("truck", 8.0, 2.5, 3.2, 0.08))
@@ -130,6 +132,7 @@ class TrafficContext:
     walkers_xy: np.ndarray          # (M, 2) walkers on the road (crossing)
     junction_busy: Callable[[str, int], bool]  # any other actor inside junction (name, asking actor)
     junction_conflict: Callable[[str, tuple, int], bool]  # an actor from another approach inside
+    ego_xy: np.ndarray | None = None   # NPCs make no lane change close to the ego
 
 
 class Traffic:
@@ -298,7 +301,7 @@ class Traffic:
         p = self.driver
         xy, heading = self.poses()
         n = len(self.npcs)
-        gap = np.empty(n); dv = np.empty(n); v0 = np.empty(n)
+        gap = np.empty(n); dv = np.empty(n); v0 = np.empty(n); room = np.empty(n); lead_speed = np.empty(n)
         v = np.array([x.speed for x in self.npcs])
         half = np.array([x.length / 2 for x in self.npcs])
         wgap = self.walker_gap(xy, heading, np.array([x.width for x in self.npcs]), ctx.walkers_xy)
@@ -306,6 +309,7 @@ class Traffic:
             path = [npc.lane] + npc.plan
             lead_d, lead_v, _ = occ.leader(path, npc.s, npc.id, p.look_ahead)
             g = lead_d - half[i]
+            room[i], lead_speed[i] = g, lead_v
             dvi = npc.speed - lead_v
             # stop points (lines, walkers): the IDM jam distance is added back so that the
             # front bumper comes to rest 1 m (lines) or 2 m (walkers) before them
@@ -324,7 +328,11 @@ class Traffic:
         for i, npc in enumerate(self.npcs):
             npc.accel = float(acc[i])
             npc.speed = max(0.0, npc.speed + npc.accel * dt)
-            npc.s += npc.speed * dt
+            advance = npc.speed * dt
+            if advance > room[i] - 0.3:  # never drive into the leader's rear (hard safety clamp)
+                advance = max(room[i] - 0.3, 0.0)
+                npc.speed = min(npc.speed, lead_speed[i])
+            npc.s += advance
             if npc.r:
                 step = p.lateral_speed * dt
                 npc.r = 0.0 if abs(npc.r) <= step else npc.r - np.sign(npc.r) * step
@@ -333,13 +341,15 @@ class Traffic:
                 npc.lane = npc.plan.pop(0)
                 npc.stopped_gate = None if self.town.lanes[npc.lane].kind == "road" else npc.stopped_gate
                 self.extend_plan(npc)
-        self.change_lanes(ctx.time, occ)
+        near_ego = (np.linalg.norm(xy - ctx.ego_xy, axis=1) < EGO_CLEARANCE if ctx.ego_xy is not None
+                    else np.zeros(n, dtype=bool))
+        self.change_lanes(ctx.time, occ, near_ego)
 
-    def change_lanes(self, t: float, occ: Occupancy) -> None:
+    def change_lanes(self, t: float, occ: Occupancy, near_ego: np.ndarray) -> None:
         """MOBIL: move to a neighbour lane when it pays and the new follower can take it."""
         p, lanes = self.driver, self.town.lanes
-        for npc in self.npcs:
-            if t < npc.next_decision or npc.r:
+        for npc, close in zip(self.npcs, near_ego):
+            if t < npc.next_decision or npc.r or close:
                 continue
             npc.next_decision = t + p.lane_change_period
             lane = lanes[npc.lane]

@@ -217,7 +217,8 @@ class World:
             ctx = TrafficContext(self.time, states.__getitem__, walkers_xy,
                                  lambda j, actor: any(a != actor for a in busy.get(j, {})),
                                  lambda j, road, actor: any(a != actor and r != road
-                                                            for a, r in busy.get(j, {}).items()))
+                                                            for a, r in busy.get(j, {}).items()),
+                                 self.ego.position)
             self.traffic.step(dt, ctx, occ)
             self.walkers.step(dt, self._crossing_allowed, self._road_clear, self._walkers_paused())
             prev = self.ego.position
