@@ -54,6 +54,27 @@ def _report(args: argparse.Namespace) -> int:
     return 0
 
 
+def _compare(args: argparse.Namespace) -> int:
+    from drivebench.reports.compare import compare
+    print(compare(args.results))
+    return 0
+
+
+def _regress(args: argparse.Namespace) -> int:
+    from drivebench.reports.regress import regress
+    result = regress(args.baseline, args.results, args.max_ds_drop, args.max_route_drop)
+    print(result.report)
+    return 0 if result.ok else 1
+
+
+def _merge(args: argparse.Namespace) -> int:
+    from drivebench.reports.tables import load_run, summary_text
+    from drivebench.runner.merge import merge
+    merge(args.out, args.folders)
+    print(summary_text(*load_run(args.out)))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="drivebench", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -91,6 +112,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("results", help="results folder (or its results.json)")
     p.add_argument("--png", default=None, help="folder for town maps with infractions and a bar chart")
     p.set_defaults(run=_report)
+
+    p = sub.add_parser("compare", help="per-route DS/RC/IS and infractions of several runs side by side")
+    p.add_argument("results", nargs="+", help="results folders A B ...")
+    p.set_defaults(run=_compare)
+
+    p = sub.add_parser("regress", help="exit 1 when the driving score regressed (a CI gate)")
+    p.add_argument("--baseline", required=True, help="results folder of the reference run")
+    p.add_argument("--results", required=True, help="results folder of the new run")
+    p.add_argument("--max-ds-drop", type=float, required=True, help="allowed drop of the global DS")
+    p.add_argument("--max-route-drop", type=float, default=None, help="allowed DS drop of any one route")
+    p.set_defaults(run=_regress)
+
+    p = sub.add_parser("merge", help="merge shard folders into one suite result")
+    p.add_argument("folders", nargs="+", help="folders written by evaluate --shard i/n")
+    p.add_argument("--out", required=True, help="merged results folder")
+    p.set_defaults(run=_merge)
     return parser
 
 
@@ -98,7 +135,7 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.run(args)
-    except (ValueError, KeyError, FileNotFoundError) as err:  # bad input: one clear line, no traceback
+    except (ValueError, KeyError, FileNotFoundError, OSError) as err:  # bad input: one clear line, no traceback
         print(f"drivebench {args.command}: error: {err}", file=sys.stderr)
         return 2
 

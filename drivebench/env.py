@@ -97,7 +97,7 @@ class DriveEnv(gym.Env):
     # -- helpers ---------------------------------------------------------------------------
     def _advance_progress(self) -> None:
         self.progress = advance_progress(self.dense.points, self.dense.headings, self.progress,
-                                         self.world.ego.position)
+                                         self.world.ego.position, ticks=self.options.world.substeps)
 
     def target_point(self) -> np.ndarray:
         """Next sparse waypoint ahead (ego frame, metres), skipping those closer than 7.5 m."""

@@ -113,12 +113,20 @@ class ExpertAgent(Agent):
         for k, _, i in actors_in_corridor(self.route, self.progress, W[:, 1:3], W[:, 3], W[:, 4],
                                           np.full(len(W), 0.3), veh.width / 2, 40, WALKER_TIMES):
             out.append(Obstacle(k - veh.length / 2 - p.walker_gap, 0.0, "walker"))
+        changing = self.lane_change_ahead()
         if swept_conflict(self.route, self.progress, speed, veh.length, veh.width, V[:, 1:3], V[:, 3], V[:, 4],
-                          V[:, 5], V[:, 6], np.asarray(obs["position"], float), float(obs["heading"][0])):
+                          V[:, 5], V[:, 6], np.asarray(obs["position"], float), float(obs["heading"][0]),
+                          times=(0.5, 1.0, 1.5, 2.0) if changing else (0.5, 1.0), margin=1.0 if changing else 0.4):
             out.append(Obstacle(0.0, 0.0, "vehicle"))  # something is about to be where we will be
         out += self.gate_obstacles(obs, speed, V, out)
-        out.append(Obstacle(len(self.route.points) - 1 - self.progress - 2.0, 0.0, "route end"))
+        out.append(Obstacle(len(self.route.points) - 1 - self.progress + 1.5, 0.0, "route end"))  # pass the last point
         return out
+
+    def lane_change_ahead(self, horizon: int = 25) -> bool:
+        """The route moves to a neighbour lane within `horizon` metres."""
+        lanes = self.route.lane_of_point[self.progress:self.progress + horizon]
+        first = self.town.lanes[int(lanes[0])] if len(lanes) else None
+        return first is not None and any(int(u) in (first.left, first.right) for u in lanes)
 
     def gate_obstacles(self, obs: dict, speed: float, V: np.ndarray, ahead: list[Obstacle]) -> list[Obstacle]:
         p, town = self.params, self.town

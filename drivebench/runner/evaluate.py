@@ -49,7 +49,7 @@ class RunError(ValueError):
     """A run that cannot start; nothing was overwritten."""
 
 
-def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls) -> dict:
+def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> dict:
     path = suite_path(cfg.suite)
     agent = agent_cls()
     return {"agent": cfg.agent, "privileged": bool(agent_cls.privileged),
@@ -57,7 +57,7 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls) -> dict:
             "suite_digest": file_digest(path), "routes": cfg.routes, "repetitions": cfg.repetitions,
             "seed": cfg.seed, "preset": cfg.preset, "checkpoint": cfg.checkpoint, "shard": cfg.shard,
             "jobs": [{"index": j.index, "route": j.route.id, "repetition": j.repetition, "seed": j.seed}
-                     for j in jobs], "drivebench_version": __version__}
+                     for j in jobs], "all_jobs": all_jobs, "drivebench_version": __version__}
 
 
 SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "preset", "checkpoint", "shard")
@@ -115,7 +115,7 @@ def evaluate(cfg: RunConfig, progress: bool = True) -> dict:
     routes = select_routes(load_suite(cfg.suite), cfg.routes, source=cfg.suite)
     all_jobs = make_jobs(routes, cfg.repetitions, cfg.seed)
     jobs = shard_jobs(all_jobs, parse_shard(cfg.shard))
-    run = describe_run(cfg, jobs, agent_cls)
+    run = describe_run(cfg, jobs, agent_cls, len(all_jobs))
     out = prepare_out(cfg, run)
     done = load_records(out, jobs)
     wcfg = WorkerConfig(cfg.agent, {"checkpoint": cfg.checkpoint} if cfg.checkpoint else {}, cfg.preset,

@@ -52,11 +52,11 @@ class Criterion:
 
 
 class RouteCompletion(Criterion):
-    """RC = 100 x route distance up to the last passed point (1 m points, 2-point window) /
+    """RC = 100 x route distance up to the last passed point (1 m points, 2-point window per tick) /
     route length; exactly 100 once > 99 % is passed and the ego is within 10 m of the end."""
 
-    def __init__(self, route: DenseRoute) -> None:
-        self.route = route
+    def __init__(self, route: DenseRoute, ticks_per_step: int = 2) -> None:
+        self.route, self.ticks = route, ticks_per_step  # the leaderboard scans once per 20 Hz tick
         self.s = polyline_lengths(route.points)
         self.progress = 0
         self.completed = False
@@ -70,7 +70,8 @@ class RouteCompletion(Criterion):
         return 100.0 if self.completed else 100.0 * self.distance / self.s[-1]
 
     def update(self, tick: Tick) -> list[Infraction]:
-        self.progress = advance_progress(self.route.points, self.route.headings, self.progress, tick.position)
+        self.progress = advance_progress(self.route.points, self.route.headings, self.progress, tick.position,
+                                         self.ticks)
         if self.distance > 0.99 * self.s[-1] and np.linalg.norm(tick.position - self.route.points[-1]) < 10.0:
             self.completed = True
         return []

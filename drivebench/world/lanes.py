@@ -86,7 +86,7 @@ class Lane:
     right: int | None = None
     yield_to: list[int] = field(default_factory=list)  # lanes with priority at this lane's end
     gate: int | None = None              # Gate at this lane's end (stop line), if any
-    level: int = 0                       # 1 for flyovers: no contact with actors on level 0
+    level: int = 0                       # flyover deck (1, 2): no contact with actors on other levels
 
     @property
     def length(self) -> float:

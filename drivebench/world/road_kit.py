@@ -392,12 +392,12 @@ class _Builder:
                 for slot_in, slot_out in pairs:
                     lane = self.connector(j, a_in, slot_in, a_out, slot_out, turn)
                     if j.control == "interchange" and turn == "left":
-                        lane.level = 1
+                        lane.level = 1 if main_in else 2  # the two left flyovers cross: two decks
         if j.control == "interchange":  # ramps merging into the main road, and flyovers, yield
             for uid in j.connectors:
                 lane = self.lanes[uid]
                 out = lane.successors[0]
-                if self.road_kind(lane.predecessors[0]) != "highway" or lane.level == 1:
+                if self.road_kind(lane.predecessors[0]) != "highway" or lane.level == 1:  # exit flyover too
                     lane.yield_to = [c for c in self.lanes[out].predecessors if c != uid]
             for arm in j.arms:  # main-road lanes with a flyover exit yield only for that exit
                 if arm.road.kind == "highway" and arm.lanes_in:

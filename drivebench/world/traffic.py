@@ -48,7 +48,7 @@ class TrafficConfig:
     max_vehicles: int = 60
 
 
-EGO_CLEARANCE = 15.0  # [m] no NPC lane change this close to the ego
+EGO_CLEARANCE = 25.0  # [m] no NPC lane change this close to the ego
 
 # (name, length, width, height, probability): a few sizes, as CARLA's blueprint mix
 VEHICLE_TYPES = (("car", 4.5, 1.9, 1.5, 0.55), ("suv", 4.9, 2.0, 1.8, 0.25),

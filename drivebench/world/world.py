@@ -151,7 +151,7 @@ class World:
             self._light_cache = (self.time, states)
         return self._light_cache[1]
 
-    def ego_lanes(self, margin: float = 0.6) -> list[tuple[int, float]]:
+    def ego_lanes(self, margin: float = 1.2) -> list[tuple[int, float]]:
         """Lanes the ego's centre overlaps (uid, s): how NPCs see the ego as a leader."""
         e = self.ego
         out = []

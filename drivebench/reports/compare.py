@@ -1,0 +1,34 @@
+"""`drivebench compare A B ...`: per-route DS/RC/IS and infraction counts side by side, then summaries."""
+from __future__ import annotations
+
+import pandas as pd
+
+from drivebench.reports.tables import load_run
+from drivebench.scoring.records import LABELS
+from drivebench.scoring.statistics import route_frame
+
+COUNTS = {"collisions_pedestrian": "ped", "collisions_vehicle": "veh", "collisions_layout": "lay",
+          "red_light": "red", "stop_infraction": "stop", "route_dev": "dev", "route_timeout": "tout",
+          "vehicle_blocked": "blk"}
+
+
+def compare(folders: list[str]) -> str:
+    names = [chr(ord("A") + k) for k in range(len(folders))]
+    frames, summaries = [], []
+    for name, folder in zip(names, folders):
+        results, _, records = load_run(folder)
+        f = route_frame(records)
+        if f.empty:
+            f = pd.DataFrame(columns=["route", "repetition", "town", "DS", "RC", "IS"] + list(COUNTS))
+        f = f[["route", "repetition", "town", "DS", "RC", "IS"] + list(COUNTS)].rename(columns=COUNTS)
+        frames.append(f.set_index(["route", "repetition", "town"]).add_prefix(f"{name}."))
+        summaries.append(pd.Series(results["values"], index=LABELS, name=name))
+    table = pd.concat(frames, axis=1)
+    for name in names[1:]:
+        for col in ("DS", "RC", "IS") + tuple(COUNTS.values()):
+            table[f"{name}-A.{col}"] = pd.to_numeric(table[f"{name}.{col}"]) - pd.to_numeric(table[f"A.{col}"])
+    legend = "\n".join(f"{n}: {f}" for n, f in zip(names, folders))
+    summary = pd.concat(summaries, axis=1)
+    for name in names[1:]:
+        summary[f"{name}-A"] = (summary[name].astype(float) - summary["A"].astype(float)).map(lambda v: f"{v:+.3f}")
+    return f"{legend}\n\n{table.reset_index().to_string(index=False)}\n\n{summary.to_string()}"

@@ -1,0 +1,42 @@
+"""Merge shard folders (`evaluate --shard i/n`) into one suite result, as one run would write it."""
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+from drivebench.runner.evaluate import RUN_FILE, SAME_RUN_KEYS, RunError, write_results
+from drivebench.scoring.records import RouteRecord, write_json_atomic
+
+
+def merge(out: str | Path, folders: list[str | Path]) -> dict:
+    out = Path(out)
+    runs = []
+    for folder in folders:
+        path = Path(folder) / RUN_FILE
+        if not path.exists():
+            raise RunError(f"{folder}: no {RUN_FILE}; pass folders written by `drivebench evaluate --shard`")
+        runs.append(json.loads(path.read_text()))
+    base = runs[0]
+    for folder, run in zip(folders[1:], runs[1:]):
+        diff = [k for k in SAME_RUN_KEYS if k != "shard" and run.get(k) != base.get(k)]
+        if diff:
+            raise RunError(f"{folder}: not a shard of the same run as {folders[0]} (differs in {', '.join(diff)})")
+    records: dict[int, RouteRecord] = {}
+    jobs: dict[int, dict] = {}
+    out.mkdir(parents=True, exist_ok=True)
+    for folder, run in zip(folders, runs):
+        for job in run["jobs"]:
+            jobs[job["index"]] = job
+        for sub in ("records", "traces", "videos"):
+            src = Path(folder) / sub
+            if src.is_dir() and src.resolve() != (out / sub).resolve():
+                (out / sub).mkdir(exist_ok=True)
+                for f in src.iterdir():
+                    shutil.copy2(f, out / sub / f.name)
+        for f in (Path(folder) / "records").glob("*.json"):
+            r = RouteRecord.from_json(json.loads(f.read_text()))
+            records[r.index] = r
+    merged = dict(base, shard=None, jobs=[jobs[k] for k in sorted(jobs)])
+    write_json_atomic(out / RUN_FILE, merged)
+    return write_results(out, list(records.values()), base["all_jobs"], merged)

@@ -1,0 +1,36 @@
+"""Agents that misbehave, for the runner's error handling tests (imported by worker processes)."""
+import time
+
+from agents.expert import ExpertAgent
+
+
+class RaisingAgent(ExpertAgent):
+    """Drives like the expert, then raises on its 20th step."""
+
+    def run_step(self, obs):
+        self.steps = getattr(self, "steps", 0) + 1
+        if self.steps == 20:
+            raise RuntimeError("boom")
+        return super().run_step(obs)
+
+
+class HangingAgent(ExpertAgent):
+    def run_step(self, obs):
+        self.steps = getattr(self, "steps", 0) + 1
+        if self.steps == 10:
+            time.sleep(3600)
+        return super().run_step(obs)
+
+
+class NaNAgent(ExpertAgent):
+    def run_step(self, obs):
+        c = super().run_step(obs)
+        return type(c)(float("nan"), c.throttle, c.brake)
+
+
+class CrawlingAgent(ExpertAgent):
+    """The expert at a third of the speed: a worse agent, for regression gates."""
+
+    def run_step(self, obs):
+        c = super().run_step(obs)
+        return type(c)(c.steer, c.throttle * 0.3, c.brake)
