@@ -26,6 +26,7 @@ class ExpertParams:
     walker_gap: float = 3.0          # [m] from the walker to our front bumper
     horizon: int = 70                # [m] of route checked for hazards
     stop_sign_wait: float = 1.0      # [s] standing still at a stop sign before going
+    yellow_dec: float = 6.0          # [m/s^2] on yellow, stop whenever this deceleration suffices
 
 
 class ExpertAgent(Agent):
@@ -142,12 +143,11 @@ class ExpertAgent(Agent):
             if any(o.reason == "vehicle" and o.speed < 1.0 and d < o.distance < d + box for o in ahead):
                 out.append(Obstacle(stop_at, 0.0, "blocked junction"))  # don't block the box
                 continue
-            if gate.kind == "signal":
+            if gate.kind == "signal":  # re-decided every step until the line is behind us
                 state = int(lights[gate.light])
-                if state == LIGHT_RED or (state == LIGHT_YELLOW and stop_at > speed ** 2 / (2 * 4.0)):
-                    out.append(Obstacle(stop_at, 0.0, "red light"))
-                elif d < 1.0:
-                    self.committed.add(gid)
+                if d > 0.0 and (state == LIGHT_RED or
+                                (state == LIGHT_YELLOW and stop_at > speed ** 2 / (2 * p.yellow_dec))):
+                    out.append(Obstacle(stop_at if stop_at > 0.0 else d - 0.5, 0.0, "red light"))
             elif gate.kind == "stop":
                 if gid not in self.stopped:
                     if speed < 0.05 and stop_at < 2.5:

@@ -150,6 +150,9 @@ class Traffic:
     # -- population ------------------------------------------------------------------
     def new_npc(self, lane: int, s: float, speed: float) -> NPC:
         probs = np.array([t[4] for t in VEHICLE_TYPES])
+        if self.town.lanes[lane].speed_limit < 20.0:  # trucks keep to highways: they off-track in town
+            probs = np.where([t[0] == "truck" for t in VEHICLE_TYPES], 0.0, probs)
+            probs = probs / probs.sum()
         kind, length, width, height, _ = VEHICLE_TYPES[int(self.rng.choice(len(VEHICLE_TYPES), p=probs))]
         npc = NPC(self.next_id, kind, length, width, height, lane, s, speed,
                   float(self.rng.uniform(0.8, 1.0)))

@@ -1,0 +1,77 @@
+"""Model configuration: one dataclass tree, loaded from one YAML preset file (presets/*.yaml)."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+
+import yaml
+
+from agents.models.backbone import BackboneConfig
+
+PRESETS_DIR = Path(__file__).resolve().parent / "presets"
+
+
+@dataclass(frozen=True)
+class FusionConfig:
+    stages: tuple[int, ...] = (0, 1, 2, 3)          # backbone stages (0-based) followed by fusion
+    attention: tuple[str, ...] = ("exact",) * 4    # per fused stage: exact | favor
+    width: tuple[int, ...] | None = None           # shared token width per fused stage (None: channels)
+    layers: tuple[int, ...] = (4, 4, 4, 4)
+    heads: int = 4
+    expansion: int = 4
+    dropout: float = 0.1
+    anchors: bool = True                           # TransFuser's pooled anchors, else native tokens
+    image_anchors: tuple[int, int] = (5, 22)
+    lidar_anchors: tuple[int, int] = (8, 8)
+    favor_features: int | None = None              # random features (None: d ln d)
+    favor_redraw: int = 1000                       # training steps between redraws
+
+
+@dataclass(frozen=True)
+class ModelConfig:
+    name: str                                      # transfuser | lightfuser | latefusion
+    image_size: tuple[int, int] = (160, 704)
+    bev_size: int = 256
+    bev_channels: int = 2
+    image_backbone: BackboneConfig = field(default_factory=BackboneConfig)
+    lidar_backbone: BackboneConfig = field(default_factory=BackboneConfig)
+    fusion: FusionConfig | None = field(default_factory=FusionConfig)
+    feature_dim: int = 512
+    bev_fpn_channels: int = 64
+    decoder_width: int = 64
+    waypoints: int = 4
+    semantic_classes: int = 7
+    bev_classes: int = 3
+    detection_classes: int = 2
+    yaw_bins: int = 12
+
+
+def _build(cls, data: dict, where: str):
+    known = {f.name: f for f in fields(cls)}
+    unknown = set(data) - set(known)
+    if unknown:
+        raise ValueError(f"{where}: unknown key(s) {sorted(unknown)}; known: {sorted(known)}")
+    out = {}
+    for k, v in data.items():
+        sub = {"image_backbone": BackboneConfig, "lidar_backbone": BackboneConfig, "fusion": FusionConfig}.get(k)
+        if sub is not None and isinstance(v, dict):
+            out[k] = _build(sub, v, f"{where}.{k}")
+        elif isinstance(v, list):
+            out[k] = tuple(tuple(x) if isinstance(x, list) else x for x in v)
+        else:
+            out[k] = v
+    return cls(**out)
+
+
+def load_preset(preset: str, model: str) -> ModelConfig:
+    """The config of `model` (transfuser | lightfuser | latefusion) in a preset (paper | compact | tiny
+    or a YAML path)."""
+    path = Path(preset) if preset.endswith((".yaml", ".yml")) else PRESETS_DIR / f"{preset}.yaml"
+    if not path.exists():
+        names = sorted(p.stem for p in PRESETS_DIR.glob("*.yaml"))
+        raise ValueError(f"unknown preset {preset!r}; expected one of {names} or a YAML file path")
+    data = yaml.safe_load(path.read_text())
+    if model not in data.get("models", {}):
+        raise ValueError(f"{path}: no model {model!r} under 'models' (has {sorted(data.get('models', {}))})")
+    merged = {**data.get("inputs", {}), **data["models"][model], "name": model}
+    return _build(ModelConfig, merged, f"{path}:models.{model}")

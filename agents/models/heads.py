@@ -1,0 +1,86 @@
+"""Decoders and heads: waypoint GRU, image decoders (semantics, depth), LiDAR BEV FPN, BEV semantics,
+CenterNet-style detection."""
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+
+def conv_block(cin: int, cout: int) -> nn.Sequential:
+    return nn.Sequential(nn.Conv2d(cin, cout, 3, padding=1), nn.ReLU(inplace=True))
+
+
+class WaypointGRU(nn.Module):
+    """MLP (512 -> 256 -> 128 -> 64) gives the GRU's initial state; each step is fed the current
+    waypoint and the target point and adds a 2-d delta (TransFuser's auto-regressive decoder)."""
+
+    def __init__(self, feature_dim: int = 512, hidden: int = 64, steps: int = 4) -> None:
+        super().__init__()
+        self.steps = steps
+        self.mlp = nn.Sequential(nn.Linear(feature_dim, 256), nn.ReLU(inplace=True), nn.Linear(256, 128),
+                                 nn.ReLU(inplace=True), nn.Linear(128, hidden), nn.ReLU(inplace=True))
+        self.gru = nn.GRUCell(4, hidden)
+        self.delta = nn.Linear(hidden, 2)
+
+    def forward(self, fused: torch.Tensor, target_point: torch.Tensor) -> torch.Tensor:
+        h = self.mlp(fused)
+        wp = torch.zeros_like(target_point)
+        out = []
+        for _ in range(self.steps):
+            h = self.gru(torch.cat([wp, target_point], 1), h)
+            wp = wp + self.delta(h)
+            out.append(wp)
+        return torch.stack(out, 1)  # (B, steps, 2), ego frame, metres
+
+
+class ImageDecoder(nn.Module):
+    """Top-down decoder from two image stages to full resolution: 7-class semantics and depth."""
+
+    def __init__(self, deep_channels: int, mid_channels: int, width: int = 64, classes: int = 7) -> None:
+        super().__init__()
+        self.deep, self.mid = nn.Conv2d(deep_channels, width, 1), nn.Conv2d(mid_channels, width, 1)
+        self.refine = conv_block(width, width)
+        self.semantics = nn.Conv2d(width, classes, 1)
+        self.depth = nn.Conv2d(width, 1, 1)
+
+    def forward(self, mid: torch.Tensor, deep: torch.Tensor, size: tuple[int, int]) -> dict[str, torch.Tensor]:
+        x = self.mid(mid) + F.interpolate(self.deep(deep), size=mid.shape[2:], mode="bilinear", align_corners=False)
+        x = F.interpolate(self.refine(x), size=size, mode="bilinear", align_corners=False)
+        return {"semantics": self.semantics(x), "depth": torch.sigmoid(self.depth(x))}  # depth / 50 m
+
+
+class BevFPN(nn.Module):
+    """Top-down FPN over the LiDAR stages to a 64-channel map at 1/4 of the BEV grid (64x64 of 256x256)."""
+
+    def __init__(self, widths: list[int], top_channels: int, channels: int = 64) -> None:
+        super().__init__()
+        self.top = nn.Conv2d(top_channels, channels, 1)
+        self.lateral = nn.ModuleList(nn.Conv2d(w, channels, 1) for w in widths[:3])
+        self.smooth = conv_block(channels, channels)
+
+    def forward(self, stages: list[torch.Tensor], top: torch.Tensor) -> torch.Tensor:
+        x = self.top(top)
+        for lat, feat in zip(reversed(self.lateral), reversed(stages[:3])):
+            x = lat(feat) + F.interpolate(x, size=feat.shape[2:], mode="bilinear", align_corners=False)
+        return self.smooth(x)
+
+
+class BevHeads(nn.Module):
+    """BEV semantics (other, road, lane marking) and a CenterNet-style detector on the FPN map:
+    per-class heatmap, box size, sub-cell offset, yaw as bins + residual, velocity, brake."""
+
+    def __init__(self, channels: int = 64, bev_classes: int = 3, det_classes: int = 2, yaw_bins: int = 12) -> None:
+        super().__init__()
+        def head(out: int) -> nn.Sequential:
+            return nn.Sequential(conv_block(channels, channels), nn.Conv2d(channels, out, 1))
+        self.semantics = head(bev_classes)
+        self.heatmap, self.size, self.offset = head(det_classes), head(2), head(2)
+        self.yaw_class, self.yaw_res = head(yaw_bins), head(1)
+        self.velocity, self.brake = head(1), head(2)
+        self.heatmap[-1].bias.data.fill_(-2.19)  # CenterNet's focal-loss prior
+
+    def forward(self, bev: torch.Tensor) -> dict[str, torch.Tensor]:
+        return {"bev_semantics": self.semantics(bev), "heatmap": torch.sigmoid(self.heatmap(bev)),
+                "box_size": self.size(bev), "box_offset": self.offset(bev), "yaw_class": self.yaw_class(bev),
+                "yaw_res": self.yaw_res(bev), "velocity": self.velocity(bev), "brake": self.brake(bev)}

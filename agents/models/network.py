@@ -1,0 +1,61 @@
+"""The driving network: two RegNetY streams, fusion modules after selected stages, the fused
+512-d vector, and the heads. TransFuser, LightFuser and Late Fusion differ only in the fusion
+modules their builders pass in (see transfuser.py, lightfuser.py, late_fusion.py)."""
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from agents.models.backbone import RegNetBackbone
+from agents.models.config import ModelConfig
+from agents.models.heads import BevFPN, BevHeads, ImageDecoder, WaypointGRU
+
+
+class DrivingNetwork(nn.Module):
+    """forward(rgb, bev, target_point, speed) -> dict of head outputs, plus named "features"
+    (image_s*, lidar_s*, fused) that distillation aligns."""
+
+    def __init__(self, cfg: ModelConfig, fusion: dict[int, nn.Module]) -> None:
+        super().__init__()
+        self.cfg = cfg
+        self.image_backbone = RegNetBackbone(cfg.image_backbone, 3)
+        self.lidar_backbone = RegNetBackbone(cfg.lidar_backbone, cfg.bev_channels)
+        self.fusion = nn.ModuleDict({str(k): m for k, m in fusion.items()})
+        wi, wl = self.image_backbone.widths, self.lidar_backbone.widths
+        d = cfg.feature_dim
+        self.image_proj, self.lidar_proj = nn.Conv2d(wi[3], d, 1), nn.Conv2d(wl[3], d, 1)
+        self.late = nn.Linear(2 * d, d) if not fusion else None  # Late Fusion: concatenated pooled features
+        self.waypoints = WaypointGRU(d, 64, cfg.waypoints)
+        self.image_decoder = ImageDecoder(wi[3], wi[1], cfg.decoder_width, cfg.semantic_classes)
+        self.bev_fpn = BevFPN(wl, d, cfg.bev_fpn_channels)
+        self.bev_heads = BevHeads(cfg.bev_fpn_channels, cfg.bev_classes, cfg.detection_classes, cfg.yaw_bins)
+
+    @staticmethod
+    def _stem_stage(backbone: RegNetBackbone, x: torch.Tensor, k: int) -> torch.Tensor:
+        return backbone.stages[k](backbone.stem(x) if k == 0 else x)
+
+    def forward(self, rgb: torch.Tensor, bev: torch.Tensor, target_point: torch.Tensor,
+                speed: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
+        if speed is None:
+            speed = torch.zeros(rgb.shape[0], 1, dtype=rgb.dtype, device=rgb.device)
+        img, lid = rgb, bev
+        image_stages, lidar_stages = [], []
+        for k in range(4):
+            img = self._stem_stage(self.image_backbone, img, k)
+            lid = self._stem_stage(self.lidar_backbone, lid, k)
+            if str(k) in self.fusion:
+                img, lid = self.fusion[str(k)](img, lid, speed)
+            image_stages.append(img)
+            lidar_stages.append(lid)
+        pi, pl = self.image_proj(img), self.lidar_proj(lid)
+        gi, gl = F.adaptive_avg_pool2d(pi, 1).flatten(1), F.adaptive_avg_pool2d(pl, 1).flatten(1)
+        fused = self.late(torch.cat([gi, gl], 1)) if self.late is not None else gi + gl
+        out = {"waypoints": self.waypoints(fused, target_point)}
+        out.update(self.image_decoder(image_stages[1], image_stages[3], tuple(rgb.shape[2:])))
+        bev_map = self.bev_fpn(lidar_stages, pl)
+        out.update(self.bev_heads(bev_map))
+        out["features"] = {**{f"image_s{k + 1}": f for k, f in enumerate(image_stages)},
+                           **{f"lidar_s{k + 1}": f for k, f in enumerate(lidar_stages)},
+                           "bev_map": bev_map, "fused": fused}
+        return out

@@ -1,0 +1,135 @@
+"""Blocks and networks: shapes, FAVOR+ against exact attention, gradients, determinism, sizes."""
+import math
+
+import pytest
+import torch
+
+from agents.models.attention import FavorAttention, MultiHeadAttention, orthogonal_gaussian
+from agents.models.builders import build_model
+from agents.models.config import load_preset
+
+MODELS = ("transfuser", "lightfuser", "latefusion")
+
+
+def inputs(cfg, batch=2, seed=0):
+    g = torch.Generator().manual_seed(seed)
+    return (torch.randn(batch, 3, *cfg.image_size, generator=g),
+            torch.rand(batch, cfg.bev_channels, cfg.bev_size, cfg.bev_size, generator=g),
+            torch.randn(batch, 2, generator=g), torch.rand(batch, 1, generator=g))
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_output_shapes_tiny(name):
+    model = build_model(name, "tiny").eval()
+    cfg = model.cfg
+    out = model(*inputs(cfg))
+    assert out["waypoints"].shape == (2, cfg.waypoints, 2)
+    assert out["semantics"].shape == (2, 7, *cfg.image_size) and out["depth"].shape == (2, 1, *cfg.image_size)
+    bev = cfg.bev_size // 4
+    assert out["bev_semantics"].shape == (2, 3, bev, bev) and out["heatmap"].shape == (2, 2, bev, bev)
+    assert out["yaw_class"].shape == (2, 12, bev, bev)
+    assert out["features"]["fused"].shape == (2, cfg.feature_dim)
+    assert {"image_s2", "lidar_s2", "image_s4", "lidar_s4", "bev_map"} <= set(out["features"])
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_gradients_reach_every_parameter(name):
+    model = build_model(name, "tiny").train()
+    out = model(*inputs(model.cfg))
+    loss = sum(v.float().mean() for k, v in out.items() if k != "features")
+    loss = loss + out["features"]["fused"].mean()
+    loss.backward()
+    params = [(n, p) for n, p in model.named_parameters() if p.requires_grad]
+    missing = [n for n, p in params if p.grad is None]
+    assert not missing, missing[:5]
+    zero = [n for n, p in params if not p.grad.abs().sum()]  # e.g. a dead ReLU in a tiny SE unit
+    assert len(zero) <= 0.01 * len(params), zero[:5]
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_eval_outputs_are_deterministic(name):
+    torch.manual_seed(0)
+    a = build_model(name, "tiny").eval()
+    torch.manual_seed(0)
+    b = build_model(name, "tiny").eval()
+    x = inputs(a.cfg)
+    with torch.no_grad():
+        oa, ob, oa2 = a(*x), b(*x), a(*x)
+    for k in ("waypoints", "semantics", "heatmap"):
+        assert torch.equal(oa[k], ob[k]) and torch.equal(oa[k], oa2[k])
+
+
+def test_paper_teacher_parameter_count():
+    model = build_model("transfuser", "paper")
+    n = sum(p.numel() for p in model.parameters())
+    assert abs(n - 168e6) / 168e6 < 0.03, n
+
+
+def test_paper_student_fuses_2784_tokens_with_favor_at_stage_2():
+    model = build_model("lightfuser", "paper")
+    fusion = model.fusion["1"]
+    assert fusion.tokens == 20 * 88 + 32 * 32 == 2784
+    assert isinstance(fusion.attn.blocks[0].attn, FavorAttention)
+    assert type(model.fusion["2"].attn.blocks[0].attn) is MultiHeadAttention
+    assert load_preset("paper", "lightfuser").image_backbone.arch == "regnet_y_1_6gf"
+
+
+def _attention_pair(features, seed=0, dim=32, heads=1):
+    torch.manual_seed(seed)
+    exact = MultiHeadAttention(dim, heads)
+    favor = FavorAttention(dim, heads, features=features, seed=seed)
+    favor.load_state_dict(exact.state_dict(), strict=False)
+    return exact.eval(), favor.eval()
+
+
+def test_favor_error_shrinks_with_more_features():
+    x = torch.randn(2, 64, 32) * 0.5
+    errors = []
+    for m in (8, 64, 512):
+        errs = []
+        for seed in range(4):
+            exact, favor = _attention_pair(m, seed)
+            with torch.no_grad():
+                errs.append((favor(x) - exact(x)).abs().mean() / exact(x).abs().mean())
+        errors.append(float(torch.stack(errs).mean()))
+    assert errors[0] > errors[1] > errors[2]
+    assert errors[2] < 0.15
+
+
+def test_favor_kernel_is_unbiased_over_draws():
+    """E[phi(q) . phi(k)] = exp(q . k / sqrt(d)) for positive random features (no stabiliser)."""
+    d, m, draws = 16, 64, 400
+    g = torch.Generator().manual_seed(1)
+    q, k = torch.randn(d, generator=g) * 0.3, torch.randn(d, generator=g) * 0.3
+    qh, kh = q * d ** -0.25, k * d ** -0.25
+    est = []
+    for _ in range(draws):
+        w = orthogonal_gaussian(m, d, g)
+        pq = torch.exp(w @ qh - qh.dot(qh) / 2) / math.sqrt(m)
+        pk = torch.exp(w @ kh - kh.dot(kh) / 2) / math.sqrt(m)
+        est.append(pq.dot(pk))
+    true = torch.exp(q.dot(k) / math.sqrt(d))
+    assert abs(float(torch.stack(est).mean() / true) - 1.0) < 0.02
+
+
+def test_favor_features_redraw_in_training_only():
+    attn = FavorAttention(16, 2, features=8, redraw_every=2)
+    x = torch.randn(1, 10, 16)
+    before = attn.projection.clone()
+    attn.eval()
+    for _ in range(5):
+        attn(x)
+    assert torch.equal(before, attn.projection)  # fixed at inference
+    attn.train()
+    for _ in range(3):
+        attn(x)
+    assert not torch.equal(before, attn.projection)
+
+
+def test_unknown_preset_and_keys_are_named(tmp_path):
+    with pytest.raises(ValueError, match="unknown preset"):
+        load_preset("huge", "transfuser")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("inputs: {image_size: [32, 128]}\nmodels:\n  transfuser: {fusin: null}\n")
+    with pytest.raises(ValueError, match="fusin"):
+        load_preset(str(bad), "transfuser")
