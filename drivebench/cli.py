@@ -75,6 +75,47 @@ def _merge(args: argparse.Namespace) -> int:
     return 0
 
 
+def _profile(args: argparse.Namespace) -> int:
+    import json
+    import os
+    os.environ.setdefault("KINETO_LOG_LEVEL", "5")  # keep the CPU memory profiler quiet
+    import torch
+    from agents.models.builders import build_model
+    from agents.profiling import format_table, profile_models
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    names = ["transfuser", "lightfuser"] if args.compare else [args.model]
+    models = []
+    for name in names:
+        torch.manual_seed(0)
+        models.append((name, build_model(name, args.preset)))
+    profiles = profile_models(models, args.preset, args.device, args.runs)
+    if args.onnx:  # the deployment question is the student's; the teacher is not exported
+        from agents.export import profile_onnx
+        for p in profiles:
+            if p.model != "transfuser":
+                p.onnx_ms = profile_onnx(p.model, args.preset, args.runs)
+    print(f"preset {args.preset}, device {args.device}, {args.runs} runs after warm-up, batch 1, "
+          f"torch {torch.__version__}, {torch.get_num_threads()} threads")
+    print(format_table(profiles))
+    for p in profiles:
+        if getattr(p, "onnx_ms", None) is not None:
+            print(f"{p.model}: onnxruntime (CPU) median {p.onnx_ms[0]:.2f} ms (IQR {p.onnx_ms[1]:.2f})")
+    if args.json:
+        from dataclasses import asdict
+        from drivebench.scoring.records import write_json_atomic
+        write_json_atomic(args.json, {"profiles": [dict(asdict(p), onnx_ms=getattr(p, "onnx_ms", None))
+                                                   for p in profiles]})
+    return 0
+
+
+def _export(args: argparse.Namespace) -> int:
+    from agents.export import export_onnx
+    report = export_onnx(args.model, args.preset, args.onnx)
+    print(report)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="drivebench", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -128,6 +169,23 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("folders", nargs="+", help="folders written by evaluate --shard i/n")
     p.add_argument("--out", required=True, help="merged results folder")
     p.set_defaults(run=_merge)
+
+    p = sub.add_parser("profile", help="per-component latency, parameters, MACs and memory of a model")
+    p.add_argument("--model", default="lightfuser", help="transfuser | lightfuser | latefusion")
+    p.add_argument("--preset", default="paper", help="paper | compact | tiny | PATH.yaml")
+    p.add_argument("--device", default="cpu", help="cpu | cuda")
+    p.add_argument("--runs", type=int, default=20, help="timed runs after 3 warm-up runs")
+    p.add_argument("--compare", action="store_true", help="teacher and student side by side (Table 6)")
+    p.add_argument("--onnx", action="store_true", help="also time the exported model in onnxruntime")
+    p.add_argument("--threads", type=int, default=None, help="torch CPU threads")
+    p.add_argument("--json", default=None, help="write the figures to this JSON file")
+    p.set_defaults(run=_profile)
+
+    p = sub.add_parser("export", help="export a model to ONNX and check it against PyTorch in onnxruntime")
+    p.add_argument("--model", default="lightfuser")
+    p.add_argument("--preset", default="compact")
+    p.add_argument("--onnx", required=True, help="output .onnx path")
+    p.set_defaults(run=_export)
     return parser
 
 

@@ -12,7 +12,7 @@ models:
   lightfuser:
     image_backbone: {arch: regnet_y_1_6gf}
     lidar_backbone: {arch: regnet_y_1_6gf}
-    fusion: {stages: [1, 2, 3], attention: [favor, exact, exact], width: [120, 336, 888], layers: [2, 2, 2],
+    fusion: {stages: [1, 2, 3], attention: [favor, exact, exact], width: [120, 256, 512], layers: [2, 2, 2],
              heads: 4, expansion: 4, dropout: 0.1, anchors: false, favor_features: 128, favor_redraw: 1000}
   latefusion:
     image_backbone: {arch: regnet_y_3_2gf}

@@ -1,0 +1,97 @@
+"""ONNX export of a network and a parity check against PyTorch in onnxruntime.
+
+The seed paper names uneven Performer support in embedded runtimes as a deployment risk:
+FAVOR+ here is plain matmuls, exps and reductions, so it exports with standard ONNX ops.
+"""
+from __future__ import annotations
+
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import nn
+
+from agents.models.builders import build_model
+from agents.profiling import example_inputs
+
+OUTPUTS = ("waypoints", "semantics", "depth", "bev_semantics", "heatmap", "box_size", "box_offset", "yaw_class",
+           "yaw_res", "velocity", "brake")
+INPUTS = ("rgb", "bev", "target_point", "speed")
+
+
+class ExportWrapper(nn.Module):
+    """The network with its head outputs as a flat tuple (ONNX has no dict outputs)."""
+
+    def __init__(self, model: nn.Module) -> None:
+        super().__init__()
+        self.model = model
+
+    def forward(self, rgb, bev, target_point, speed):
+        out = self.model(rgb, bev, target_point, speed)
+        return tuple(out[k] for k in OUTPUTS)
+
+
+def export(model: nn.Module, path: str | Path) -> Path:
+    path = Path(path)
+    wrapper = ExportWrapper(model.eval())
+    torch.onnx.export(wrapper, example_inputs(model.cfg), str(path), input_names=list(INPUTS),
+                      output_names=list(OUTPUTS), opset_version=17, dynamo=False)
+    return path
+
+
+def session(path: str | Path):
+    import onnxruntime as ort
+    opts = ort.SessionOptions()
+    opts.log_severity_level = 3
+    return ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
+
+
+def feed(sess, inputs) -> dict:
+    """The inputs the exported graph kept (ONNX drops unused ones, e.g. speed in Late Fusion)."""
+    wanted = {i.name for i in sess.get_inputs()}
+    return {k: v.numpy() for k, v in zip(INPUTS, inputs) if k in wanted}
+
+
+def parity(model: nn.Module, path: str | Path) -> dict[str, float]:
+    """Max absolute difference per output between PyTorch and onnxruntime on the same inputs."""
+    inputs = example_inputs(model.cfg)
+    with torch.no_grad():
+        ref = ExportWrapper(model.eval())(*inputs)
+    sess = session(path)
+    got = sess.run(list(OUTPUTS), feed(sess, inputs))
+    return {k: float(np.abs(r.numpy() - g).max()) for k, r, g in zip(OUTPUTS, ref, got)}
+
+
+def export_onnx(name: str, preset: str, path: str | Path, tolerance: float = 1e-3) -> str:
+    torch.manual_seed(0)
+    model = build_model(name, preset).eval()
+    export(model, path)
+    diffs = parity(model, path)
+    worst = max(diffs.values())
+    status = "PASS" if worst <= tolerance else "FAIL"
+    lines = [f"exported {name} ({preset}) to {path}", "max |PyTorch - onnxruntime| per output:"]
+    lines += [f"  {k}: {v:.2e}" for k, v in diffs.items()]
+    lines.append(f"{status}: worst {worst:.2e} (tolerance {tolerance:.0e})")
+    if status == "FAIL":
+        raise ValueError("\n".join(lines))
+    return "\n".join(lines)
+
+
+def profile_onnx(name: str, preset: str, runs: int = 20, warmup: int = 3) -> tuple[float, float]:
+    """(median, IQR) [ms] of the exported model in onnxruntime on the CPU."""
+    torch.manual_seed(0)
+    model = build_model(name, preset).eval()
+    with tempfile.TemporaryDirectory() as tmp:
+        path = export(model, Path(tmp) / f"{name}.onnx")
+        sess = session(path)
+        data = feed(sess, example_inputs(model.cfg))
+        times = []
+        for i in range(warmup + runs):
+            t0 = time.perf_counter()
+            sess.run(None, data)
+            if i >= warmup:
+                times.append((time.perf_counter() - t0) * 1000)
+    q1, med, q3 = np.percentile(times, [25, 50, 75])
+    return float(med), float(q3 - q1)

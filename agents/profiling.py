@@ -1,0 +1,197 @@
+"""Component-level profile of a network (the seed paper's Table 6): latency per component
+(image backbone, LiDAR backbone, fusion, decoder, head) as median and IQR over N runs after
+warm-up (synchronised on CUDA), total and FPS; parameters and MACs per component; peak memory."""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+from torch import nn
+from torch.utils.flop_counter import FlopCounterMode
+
+COMPONENTS = ("image_backbone", "lidar_backbone", "fusion", "decoder", "head")
+PREFIXES = {"image_backbone": "image_backbone", "lidar_backbone": "lidar_backbone", "fusion": "fusion",
+            "image_proj": "decoder", "lidar_proj": "decoder", "late": "fusion", "image_decoder": "decoder",
+            "bev_fpn": "decoder", "waypoints": "head", "bev_heads": "head"}
+
+
+def component_of(name: str) -> str:
+    return PREFIXES[name.split(".")[0]]
+
+
+def timed_modules(model: nn.Module) -> list[tuple[str, nn.Module]]:
+    """Disjoint modules whose calls together make up the whole forward pass."""
+    out = []
+    for name, child in model.named_children():
+        if name in ("image_backbone", "lidar_backbone"):
+            out += [(f"{name}.stem", child.stem)] + [(f"{name}.stages.{k}", s) for k, s in enumerate(child.stages)]
+        elif name == "fusion":
+            out += [(f"fusion.{k}", m) for k, m in child.items()]
+        elif child is not None:
+            out.append((name, child))
+    return out
+
+
+@dataclass
+class Profile:
+    model: str
+    preset: str
+    device: str
+    runs: int
+    latency_ms: dict[str, tuple[float, float]] = field(default_factory=dict)  # component -> (median, IQR)
+    params: dict[str, int] = field(default_factory=dict)
+    macs: dict[str, float] = field(default_factory=dict)
+    peak_memory_mb: float = 0.0
+
+    @property
+    def total_ms(self) -> float:
+        return self.latency_ms["total"][0]
+
+    @property
+    def fps(self) -> float:
+        return 1000.0 / self.total_ms
+
+
+def example_inputs(cfg, batch: int = 1, device: str = "cpu"):
+    g = torch.Generator().manual_seed(0)
+    rgb = torch.randn(batch, 3, *cfg.image_size, generator=g)
+    bev = torch.rand(batch, cfg.bev_channels, cfg.bev_size, cfg.bev_size, generator=g)
+    tp = torch.tensor([[10.0, 0.0]]).repeat(batch, 1)
+    speed = torch.full((batch, 1), 5.0)
+    return tuple(t.to(device) for t in (rgb, bev, tp, speed))
+
+
+def count_params(model: nn.Module) -> dict[str, int]:
+    out = {c: 0 for c in COMPONENTS}
+    for name, p in model.named_parameters():
+        out[component_of(name)] += p.numel()
+    out["total"] = sum(out[c] for c in COMPONENTS)
+    return out
+
+
+def count_macs(model: nn.Module, inputs) -> dict[str, float]:
+    """Multiply-accumulates per component (torch's flop counter counts 2 FLOPs per MAC)."""
+    counter = FlopCounterMode(display=False)
+    with torch.no_grad(), counter:
+        model(*inputs)
+    flops = counter.get_flop_counts()
+    root = type(model).__name__
+    out = {c: 0.0 for c in COMPONENTS}
+    for name, _ in timed_modules(model):  # disjoint modules: no double counting
+        key = f"{root}.{name}"
+        if key in flops:
+            out[component_of(name)] += sum(flops[key].values()) / 2
+    out["total"] = sum(flops["Global"].values()) / 2
+    return out
+
+
+def peak_memory(model: nn.Module, inputs, device: str) -> float:
+    """[MB] CUDA: peak allocated during one forward; CPU: peak of live activation bytes (profiler)."""
+    with torch.no_grad():
+        if device.startswith("cuda"):
+            torch.cuda.synchronize()
+            torch.cuda.reset_peak_memory_stats()
+            base = torch.cuda.memory_allocated()
+            model(*inputs)
+            torch.cuda.synchronize()
+            return (torch.cuda.max_memory_allocated() - base) / 2 ** 20
+        with torch.profiler.profile(activities=[torch.profiler.ProfilerActivity.CPU], profile_memory=True) as prof:
+            model(*inputs)
+    events = sorted((e for e in prof.events() if e.cpu_memory_usage), key=lambda e: e.time_range.start)
+    live = np.cumsum([e.cpu_memory_usage for e in events]) if events else np.zeros(1)
+    return float(live.max()) / 2 ** 20
+
+
+class _Timer:
+    """Forward hooks that sum each component's wall time within one forward pass."""
+
+    def __init__(self, model: nn.Module, sync) -> None:
+        self.times: dict[str, float] = {}
+        self.starts: dict[int, float] = {}
+        self.handles = []
+        for k, (mname, mod) in enumerate(timed_modules(model)):
+            comp = component_of(mname)
+            self.handles.append(mod.register_forward_pre_hook(lambda m, a, key=k: self._pre(key, sync)))
+            self.handles.append(mod.register_forward_hook(lambda m, a, o, key=k, c=comp: self._post(key, c, sync)))
+
+    def _pre(self, key, sync) -> None:
+        sync()
+        self.starts[key] = time.perf_counter()
+
+    def _post(self, key, comp, sync) -> None:
+        sync()
+        self.times[comp] = self.times.get(comp, 0.0) + time.perf_counter() - self.starts[key]
+
+    def remove(self) -> None:
+        for h in self.handles:
+            h.remove()
+
+
+def profile_models(models: list[tuple[str, nn.Module]], preset: str, device: str = "cpu", runs: int = 20,
+                   warmup: int = 3) -> list[Profile]:
+    """Profile several models side by side: each iteration runs every model once, in turn, so that
+    machine noise falls on all of them alike (ratios between them are what to trust)."""
+    sync = torch.cuda.synchronize if device.startswith("cuda") else (lambda: None)
+    entries = []
+    for name, model in models:
+        model = model.to(device).eval()
+        entries.append((name, model, example_inputs(model.cfg, device=device), _Timer(model, sync),
+                        {c: [] for c in COMPONENTS + ("total",)}))
+    with torch.no_grad():
+        for i in range(warmup + runs):
+            for name, model, inputs, timer, samples in entries:
+                timer.times.clear()
+                sync()
+                t0 = time.perf_counter()
+                model(*inputs)
+                sync()
+                total = time.perf_counter() - t0
+                if i >= warmup:
+                    for c in COMPONENTS:
+                        samples[c].append(timer.times.get(c, 0.0) * 1000)
+                    samples["total"].append(total * 1000)
+    out = []
+    for name, model, inputs, timer, samples in entries:
+        timer.remove()
+        prof = Profile(name, preset, device, runs)
+        for c, xs in samples.items():
+            q1, med, q3 = np.percentile(xs, [25, 50, 75])
+            prof.latency_ms[c] = (float(med), float(q3 - q1))
+        prof.params = count_params(model)
+        prof.macs = count_macs(model, inputs)
+        prof.peak_memory_mb = peak_memory(model, inputs, device)
+        out.append(prof)
+    return out
+
+
+def profile_model(model: nn.Module, name: str, preset: str, device: str = "cpu", runs: int = 20,
+                  warmup: int = 3) -> Profile:
+    return profile_models([(name, model)], preset, device, runs, warmup)[0]
+
+
+def format_table(profiles: list[Profile]) -> str:
+    rows = [("component", *[f"{p.model} ms (IQR)" for p in profiles])]
+    for c in COMPONENTS + ("total",):
+        rows.append((c, *[f"{p.latency_ms[c][0]:.2f} ({p.latency_ms[c][1]:.2f})" for p in profiles]))
+    rows.append(("FPS", *[f"{p.fps:.2f}" for p in profiles]))
+    for c in COMPONENTS + ("total",):
+        rows.append((f"params {c} [M]", *[f"{p.params[c] / 1e6:.2f}" for p in profiles]))
+    for c in COMPONENTS + ("total",):
+        rows.append((f"MACs {c} [G]", *[f"{p.macs[c] / 1e9:.2f}" for p in profiles]))
+    rows.append(("peak memory [MB]", *[f"{p.peak_memory_mb:.0f}" for p in profiles]))
+    if len(profiles) == 2:  # teacher vs student: the reduction column
+        a, b = profiles
+        def red(x, y):
+            return f"{(1 - y / x) * 100:.1f}% ({y / x:.3f}x)" if x else "-"
+        extra = [red(a.latency_ms[c][0], b.latency_ms[c][0]) for c in COMPONENTS + ("total",)]
+        extra += [red(1 / a.fps, 1 / b.fps)]
+        extra += [red(a.params[c], b.params[c]) for c in COMPONENTS + ("total",)]
+        extra += [red(a.macs[c], b.macs[c]) for c in COMPONENTS + ("total",)]
+        extra += [red(a.peak_memory_mb, b.peak_memory_mb)]
+        rows = [rows[0] + ("reduction (student/teacher)",)] + [r + (e,) for r, e in zip(rows[1:], extra)]
+    widths = [max(len(str(r[k])) for r in rows) for k in range(len(rows[0]))]
+    lines = ["| " + " | ".join(str(v).ljust(w) for v, w in zip(r, widths)) + " |" for r in rows]
+    lines.insert(1, "| " + " | ".join("-" * w for w in widths) + " |")
+    return "\n".join(lines)

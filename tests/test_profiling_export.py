@@ -1,0 +1,32 @@
+"""The profiler's table and the ONNX export's parity (tiny preset: seconds)."""
+import os
+
+import pytest
+
+os.environ.setdefault("KINETO_LOG_LEVEL", "5")
+
+from agents.export import export_onnx, profile_onnx  # noqa: E402
+from agents.models.builders import build_model  # noqa: E402
+from agents.profiling import COMPONENTS, format_table, profile_models  # noqa: E402
+
+
+def test_profile_compare_table_has_every_component_and_the_reduction_column():
+    profiles = profile_models([(n, build_model(n, "tiny")) for n in ("transfuser", "lightfuser")], "tiny", runs=3)
+    for p in profiles:
+        assert set(p.latency_ms) == set(COMPONENTS) | {"total"}
+        assert p.params["total"] == sum(x.numel() for x in build_model(p.model, "tiny").parameters())
+        assert p.macs["total"] > 0 and p.macs["image_backbone"] > 0 and p.macs["fusion"] > 0
+        assert sum(p.latency_ms[c][0] for c in COMPONENTS) <= p.latency_ms["total"][0] * 1.05
+    table = format_table(profiles)
+    assert "reduction (student/teacher)" in table and "MACs fusion [G]" in table
+
+
+def test_student_exports_to_onnx_and_matches_pytorch(tmp_path):
+    report = export_onnx("lightfuser", "tiny", tmp_path / "lf.onnx")
+    assert "PASS" in report and (tmp_path / "lf.onnx").stat().st_size > 0
+    med, iqr = profile_onnx("lightfuser", "tiny", runs=3)
+    assert med > 0
+
+
+def test_latefusion_exports_too(tmp_path):
+    assert "PASS" in export_onnx("latefusion", "tiny", tmp_path / "late.onnx")
