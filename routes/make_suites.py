@@ -19,7 +19,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from drivebench.routing.generate import make_routes, route_key  # noqa: E402
-from drivebench.routing.route_file import RouteSpec, write_routes  # noqa: E402
+from drivebench.routing.route_file import write_routes  # noqa: E402
 from drivebench.routing.suites import LONGEST6_LENGTHS, MINI_LENGTHS, ROUTES_DIR  # noqa: E402
 from drivebench.routing.weather import DAYLIGHTS, WEATHERS, Weather  # noqa: E402
 from drivebench.world.towns import TOWN_NAMES, load_town  # noqa: E402

@@ -1,5 +1,4 @@
 """CARLA-style control on the bicycle model: signs and plausible limits."""
-import numpy as np
 
 from drivebench.world.ego import Control, EgoState, VehicleParams, step_ego
 

@@ -1,7 +1,6 @@
 """The profiler's table and the ONNX export's parity (tiny preset: seconds)."""
 import os
 
-import pytest
 
 os.environ.setdefault("KINETO_LOG_LEVEL", "5")
 

@@ -2,7 +2,6 @@
 import numpy as np
 
 from drivebench.world.signals import GREEN, RED, YELLOW, SignalTiming, light_state
-from drivebench.world.traffic import TrafficContext
 from tests.conftest import empty_world, far_lane, place_ego, signal_lane
 
 

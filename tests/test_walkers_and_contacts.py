@@ -5,7 +5,7 @@ from drivebench.world.ego import Control
 from drivebench.world.walkers import CROSSING, WALKER_HEIGHT
 from drivebench.world.world import World
 from drivebench.world.towns import load_town
-from tests.conftest import EMPTY, empty_world, far_lane, place_ego
+from tests.conftest import empty_world, far_lane, place_ego
 
 
 def test_walkers_cross_at_crosswalks_and_midblock():

@@ -145,8 +145,8 @@ class ExpertAgent(Agent):
                 continue
             if gate.kind == "signal":  # re-decided every step until the line is behind us
                 state = int(lights[gate.light])
-                if d > 0.0 and (state == LIGHT_RED or
-                                (state == LIGHT_YELLOW and stop_at > speed ** 2 / (2 * p.yellow_dec))):
+                can_stop = d - 0.5 > speed ** 2 / (2 * p.yellow_dec)  # before the line itself
+                if d > 0.0 and (state == LIGHT_RED or (state == LIGHT_YELLOW and can_stop)):
                     out.append(Obstacle(stop_at if stop_at > 0.0 else d - 0.5, 0.0, "red light"))
             elif gate.kind == "stop":
                 if gid not in self.stopped:

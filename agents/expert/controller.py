@@ -10,7 +10,7 @@ from drivebench.world.ego import Control, VehicleParams
 
 @dataclass(frozen=True)
 class ControllerParams:
-    lookahead_base: float = 3.0    # [m]
+    lookahead_base: float = 2.0    # [m] short at low speed: tight urban turns are not cut
     lookahead_gain: float = 0.35   # [s] lookahead grows with speed
     lookahead_max: float = 12.0    # [m]
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from drivebench.render.town_map import LIGHT_BGR, MapView, draw_town
+from drivebench.render.town_map import LIGHT_BGR, draw_town
 from drivebench.world.geometry import box_corners
 
 SIZE = 320        # [px] square frame

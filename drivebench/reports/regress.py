@@ -3,7 +3,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import pandas as pd
 
 from drivebench.reports.tables import load_run
 from drivebench.scoring.statistics import route_frame

@@ -96,7 +96,7 @@ def global_record(records: list[RouteRecord], total_jobs: int) -> dict:
     n = max(total_jobs, 1)
     ds = sum(r.score_composed for r in records) / n
     rc = sum(r.score_route for r in records) / n
-    is_ = (sum(r.score_penalty for r in records) + 0.0 * (n - len(records))) / n
+    is_ = sum(r.score_penalty for r in records) / n  # a missing route contributes 0
     km = sum(r.km_driven for r in records)
     per_km = {}
     for key in INFRACTION_KEYS:

@@ -29,7 +29,7 @@ def spread(records: list[RouteRecord], total_per_rep: int) -> dict:
     reps = sorted({r.repetition for r in records})
     for name, get in (("DS", lambda r: r.score_composed), ("RC", lambda r: r.score_route),
                       ("IS", lambda r: r.score_penalty)):
-        values = np.array([get(r) for r in records] + [0.0] * 0)
+        values = np.array([get(r) for r in records])
         per_rep = [sum(get(r) for r in records if r.repetition == k) / max(total_per_rep, 1) for k in reps]
         out[name] = {"mean": float(np.mean(per_rep)) if per_rep else 0.0,
                      "std_routes": float(values.std()) if len(values) else 0.0,

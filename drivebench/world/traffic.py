@@ -16,7 +16,7 @@ from highway_env.vehicle.behavior import IDMVehicle
 from highway_env.vehicle.controller import ControlledVehicle
 
 from drivebench.world.road_kit import Town
-from drivebench.world.signals import GREEN, RED, YELLOW
+from drivebench.world.signals import RED, YELLOW
 
 
 @dataclass(frozen=True)

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from drivebench.world.ego import Control, EgoState, VehicleParams, step_ego
-from drivebench.world.geometry import box_corners, boxes_overlap, to_local, wrap_angle
+from drivebench.world.geometry import box_corners, boxes_overlap, to_local
 from drivebench.world.road_kit import Town
 from drivebench.world.signals import GREEN, RED, SignalTiming, light_state
 from drivebench.world.traffic import Occupancy, Traffic, TrafficConfig, TrafficContext
