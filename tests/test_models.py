@@ -34,6 +34,7 @@ def test_output_shapes_tiny(name):
 
 @pytest.mark.parametrize("name", MODELS)
 def test_gradients_reach_every_parameter(name):
+    torch.manual_seed(0)
     model = build_model(name, "tiny").train()
     out = model(*inputs(model.cfg))
     loss = sum(v.float().mean() for k, v in out.items() if k != "features")
@@ -42,8 +43,9 @@ def test_gradients_reach_every_parameter(name):
     params = [(n, p) for n, p in model.named_parameters() if p.requires_grad]
     missing = [n for n, p in params if p.grad is None]
     assert not missing, missing[:5]
-    zero = [n for n, p in params if not p.grad.abs().sum()]  # e.g. a dead ReLU in a tiny SE unit
-    assert len(zero) <= 0.01 * len(params), zero[:5]
+    # a zero gradient is allowed only behind a dead ReLU in a tiny squeeze-excitation bottleneck
+    zero = [n for n, p in params if not p.grad.abs().sum() and ".se." not in n]
+    assert not zero, zero[:5]
 
 
 @pytest.mark.parametrize("name", MODELS)
