@@ -1,0 +1,1 @@
+"""Sensors: they read the world and write arrays (LiDAR points, BEV histogram, ...)."""
