@@ -8,6 +8,7 @@ grouped minimum, so no Python runs per ray.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -25,25 +26,30 @@ class LidarSpec:
     mount_z: float = 2.5              # [m] above the ground
 
 
-def cast(spec: LidarSpec, boxes: SceneBoxes, ego_xy: np.ndarray, ego_heading: float) -> np.ndarray:
-    """Points (N, 3) in the ego frame (x forward, y left, z up from the ground)."""
-    c, s = np.cos(ego_heading), np.sin(ego_heading)
-    sensor = ego_xy + spec.mount_x * np.array([c, s])
-    az = -np.pi + (np.arange(spec.columns) + 0.5) * (2 * np.pi / spec.columns)   # sensor frame
+@lru_cache(maxsize=8)
+def ray_table(spec: LidarSpec) -> dict[str, np.ndarray]:
+    """Per-spec constants: azimuths (sensor frame), beam slopes, ground-hit and range distances."""
+    az = -np.pi + (np.arange(spec.columns) + 0.5) * (2 * np.pi / spec.columns)
     elev = np.radians(np.linspace(spec.upper_fov, spec.lower_fov, spec.channels))
-    slope = np.tan(elev)                                                           # dz per horizontal m
-    t_max = spec.range * np.cos(elev)                                              # horizontal reach
+    slope = np.tan(elev)                                                  # dz per horizontal metre
     with np.errstate(divide="ignore"):
         ground = np.where(slope < 0, spec.mount_z / -slope, np.inf)
-    best = np.broadcast_to(np.minimum(ground, np.inf), (spec.columns, spec.channels)).copy()
+    t_max = spec.range * np.cos(elev)                                     # horizontal reach
+    return {"az": az, "cos": np.cos(az), "sin": np.sin(az), "slope": slope,
+            "ground": np.where(ground <= t_max, ground, np.inf), "t_max": t_max}
+
+
+def cast(spec: LidarSpec, boxes: SceneBoxes, ego_xy: np.ndarray, ego_heading: float) -> np.ndarray:
+    """Points (N, 3) in the ego frame (x forward, y left, z up from the ground)."""
+    rays = ray_table(spec)
+    sensor = ego_xy + spec.mount_x * np.array([np.cos(ego_heading), np.sin(ego_heading)])
+    best = np.broadcast_to(rays["ground"], (spec.columns, spec.channels))
     if len(boxes):
-        best = np.minimum(best, _box_hits(spec, boxes, sensor, ego_heading, az, slope))
-    hit = best <= t_max[None]
-    col, ch = np.nonzero(hit)
+        best = np.minimum(best, _box_hits(spec, boxes, sensor, ego_heading, rays["az"], rays["slope"]))
+    col, ch = np.nonzero(best <= rays["t_max"][None])
     t = best[col, ch]
-    local = np.stack([t * np.cos(az[col]) + spec.mount_x, t * np.sin(az[col]), spec.mount_z + t * slope[ch]], 1)
-    local[:, 2] = np.maximum(local[:, 2], 0.0)  # ground hits sit exactly on the ground
-    return local
+    z = np.maximum(spec.mount_z + t * rays["slope"][ch], 0.0)  # ground hits sit exactly on the ground
+    return np.stack([t * rays["cos"][col] + spec.mount_x, t * rays["sin"][col], z], 1)
 
 
 def _box_hits(spec: LidarSpec, b: SceneBoxes, sensor: np.ndarray, heading: float, az: np.ndarray,
@@ -80,20 +86,33 @@ def _box_hits(spec: LidarSpec, b: SceneBoxes, sensor: np.ndarray, heading: float
     t_out = np.minimum(np.maximum(tx1, tx2), np.maximum(ty1, ty2))
     ok = t_in <= t_out
     col, k, t_in, t_out = col[ok], k[ok], t_in[ok], t_out[ok]
-    # vertical band of each beam inside [bottom, top]
-    z0 = b.bottom[k][:, None] - spec.mount_z
-    z1 = (b.bottom[k] + b.height[k])[:, None] - spec.mount_z
-    sl = slope[None, :]
+    # channels that can hit each (column, box) pair: the beam must be inside [bottom, top] somewhere
+    # in [t_in, t_out]. Slopes fall with the channel index, so the candidates form one index range.
+    z0 = b.bottom[k] - spec.mount_z
+    z1 = b.bottom[k] + b.height[k] - spec.mount_z
+    t_far = np.maximum(t_out, 1e-6)
+    t_near = np.maximum(t_in, 1e-6)
+    s_hi = np.maximum(z1 / t_near, z1 / t_far)   # steepest upward slope still under the top
+    s_lo = np.minimum(z0 / t_near, z0 / t_far)   # steepest downward slope not yet below the bottom
+    desc = -slope                                  # ascending, for searchsorted
+    k_first = np.searchsorted(desc, -s_hi, side="left")
+    k_last = np.searchsorted(desc, -s_lo, side="right")
+    n = np.maximum(k_last - k_first, 0)
+    rep = np.repeat(np.arange(len(col)), n)
+    ch = np.repeat(k_first, n) + (np.arange(len(rep)) - np.repeat(np.cumsum(n) - n, n))
+    sl = slope[ch]
+    za, zb = z0[rep], z1[rep]
     with np.errstate(divide="ignore", invalid="ignore"):
-        a, c2 = z0 / sl, z1 / sl
-        lo_t = np.where(sl > 0, a, np.where(sl < 0, c2, np.where(z0 <= 0, -np.inf, np.inf)))
-        hi_t = np.where(sl > 0, c2, np.where(sl < 0, a, np.where(z1 >= 0, np.inf, -np.inf)))
-    t_hit = np.maximum(t_in[:, None], lo_t)
-    t_hit = np.where(t_hit <= np.minimum(t_out[:, None], hi_t), t_hit, np.inf)        # (P, K)
-    out = np.full((spec.columns, len(slope)), np.inf)
-    if len(col):
-        order = np.argsort(col, kind="stable")
-        col, t_hit = col[order], t_hit[order]
-        starts = np.flatnonzero(np.r_[True, col[1:] != col[:-1]])
-        out[col[starts]] = np.minimum.reduceat(t_hit, starts, axis=0)
+        lo_t = np.where(sl > 0, za / sl, np.where(sl < 0, zb / sl, np.where(za <= 0, -np.inf, np.inf)))
+        hi_t = np.where(sl > 0, zb / sl, np.where(sl < 0, za / sl, np.where(zb >= 0, np.inf, -np.inf)))
+    t_hit = np.maximum(t_in[rep], lo_t)
+    good = t_hit <= np.minimum(t_out[rep], hi_t)
+    flat = col[rep[good]] * len(slope) + ch[good]
+    out = np.full(spec.columns * len(slope), np.inf)
+    if len(flat):
+        order = np.argsort(flat, kind="stable")
+        flat, vals = flat[order], t_hit[good][order]
+        starts = np.flatnonzero(np.r_[True, flat[1:] != flat[:-1]])
+        out[flat[starts]] = np.minimum.reduceat(vals, starts)
+    out = out.reshape(spec.columns, len(slope))
     return out
