@@ -2,9 +2,9 @@
 
     python benchmarks/sensors.py [--frames 30]
 
-Prints ms per frame for scene gathering, LiDAR ray casting (64 channels x 1024 columns, 85 m)
-and the 256x256 BEV histogram. Targets (issue 3): LiDAR + BEV <= 4 ms per core; camera <= 4 ms;
-the camera is not built yet, so no camera figure is printed.
+Prints ms per frame for scene gathering, the camera (RGB + depth + semantics, 160 x 704, with the
+route's weather), LiDAR ray casting (64 channels x 1024 columns, 85 m) and the 256 x 256 BEV
+histogram. Targets (issue 3): camera <= 4 ms, LiDAR + BEV <= 4 ms per core.
 """
 from __future__ import annotations
 
@@ -15,6 +15,7 @@ import numpy as np
 
 import drivebench
 from drivebench.sensors.bev import BevSpec, histogram
+from drivebench.sensors.camera import CameraSpec, render
 from drivebench.sensors.lidar import LidarSpec, cast
 from drivebench.sensors.scene import scene_boxes
 
@@ -27,22 +28,27 @@ def main() -> None:
     env.reset()
     for _ in range(50):  # let traffic and walkers fill in
         env.step(np.array([0.0, 0.0, 1.0]))
-    world, spec, bev_spec = env.world, LidarSpec(), BevSpec()
-    t_scene = t_lidar = t_bev = 0.0
+    world, spec, bev_spec, cam = env.world, LidarSpec(), BevSpec(), CameraSpec()
+    render(cam, scene_boxes(world), world.town.name, world.ego.position, world.ego.heading)  # label raster
+    t_scene = t_lidar = t_bev = t_cam = 0.0
     for _ in range(args.frames):
         t0 = time.perf_counter()
         boxes = scene_boxes(world)
+        tc = time.perf_counter()
+        render(cam, boxes, world.town.name, world.ego.position, world.ego.heading, env.route.weather)
+        t_cam += time.perf_counter() - tc
         t1 = time.perf_counter()
         points = cast(spec, boxes, world.ego.position, world.ego.heading)
         t2 = time.perf_counter()
         histogram(bev_spec, points, env.target_point())
         t3 = time.perf_counter()
-        t_scene, t_lidar, t_bev = t_scene + t1 - t0, t_lidar + t2 - t1, t_bev + t3 - t2
+        t_scene, t_lidar, t_bev = t_scene + (tc - t0), t_lidar + t2 - t1, t_bev + t3 - t2
         env.step(np.array([0.0, 0.3, 0.0]))
     n = args.frames / 1000
     print(f"Town03 route 12, {len(boxes)} boxes (vehicles, walkers, layout), {len(points)} points per sweep")
-    print(f"scene {t_scene / n:.2f} ms, lidar {t_lidar / n:.2f} ms, bev {t_bev / n:.2f} ms, "
-          f"lidar + bev (with scene) {(t_scene + t_lidar + t_bev) / n:.2f} ms per frame (target <= 4)")
+    print(f"scene {t_scene / n:.2f} ms, camera {t_cam / n:.2f} ms (target <= 4), lidar {t_lidar / n:.2f} ms, "
+          f"bev {t_bev / n:.2f} ms, lidar + bev (with scene) {(t_scene + t_lidar + t_bev) / n:.2f} ms "
+          "per frame (target <= 4)")
 
 
 if __name__ == "__main__":

@@ -1,0 +1,84 @@
+"""The camera: projection geometry, depth on a box face, semantics, weather invariance, determinism."""
+import numpy as np
+
+from drivebench.routing.weather import Weather
+from drivebench.sensors.camera import SKY_DEPTH, CameraSpec, pixel_rays, render
+from drivebench.sensors.scene import PEDESTRIAN, RED_LIGHT, ROAD, VEHICLE, SceneBoxes, scene_boxes
+from tests.conftest import empty_world, place_ego
+
+SPEC = CameraSpec()
+
+
+def boxes(rows):
+    a = np.array(rows, float).reshape(-1, 8)
+    return SceneBoxes(a[:, 0:2], a[:, 2], a[:, 3], a[:, 4], a[:, 5], a[:, 6], a[:, 7].astype(int),
+                      np.full((len(a), 3), 200, np.uint8))
+
+
+def test_a_known_point_lands_on_the_expected_pixel():
+    rays = pixel_rays(SPEC)
+    f = float(rays["f"])
+    # a point 20 m straight ahead of the front camera at its own height sits on the centre column/row
+    assert abs(np.degrees(rays["az"][SPEC.crop // 2])) < 0.2
+    # 10 m ahead, 2 m to the left, on the ground: column (cx - f * y / x), row (cy + f * z / x)
+    x, y, z = 10.0, 2.0, -SPEC.mount_z
+    u = SPEC.width / 2 - f * y / x
+    v = SPEC.height / 2 - f * z / x
+    col = int(u) + (SPEC.crop - SPEC.width) // 2  # the front camera sits in the middle of the crop
+    assert abs(rays["az"][col] - np.arctan2(y, x)) < 2 * np.radians(SPEC.fov) / SPEC.width
+    assert abs(rays["rise"][int(v)] - z / x) < 1.5 / f
+
+
+def test_depth_on_a_box_face_equals_its_distance():
+    world = empty_world("Town01")
+    lane = next(l for l in world.town.lanes if l.kind == "road" and l.length > 70)
+    place_ego(world, lane.uid, 10.0)
+    e = world.ego
+    ahead = e.position + 15.0 * np.array([np.cos(e.heading), np.sin(e.heading)])
+    scene = boxes([[ahead[0], ahead[1], e.heading, 4.0, 2.0, 0.0, 1.5, VEHICLE]])
+    frame = render(SPEC, scene, "Town01", e.position, e.heading)
+    # at 11.7 m the 1.5 m tall box spans rows 80 + f * 0.8 / 11.7 .. 80 + f * 2.3 / 11.7 (99..134)
+    centre = frame.depth[115, SPEC.crop // 2]
+    assert abs(centre - (15.0 - 2.0 - SPEC.mount_x)) < 0.05          # the box's rear face, planar depth
+    assert frame.semantics[115, SPEC.crop // 2] == VEHICLE
+    assert frame.semantics[85, SPEC.crop // 2] != VEHICLE             # above its roof
+    assert frame.depth[2, SPEC.crop // 2] == SKY_DEPTH                # sky above
+    below = frame.semantics[-5, SPEC.crop // 2]
+    assert below == ROAD                                              # the road just ahead, below the horizon
+
+
+def test_red_light_class_only_when_red_or_yellow_and_weather_leaves_labels():
+    world = empty_world("Town01")
+    light = world.town.lights[0]
+    lane = world.town.lanes[light.lanes[0]]
+    place_ego(world, lane.uid, max(lane.length - 30.0, 1.0))
+    sem = {}
+    for state in ("red", "green"):
+        world.light_states = lambda s=state: {l.id: s for l in world.town.lights}
+        b = scene_boxes(world)
+        sem[state] = render(SPEC, b, "Town01", world.ego.position, world.ego.heading)
+    assert (sem["red"].semantics == RED_LIGHT).any() and not (sem["green"].semantics == RED_LIGHT).any()
+    b = scene_boxes(world)
+    clear = render(SPEC, b, "Town01", world.ego.position, world.ego.heading, Weather("Cloudy", "Noon"), seed=1)
+    rain = render(SPEC, b, "Town01", world.ego.position, world.ego.heading, Weather("HardRain", "Night"), seed=1)
+    again = render(SPEC, b, "Town01", world.ego.position, world.ego.heading, Weather("HardRain", "Night"), seed=1)
+    assert np.array_equal(clear.depth, rain.depth) and np.array_equal(clear.semantics, rain.semantics)
+    assert rain.rgb.mean() < clear.rgb.mean() - 20                    # night and rain are darker
+    assert np.array_equal(rain.rgb, again.rgb)                       # deterministic per seed
+    assert clear.rgb.shape == (160, 704, 3) and clear.rgb.dtype == np.uint8
+
+
+def test_walkers_occlude_the_road_behind_them():
+    world = empty_world("Town01")
+    lane = next(l for l in world.town.lanes if l.kind == "road" and l.length > 70)
+    place_ego(world, lane.uid, 10.0)
+    e = world.ego
+    p = e.position + 10.0 * np.array([np.cos(e.heading), np.sin(e.heading)])
+    scene = boxes([[p[0], p[1], 0.0, 0.6, 0.6, 0.0, 1.8, PEDESTRIAN]])
+    frame = render(SPEC, scene, "Town01", e.position, e.heading)
+    col = frame.semantics[:, SPEC.crop // 2]
+    rows = np.flatnonzero(col == PEDESTRIAN)
+    assert len(rows) > 5
+    d = frame.depth[rows, SPEC.crop // 2]
+    assert np.isclose(np.median(d), 10.0 - 0.3 - SPEC.mount_x, atol=0.05)   # its near face
+    assert d.min() >= 10.0 - 0.3 - SPEC.mount_x - 0.05                    # (the top row sees its head)
