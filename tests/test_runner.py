@@ -74,6 +74,17 @@ def test_hung_agent_is_caught_by_the_watchdog(short_suite, tmp_path):
               workers=2)
     assert [r["status"] for r in res["_checkpoint"]["records"]] == ["Failed - Agent crashed"] * 2
     assert time.monotonic() - start < 60
+    saved = sorted(p.name for p in (tmp_path / "h" / "records").glob("*.json"))
+    assert saved == ["route_0_rep0.json", "route_1_rep0.json"]  # parent-made records persist too
+
+
+def test_video_has_camera_and_bev_panels(short_suite, tmp_path):
+    import cv2
+    run(short_suite, tmp_path / "v", routes="0", video=True)
+    cap = cv2.VideoCapture(str(tmp_path / "v" / "videos" / "route_0_rep0.mp4"))
+    ok, frame = cap.read()
+    assert ok and frame.shape == (480, 704, 3) and int(cap.get(cv2.CAP_PROP_FRAME_COUNT)) > 10
+    assert frame[:160].std() > 5 and frame[160:].std() > 5  # both panels drawn
 
 
 def test_shards_merge_to_the_single_run(short_suite, tmp_path):

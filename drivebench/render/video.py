@@ -1,5 +1,6 @@
-"""Per-route MP4 (`evaluate --video`): a top-down BEV around the ego with the route, the target
-point, the agent's predicted waypoints (when it exposes `predicted`), actors and infraction markers."""
+"""Per-route MP4 (`evaluate --video`): the camera panorama (front camera in the middle) above a
+top-down BEV around the ego with the route, the target point, the agent's predicted waypoints
+(when it exposes `predicted`), actors and infraction markers."""
 from __future__ import annotations
 
 import os
@@ -9,15 +10,19 @@ import cv2
 import numpy as np
 
 from drivebench.render.town_map import LIGHT_BGR, draw_town
+from drivebench.sensors.camera import CameraSpec, render
+from drivebench.sensors.scene import scene_boxes
 from drivebench.world.geometry import box_corners
 
-SIZE = 320        # [px] square frame
-SCALE = 4.0       # [px/m]: the frame covers 80 m
+SIZE = 320        # [px] square BEV panel
+SCALE = 4.0       # [px/m]: the BEV panel covers 80 m
+CAMERA = CameraSpec()
+WIDTH, HEIGHT = CAMERA.crop, CAMERA.height + SIZE  # frame: camera above, BEV below
 
 
 class RouteVideo:
-    def __init__(self, town, route, fps: int = 10) -> None:
-        self.town, self.route, self.fps = town, route, fps
+    def __init__(self, town, route, fps: int = 10, weather=None) -> None:
+        self.town, self.route, self.fps, self.weather = town, route, fps, weather
         self.base, self.view = draw_town(town, scale=SCALE, max_side=10 ** 6)
         self.frames: list[np.ndarray] = []
 
@@ -49,15 +54,23 @@ class RouteVideo:
         c = v.pts(e.position)
         half = SIZE // 2
         pad = cv2.copyMakeBorder(img, half, half, half, half, cv2.BORDER_CONSTANT, value=(0, 0, 0))
-        frame = pad[c[1]:c[1] + SIZE, c[0]:c[0] + SIZE].copy()
-        cv2.putText(frame, f"t {world.time:6.1f}s v {e.speed * 3.6:5.1f} km/h", (6, 16), cv2.FONT_HERSHEY_SIMPLEX,
-                    0.45, (255, 255, 255), 1, cv2.LINE_AA)
+        bev = pad[c[1]:c[1] + SIZE, c[0]:c[0] + SIZE]
+        camera = render(CAMERA, scene_boxes(world), self.town.name, e.position, e.heading, self.weather,
+                        seed=len(self.frames)).rgb[:, :, ::-1]
+        frame = np.zeros((HEIGHT, WIDTH, 3), np.uint8)
+        frame[:CAMERA.height] = camera
+        x0 = (WIDTH - SIZE) // 2
+        frame[CAMERA.height:, x0:x0 + SIZE] = bev
+        cv2.putText(frame, f"t {world.time:6.1f}s  v {e.speed * 3.6:5.1f} km/h", (8, CAMERA.height + 20),
+                    cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255), 1, cv2.LINE_AA)
+        cv2.putText(frame, f"infractions {len(infractions)}", (8, CAMERA.height + 42), cv2.FONT_HERSHEY_SIMPLEX,
+                    0.5, (0, 0, 255) if infractions else (255, 255, 255), 1, cv2.LINE_AA)
         self.frames.append(frame)
 
     def save(self, path: str | Path) -> None:
         path = Path(path)
         tmp = path.with_name(f".{path.stem}.tmp.mp4")
-        writer = cv2.VideoWriter(str(tmp), cv2.VideoWriter_fourcc(*"mp4v"), self.fps, (SIZE, SIZE))
+        writer = cv2.VideoWriter(str(tmp), cv2.VideoWriter_fourcc(*"mp4v"), self.fps, (WIDTH, HEIGHT))
         if not writer.isOpened():
             raise OSError(f"cannot open a video writer for {path}")
         for f in self.frames:

@@ -125,11 +125,16 @@ def evaluate(cfg: RunConfig, progress: bool = True) -> dict:
     ctx = mp.get_context("spawn")
     bar = tqdm(total=len(jobs), initial=len(done), disable=not progress, unit="route", dynamic_ncols=True)
     attempts: dict[int, int] = {}
+    jobs_by_index = {j.index: j for j in jobs}
     active: dict[int, tuple] = {}  # job index -> (process, conn, job, last beat wall, sim time, rc)
 
     def finish(record: RouteRecord) -> None:
         nonlocal results
         done[record.index] = record
+        path = record_path(out, jobs_by_index[record.index])
+        if not path.exists():  # a record the parent made (worker died or hung): keep it like the rest
+            path.parent.mkdir(parents=True, exist_ok=True)
+            write_json_atomic(path, record.to_json())
         results = write_results(out, list(done.values()), len(jobs), run)
         bar.update(1)
 

@@ -56,7 +56,7 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
     recorder = None
     if cfg.video:
         from drivebench.render.video import RouteVideo
-        recorder = RouteVideo(env.town, env.dense)
+        recorder = RouteVideo(env.town, env.dense, weather=route.weather)
     status_override, message, clipped = None, "", 0
     obs, _ = env.reset(seed=job.seed)
     tick = Tick(0.0, env.world.ego.position, env.world.ego.heading, 0.0, None)
