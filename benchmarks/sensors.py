@@ -14,6 +14,7 @@ import time
 import numpy as np
 
 import drivebench
+from drivebench.env import SENSORS
 from drivebench.sensors.bev import BevSpec, histogram
 from drivebench.sensors.camera import CameraSpec, render
 from drivebench.sensors.lidar import LidarSpec, cast
@@ -46,6 +47,15 @@ def main() -> None:
         env.step(np.array([0.0, 0.3, 0.0]))
     n = args.frames / 1000
     print(f"Town03 route 12, {len(boxes)} boxes (vehicles, walkers, layout), {len(points)} points per sweep")
+    full = drivebench.make_env("longest6-like", 12, seed=0, sensors=SENSORS)
+    full.reset()
+    for _ in range(50):
+        full.step(np.array([0.0, 0.0, 1.0]))
+    t0 = time.perf_counter()
+    for _ in range(args.frames):
+        full.step(np.array([0.0, 0.3, 0.0]))
+    full_sps = args.frames / (time.perf_counter() - t0)
+    print(f"full env with all sensors {SENSORS}: {full_sps:.1f} agent steps/s (target >= 60)")
     print(f"scene {t_scene / n:.2f} ms, camera {t_cam / n:.2f} ms (target <= 4), lidar {t_lidar / n:.2f} ms, "
           f"bev {t_bev / n:.2f} ms, lidar + bev (with scene) {(t_scene + t_lidar + t_bev) / n:.2f} ms "
           "per frame (target <= 4)")

@@ -20,6 +20,11 @@ from drivebench.routing.suites import load_suite, select_routes
 from drivebench.world.ego import Control
 from drivebench.world.geometry import to_local
 from drivebench.world.towns import load_town
+from drivebench.sensors.bev import BevSpec, histogram
+from drivebench.sensors.camera import SKY_DEPTH, CameraSpec, render
+from drivebench.sensors.labels import OBJECT_COLUMNS, bev_semantics, object_list
+from drivebench.sensors.lidar import LidarSpec, cast
+from drivebench.sensors.scene import scene_boxes
 from drivebench.world.world import LIGHT_CODES, World, WorldConfig
 
 MAX_VEHICLES = 64      # rows of the privileged vehicle table
@@ -31,10 +36,20 @@ VEHICLE_COLUMNS = ("id", "x", "y", "heading", "speed", "length", "width", "heigh
 WALKER_COLUMNS = ("id", "x", "y", "heading", "speed", "crossing")
 
 
+SENSORS = ("rgb", "depth", "semantics", "lidar", "bev", "bev_semantics", "objects")
+MAX_LIDAR_POINTS = 70_000  # rows of the padded LiDAR point array (64 x 1024 rays at most 65,536 hits)
+
+
 @dataclass(frozen=True)
 class EnvOptions:
     privileged: bool = True          # include the privileged world view in observations
     world: WorldConfig = WorldConfig()
+    sensors: tuple[str, ...] = ()    # any of SENSORS; an agent's sensors() decides (cheap agents pay nothing)
+
+    def __post_init__(self) -> None:
+        unknown = set(self.sensors) - set(SENSORS)
+        if unknown:
+            raise ValueError(f"unknown sensor(s) {sorted(unknown)}; expected some of {SENSORS}")
 
 
 def _box(shape, low=-1e6, high=1e6) -> spaces.Box:
@@ -63,9 +78,25 @@ class DriveEnv(gym.Env):
                 "walkers": _box((MAX_WALKERS, len(WALKER_COLUMNS))),
                 "walker_count": spaces.Box(0, MAX_WALKERS, (1,), np.int32),
                 "lights": spaces.Box(0, 3, (MAX_LIGHTS,), np.int8)})
+        cam, bev = CameraSpec(), BevSpec()
+        h, w = cam.height, cam.crop
+        sensor_spaces = {
+            "rgb": spaces.Box(0, 255, (h, w, 3), np.uint8),
+            "depth": spaces.Box(0.0, SKY_DEPTH, (h, w), np.float32),
+            "semantics": spaces.Box(0, 6, (h, w), np.uint8),
+            "lidar": _box((MAX_LIDAR_POINTS, 3)),
+            "bev": spaces.Box(0.0, 1.0, (3, *bev.size), np.float32),
+            "bev_semantics": spaces.Box(0, 2, bev.size, np.uint8),
+            "objects": _box((MAX_VEHICLES + MAX_WALKERS, len(OBJECT_COLUMNS))),
+        }
+        for name in options.sensors:
+            obs[name] = sensor_spaces[name]
+            if name in ("lidar", "objects"):
+                obs[f"{name}_count"] = spaces.Box(0, sensor_spaces[name].shape[0], (1,), np.int32)
         self.observation_space = spaces.Dict(obs)
         self.world: World | None = None
         self.progress = 0  # index of the last dense route point passed
+        self.steps = 0
 
     # -- gymnasium API ---------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -75,6 +106,7 @@ class DriveEnv(gym.Env):
         p, h = self.dense.points[0], self.dense.headings[0]
         self.world.reset(float(p[0]), float(p[1]), float(h))
         self.progress = 0
+        self.steps = 0
         return self._observe(), {"route_id": self.route.id, "town": self.route.town, "seed": world_seed}
 
     def step(self, action):
@@ -86,6 +118,7 @@ class DriveEnv(gym.Env):
         clipped, out_of_range = control.clipped()
         before = self.progress
         events = self.world.step(clipped)
+        self.steps += 1
         self._advance_progress()
         done = self.progress >= 0.99 * (len(self.dense.points) - 1) and \
             np.linalg.norm(self.world.ego.position - self.dense.points[-1]) < 10.0
@@ -95,6 +128,27 @@ class DriveEnv(gym.Env):
         return self._observe(), float(self.progress - before), bool(done), bool(truncated), info
 
     # -- helpers ---------------------------------------------------------------------------
+    def _sensors(self) -> dict:
+        """Only the sensors asked for are computed; the scene is gathered once for all of them."""
+        want, world, out = set(self.options.sensors), self.world, {}
+        ego = world.ego
+        scene = scene_boxes(world) if want & {"rgb", "depth", "semantics", "lidar", "bev"} else None
+        if want & {"rgb", "depth", "semantics"}:
+            frame = render(CameraSpec(), scene, self.town.name, ego.position, ego.heading, self.route.weather,
+                           seed=self.base_seed * 100_003 + self.steps)
+            out.update({k: getattr(frame, k) for k in ("rgb", "depth", "semantics") if k in want})
+        if want & {"lidar", "bev"}:
+            points = cast(LidarSpec(), scene, ego.position, ego.heading)
+            if "lidar" in want:
+                out["lidar"], out["lidar_count"] = _padded(points, MAX_LIDAR_POINTS)
+            if "bev" in want:
+                out["bev"] = histogram(BevSpec(), points, self.target_point())
+        if "bev_semantics" in want:
+            out["bev_semantics"] = bev_semantics(world)
+        if "objects" in want:
+            out["objects"], out["objects_count"] = _padded(object_list(world), MAX_VEHICLES + MAX_WALKERS)
+        return out
+
     def _advance_progress(self) -> None:
         self.progress = advance_progress(self.dense.points, self.dense.headings, self.progress,
                                          self.world.ego.position, ticks=self.options.world.substeps)
@@ -114,6 +168,8 @@ class DriveEnv(gym.Env):
         obs = {"speed": np.array([ego.speed], np.float32), "position": ego.position.astype(np.float32),
                "heading": np.array([ego.heading], np.float32),
                "target_point": self.target_point().astype(np.float32)}
+        if self.options.sensors:
+            obs.update(self._sensors())
         if self.options.privileged:
             near = self.world.actors_near(VIEW_RADIUS)
             veh = np.zeros((MAX_VEHICLES, len(VEHICLE_COLUMNS)), np.float32)
@@ -126,6 +182,13 @@ class DriveEnv(gym.Env):
             obs["privileged"] = {"vehicles": veh, "vehicle_count": np.array([nv], np.int32), "walkers": wal,
                                  "walker_count": np.array([nw], np.int32), "lights": lights}
         return obs
+
+
+def _padded(rows: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
+    out = np.zeros((size, rows.shape[1]), np.float32)
+    n = min(len(rows), size)
+    out[:n] = rows[:n]
+    return out, np.array([n], np.int32)
 
 
 def make_env(suite: str = "mini", route: int | str = 0, seed: int = 0, **options) -> DriveEnv:

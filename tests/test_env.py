@@ -72,3 +72,17 @@ def test_events_and_target_point():
     ev = info["events"]
     assert ev.lane.lane >= 0 and ev.lane.angle < 10 and ev.time == pytest.approx(0.1)
     assert ev.distance >= 0 and reward >= 0
+
+
+def test_sensors_plug_into_the_env_and_pass_check_env():
+    sensors = ("rgb", "depth", "semantics", "lidar", "bev", "bev_semantics", "objects")
+    env = drivebench.make_env("mini", 2, seed=0, sensors=sensors, privileged=False)
+    check_env(env, skip_render_check=True)
+    obs, _ = env.reset(seed=0)
+    assert obs["rgb"].shape == (160, 704, 3) and obs["bev"].shape == (3, 256, 256)
+    assert 0 < int(obs["lidar_count"][0]) <= obs["lidar"].shape[0]
+    assert "privileged" not in obs
+    with pytest.raises(ValueError, match="radar"):
+        drivebench.make_env("mini", 0, sensors=("radar",))
+    cheap = drivebench.make_env("mini", 2, seed=0)
+    assert "rgb" not in cheap.reset(seed=0)[0]  # nothing computed that was not asked for

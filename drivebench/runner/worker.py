@@ -13,7 +13,7 @@ from pathlib import Path
 
 from agents.base import RoutePlan
 from agents.registry import resolve
-from drivebench.env import DriveEnv, EnvOptions
+from drivebench.env import SENSORS, DriveEnv, EnvOptions
 from drivebench.runner.jobs import Job
 from drivebench.runner.trace import TraceWriter
 from drivebench.scoring.criteria import RouteCriteria, Tick
@@ -50,7 +50,12 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
     wall0 = time.perf_counter()
     route = job.route
     agent_cls = resolve(cfg.agent)
-    env = DriveEnv(route, job.seed, EnvOptions(privileged=agent_cls.privileged))
+    try:  # the agent declares what it reads: the env computes nothing else
+        agent, construction_error = agent_cls(), None
+        wanted = tuple(s.id for s in agent.sensors() if s.id in SENSORS)
+    except Exception as err:  # noqa: BLE001 - any agent failure is the agent's
+        agent, wanted, construction_error = None, (), f"agent construction failed: {err!r}"
+    env = DriveEnv(route, job.seed, EnvOptions(privileged=agent_cls.privileged, sensors=wanted))
     criteria = RouteCriteria(env.dense, route.length)
     trace = TraceWriter()
     recorder = None
@@ -62,7 +67,8 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
     tick = Tick(0.0, env.world.ego.position, env.world.ego.heading, 0.0, None)
     try:
         try:
-            agent = agent_cls()
+            if construction_error:
+                raise RuntimeError(construction_error)
             agent.setup(cfg.agent_config)
             agent.reset(RoutePlan(route.id, route.town, route.waypoints, env.dense))
         except Exception as err:  # noqa: BLE001 - any agent failure is the agent's

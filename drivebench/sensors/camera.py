@@ -82,7 +82,7 @@ def render(spec: CameraSpec, boxes: SceneBoxes, town_name: str, ego_xy: np.ndarr
     on_ground = ground < dist
     h = np.minimum(dist, ground)
     sky = ~np.isfinite(h)
-    depth = np.where(sky, SKY_DEPTH, h / scale[:, None]).T.astype(np.float32)   # planar depth (H, W)
+    depth = np.minimum(np.where(sky, SKY_DEPTH, h / scale[:, None]), SKY_DEPTH).T.astype(np.float32)  # planar
     # ground texture from the label raster
     raster = town_labels(town_name, 8.0)
     wa = az[:, None] + ego_heading
