@@ -172,15 +172,13 @@ class DriveEnv(gym.Env):
             obs.update(self._sensors())
         if self.options.privileged:
             near = self.world.actors_near(VIEW_RADIUS)
-            veh = np.zeros((MAX_VEHICLES, len(VEHICLE_COLUMNS)), np.float32)
-            wal = np.zeros((MAX_WALKERS, len(WALKER_COLUMNS)), np.float32)
-            nv, nw = min(len(near["vehicles"]), MAX_VEHICLES), min(len(near["walkers"]), MAX_WALKERS)
-            veh[:nv], wal[:nw] = near["vehicles"][:nv], near["walkers"][:nw]
+            veh, nv = _padded(near["vehicles"], MAX_VEHICLES)
+            wal, nw = _padded(near["walkers"], MAX_WALKERS)
             lights = np.zeros(MAX_LIGHTS, np.int8)
             for ident, state in self.world.light_states().items():
                 lights[ident] = LIGHT_CODES[state]
-            obs["privileged"] = {"vehicles": veh, "vehicle_count": np.array([nv], np.int32), "walkers": wal,
-                                 "walker_count": np.array([nw], np.int32), "lights": lights}
+            obs["privileged"] = {"vehicles": veh, "vehicle_count": nv, "walkers": wal, "walker_count": nw,
+                                 "lights": lights}
         return obs
 
 
