@@ -115,6 +115,13 @@ def _export(args: argparse.Namespace) -> int:
     return 0
 
 
+def _render(args: argparse.Namespace) -> int:
+    from drivebench.render.sensor_images import render_route
+    for path in render_route(args.suite, args.route, args.step, args.out, args.seed):
+        print(f"wrote {path}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="drivebench", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -185,6 +192,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--preset", default="compact")
     p.add_argument("--onnx", required=True, help="output .onnx path")
     p.set_defaults(run=_export)
+
+    p = sub.add_parser("render", help="write what the sensors see at one step of a route as PNGs")
+    p.add_argument("--suite", default="longest6-like")
+    p.add_argument("--route", default="12", help="route id")
+    p.add_argument("--step", type=int, default=50, help="agent steps driven by the expert first")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", required=True, help="output folder")
+    p.set_defaults(run=_render)
     return parser
 
 

@@ -82,3 +82,11 @@ def test_walkers_occlude_the_road_behind_them():
     d = frame.depth[rows, SPEC.crop // 2]
     assert np.isclose(np.median(d), 10.0 - 0.3 - SPEC.mount_x, atol=0.05)   # its near face
     assert d.min() >= 10.0 - 0.3 - SPEC.mount_x - 0.05                    # (the top row sees its head)
+
+
+def test_render_command_writes_every_sensor_image(tmp_path):
+    from drivebench.render.sensor_images import render_route
+    paths = render_route("mini", "2", 5, tmp_path)
+    kinds = sorted(p.name.split("_step5_")[1] for p in paths)
+    assert kinds == ["bev.png", "bev_semantics.png", "depth.png", "rgb.png", "semantics.png"]
+    assert all(p.stat().st_size > 1000 for p in paths)
