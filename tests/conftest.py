@@ -37,3 +37,11 @@ def signal_lane(town, kind: str = "signal") -> int:
 def far_lane(town, point: np.ndarray, distance: float = 150.0) -> int:
     return next(l.uid for l in town.lanes if l.kind == "road"
                 and np.linalg.norm(l.geom.position(0, 0) - point) > distance)
+
+
+def ego_on_road(town_name: str = "Town01", s: float = 10.0, min_length: float = 70.0):
+    """An empty world with the ego on the first road lane longer than `min_length`: (world, lane)."""
+    world = empty_world(town_name)
+    lane = next(l for l in world.town.lanes if l.kind == "road" and l.length > min_length)
+    place_ego(world, lane.uid, s)
+    return world, lane

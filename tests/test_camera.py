@@ -4,7 +4,7 @@ import numpy as np
 from drivebench.routing.weather import Weather
 from drivebench.sensors.camera import SKY_DEPTH, CameraSpec, pixel_rays, render
 from drivebench.sensors.scene import PEDESTRIAN, RED_LIGHT, ROAD, VEHICLE, SceneBoxes, scene_boxes
-from tests.conftest import empty_world, place_ego
+from tests.conftest import ego_on_road, empty_world, place_ego
 
 SPEC = CameraSpec()
 
@@ -30,9 +30,7 @@ def test_a_known_point_lands_on_the_expected_pixel():
 
 
 def test_depth_on_a_box_face_equals_its_distance():
-    world = empty_world("Town01")
-    lane = next(l for l in world.town.lanes if l.kind == "road" and l.length > 70)
-    place_ego(world, lane.uid, 10.0)
+    world, lane = ego_on_road()
     e = world.ego
     ahead = e.position + 15.0 * np.array([np.cos(e.heading), np.sin(e.heading)])
     scene = boxes([[ahead[0], ahead[1], e.heading, 4.0, 2.0, 0.0, 1.5, VEHICLE]])
@@ -69,9 +67,7 @@ def test_red_light_class_only_when_red_or_yellow_and_weather_leaves_labels():
 
 
 def test_walkers_occlude_the_road_behind_them():
-    world = empty_world("Town01")
-    lane = next(l for l in world.town.lanes if l.kind == "road" and l.length > 70)
-    place_ego(world, lane.uid, 10.0)
+    world, lane = ego_on_road()
     e = world.ego
     p = e.position + 10.0 * np.array([np.cos(e.heading), np.sin(e.heading)])
     scene = boxes([[p[0], p[1], 0.0, 0.6, 0.6, 0.0, 1.8, PEDESTRIAN]])

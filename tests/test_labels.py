@@ -3,13 +3,11 @@ import numpy as np
 
 from drivebench.sensors.bev import BevSpec, cell_of
 from drivebench.sensors.labels import LANE_MARKING, OTHER, ROAD, bev_semantics, object_list
-from tests.conftest import empty_world, place_ego
+from tests.conftest import ego_on_road
 
 
 def test_bev_semantics_road_under_the_ego_and_markings_beside_it():
-    world = empty_world("Town01")
-    lane = next(l for l in world.town.lanes if l.kind == "road" and l.length > 70)
-    place_ego(world, lane.uid, 10.0)
+    world, lane = ego_on_road()
     lab = bev_semantics(world)
     spec = BevSpec()
     r, c = cell_of(spec, np.array([[5.0, 0.0], [5.0, lane.width / 2], [5.0, -(lane.width / 2 + 6.0)]]))
@@ -20,9 +18,7 @@ def test_bev_semantics_road_under_the_ego_and_markings_beside_it():
 
 
 def test_object_list_in_the_ego_frame():
-    world = empty_world("Town01")
-    lane = next(l for l in world.town.lanes if l.kind == "road" and l.length > 70)
-    place_ego(world, lane.uid, 10.0)
+    world, lane = ego_on_road()
     npc = world.traffic.new_npc(lane.uid, 30.0, 4.0)
     world.traffic.npcs.append(npc)
     objs = object_list(world)
