@@ -128,7 +128,7 @@ class DriveEnv(gym.Env):
         return self._observe(), float(self.progress - before), bool(done), bool(truncated), info
 
     # -- helpers ---------------------------------------------------------------------------
-    def _sensors(self) -> dict:
+    def _sensors(self, target_point: np.ndarray) -> dict:
         """Only the sensors asked for are computed; the scene is gathered once for all of them."""
         want, world, out = set(self.options.sensors), self.world, {}
         ego = world.ego
@@ -142,7 +142,7 @@ class DriveEnv(gym.Env):
             if "lidar" in want:
                 out["lidar"], out["lidar_count"] = _padded(points, MAX_LIDAR_POINTS)
             if "bev" in want:
-                out["bev"] = histogram(BevSpec(), points, self.target_point())
+                out["bev"] = histogram(BevSpec(), points, target_point)
         if "bev_semantics" in want:
             out["bev_semantics"] = bev_semantics(world)
         if "objects" in want:
@@ -169,7 +169,7 @@ class DriveEnv(gym.Env):
                "heading": np.array([ego.heading], np.float32),
                "target_point": self.target_point().astype(np.float32)}
         if self.options.sensors:
-            obs.update(self._sensors())
+            obs.update(self._sensors(obs["target_point"]))
         if self.options.privileged:
             near = self.world.actors_near(VIEW_RADIUS)
             veh, nv = _padded(near["vehicles"], MAX_VEHICLES)

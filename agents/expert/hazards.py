@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drivebench.routing.planner import DenseRoute
+from drivebench.world.geometry import box_corners, boxes_overlap, to_local
 from drivebench.world.road_kit import Town
 
 CORRIDOR_MARGIN = 0.5     # [m] added to half-widths when deciding what is in our way
@@ -83,7 +84,6 @@ def swept_conflict(route: DenseRoute, progress: int, speed: float, ego_length: f
                    times: tuple[float, ...] = (0.5, 1.0), margin: float = 0.4) -> bool:
     """Whether our footprint, carried along the route for `times` seconds at the current speed,
     would overlap a vehicle (constant velocity) that is not behind us."""
-    from drivebench.world.geometry import box_corners, boxes_overlap, to_local
     if len(xy) == 0:
         return False
     rel = to_local(xy, ego_xy, ego_heading)

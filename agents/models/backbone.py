@@ -45,8 +45,7 @@ class RegNetBackbone(nn.Module):
             self.stem[0] = nn.Conv2d(in_channels, old.out_channels, old.kernel_size, old.stride, old.padding,
                                      bias=False)
         self.stages = nn.ModuleList(list(net.trunk_output.children()))
-        self.widths = [stage[-1].proj.out_channels if hasattr(stage[-1], "proj") and stage[-1].proj is not None
-                       else _out_width(stage) for stage in self.stages]
+        self.widths = [_out_width(stage) for stage in self.stages]
 
     def forward(self, x: torch.Tensor) -> list[torch.Tensor]:
         x = self.stem(x)
@@ -58,5 +57,6 @@ class RegNetBackbone(nn.Module):
 
 
 def _out_width(stage: nn.Module) -> int:
+    """Channels a stage outputs: those of its last convolution."""
     convs = [m for m in stage.modules() if isinstance(m, nn.Conv2d)]
     return convs[-1].out_channels

@@ -5,7 +5,6 @@ from typing import Callable
 
 from torch import nn
 
-from agents.models.backbone import RegNetBackbone
 from agents.models.config import ModelConfig, load_preset
 from agents.models.fusion import AnchorFusion, HybridFusion
 from agents.models.network import DrivingNetwork
@@ -29,36 +28,30 @@ def _stage_sizes(cfg: ModelConfig) -> tuple[list[tuple[int, int]], list[tuple[in
     return img, lid
 
 
-def _widths(cfg: ModelConfig) -> list[int]:
-    return RegNetBackbone(cfg.image_backbone).widths
-
-
 @register("transfuser")
 def transfuser(cfg: ModelConfig) -> DrivingNetwork:
     """Teacher: GPT fusion on 5x22 + 8x8 anchors after each of the four stages."""
-    f, widths = cfg.fusion, _widths(cfg)
-    fusion = {k: AnchorFusion(widths[k], f.image_anchors, f.lidar_anchors, f.layers[i], f.heads, f.expansion,
-                              f.dropout) for i, k in enumerate(f.stages)}
-    return DrivingNetwork(cfg, fusion)
+    f = cfg.fusion
+    return DrivingNetwork(cfg, lambda widths: {
+        k: AnchorFusion(widths[k], f.image_anchors, f.lidar_anchors, f.layers[i], f.heads, f.expansion, f.dropout)
+        for i, k in enumerate(f.stages)})
 
 
 @register("lightfuser")
 def lightfuser(cfg: ModelConfig) -> DrivingNetwork:
     """Student: hybrid fusion on native tokens after stages 2-4: FAVOR+ first, exact attention later."""
-    f, widths = cfg.fusion, _widths(cfg)
+    f = cfg.fusion
     img, lid = _stage_sizes(cfg)
-    fusion = {}
-    for i, k in enumerate(f.stages):
-        width = f.width[i] if f.width else widths[k]
-        fusion[k] = HybridFusion(widths[k], width, img[k], lid[k], f.layers[i], f.heads, f.expansion, f.dropout,
-                                 f.attention[i], f.favor_features, f.favor_redraw)
-    return DrivingNetwork(cfg, fusion)
+    return DrivingNetwork(cfg, lambda widths: {
+        k: HybridFusion(widths[k], f.width[i] if f.width else widths[k], img[k], lid[k], f.layers[i], f.heads,
+                        f.expansion, f.dropout, f.attention[i], f.favor_features, f.favor_redraw)
+        for i, k in enumerate(f.stages)})
 
 
 @register("latefusion")
 def latefusion(cfg: ModelConfig) -> DrivingNetwork:
     """Baseline: the same backbones and heads, no attention fusion; pooled features concatenated."""
-    return DrivingNetwork(cfg, {})
+    return DrivingNetwork(cfg, lambda widths: {})
 
 
 def build_model(name: str, preset: str = "paper") -> nn.Module:

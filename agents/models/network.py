@@ -3,6 +3,8 @@
 modules their builders pass in (see transfuser.py, lightfuser.py, late_fusion.py)."""
 from __future__ import annotations
 
+from typing import Callable
+
 import torch
 import torch.nn.functional as F
 from torch import nn
@@ -16,11 +18,13 @@ class DrivingNetwork(nn.Module):
     """forward(rgb, bev, target_point, speed) -> dict of head outputs, plus named "features"
     (image_s*, lidar_s*, fused) that distillation aligns."""
 
-    def __init__(self, cfg: ModelConfig, fusion: dict[int, nn.Module]) -> None:
+    def __init__(self, cfg: ModelConfig, make_fusion: Callable[[list[int]], dict[int, nn.Module]]) -> None:
+        """`make_fusion(stage_widths)` returns the fusion module after each fused stage (none: Late Fusion)."""
         super().__init__()
         self.cfg = cfg
         self.image_backbone = RegNetBackbone(cfg.image_backbone, 3)
         self.lidar_backbone = RegNetBackbone(cfg.lidar_backbone, cfg.bev_channels)
+        fusion = make_fusion(self.image_backbone.widths)
         self.fusion = nn.ModuleDict({str(k): m for k, m in fusion.items()})
         wi, wl = self.image_backbone.widths, self.lidar_backbone.widths
         d = cfg.feature_dim

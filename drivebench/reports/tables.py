@@ -31,10 +31,9 @@ def summary_text(results: dict, run: dict, records: list[RouteRecord]) -> str:
     lines = [f"agent {run.get('agent', '?')} ({'privileged' if run.get('privileged') else 'sensors only'}) on "
              f"{run.get('suite', '?')}: {results['entry_status']}, {results['_checkpoint']['progress'][0]}/"
              f"{results['_checkpoint']['progress'][1]} routes"]
-    per_rep = len({(r.route_id) for r in records}) or 1
-    jobs = run.get("jobs") or []
     reps = max(run.get("repetitions", 1), 1)
-    s = spread(records, len(jobs) // reps if jobs else per_rep)
+    routes_per_rep = len(run["jobs"]) // reps if run.get("jobs") else len({r.route_id for r in records})
+    s = spread(records, max(routes_per_rep, 1))
     for name in ("DS", "RC", "IS"):
         x = s[name]
         lines.append(f"{name}: {x['mean']:.3f} +- {x['std_routes']:.3f} across routes"

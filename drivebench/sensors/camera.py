@@ -99,8 +99,7 @@ def render(spec: CameraSpec, boxes: SceneBoxes, town_name: str, ego_xy: np.ndarr
     box_hit = (hit >= 0) & ~on_ground
     hit_idx = idx_map[np.where(box_hit, hit, 0)]
     sem[box_hit] = boxes.label[hit_idx[box_hit]]
-    rgb = _shade(spec, boxes, hit_idx, box_hit, valid, ground_label, sky, depth.T, wa, center, rays, ego_heading,
-                 near, dist, cam)
+    rgb = _shade(spec, boxes, hit_idx, box_hit, valid, ground_label, sky, wa, rays, ego_heading, dist)
     rgb = _weather(rgb, depth.T, sky, valid & (ground_label != 0), weather, seed)
     return CameraFrame(np.ascontiguousarray(rgb.transpose(1, 0, 2)[:, :, ::-1]), depth, sem.T.copy())
 
@@ -108,9 +107,9 @@ def render(spec: CameraSpec, boxes: SceneBoxes, town_name: str, ego_xy: np.ndarr
 GROUND_BGR = {0: (60, 105, 75), 1: (72, 72, 72), 2: (225, 225, 225)}  # terrain, road, marking
 
 
-def _shade(spec, boxes, hit_idx, box_hit, ground_ok, ground_label, sky, depth, wa, center, rays, heading, near,
-           dist, cam) -> np.ndarray:
-    W, H = depth.shape
+def _shade(spec, boxes, hit_idx, box_hit, ground_ok, ground_label, sky, wa, rays, heading, dist) -> np.ndarray:
+    """Colours before weather: ground texture, sky gradient, boxes lit by the face they show."""
+    W, H = sky.shape
     img = np.zeros((W, H, 3), np.float32)
     for label, color in GROUND_BGR.items():
         img[ground_ok & (ground_label == label)] = color

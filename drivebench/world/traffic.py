@@ -146,6 +146,8 @@ class Traffic:
         self.lane_length = town.table.length
         self.limits = np.array([lane.speed_limit for lane in town.lanes])
         self.spawnable = np.array([lane.kind == "road" for lane in town.lanes])
+        self._version = 0                 # bumped whenever NPCs move or the population changes
+        self._pose_cache: tuple | None = None
 
     # -- population ------------------------------------------------------------------
     def new_npc(self, lane: int, s: float, speed: float) -> NPC:
@@ -174,6 +176,7 @@ class Traffic:
             xy, _ = self.poses()
             far = np.linalg.norm(xy - ego_xy, axis=1) > cfg.retire_radius
             self.npcs = [n for n, f in zip(self.npcs, far) if not f]
+            self._version += 1
         t = self.town.table
         idx = t.samples_near(ego_xy, cfg.spawn_radius)
         if len(idx) == 0:
@@ -201,15 +204,21 @@ class Traffic:
                 continue
             npc = self.new_npc(lane, s, 0.6 * self.limits[lane])
             self.npcs.append(npc)
+            self._version += 1
             taken = np.vstack([taken, p])
             missing -= 1
 
     # -- kinematics -------------------------------------------------------------------
     def poses(self) -> tuple[np.ndarray, np.ndarray]:
+        """World positions and headings of all NPCs, computed once per state (several readers a tick)."""
         if not self.npcs:
             return np.zeros((0, 2)), np.zeros(0)
-        return self.town.table.pose(np.array([n.lane for n in self.npcs]), np.array([n.s for n in self.npcs]),
-                                    np.array([n.r for n in self.npcs]))
+        key = (self._version, len(self.npcs))
+        if self._pose_cache is None or self._pose_cache[0] != key:
+            pose = self.town.table.pose(np.array([n.lane for n in self.npcs]), np.array([n.s for n in self.npcs]),
+                                        np.array([n.r for n in self.npcs]))
+            self._pose_cache = (key, pose)
+        return self._pose_cache[1]
 
     def fill_occupancy(self, occ: Occupancy) -> None:
         for n in self.npcs:
@@ -228,7 +237,7 @@ class Traffic:
         for k, uid in enumerate(path[:2]):
             dist += self.lane_length[uid]
             lane = lanes[uid]
-            if lane.kind == "road" and self.exit_blocked(path[k + 1:], npc):
+            if lane.kind == "road" and self.exit_blocked(path[k + 1:], npc, occ):
                 return dist  # don't block the box: wait until the exit has room
             if lane.gate is None:
                 if dist > self.driver.look_ahead:
@@ -256,13 +265,13 @@ class Traffic:
             return np.inf
         return np.inf
 
-    def exit_blocked(self, ahead: list[int], npc: NPC) -> bool:
+    def exit_blocked(self, ahead: list[int], npc: NPC, occ: Occupancy) -> bool:
         """The road lane after the next junction has a slow actor too close to its start."""
         lanes = self.town.lanes
         for uid in ahead[:3]:
             if lanes[uid].kind == "road":
                 return any(so - hl < npc.length + 2.0 and v < 2.0 and aid != npc.id
-                           for (so, hl, v, aid) in self._occ.on(uid))
+                           for (so, hl, v, aid) in occ.on(uid))
         return False
 
     def must_yield(self, connector: int, occ: Occupancy, actor: int) -> bool:
@@ -300,7 +309,6 @@ class Traffic:
         """One physics tick for every NPC."""
         if not self.npcs:
             return
-        self._occ = occ
         p = self.driver
         xy, heading = self.poses()
         n = len(self.npcs)
@@ -347,6 +355,7 @@ class Traffic:
         near_ego = (np.linalg.norm(xy - ctx.ego_xy, axis=1) < EGO_CLEARANCE if ctx.ego_xy is not None
                     else np.zeros(n, dtype=bool))
         self.change_lanes(ctx.time, occ, near_ego)
+        self._version += 1  # everyone moved
 
     def change_lanes(self, t: float, occ: Occupancy, near_ego: np.ndarray) -> None:
         """MOBIL: move to a neighbour lane when it pays and the new follower can take it."""
