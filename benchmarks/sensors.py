@@ -3,8 +3,11 @@
     python benchmarks/sensors.py [--frames 30]
 
 Prints ms per frame for scene gathering, the camera (RGB + depth + semantics, 160 x 704, with the
-route's weather), LiDAR ray casting (64 channels x 1024 columns, 85 m) and the 256 x 256 BEV
-histogram. Targets (issue 3): camera <= 4 ms, LiDAR + BEV <= 4 ms per core.
+route's weather, and again under the costliest weather, HardRain at Night: rain streaks, lamps,
+headlights), LiDAR ray casting (64 channels x 1024 columns, 85 m) and the 256 x 256 BEV histogram,
+then agent steps/s of the env with every sensor on. The compiled kernels are warmed up (and cached
+on disk by numba) before timing. Targets (issue 3): camera <= 4 ms, LiDAR + BEV <= 4 ms per core,
+full env >= 60 agent steps/s.
 """
 from __future__ import annotations
 
@@ -15,6 +18,7 @@ import numpy as np
 
 import drivebench
 from drivebench.env import SENSORS
+from drivebench.routing.weather import Weather
 from drivebench.sensors.bev import BevSpec, histogram
 from drivebench.sensors.camera import CameraSpec, render
 from drivebench.sensors.lidar import LidarSpec, cast
@@ -30,14 +34,21 @@ def main() -> None:
     for _ in range(50):  # let traffic and walkers fill in
         env.step(np.array([0.0, 0.0, 1.0]))
     world, spec, bev_spec, cam = env.world, LidarSpec(), BevSpec(), CameraSpec()
-    render(cam, scene_boxes(world), world.town.name, world.ego.position, world.ego.heading)  # label raster
-    t_scene = t_lidar = t_bev = t_cam = 0.0
+    t0 = time.perf_counter()
+    render(cam, scene_boxes(world), world.town.name, world.ego.position, world.ego.heading)  # paint raster, kernels
+    cast(spec, scene_boxes(world), world.ego.position, world.ego.heading)
+    print(f"first frame (town paint raster, kernels loaded or compiled): {time.perf_counter() - t0:.2f} s")
+    storm = Weather("HardRain", "Night")
+    t_scene = t_lidar = t_bev = t_cam = t_storm = 0.0
     for _ in range(args.frames):
         t0 = time.perf_counter()
         boxes = scene_boxes(world)
         tc = time.perf_counter()
         render(cam, boxes, world.town.name, world.ego.position, world.ego.heading, env.route.weather)
         t_cam += time.perf_counter() - tc
+        ts = time.perf_counter()
+        render(cam, boxes, world.town.name, world.ego.position, world.ego.heading, storm)
+        t_storm += time.perf_counter() - ts
         t1 = time.perf_counter()
         points = cast(spec, boxes, world.ego.position, world.ego.heading)
         t2 = time.perf_counter()
@@ -56,7 +67,8 @@ def main() -> None:
         full.step(np.array([0.0, 0.3, 0.0]))
     full_sps = args.frames / (time.perf_counter() - t0)
     print(f"full env with all sensors {SENSORS}: {full_sps:.1f} agent steps/s (target >= 60)")
-    print(f"scene {t_scene / n:.2f} ms, camera {t_cam / n:.2f} ms (target <= 4), lidar {t_lidar / n:.2f} ms, "
+    print(f"scene {t_scene / n:.2f} ms, camera {t_cam / n:.2f} ms ({env.route.weather.id}; "
+          f"{t_storm / n:.2f} ms {storm.id}; target <= 4), lidar {t_lidar / n:.2f} ms, "
           f"bev {t_bev / n:.2f} ms, lidar + bev (with scene) {(t_scene + t_lidar + t_bev) / n:.2f} ms "
           "per frame (target <= 4)")
 

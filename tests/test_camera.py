@@ -3,8 +3,15 @@ import numpy as np
 
 from drivebench.routing.weather import Weather
 from drivebench.sensors.camera import SKY_DEPTH, CameraSpec, pixel_rays, render
-from drivebench.sensors.scene import PEDESTRIAN, RED_LIGHT, ROAD, VEHICLE, SceneBoxes, scene_boxes
-from tests.conftest import ego_on_road, empty_world, place_ego
+from drivebench.sensors.scene import (
+    PEDESTRIAN,
+    RED_LIGHT,
+    ROAD,
+    VEHICLE,
+    SceneBoxes,
+    scene_boxes,
+)
+from tests.conftest import ego_on_road, empty_world, place_ego, signal_lane
 
 SPEC = CameraSpec()
 
@@ -86,3 +93,43 @@ def test_render_command_writes_every_sensor_image(tmp_path):
     kinds = sorted(p.name.split("_step5_")[1] for p in paths)
     assert kinds == ["bev.png", "bev_semantics.png", "depth.png", "rgb.png", "semantics.png"]
     assert all(p.stat().st_size > 1000 for p in paths)
+
+
+def test_a_stop_sign_shows_its_red_face_to_traffic_approaching_it():
+    world = empty_world("Town01")
+    lane = world.town.lanes[signal_lane(world.town, "stop")]
+    place_ego(world, lane.uid, max(lane.length - 14.0, 1.0))
+    frame = render(SPEC, scene_boxes(world), "Town01", world.ego.position, world.ego.heading)
+    r, g, b = (frame.rgb[..., k].astype(int) for k in range(3))
+    red = (r > 120) & (r > 3 * g) & (r > 3 * b)
+    assert red.sum() > 20                                     # the plate's red field
+    white = (r > 150) & (np.abs(r - g) < 10) & (np.abs(r - b) < 10) & (frame.depth < 20)
+    rows, cols = np.nonzero(red)
+    near_plate = white[rows.min():rows.max() + 1, cols.min():cols.max() + 1]
+    assert near_plate.any()                                   # and its white rim
+
+
+def ground_light_at_pixels(frame, world, rows, cols):
+    from drivebench.sensors.ground_paint import LIGHT_SCALE, town_paint
+    rays = pixel_rays(SPEC)
+    e = world.ego
+    cam = e.position + SPEC.mount_x * np.array([np.cos(e.heading), np.sin(e.heading)])
+    t = frame.depth[rows, cols] * rays["scale"][cols]
+    a = rays["az"][cols] + e.heading
+    x, y = cam[0] + t * np.cos(a), cam[1] + t * np.sin(a)
+    paint = town_paint(world.town.name)
+    return paint.light[((paint.y1 - y) * LIGHT_SCALE).astype(int), ((x - paint.x0) * LIGHT_SCALE).astype(int)]
+
+
+def test_street_lamps_light_the_road_at_night_only():
+    world, lane = ego_on_road("Town01", s=5.0)
+    b = scene_boxes(world)
+    night = render(SPEC, b, "Town01", world.ego.position, world.ego.heading, Weather("Cloudy", "Night"))
+    noon = render(SPEC, b, "Town01", world.ego.position, world.ego.heading, Weather("Cloudy", "Noon"))
+    rows, cols = np.nonzero((night.semantics == ROAD) & (night.depth > 20) & (night.depth < 45))
+    lit = ground_light_at_pixels(night, world, rows, cols)
+    bright = lambda f, m: f.rgb[rows[m], cols[m]].astype(float).mean()
+    under, away = lit > 0.5, lit < 0.02
+    assert under.sum() > 20 and away.sum() > 20
+    assert bright(night, under) > 1.5 * bright(night, away)   # pools of light under the lamps
+    assert abs(bright(noon, under) - bright(noon, away)) < 15  # by day the road is even

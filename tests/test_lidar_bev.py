@@ -65,3 +65,13 @@ def test_bev_counts_clip_and_split():
     tr, tc = cell_of(spec, np.array([[10.0, 3.0]]))
     assert bev[2, tr[0], tc[0]] == 1.0 and 0 < bev[2].sum() < 300
     assert r[0] == 255 - 8 and c[0] == 128       # 1 m ahead of the ego, centred
+
+
+def test_buildings_return_points_above_everything_else_in_town():
+    from drivebench.sensors.scene import scene_boxes
+    from tests.conftest import ego_on_road
+    world, _ = ego_on_road("Town03", s=20.0)
+    pts = cast(LidarSpec(), scene_boxes(world), world.ego.position, world.ego.heading)
+    tall = pts[pts[:, 2] > 6.5]          # higher than any pole, sign or vehicle
+    assert len(tall) > 100
+    assert np.hypot(tall[:, 0], tall[:, 1]).min() > 5.0    # beyond the sidewalk

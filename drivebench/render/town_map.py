@@ -12,7 +12,7 @@ COLORS = {  # BGR
     "ground": (70, 95, 70), "island": (80, 130, 80), "road": (60, 60, 60), "junction": (75, 75, 75), "sidewalk": (170, 170, 165),
     "line": (230, 230, 230), "centre": (0, 200, 230), "barrier": (140, 140, 200), "pole": (30, 30, 30),
     "parked_vehicle": (160, 90, 40), "crosswalk": (245, 245, 245), "stop": (40, 40, 220),
-    "light_pole": (30, 30, 30), "sign_post": (40, 40, 220), "route": (255, 120, 0),
+    "light_pole": (30, 30, 30), "sign_post": (40, 40, 220), "route": (255, 120, 0), "building": (120, 130, 150),
 }
 LIGHT_BGR = {"green": (60, 200, 60), "yellow": (0, 210, 240), "red": (40, 40, 230)}
 
@@ -47,7 +47,7 @@ def draw_town(town: Town, scale: float | None = None, light_states: dict[int, st
         color = COLORS["road"] if lane.kind == "road" else COLORS["junction"]
         cv2.polylines(img, [pts], False, color, max(1, int(round(lane.width * scale))) + 1, cv2.LINE_AA)
     for obj, corners in zip(town.objects, town.object_boxes):
-        if obj.kind in ("sidewalk", "island", "barrier", "parked_vehicle"):
+        if obj.kind in ("sidewalk", "island", "barrier", "parked_vehicle", "building"):
             cv2.fillPoly(img, [view.pts(corners)], COLORS[obj.kind], cv2.LINE_AA)
     for cw in town.crosswalks:
         c = cw.corners

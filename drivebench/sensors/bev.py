@@ -8,6 +8,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 
 @dataclass(frozen=True)
@@ -35,21 +36,29 @@ def cell_of(spec: BevSpec, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def histogram(spec: BevSpec, points: np.ndarray, target_point: np.ndarray | None = None) -> np.ndarray:
     """(2 or 3, H, W) float32 BEV of ego-frame points (x forward, y left, z above ground)."""
     h, w = spec.size
-    row, col = cell_of(spec, points[:, :2])
-    inside = (row >= 0) & (row < h) & (col >= 0) & (col < w)
-    above = points[:, 2] > spec.split_height
-    chans = []
-    for mask in (~above, above):
-        m = inside & mask
-        counts = np.bincount(row[m] * w + col[m], minlength=h * w).reshape(h, w)
-        chans.append(np.minimum(counts, spec.max_count) / spec.max_count)
+    out = np.zeros((2 if target_point is None else 3, h, w), np.float32)
+    counts = out[:2]
+    _count(np.ascontiguousarray(points, np.float64), spec.pixels_per_meter, spec.half_width, spec.split_height,
+           counts)
+    np.minimum(counts, spec.max_count, out=counts)
+    counts /= spec.max_count
     if target_point is not None:  # a disc, drawn only inside its bounding window
-        disc = np.zeros((h, w))
         tr, tc = (int(v[0]) for v in cell_of(spec, np.asarray(target_point, float).reshape(1, 2)))
         r = int(np.ceil(spec.target_radius * spec.pixels_per_meter))
         r0, r1, c0, c1 = max(tr - r, 0), min(tr + r + 1, h), max(tc - r, 0), min(tc + r + 1, w)
         if r0 < r1 and c0 < c1:
             rr, cc = np.mgrid[r0:r1, c0:c1]
-            disc[r0:r1, c0:c1] = (rr - tr) ** 2 + (cc - tc) ** 2 <= (spec.target_radius * spec.pixels_per_meter) ** 2
-        chans.append(disc)
-    return np.stack(chans).astype(np.float32)
+            out[2, r0:r1, c0:c1] = (rr - tr) ** 2 + (cc - tc) ** 2 <= (spec.target_radius * spec.pixels_per_meter) ** 2
+    return out
+
+
+@njit(cache=True)
+def _count(points, ppm, half_width, split, counts):
+    """Points per cell and height channel (0: at most `split` above the ground, 1: above); the
+    cells are those of `cell_of`."""
+    _, h, w = counts.shape
+    for i in range(points.shape[0]):
+        row = h - 1 - int(np.floor(points[i, 0] * ppm))
+        col = int(np.floor((half_width - points[i, 1]) * ppm))
+        if 0 <= row < h and 0 <= col < w:
+            counts[1 if points[i, 2] > split else 0, row, col] += 1.0

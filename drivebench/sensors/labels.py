@@ -2,63 +2,19 @@
 1 road, 2 lane marking) and the object list in the ego frame (for CenterNet targets)."""
 from __future__ import annotations
 
-from dataclasses import dataclass
-from functools import lru_cache
-
 import cv2
 import numpy as np
 
 from drivebench.sensors.bev import BevSpec
-from drivebench.world.road_kit import Town
-from drivebench.world.towns import load_town
+from drivebench.sensors.ground_paint import PAINT_TO_BEV, TERRAIN, town_paint
 from drivebench.world.world import World
 
-OTHER, ROAD, LANE_MARKING = 0, 1, 2
-MARKING_WIDTH = 0.15  # [m]
-
-
-@dataclass(frozen=True)
-class LabelRaster:
-    """A town's label map at a fixed resolution, north up; world (x, y) -> pixel via origin."""
-    image: np.ndarray     # (H, W) uint8
-    x0: float
-    y1: float
-    scale: float          # [px/m]
-
-
-@lru_cache(maxsize=2)
-def town_labels(town_name: str, scale: float = 8.0) -> LabelRaster:
-    town: Town = load_town(town_name)
-    x0, y0, x1, y1 = town.bounds
-    img = np.zeros((int((y1 - y0) * scale) + 1, int((x1 - x0) * scale) + 1), np.uint8)
-    t = town.table
-
-    def px(xy: np.ndarray) -> np.ndarray:
-        return np.round(np.stack([(xy[:, 0] - x0) * scale, (y1 - xy[:, 1]) * scale], 1)).astype(np.int32)
-
-    for lane in town.lanes:
-        a, n = t.offset[lane.uid], t.count[lane.uid]
-        cv2.polylines(img, [px(t.xy[a:a + n])], False, ROAD, max(1, int(round(lane.width * scale))))
-    thin = max(1, int(round(MARKING_WIDTH * scale)))
-    for lane in town.lanes:
-        if lane.kind != "road":
-            continue
-        a, n = t.offset[lane.uid], t.count[lane.uid]
-        xy, h = t.xy[a:a + n], t.heading[a:a + n]
-        left = xy + (lane.width / 2) * np.stack([-np.sin(h), np.cos(h)], 1)
-        cv2.polylines(img, [px(left)], False, LANE_MARKING, thin)  # centre line or lane divider
-        if lane.right is None:
-            right = xy - (lane.width / 2) * np.stack([-np.sin(h), np.cos(h)], 1)
-            cv2.polylines(img, [px(right)], False, LANE_MARKING, thin)  # road edge line
-    for sign in list(town.lights) + list(town.stop_signs):  # stop lines
-        a, b = (np.array(p, float) for p in sign.stop_line)
-        cv2.line(img, tuple(px(a[None])[0]), tuple(px(b[None])[0]), LANE_MARKING, max(1, int(round(0.4 * scale))))
-    return LabelRaster(img, x0, y1, scale)
+OTHER, ROAD, LANE_MARKING = 0, 1, 2  # BEV classes
 
 
 def bev_semantics(world: World, spec: BevSpec = BevSpec()) -> np.ndarray:
     """(H, W) uint8 labels on the LiDAR BEV grid (row 0 = 32 m ahead, column 0 = 16 m left)."""
-    raster = town_labels(world.town.name, spec.pixels_per_meter)
+    raster = town_paint(world.town.name, spec.pixels_per_meter)
     h, w = spec.size
     e = world.ego
     c, s = np.cos(e.heading), np.sin(e.heading)
@@ -68,13 +24,13 @@ def bev_semantics(world: World, spec: BevSpec = BevSpec()) -> np.ndarray:
     rot = np.array([[c, -s, e.x], [s, c, e.y]])                                                  # world from ego
     ras = np.array([[raster.scale, 0.0, -raster.x0 * raster.scale], [0.0, -raster.scale, raster.y1 * raster.scale]])
     m = ras @ np.vstack([rot, [0, 0, 1]]) @ np.vstack([ax, [0, 0, 1]])
-    return _warp(raster.image, m[:2], (w, h))
+    return PAINT_TO_BEV[_warp(raster.image, m[:2], (w, h))]
 
 
 def _warp(image: np.ndarray, bev_to_raster: np.ndarray, size: tuple[int, int]) -> np.ndarray:
     """Sample `image` at raster = M @ (col, row, 1) for every BEV pixel (nearest neighbour)."""
     return cv2.warpAffine(image, bev_to_raster, size, flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
-                          borderMode=cv2.BORDER_CONSTANT, borderValue=OTHER)
+                          borderMode=cv2.BORDER_CONSTANT, borderValue=TERRAIN)
 
 
 OBJECT_COLUMNS = ("class", "x", "y", "length", "width", "height", "yaw", "speed", "braking")

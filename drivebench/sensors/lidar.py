@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
+from numba import njit
 
 from drivebench.sensors.prism_cast import first_hits
 from drivebench.sensors.scene import SceneBoxes
@@ -41,16 +42,32 @@ def ray_table(spec: LidarSpec) -> dict[str, np.ndarray]:
 
 
 def cast(spec: LidarSpec, boxes: SceneBoxes, ego_xy: np.ndarray, ego_heading: float) -> np.ndarray:
-    """Points (N, 3) in the ego frame (x forward, y left, z up from the ground)."""
+    """Points (N, 3) in the ego frame (x forward, y left, z up from the ground), column by column."""
     rays = ray_table(spec)
     sensor = ego_xy + spec.mount_x * np.array([np.cos(ego_heading), np.sin(ego_heading)])
-    best = np.broadcast_to(rays["ground"], (spec.columns, spec.channels))
     if len(boxes):
-        best = np.minimum(best, _box_hits(spec, boxes, sensor, ego_heading, rays["az"], rays["slope"]))
-    col, ch = np.nonzero(best <= rays["t_max"][None])
-    t = best[col, ch]
-    z = np.maximum(spec.mount_z + t * rays["slope"][ch], 0.0)  # ground hits sit exactly on the ground
-    return np.stack([t * rays["cos"][col] + spec.mount_x, t * rays["sin"][col], z], 1)
+        hits = _box_hits(spec, boxes, sensor, ego_heading, rays["az"], rays["slope"])
+    else:
+        hits = np.full((spec.columns, spec.channels), np.inf)
+    out = np.empty((spec.columns * spec.channels, 3))
+    n = _points(hits, rays["ground"], rays["t_max"], rays["cos"], rays["sin"], rays["slope"], spec.mount_x,
+                spec.mount_z, out)
+    return out[:n]
+
+
+@njit(cache=True)
+def _points(hits, ground, t_max, cos, sin, slope, mount_x, mount_z, out):
+    """The nearest of box and ground per ray, within range, as ego-frame points; returns the count."""
+    n = 0
+    for col in range(hits.shape[0]):
+        for ch in range(hits.shape[1]):
+            t = min(hits[col, ch], ground[ch])
+            if t <= t_max[ch]:
+                out[n, 0] = t * cos[col] + mount_x
+                out[n, 1] = t * sin[col]
+                out[n, 2] = max(mount_z + t * slope[ch], 0.0)  # ground hits sit exactly on the ground
+                n += 1
+    return n
 
 
 def _box_hits(spec: LidarSpec, b: SceneBoxes, sensor: np.ndarray, heading: float, az: np.ndarray,

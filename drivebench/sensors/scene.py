@@ -1,21 +1,31 @@
-"""The world as vertical boxes for sensors: vehicles, walkers and layout, each with a height."""
+"""The world as vertical boxes for sensors: vehicles, walkers and layout, each with a height, a
+semantic class, a paint colour and a material (how the camera shades it). Besides the collidable
+layout, the scene adds what only sensors see: stop-sign plates on their posts and lamp heads on
+the street lights."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
+from functools import lru_cache
 
 import numpy as np
 
+from drivebench.world.towns import load_town
 from drivebench.world.walkers import WALKER_HEIGHT, WALKER_SIZE
 from drivebench.world.world import World
 
 # semantic classes (seed paper, Table 2): 0 unlabeled, 1 vehicle, 2 road, 3 red light, 4 pedestrian,
 # 5 road line, 6 sidewalk
 UNLABELED, VEHICLE, ROAD, RED_LIGHT, PEDESTRIAN, ROAD_LINE, SIDEWALK = range(7)
+# materials: how the camera shades a box (see shading.py)
+PLAIN, CAR_BODY, PERSON, BUILDING, SIGNAL_HEAD, SIGN_PLATE, STREET_LAMP, PAVEMENT = range(8)
 LAMP_BOTTOM, LAMP_HEIGHT = 4.0, 1.0  # [m] the signal head on top of a light pole
-LAMP_BGR = {"red": (40, 40, 230), "yellow": (30, 200, 235), "green": (60, 200, 60)}
-LAYOUT_BGR = {"sidewalk": (165, 170, 170), "barrier": (170, 150, 150), "pole": (90, 90, 90),
-              "light_pole": (70, 70, 70), "sign_post": (40, 40, 200), "island": (80, 130, 80),
-              "parked_vehicle": (60, 90, 160)}
+LAMP_RGB = {"red": (230, 40, 40), "yellow": (235, 200, 30), "green": (60, 200, 60)}
+LAYOUT_RGB = {"sidewalk": (170, 170, 165), "barrier": (150, 150, 170), "pole": (90, 90, 90),
+              "light_pole": (70, 70, 70), "sign_post": (110, 110, 110), "island": (80, 130, 80),
+              "parked_vehicle": (160, 90, 60), "building": (150, 135, 120)}
+LAYOUT_MATERIAL = {"sidewalk": PAVEMENT, "parked_vehicle": CAR_BODY, "building": BUILDING}
+PLATE_BOTTOM, PLATE_SIZE, PLATE_THICKNESS = 1.6, 0.75, 0.05  # [m] a stop sign's octagon
+LAMP_HEAD = (0.8, 0.4, 0.25)  # [m] length (over the road), width, height of a street lamp's head
 
 
 @dataclass(frozen=True)
@@ -27,7 +37,8 @@ class SceneBoxes:
     bottom: np.ndarray   # (N,) [m] above ground
     height: np.ndarray   # (N,)
     label: np.ndarray    # (N,) semantic class
-    color: np.ndarray | None = None  # (N, 3) BGR uint8 for cameras
+    color: np.ndarray | None = None     # (N, 3) RGB uint8 for cameras (grey when None)
+    material: np.ndarray | None = None  # (N,) how cameras shade it (PLAIN when None)
 
     def __len__(self) -> int:
         return len(self.center)
@@ -40,48 +51,64 @@ def _palette(ids: np.ndarray) -> np.ndarray:
     return table[np.asarray(ids, dtype=int) % 64]
 
 
+def _boxes(xy, heading, length, width, bottom, height, label, color, material) -> SceneBoxes:
+    """One SceneBoxes from per-box values or scalars broadcast to every box."""
+    n = len(xy)
+    flat = lambda v, dtype=float: np.broadcast_to(np.asarray(v, dtype), (n,)).copy()
+    return SceneBoxes(np.asarray(xy, float).reshape(n, 2), flat(heading), flat(length), flat(width), flat(bottom),
+                      flat(height), flat(label, int), np.broadcast_to(np.asarray(color, np.uint8), (n, 3)).copy(),
+                      flat(material, int))
+
+
+def concat(parts: list[SceneBoxes]) -> SceneBoxes:
+    parts = [p for p in parts if len(p)]
+    if not parts:
+        return _boxes(np.zeros((0, 2)), 0, 0, 0, 0, 0, 0, (0, 0, 0), PLAIN)
+    return SceneBoxes(*(np.concatenate([getattr(p, f.name) for p in parts]) for f in fields(SceneBoxes)))
+
+
+def select(boxes: SceneBoxes, keep: np.ndarray) -> SceneBoxes:
+    return SceneBoxes(*(getattr(boxes, f.name)[keep] for f in fields(SceneBoxes)))
+
+
+@lru_cache(maxsize=8)
+def town_layout(town_name: str) -> SceneBoxes:
+    """Every static object of a town, with the stop-sign plates and street-lamp heads sensors add."""
+    objs = load_town(town_name).objects
+    kinds = [o.kind for o in objs]
+    layout = _boxes([o.center for o in objs], [o.heading for o in objs], [o.length for o in objs],
+                    [o.width for o in objs], 0.0, [o.height for o in objs],
+                    [SIDEWALK if k == "sidewalk" else (VEHICLE if k == "parked_vehicle" else UNLABELED) for k in kinds],
+                    [LAYOUT_RGB.get(k, (120, 120, 120)) for k in kinds], [LAYOUT_MATERIAL.get(k, PLAIN) for k in kinds])
+    posts = [o for o in objs if o.kind == "sign_post"]  # the plate faces traffic coming to the junction
+    plates = _boxes([np.array(o.center) + 0.15 * np.array([np.cos(o.heading), np.sin(o.heading)]) for o in posts],
+                    [o.heading for o in posts], PLATE_THICKNESS, PLATE_SIZE, PLATE_BOTTOM, PLATE_SIZE, UNLABELED,
+                    (200, 25, 30), SIGN_PLATE)
+    poles = [o for o in objs if o.kind == "pole"]
+    heads = _boxes([o.center for o in poles], [o.heading for o in poles], LAMP_HEAD[0], LAMP_HEAD[1],
+                   [o.height - LAMP_HEAD[2] for o in poles], LAMP_HEAD[2], UNLABELED, (200, 200, 190), STREET_LAMP)
+    return concat([layout, plates, heads])
+
+
 def scene_boxes(world: World, radius: float = 90.0) -> SceneBoxes:
-    """Every box within `radius` of the ego (the ego itself excluded), with label and colour."""
-    parts = []  # (xy, heading, length, width, bottom, height, label, color)
+    """Every box within `radius` of the ego (the ego itself excluded), with label, colour and material."""
+    parts = []
     npcs = world.traffic.npcs
     if npcs:
         xy, hd = world.traffic.poses()
-        parts.append((xy, hd, [n.length for n in npcs], [n.width for n in npcs], 0.0, [n.height for n in npcs],
-                      VEHICLE, _palette([n.id for n in npcs])))
+        parts.append(_boxes(xy, hd, [n.length for n in npcs], [n.width for n in npcs], 0.0, [n.height for n in npcs],
+                            VEHICLE, _palette([n.id for n in npcs]), CAR_BODY))
     w = world.walkers
     if len(w.ids):
-        parts.append((w.positions, w.headings, WALKER_SIZE, WALKER_SIZE, 0.0, WALKER_HEIGHT, PEDESTRIAN,
-                      (_palette(w.ids) * 0.6).astype(int)))
-    objs = world.town.objects
-    near = world.layout.near(world.ego.position, radius)
-    if len(near):
-        kinds = [objs[k].kind for k in near]
-        parts.append((np.array([objs[k].center for k in near]), np.array([objs[k].heading for k in near]),
-                      [objs[k].length for k in near], [objs[k].width for k in near], 0.0,
-                      [objs[k].height for k in near],
-                      np.array([SIDEWALK if kind == "sidewalk" else (VEHICLE if kind == "parked_vehicle" else UNLABELED)
-                                for kind in kinds]),
-                      np.array([LAYOUT_BGR.get(kind, (120, 120, 120)) for kind in kinds])))
+        parts.append(_boxes(w.positions, w.headings, WALKER_SIZE, WALKER_SIZE, 0.0, WALKER_HEIGHT, PEDESTRIAN,
+                            (_palette(w.ids) * 0.6).astype(int), PERSON))
+    parts.append(town_layout(world.town.name))
     states = world.light_states()
-    lights = [l for l in world.town.lights if np.linalg.norm(np.array(l.position) - world.ego.position) < radius]
+    lights = world.town.lights
     if lights:
-        parts.append((np.array([l.position for l in lights]), 0.0, 0.5, 0.5, LAMP_BOTTOM, LAMP_HEIGHT,
-                      np.array([RED_LIGHT if states[l.id] in ("red", "yellow") else UNLABELED for l in lights]),
-                      np.array([LAMP_BGR[states[l.id]] for l in lights])))
-    if not parts:
-        z = np.zeros(0)
-        return SceneBoxes(np.zeros((0, 2)), z, z, z, z, z, z.astype(int), np.zeros((0, 3), np.uint8))
-    cols: list[list] = [[] for _ in range(8)]
-    for part in parts:
-        n = len(part[0])
-        for k, v in enumerate(part):
-            if k == 0:
-                cols[k].append(np.asarray(v, dtype=float).reshape(n, 2))
-            elif k == 7:
-                cols[k].append(np.broadcast_to(np.asarray(v), (n, 3)))
-            else:
-                cols[k].append(np.broadcast_to(np.asarray(v, dtype=float), (n,)))
-    out = [np.concatenate(c) for c in cols]
-    d = np.linalg.norm(out[0] - world.ego.position, axis=1)
-    keep = d - np.hypot(out[2], out[3]) / 2 <= radius
-    return SceneBoxes(*(c[keep] for c in out[:6]), out[6][keep].astype(int), out[7][keep].astype(np.uint8))
+        parts.append(_boxes([l.position for l in lights], 0.0, 0.5, 0.5, LAMP_BOTTOM, LAMP_HEIGHT,
+                            [RED_LIGHT if states[l.id] in ("red", "yellow") else UNLABELED for l in lights],
+                            [LAMP_RGB[states[l.id]] for l in lights], SIGNAL_HEAD))
+    out = concat(parts)
+    d = np.linalg.norm(out.center - world.ego.position, axis=1)
+    return select(out, d - np.hypot(out.length, out.width) / 2 <= radius)

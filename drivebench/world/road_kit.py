@@ -13,7 +13,7 @@ import numpy as np
 from highway_env.road.lane import CircularLane, LineType, StraightLane
 from highway_env.road.road import RoadNetwork
 
-from drivebench.world.geometry import box_corners, cubic_bezier, wrap_angle
+from drivebench.world.geometry import box_corners, boxes_overlap, cubic_bezier, to_local, wrap_angle
 from drivebench.world.lanes import Lane, LaneTable, PolylineLane
 
 URBAN_LANE_WIDTH = 3.5     # [m]
@@ -25,6 +25,11 @@ MAX_LATERAL_ACC = 2.0      # [m/s^2] sets the speed limit of curved lanes
 SPEED_LIMITS = {"urban": 13.9, "highway": 25.0, "ramp": 16.7}  # [m/s]: 50, 90, 60 km/h
 CONTROLS = ("signal", "stop", "interchange", "roundabout", "curve")
 ROUNDABOUT_RADIUS = 16.0   # [m] to the centre of the ring lane
+BUILDING_SETBACK = (1.0, 4.0)   # [m] behind the sidewalk
+BUILDING_DEPTH = (8.0, 16.0)    # [m]
+BUILDING_FRONT = (10.0, 30.0)   # [m] along the street
+BUILDING_GAP = (2.0, 8.0)       # [m] between neighbours
+BUILDING_CLEARANCE = SIDEWALK_WIDTH + 0.5  # [m] from any lane's edge
 
 
 @dataclass(frozen=True)
@@ -53,13 +58,14 @@ class TownSpec:
     npc_spacing: float = 30.0   # [m] of lane per NPC vehicle near the ego (dense)
     pedestrians: int = 40       # walkers kept near the ego
     seed: int = 0               # static-object placement
+    building_height: tuple[float, float] = (6.0, 16.0)  # [m] range of the buildings along urban streets
 
 
 @dataclass(frozen=True)
 class StaticObject:
     """A collidable layout object: a box with a height, drawn by sensors."""
     id: int
-    kind: str  # sidewalk | island | barrier | pole | parked_vehicle | light_pole | sign_post
+    kind: str  # sidewalk | island | barrier | pole | parked_vehicle | light_pole | sign_post | building
     center: tuple[float, float]
     heading: float
     length: float
@@ -198,6 +204,7 @@ class _Builder:
         self.sidewalks: list[Sidewalk] = []
         self.objects: list[StaticObject] = []
         self.junctions: dict[str, Junction] = {}
+        self.frontages: list[tuple[np.ndarray, np.ndarray, float, np.ndarray]] = []  # start, along, length, outward
         self.rng = np.random.default_rng(spec.seed)
 
     # -- helpers ---------------------------------------------------------------------
@@ -307,6 +314,7 @@ class _Builder:
                 self.sidewalks.append(Sidewalk(len(self.sidewalks), tuple(start), tuple(end), None, None))
                 for t in np.arange(15.0, seg - 5.0, 35.0):  # street lamps at the kerb side
                     self.add_object("pole", start + u * t + n * side * 1.0, heading, 0.3, 0.3, 6.0)
+                self.frontages.append((start + n * side * SIDEWALK_WIDTH / 2, u, seg, n * side))
             a, b = ids
             self.sidewalks[a] = Sidewalk(a, self.sidewalks[a].start, self.sidewalks[a].end, None, None, b)
             self.sidewalks[b] = Sidewalk(b, self.sidewalks[b].start, self.sidewalks[b].end, None, None, a)
@@ -541,6 +549,42 @@ class _Builder:
             out.append(Sidewalk(sw.id, sw.start, sw.end, near(sw.start), near(sw.end), sw.opposite))
         self.sidewalks = out
 
+    def make_buildings(self, table: LaneTable) -> None:
+        """Blocks of buildings behind the sidewalks of urban streets, kept clear of every lane (corners
+        and neighbouring streets included) and of every other object. Their own random stream, so
+        the rest of the layout does not move when they change."""
+        rng = np.random.default_rng(self.spec.seed + 1000)
+        placed = [self.object_boxes()]
+        for start, along, length, out in self.frontages:
+            heading = float(np.arctan2(along[1], along[0]))
+            t = rng.uniform(0.0, BUILDING_GAP[1])
+            while True:
+                front, depth = rng.uniform(*BUILDING_FRONT), rng.uniform(*BUILDING_DEPTH)
+                if t + front > length:
+                    break
+                centre = start + along * (t + front / 2) + out * (rng.uniform(*BUILDING_SETBACK) + depth / 2)
+                height = rng.uniform(*self.spec.building_height)
+                box = box_corners(centre, heading, front, depth)[0]
+                if self.clear_of_lanes(table, centre, heading, front, depth) and \
+                        not any(boxes_overlap(box, b).any() for b in placed if len(b)):
+                    self.add_object("building", centre, heading, front, depth, height)
+                    placed.append(box[None])
+                t += front + rng.uniform(*BUILDING_GAP)
+
+    def clear_of_lanes(self, table: LaneTable, centre, heading: float, length: float, width: float) -> bool:
+        idx = table.samples_near(centre, np.hypot(length, width) / 2 + BUILDING_CLEARANCE + 6.0)
+        if len(idx) == 0:
+            return True
+        local = to_local(table.xy[idx], centre, heading)
+        gap = np.hypot(np.maximum(np.abs(local[:, 0]) - length / 2, 0), np.maximum(np.abs(local[:, 1]) - width / 2, 0))
+        return bool((gap >= table.width[table.owner[idx]] / 2 + BUILDING_CLEARANCE).all())
+
+    def object_boxes(self) -> np.ndarray:
+        if not self.objects:
+            return np.zeros((0, 4, 2))
+        return box_corners(np.array([o.center for o in self.objects]), np.array([o.heading for o in self.objects]),
+                           np.array([o.length for o in self.objects]), np.array([o.width for o in self.objects]))
+
     def build(self) -> Town:
         self.make_junctions()
         self.make_roads()
@@ -550,9 +594,9 @@ class _Builder:
         for lane in self.lanes:
             if not lane.successors:
                 raise ValueError(f"town {self.spec.name}: lane {lane.index} has no successor")
-        boxes = box_corners(np.array([o.center for o in self.objects]), np.array([o.heading for o in self.objects]),
-                            np.array([o.length for o in self.objects]), np.array([o.width for o in self.objects]))
         table = LaneTable(self.lanes)
+        self.make_buildings(table)
+        boxes = self.object_boxes()
         lo, hi = table.xy.min(0) - 30, table.xy.max(0) + 30
         return Town(self.spec.name, self.spec, self.network, self.lanes, table, self.junctions, self.gates,
                     self.lights, self.stop_signs, self.crosswalks, self.sidewalks, self.objects, boxes,

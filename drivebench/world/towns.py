@@ -56,7 +56,8 @@ def _town03() -> TownSpec:
                          remove=frozenset({((4, 1), (4, 2))}), stops=frozenset({(0, 2), (2, 3)}),
                          special={(3, 2): "roundabout"})
     return TownSpec("Town03", "Larger urban map: multi-lane avenues, a roundabout, signalised junctions.",
-                    tuple(nodes), tuple(roads), npc_spacing=28.0, pedestrians=50, seed=3)
+                    tuple(nodes), tuple(roads), npc_spacing=28.0, pedestrians=50, seed=3,
+                    building_height=(8.0, 30.0))
 
 
 def _town04() -> TownSpec:
@@ -88,7 +89,7 @@ def _town05() -> TownSpec:
     north_n = [NodeSpec(n.name, n.x, n.y, "signal" if n.y == 330 else n.control) for n in north_n]
     return TownSpec("Town05", "Grid of two-lane urban roads with a three-lane highway through it.",
                     tuple(south_n + north_n + mids + loop), tuple(south_r + north_r + roads),
-                    npc_spacing=28.0, pedestrians=40, seed=5)
+                    npc_spacing=28.0, pedestrians=40, seed=5, building_height=(8.0, 30.0))
 
 
 def _town06() -> TownSpec:
