@@ -16,28 +16,29 @@ from torch import nn
 from agents.models.builders import build_model
 from agents.profiling import example_inputs
 
-OUTPUTS = ("waypoints", "semantics", "depth", "bev_semantics", "heatmap", "box_size", "box_offset", "yaw_class",
-           "yaw_res", "velocity", "brake")
+DRIVING_OUTPUTS = ("waypoints", "heatmap", "box_size", "box_offset", "yaw_class", "yaw_res", "velocity", "brake")
+OUTPUTS = {"driving": DRIVING_OUTPUTS, "all": DRIVING_OUTPUTS + ("semantics", "depth", "bev_semantics")}
 INPUTS = ("rgb", "bev", "target_point", "speed")
 
 
 class ExportWrapper(nn.Module):
     """The network with its head outputs as a flat tuple (ONNX has no dict outputs)."""
 
-    def __init__(self, model: nn.Module) -> None:
+    def __init__(self, model: nn.Module, heads: str = "driving") -> None:
         super().__init__()
-        self.model = model
+        self.model, self.heads = model, heads
 
     def forward(self, rgb, bev, target_point, speed):
-        out = self.model(rgb, bev, target_point, speed)
-        return tuple(out[k] for k in OUTPUTS)
+        out = self.model(rgb, bev, target_point, speed, heads=self.heads)
+        return tuple(out[k] for k in OUTPUTS[self.heads])
 
 
-def export(model: nn.Module, path: str | Path) -> Path:
+def export(model: nn.Module, path: str | Path, heads: str = "driving") -> Path:
+    """The deployed pipeline (heads="driving") or every head ("all") as one ONNX graph."""
     path = Path(path)
-    wrapper = ExportWrapper(model.eval())
+    wrapper = ExportWrapper(model.eval(), heads)
     torch.onnx.export(wrapper, example_inputs(model.cfg), str(path), input_names=list(INPUTS),
-                      output_names=list(OUTPUTS), opset_version=17, dynamo=False)
+                      output_names=list(OUTPUTS[heads]), opset_version=17, dynamo=False)
     return path
 
 
@@ -54,24 +55,24 @@ def feed(sess, inputs) -> dict:
     return {k: v.numpy() for k, v in zip(INPUTS, inputs) if k in wanted}
 
 
-def parity(model: nn.Module, path: str | Path) -> dict[str, float]:
+def parity(model: nn.Module, path: str | Path, heads: str = "driving") -> dict[str, float]:
     """Max absolute difference per output between PyTorch and onnxruntime on the same inputs."""
     inputs = example_inputs(model.cfg)
     with torch.no_grad():
-        ref = ExportWrapper(model.eval())(*inputs)
+        ref = ExportWrapper(model.eval(), heads)(*inputs)
     sess = session(path)
-    got = sess.run(list(OUTPUTS), feed(sess, inputs))
-    return {k: float(np.abs(r.numpy() - g).max()) for k, r, g in zip(OUTPUTS, ref, got)}
+    got = sess.run(list(OUTPUTS[heads]), feed(sess, inputs))
+    return {k: float(np.abs(r.numpy() - g).max()) for k, r, g in zip(OUTPUTS[heads], ref, got)}
 
 
-def export_onnx(name: str, preset: str, path: str | Path, tolerance: float = 1e-3) -> str:
+def export_onnx(name: str, preset: str, path: str | Path, tolerance: float = 1e-3, heads: str = "driving") -> str:
     torch.manual_seed(0)
     model = build_model(name, preset).eval()
-    export(model, path)
-    diffs = parity(model, path)
+    export(model, path, heads)
+    diffs = parity(model, path, heads)
     worst = max(diffs.values())
     status = "PASS" if worst <= tolerance else "FAIL"
-    lines = [f"exported {name} ({preset}) to {path}", "max |PyTorch - onnxruntime| per output:"]
+    lines = [f"exported {name} ({preset}, heads {heads}) to {path}", "max |PyTorch - onnxruntime| per output:"]
     lines += [f"  {k}: {v:.2e}" for k, v in diffs.items()]
     lines.append(f"{status}: worst {worst:.2e} (tolerance {tolerance:.0e})")
     if status == "FAIL":
@@ -79,12 +80,13 @@ def export_onnx(name: str, preset: str, path: str | Path, tolerance: float = 1e-
     return "\n".join(lines)
 
 
-def profile_onnx(name: str, preset: str, runs: int = 20, warmup: int = 3) -> tuple[float, float]:
+def profile_onnx(name: str, preset: str, runs: int = 20, warmup: int = 3, heads: str = "driving"
+                 ) -> tuple[float, float]:
     """(median, IQR) [ms] of the exported model in onnxruntime on the CPU."""
     torch.manual_seed(0)
     model = build_model(name, preset).eval()
     with tempfile.TemporaryDirectory() as tmp:
-        path = export(model, Path(tmp) / f"{name}.onnx")
+        path = export(model, Path(tmp) / f"{name}.onnx", heads)
         sess = session(path)
         data = feed(sess, example_inputs(model.cfg))
         times = []

@@ -1,6 +1,10 @@
 """Component-level profile of a network (the seed paper's Table 6): latency per component
 (image backbone, LiDAR backbone, fusion, decoder, head) as median and IQR over N runs after
-warm-up (synchronised on CUDA), total and FPS; parameters and MACs per component; peak memory."""
+warm-up (synchronised on CUDA), total and FPS; parameters and MACs per component; peak memory.
+
+By default the inference pipeline is profiled (heads="driving": what the agent reads at test time,
+as the paper and TransFuser's agent do); heads="all" adds the auxiliary training-only decoders.
+Latency, MACs and memory follow the heads profiled; parameters are always the whole model's."""
 from __future__ import annotations
 
 import time
@@ -40,6 +44,7 @@ class Profile:
     preset: str
     device: str
     runs: int
+    heads: str = "driving"  # "driving": the inference pipeline; "all": with the auxiliary decoders
     latency_ms: dict[str, tuple[float, float]] = field(default_factory=dict)  # component -> (median, IQR)
     params: dict[str, int] = field(default_factory=dict)
     macs: dict[str, float] = field(default_factory=dict)
@@ -71,11 +76,11 @@ def count_params(model: nn.Module) -> dict[str, int]:
     return out
 
 
-def count_macs(model: nn.Module, inputs) -> dict[str, float]:
+def count_macs(model: nn.Module, inputs, heads: str = "all") -> dict[str, float]:
     """Multiply-accumulates per component (torch's flop counter counts 2 FLOPs per MAC)."""
     counter = FlopCounterMode(display=False)
     with torch.no_grad(), counter:
-        model(*inputs)
+        model(*inputs, heads=heads)
     flops = counter.get_flop_counts()
     root = type(model).__name__
     out = {c: 0.0 for c in COMPONENTS}
@@ -87,18 +92,18 @@ def count_macs(model: nn.Module, inputs) -> dict[str, float]:
     return out
 
 
-def peak_memory(model: nn.Module, inputs, device: str) -> float:
+def peak_memory(model: nn.Module, inputs, device: str, heads: str = "all") -> float:
     """[MB] CUDA: peak allocated during one forward; CPU: peak of live activation bytes (profiler)."""
     with torch.no_grad():
         if device.startswith("cuda"):
             torch.cuda.synchronize()
             torch.cuda.reset_peak_memory_stats()
             base = torch.cuda.memory_allocated()
-            model(*inputs)
+            model(*inputs, heads=heads)
             torch.cuda.synchronize()
             return (torch.cuda.max_memory_allocated() - base) / 2 ** 20
         with torch.profiler.profile(activities=[torch.profiler.ProfilerActivity.CPU], profile_memory=True) as prof:
-            model(*inputs)
+            model(*inputs, heads=heads)
     events = sorted((e for e in prof.events() if e.cpu_memory_usage), key=lambda e: e.time_range.start)
     live = np.cumsum([e.cpu_memory_usage for e in events]) if events else np.zeros(1)
     return float(live.max()) / 2 ** 20
@@ -130,7 +135,7 @@ class _Timer:
 
 
 def profile_models(models: list[tuple[str, nn.Module]], preset: str, device: str = "cpu", runs: int = 20,
-                   warmup: int = 3) -> list[Profile]:
+                   warmup: int = 3, heads: str = "driving") -> list[Profile]:
     """Profile several models side by side: each iteration runs every model once, in turn, so that
     machine noise falls on all of them alike (ratios between them are what to trust)."""
     sync = torch.cuda.synchronize if device.startswith("cuda") else (lambda: None)
@@ -145,7 +150,7 @@ def profile_models(models: list[tuple[str, nn.Module]], preset: str, device: str
                 timer.times.clear()
                 sync()
                 t0 = time.perf_counter()
-                model(*inputs)
+                model(*inputs, heads=heads)
                 sync()
                 total = time.perf_counter() - t0
                 if i >= warmup:
@@ -155,20 +160,20 @@ def profile_models(models: list[tuple[str, nn.Module]], preset: str, device: str
     out = []
     for name, model, inputs, timer, samples in entries:
         timer.remove()
-        prof = Profile(name, preset, device, runs)
+        prof = Profile(name, preset, device, runs, heads)
         for c, xs in samples.items():
             q1, med, q3 = np.percentile(xs, [25, 50, 75])
             prof.latency_ms[c] = (float(med), float(q3 - q1))
         prof.params = count_params(model)
-        prof.macs = count_macs(model, inputs)
-        prof.peak_memory_mb = peak_memory(model, inputs, device)
+        prof.macs = count_macs(model, inputs, heads)
+        prof.peak_memory_mb = peak_memory(model, inputs, device, heads)
         out.append(prof)
     return out
 
 
 def profile_model(model: nn.Module, name: str, preset: str, device: str = "cpu", runs: int = 20,
-                  warmup: int = 3) -> Profile:
-    return profile_models([(name, model)], preset, device, runs, warmup)[0]
+                  warmup: int = 3, heads: str = "driving") -> Profile:
+    return profile_models([(name, model)], preset, device, runs, warmup, heads)[0]
 
 
 def format_table(profiles: list[Profile]) -> str:

@@ -88,13 +88,13 @@ def _profile(args: argparse.Namespace) -> int:
     for name in names:
         torch.manual_seed(0)
         models.append((name, build_model(name, args.preset)))
-    profiles = profile_models(models, args.preset, args.device, args.runs)
+    profiles = profile_models(models, args.preset, args.device, args.runs, heads=args.heads)
     if args.onnx:  # the deployment question is the student's; the teacher is not exported
         from agents.export import profile_onnx
         for p in profiles:
             if p.model != "transfuser":
-                p.onnx_ms = profile_onnx(p.model, args.preset, args.runs)
-    print(f"preset {args.preset}, device {args.device}, {args.runs} runs after warm-up, batch 1, "
+                p.onnx_ms = profile_onnx(p.model, args.preset, args.runs, heads=args.heads)
+    print(f"preset {args.preset}, device {args.device}, heads {args.heads}, {args.runs} runs after warm-up, batch 1, "
           f"torch {torch.__version__}, {torch.get_num_threads()} threads")
     print(format_table(profiles))
     for p in profiles:
@@ -110,7 +110,7 @@ def _profile(args: argparse.Namespace) -> int:
 
 def _export(args: argparse.Namespace) -> int:
     from agents.export import export_onnx
-    report = export_onnx(args.model, args.preset, args.onnx)
+    report = export_onnx(args.model, args.preset, args.onnx, heads=args.heads)
     print(report)
     return 0
 
@@ -182,6 +182,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--device", default="cpu", help="cpu | cuda")
     p.add_argument("--runs", type=int, default=20, help="timed runs after 3 warm-up runs")
     p.add_argument("--compare", action="store_true", help="teacher and student side by side (Table 6)")
+    p.add_argument("--heads", default="driving", choices=("driving", "all"),
+                   help="driving: the inference pipeline (waypoints + detection); all: with the auxiliary decoders")
     p.add_argument("--onnx", action="store_true", help="also time the exported model in onnxruntime")
     p.add_argument("--threads", type=int, default=None, help="torch CPU threads")
     p.add_argument("--json", default=None, help="write the figures to this JSON file")
@@ -191,6 +193,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--model", default="lightfuser")
     p.add_argument("--preset", default="compact")
     p.add_argument("--onnx", required=True, help="output .onnx path")
+    p.add_argument("--heads", default="driving", choices=("driving", "all"),
+                   help="driving: the deployed pipeline (waypoints + detection); all: with the auxiliary decoders")
     p.set_defaults(run=_export)
 
     p = sub.add_parser("render", help="write what the sensors see at one step of a route as PNGs")

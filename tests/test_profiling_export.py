@@ -27,5 +27,21 @@ def test_student_exports_to_onnx_and_matches_pytorch(tmp_path):
     assert med > 0
 
 
-def test_latefusion_exports_too(tmp_path):
-    assert "PASS" in export_onnx("latefusion", "tiny", tmp_path / "late.onnx")
+def test_latefusion_exports_too_with_every_head(tmp_path):
+    report = export_onnx("latefusion", "tiny", tmp_path / "late.onnx", heads="all")
+    assert "PASS" in report and "bev_semantics" in report
+
+
+def test_driving_heads_skip_only_the_auxiliary_decoders_and_change_nothing_they_keep():
+    import torch
+    from agents.profiling import example_inputs
+    model = build_model("lightfuser", "tiny").eval()
+    inputs = example_inputs(model.cfg)
+    with torch.no_grad():
+        full, driving = model(*inputs), model(*inputs, heads="driving")
+    assert {"semantics", "depth", "bev_semantics"} <= set(full) - set(driving)
+    for key in ("waypoints", "heatmap", "box_size", "yaw_class", "velocity", "brake"):
+        assert torch.equal(full[key], driving[key])
+    profiles = {h: profile_models([("lightfuser", model)], "tiny", runs=2, heads=h)[0] for h in ("all", "driving")}
+    assert profiles["driving"].macs["decoder"] < profiles["all"].macs["decoder"]
+    assert profiles["driving"].macs["image_backbone"] == profiles["all"].macs["image_backbone"]

@@ -80,7 +80,9 @@ class BevHeads(nn.Module):
         self.velocity, self.brake = head(1), head(2)
         self.heatmap[-1].bias.data.fill_(-2.19)  # CenterNet's focal-loss prior
 
-    def forward(self, bev: torch.Tensor) -> dict[str, torch.Tensor]:
-        return {"bev_semantics": self.semantics(bev), "heatmap": torch.sigmoid(self.heatmap(bev)),
-                "box_size": self.size(bev), "box_offset": self.offset(bev), "yaw_class": self.yaw_class(bev),
-                "yaw_res": self.yaw_res(bev), "velocity": self.velocity(bev), "brake": self.brake(bev)}
+    def forward(self, bev: torch.Tensor, semantics: bool = True) -> dict[str, torch.Tensor]:
+        out = {"bev_semantics": self.semantics(bev)} if semantics else {}
+        out.update({"heatmap": torch.sigmoid(self.heatmap(bev)), "box_size": self.size(bev),
+                    "box_offset": self.offset(bev), "yaw_class": self.yaw_class(bev), "yaw_res": self.yaw_res(bev),
+                    "velocity": self.velocity(bev), "brake": self.brake(bev)})
+        return out

@@ -14,9 +14,16 @@ from agents.models.config import ModelConfig
 from agents.models.heads import BevFPN, BevHeads, ImageDecoder, WaypointGRU
 
 
+HEADS = ("all", "driving")  # every head (training), or what the driving agent reads (inference)
+
+
 class DrivingNetwork(nn.Module):
     """forward(rgb, bev, target_point, speed) -> dict of head outputs, plus named "features"
-    (image_s*, lidar_s*, fused) that distillation aligns."""
+    (image_s*, lidar_s*, fused) that distillation aligns.
+
+    heads="driving" runs the deployed pipeline, as TransFuser's agent does at test time: waypoints
+    and the BEV detector only; the auxiliary dense decoders (image semantics and depth, BEV
+    semantics), which exist to shape the features in training, are skipped."""
 
     def __init__(self, cfg: ModelConfig, make_fusion: Callable[[list[int]], dict[int, nn.Module]]) -> None:
         """`make_fusion(stage_widths)` returns the fusion module after each fused stage (none: Late Fusion)."""
@@ -40,7 +47,9 @@ class DrivingNetwork(nn.Module):
         return backbone.stages[k](backbone.stem(x) if k == 0 else x)
 
     def forward(self, rgb: torch.Tensor, bev: torch.Tensor, target_point: torch.Tensor,
-                speed: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
+                speed: torch.Tensor | None = None, heads: str = "all") -> dict[str, torch.Tensor]:
+        if heads not in HEADS:
+            raise ValueError(f"heads={heads!r}; expected one of {HEADS}")
         if speed is None:
             speed = torch.zeros(rgb.shape[0], 1, dtype=rgb.dtype, device=rgb.device)
         img, lid = rgb, bev
@@ -56,9 +65,10 @@ class DrivingNetwork(nn.Module):
         gi, gl = F.adaptive_avg_pool2d(pi, 1).flatten(1), F.adaptive_avg_pool2d(pl, 1).flatten(1)
         fused = self.late(torch.cat([gi, gl], 1)) if self.late is not None else gi + gl
         out = {"waypoints": self.waypoints(fused, target_point)}
-        out.update(self.image_decoder(image_stages[1], image_stages[3], tuple(rgb.shape[2:])))
+        if heads == "all":
+            out.update(self.image_decoder(image_stages[1], image_stages[3], tuple(rgb.shape[2:])))
         bev_map = self.bev_fpn(lidar_stages, pl)
-        out.update(self.bev_heads(bev_map))
+        out.update(self.bev_heads(bev_map, semantics=heads == "all"))
         out["features"] = {**{f"image_s{k + 1}": f for k, f in enumerate(image_stages)},
                            **{f"lidar_s{k + 1}": f for k, f in enumerate(lidar_stages)},
                            "bev_map": bev_map, "fused": fused}
