@@ -83,6 +83,8 @@ def _profile(args: argparse.Namespace) -> int:
     from agents.profiling import format_table, profile_models
     if args.threads:
         torch.set_num_threads(args.threads)
+    elif args.device == "cpu":  # one core: per-core figures, IQRs of ~3 % instead of ~20 % on two threads here
+        torch.set_num_threads(1)
     names = ["transfuser", "lightfuser"] if args.compare else [args.model]
     models = []
     for name in names:
@@ -185,7 +187,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--heads", default="driving", choices=("driving", "all"),
                    help="driving: the inference pipeline (waypoints + detection); all: with the auxiliary decoders")
     p.add_argument("--onnx", action="store_true", help="also time the exported model in onnxruntime")
-    p.add_argument("--threads", type=int, default=None, help="torch CPU threads")
+    p.add_argument("--threads", type=int, default=None,
+                   help="torch CPU threads (default on the CPU: 1, per-core figures; torch's own default on CUDA)")
     p.add_argument("--json", default=None, help="write the figures to this JSON file")
     p.set_defaults(run=_profile)
 
