@@ -133,3 +133,16 @@ def test_street_lamps_light_the_road_at_night_only():
     assert under.sum() > 20 and away.sum() > 20
     assert bright(night, under) > 1.5 * bright(night, away)   # pools of light under the lamps
     assert abs(bright(noon, under) - bright(noon, away)) < 15  # by day the road is even
+
+
+def test_a_long_barrier_is_drawn_though_its_centre_is_out_of_range():
+    world, lane = ego_on_road()
+    e = world.ego
+    fwd, left = np.array([np.cos(e.heading), np.sin(e.heading)]), np.array([-np.sin(e.heading), np.cos(e.heading)])
+    centre = e.position + fwd * 200.0 + left * 4.0          # 420 m long: from 10 m behind to 410 m ahead
+    barrier = boxes([[centre[0], centre[1], e.heading, 420.0, 0.5, 0.0, 1.0, 0]])
+    with_it = render(SPEC, barrier, "Town01", e.position, e.heading)
+    without = render(SPEC, boxes([]), "Town01", e.position, e.heading)
+    changed = with_it.depth < without.depth - 0.01
+    assert changed[:, :SPEC.crop // 2].sum() > 2000            # on the left, from beside the ego onwards
+    assert not changed[:, SPEC.crop // 2 + 40:].any()          # and nowhere on the right

@@ -74,7 +74,8 @@ def render(spec: CameraSpec, boxes: SceneBoxes, town_name: str, ego_xy: np.ndarr
     cam = np.asarray(ego_xy, float) + spec.mount_x * np.array([c, s])
     # boxes in the camera frame, within range
     rel = boxes.center - cam
-    near = np.flatnonzero(np.hypot(rel[:, 0], rel[:, 1]) < spec.max_range)
+    reach = np.hypot(boxes.length, boxes.width) / 2  # long boxes (barriers, sidewalks) count by their extent
+    near = np.flatnonzero(np.hypot(rel[:, 0], rel[:, 1]) - reach < spec.max_range)
     rel = rel[near]
     center = np.ascontiguousarray(np.stack([rel[:, 0] * c + rel[:, 1] * s, -rel[:, 0] * s + rel[:, 1] * c], 1))
     yaw = boxes.heading[near] - ego_heading
