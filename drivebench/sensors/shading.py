@@ -8,7 +8,7 @@ ground / box / sky, writes planar depth and the semantic class, and colours the 
   per-texel grain, lit by sun and sky, plus street-lamp pools and the ego's headlights at night;
   wet roads are darker and mirror the sky towards the horizon;
 - boxes: their paint lit by the face they show (Lambert against the sun, ambient from the sky), with
-  per-material detail: car glass, walkers' heads, building windows (some lit at night), the stop
+  per-material detail: car glass, head and tail lamps (lit at night), walkers' heads, building windows (some lit at night), the stop
   sign's red octagon with its white rim, paving joints and kerbs, glowing signal heads and lamps;
 - sky: a vertical gradient by daylight and cloud;
 then daylight level and tint, distance haze and rain streaks. Depth and semantics never depend on
@@ -176,6 +176,14 @@ def shade(dist, index, sorted_col, cos_az, sin_az, cos_w, sin_w, scale, rise, mo
                 mat = bmat[b]
                 if mat == CAR_BODY and nz == 0.0 and 0.55 * tall < height < 0.9 * tall:
                     cr, cg, cb = 45.0 + 0.15 * sky_horizon[0], 52.0 + 0.15 * sky_horizon[1], 60.0 + 0.15 * sky_horizon[2]
+                elif mat == CAR_BODY and nz == 0.0 and 0.3 * tall < height < 0.45 * tall \
+                        and abs(lx) * bhw[b] > abs(ly) * bhl[b] and abs(ly) > 0.55 * bhw[b]:
+                    if lx > 0:                             # headlamps (lit at night)
+                        cr, cg, cb = 220.0, 220.0, 210.0
+                        er, eg, eb = 255.0 * night, 250.0 * night, 225.0 * night
+                    else:                                  # tail lamps
+                        cr, cg, cb = 150.0, 20.0, 20.0
+                        er, eg, eb = 230.0 * night, 20.0 * night, 20.0 * night
                 elif mat == PERSON and height > tall - 0.25:
                     cr, cg, cb = 190.0, 150.0, 120.0
                 elif mat == PERSON and height < 0.8:
