@@ -17,14 +17,15 @@ from drivebench.routing.planner import DenseRoute, plan_route
 from drivebench.routing.progress import advance_progress
 from drivebench.routing.route_file import RouteSpec
 from drivebench.routing.suites import load_suite, select_routes
-from drivebench.world.ego import Control
-from drivebench.world.geometry import to_local
-from drivebench.world.towns import load_town
 from drivebench.sensors.bev import BevSpec, histogram
 from drivebench.sensors.camera import SKY_DEPTH, CameraSpec, render
 from drivebench.sensors.labels import OBJECT_COLUMNS, bev_semantics, object_list
 from drivebench.sensors.lidar import LidarSpec, cast
+from drivebench.sensors.rig import SENSORS
 from drivebench.sensors.scene import scene_boxes
+from drivebench.world.ego import Control
+from drivebench.world.geometry import to_local
+from drivebench.world.towns import load_town
 from drivebench.world.world import LIGHT_CODES, World, WorldConfig
 
 MAX_VEHICLES = 64      # rows of the privileged vehicle table
@@ -36,8 +37,6 @@ VEHICLE_COLUMNS = ("id", "x", "y", "heading", "speed", "length", "width", "heigh
 WALKER_COLUMNS = ("id", "x", "y", "heading", "speed", "crossing")
 
 
-SENSORS = ("rgb", "depth", "semantics", "lidar", "bev", "bev_semantics", "objects")
-MAX_LIDAR_POINTS = 70_000  # rows of the padded LiDAR point array (64 x 1024 rays at most 65,536 hits)
 
 
 @dataclass(frozen=True)
@@ -45,6 +44,9 @@ class EnvOptions:
     privileged: bool = True          # include the privileged world view in observations
     world: WorldConfig = WorldConfig()
     sensors: tuple[str, ...] = ()    # any of SENSORS; an agent's sensors() decides (cheap agents pay nothing)
+    camera: CameraSpec = CameraSpec()  # image size, field of view, mounting
+    lidar: LidarSpec = LidarSpec()     # channels, columns, range, mounting
+    bev: BevSpec = BevSpec()           # the histogram's grid (and the BEV labels')
 
     def __post_init__(self) -> None:
         unknown = set(self.sensors) - set(SENSORS)
@@ -78,13 +80,14 @@ class DriveEnv(gym.Env):
                 "walkers": _box((MAX_WALKERS, len(WALKER_COLUMNS))),
                 "walker_count": spaces.Box(0, MAX_WALKERS, (1,), np.int32),
                 "lights": spaces.Box(0, 3, (MAX_LIGHTS,), np.int8)})
-        cam, bev = CameraSpec(), BevSpec()
+        cam, bev = options.camera, options.bev
         h, w = cam.height, cam.crop
+        self.max_lidar_points = options.lidar.channels * options.lidar.columns  # one hit per ray at most
         sensor_spaces = {
             "rgb": spaces.Box(0, 255, (h, w, 3), np.uint8),
             "depth": spaces.Box(0.0, SKY_DEPTH, (h, w), np.float32),
             "semantics": spaces.Box(0, 6, (h, w), np.uint8),
-            "lidar": _box((MAX_LIDAR_POINTS, 3)),
+            "lidar": _box((self.max_lidar_points, 3)),
             "bev": spaces.Box(0.0, 1.0, (3, *bev.size), np.float32),
             "bev_semantics": spaces.Box(0, 2, bev.size, np.uint8),
             "objects": _box((MAX_VEHICLES + MAX_WALKERS, len(OBJECT_COLUMNS))),
@@ -134,17 +137,17 @@ class DriveEnv(gym.Env):
         ego = world.ego
         scene = scene_boxes(world) if want & {"rgb", "depth", "semantics", "lidar", "bev"} else None
         if want & {"rgb", "depth", "semantics"}:
-            frame = render(CameraSpec(), scene, self.town.name, ego.position, ego.heading, self.route.weather,
+            frame = render(self.options.camera, scene, self.town.name, ego.position, ego.heading, self.route.weather,
                            seed=self.base_seed * 100_003 + self.steps)
             out.update({k: getattr(frame, k) for k in ("rgb", "depth", "semantics") if k in want})
         if want & {"lidar", "bev"}:
-            points = cast(LidarSpec(), scene, ego.position, ego.heading)
+            points = cast(self.options.lidar, scene, ego.position, ego.heading)
             if "lidar" in want:
-                out["lidar"], out["lidar_count"] = _padded(points, MAX_LIDAR_POINTS)
+                out["lidar"], out["lidar_count"] = _padded(points, self.max_lidar_points)
             if "bev" in want:
-                out["bev"] = histogram(BevSpec(), points, target_point)
+                out["bev"] = histogram(self.options.bev, points, target_point)
         if "bev_semantics" in want:
-            out["bev_semantics"] = bev_semantics(world)
+            out["bev_semantics"] = bev_semantics(world, self.options.bev)
         if "objects" in want:
             out["objects"], out["objects_count"] = _padded(object_list(world), MAX_VEHICLES + MAX_WALKERS)
         return out

@@ -20,9 +20,15 @@ from drivebench.routing.suites import load_suite, select_routes, suite_path
 from drivebench.runner.jobs import Job, file_digest, make_jobs, parse_shard, shard_jobs
 from drivebench.runner.worker import WorkerConfig, record_path, worker_main
 from drivebench.scoring.penalties import penalties
-from drivebench.scoring.records import (STATUS_AGENT_CRASHED, STATUS_SIM_CRASHED, RouteRecord, checkpoint,
-                                        write_json_atomic)
+from drivebench.scoring.records import (
+    STATUS_AGENT_CRASHED,
+    STATUS_SIM_CRASHED,
+    RouteRecord,
+    checkpoint,
+    write_json_atomic,
+)
 from drivebench.scoring.statistics import route_frame
+from drivebench.sensors.rig import sensor_options
 
 RUN_FILE, RESULTS_FILE, CSV_FILE = "run.json", "results.json", "routes.csv"
 
@@ -52,6 +58,10 @@ class RunError(ValueError):
 def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> dict:
     path = suite_path(cfg.suite)
     agent = agent_cls()
+    try:  # fail before any route runs if the agent's sensor options are bad
+        sensor_options((s.id, s.options) for s in agent.sensors())
+    except ValueError as err:
+        raise RunError(f"agent {cfg.agent!r}: {err}") from err
     return {"agent": cfg.agent, "privileged": bool(agent_cls.privileged),
             "sensors": [s.type for s in agent.sensors()], "suite": cfg.suite, "suite_file": str(path),
             "suite_digest": file_digest(path), "routes": cfg.routes, "repetitions": cfg.repetitions,

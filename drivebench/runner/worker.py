@@ -10,16 +10,21 @@ import traceback
 from dataclasses import dataclass
 from pathlib import Path
 
-
 from agents.base import RoutePlan
 from agents.registry import resolve
-from drivebench.env import SENSORS, DriveEnv, EnvOptions
+from drivebench.env import DriveEnv, EnvOptions
 from drivebench.runner.jobs import Job
 from drivebench.runner.trace import TraceWriter
 from drivebench.scoring.criteria import RouteCriteria, Tick
 from drivebench.scoring.penalties import penalties
-from drivebench.scoring.records import (STATUS_AGENT_CRASHED, RouteRecord, infraction_score, route_status,
-                                        write_json_atomic)
+from drivebench.scoring.records import (
+    STATUS_AGENT_CRASHED,
+    RouteRecord,
+    infraction_score,
+    route_status,
+    write_json_atomic,
+)
+from drivebench.sensors.rig import sensor_options
 
 HEARTBEAT_PERIOD = 0.5  # [s] wall between heartbeats
 
@@ -52,10 +57,10 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
     agent_cls = resolve(cfg.agent)
     try:  # the agent declares what it reads: the env computes nothing else
         agent, construction_error = agent_cls(), None
-        wanted = tuple(s.id for s in agent.sensors() if s.id in SENSORS)
+        rig = sensor_options((s.id, s.options) for s in agent.sensors())
     except Exception as err:  # noqa: BLE001 - any agent failure is the agent's
-        agent, wanted, construction_error = None, (), f"agent construction failed: {err!r}"
-    env = DriveEnv(route, job.seed, EnvOptions(privileged=agent_cls.privileged, sensors=wanted))
+        agent, rig, construction_error = None, {}, f"agent construction failed: {err!r}"
+    env = DriveEnv(route, job.seed, EnvOptions(privileged=agent_cls.privileged, **rig))
     criteria = RouteCriteria(env.dense, route.length)
     trace = TraceWriter()
     recorder = None

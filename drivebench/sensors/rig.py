@@ -1,0 +1,51 @@
+"""An agent's declared sensors (its `sensors()` list, as a CARLA agent's) -> the env's sensor options.
+
+Each entry is (id, options). Camera ids (rgb, depth, semantics) share one camera rig; their options
+are CameraSpec fields (width, height, fov, crop, mount_x, mount_z, ...). `lidar` takes LidarSpec
+fields (channels, columns, range, ...) and `bev` BevSpec fields. Unknown ids are ignored (they are
+not sensors the env computes: measurements, privileged); unknown options or conflicting camera
+options are errors that name the sensor, the option and what is allowed.
+"""
+from __future__ import annotations
+
+from dataclasses import fields, replace
+from typing import Iterable
+
+from drivebench.sensors.bev import BevSpec
+from drivebench.sensors.camera import CameraSpec
+from drivebench.sensors.lidar import LidarSpec
+
+CAMERA_IDS = ("rgb", "depth", "semantics")
+SENSORS = CAMERA_IDS + ("lidar", "bev", "bev_semantics", "objects")  # what the env can compute
+
+
+def _apply(spec, sensor_id: str, options: dict):
+    known = {f.name for f in fields(spec)}
+    unknown = set(options) - known
+    if unknown:
+        raise ValueError(f"sensor {sensor_id!r}: unknown option(s) {sorted(unknown)}; "
+                         f"{type(spec).__name__} has {sorted(known)}")
+    values = {k: tuple(v) if isinstance(v, list) else v for k, v in options.items()}
+    return replace(spec, **values)
+
+
+def sensor_options(declared: Iterable[tuple[str, dict]]) -> dict:
+    """EnvOptions fields (sensors, camera, lidar, bev) for the sensors an agent declares."""
+    ids: list[str] = []
+    camera, lidar, bev = CameraSpec(), LidarSpec(), BevSpec()
+    camera_from: tuple[str, dict] | None = None
+    for sensor_id, options in declared:
+        if sensor_id not in SENSORS:
+            continue
+        ids.append(sensor_id)
+        options = dict(options or {})
+        if sensor_id in CAMERA_IDS and options:
+            if camera_from is not None and camera_from[1] != options:
+                raise ValueError(f"sensor {sensor_id!r}: camera options {options} differ from those of "
+                                 f"{camera_from[0]!r} {camera_from[1]}; rgb, depth and semantics share one rig")
+            camera, camera_from = _apply(CameraSpec(), sensor_id, options), (sensor_id, options)
+        elif sensor_id == "lidar":
+            lidar = _apply(LidarSpec(), sensor_id, options)
+        elif sensor_id in ("bev", "bev_semantics") and options:
+            bev = _apply(BevSpec(), sensor_id, options)
+    return {"sensors": tuple(dict.fromkeys(ids)), "camera": camera, "lidar": lidar, "bev": bev}

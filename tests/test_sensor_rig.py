@@ -1,0 +1,38 @@
+"""Agents declare their sensors with options; the env builds exactly that rig."""
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import drivebench
+from drivebench.sensors.rig import sensor_options
+
+
+def test_declared_options_shape_the_observation():
+    rig = sensor_options([("rgb", {"width": 160, "height": 80, "crop": 352}), ("depth", {}),
+                          ("lidar", {"channels": 16, "columns": 512}), ("bev", {}), ("speed", {})])
+    assert rig["sensors"] == ("rgb", "depth", "lidar", "bev")       # not-env ids (measurements) ignored
+    env = drivebench.make_env("mini", 0, seed=0, **rig)
+    obs, _ = env.reset()
+    assert obs["rgb"].shape == (80, 352, 3) and obs["depth"].shape == (80, 352)
+    assert obs["lidar"].shape == (16 * 512, 3) and 0 < obs["lidar_count"][0] <= 16 * 512
+    assert "semantics" not in obs
+    check_env(env, skip_render_check=True)
+
+
+def test_bad_sensor_options_name_the_sensor_and_the_option():
+    with pytest.raises(ValueError, match=r"sensor 'lidar': unknown option\(s\) \['beams'\].*channels"):
+        sensor_options([("lidar", {"beams": 32})])
+    with pytest.raises(ValueError, match="share one rig"):
+        sensor_options([("rgb", {"width": 160}), ("semantics", {"width": 320})])
+
+
+def test_a_smaller_camera_sees_the_same_scene():
+    small = drivebench.make_env("mini", 0, seed=0, sensors=("semantics",),
+                                **{k: v for k, v in sensor_options([("semantics", {"width": 160, "height": 80,
+                                                                                   "crop": 352})]).items()
+                                   if k == "camera"})
+    full = drivebench.make_env("mini", 0, seed=0, sensors=("semantics",))
+    a, b = small.reset()[0]["semantics"], full.reset()[0]["semantics"]
+    share = lambda s, c: np.mean(s == c)
+    for cls in (0, 2):                                               # sky/other and road, about the same share
+        assert abs(share(a, cls) - share(b, cls)) < 0.05
