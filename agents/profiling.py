@@ -76,7 +76,7 @@ def count_params(model: nn.Module) -> dict[str, int]:
     return out
 
 
-def count_macs(model: nn.Module, inputs, heads: str = "all") -> dict[str, float]:
+def count_macs(model: nn.Module, inputs, heads: str = "driving") -> dict[str, float]:
     """Multiply-accumulates per component (torch's flop counter counts 2 FLOPs per MAC)."""
     counter = FlopCounterMode(display=False)
     with torch.no_grad(), counter:
@@ -92,7 +92,7 @@ def count_macs(model: nn.Module, inputs, heads: str = "all") -> dict[str, float]
     return out
 
 
-def peak_memory(model: nn.Module, inputs, device: str, heads: str = "all") -> float:
+def peak_memory(model: nn.Module, inputs, device: str, heads: str = "driving") -> float:
     """[MB] CUDA: peak allocated during one forward; CPU: peak of live activation bytes (profiler)."""
     with torch.no_grad():
         if device.startswith("cuda"):

@@ -124,6 +124,11 @@ def _render(args: argparse.Namespace) -> int:
     return 0
 
 
+def _add_heads(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--heads", default="driving", choices=("driving", "all"),
+                   help="driving: the inference pipeline (waypoints + detection); all: with the auxiliary decoders")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="drivebench", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -184,8 +189,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--device", default="cpu", help="cpu | cuda")
     p.add_argument("--runs", type=int, default=20, help="timed runs after 3 warm-up runs")
     p.add_argument("--compare", action="store_true", help="teacher and student side by side (Table 6)")
-    p.add_argument("--heads", default="driving", choices=("driving", "all"),
-                   help="driving: the inference pipeline (waypoints + detection); all: with the auxiliary decoders")
+    _add_heads(p)
     p.add_argument("--onnx", action="store_true", help="also time the exported model in onnxruntime")
     p.add_argument("--threads", type=int, default=None,
                    help="torch CPU threads (default on the CPU: 1, per-core figures; torch's own default on CUDA)")
@@ -196,8 +200,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--model", default="lightfuser")
     p.add_argument("--preset", default="compact")
     p.add_argument("--onnx", required=True, help="output .onnx path")
-    p.add_argument("--heads", default="driving", choices=("driving", "all"),
-                   help="driving: the deployed pipeline (waypoints + detection); all: with the auxiliary decoders")
+    _add_heads(p)
     p.set_defaults(run=_export)
 
     p = sub.add_parser("render", help="write what the sensors see at one step of a route as PNGs")

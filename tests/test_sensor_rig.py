@@ -27,10 +27,8 @@ def test_bad_sensor_options_name_the_sensor_and_the_option():
 
 
 def test_a_smaller_camera_sees_the_same_scene():
-    small = drivebench.make_env("mini", 0, seed=0, sensors=("semantics",),
-                                **{k: v for k, v in sensor_options([("semantics", {"width": 160, "height": 80,
-                                                                                   "crop": 352})]).items()
-                                   if k == "camera"})
+    camera = sensor_options([("semantics", {"width": 160, "height": 80, "crop": 352})])["camera"]
+    small = drivebench.make_env("mini", 0, seed=0, sensors=("semantics",), camera=camera)
     full = drivebench.make_env("mini", 0, seed=0, sensors=("semantics",))
     a, b = small.reset()[0]["semantics"], full.reset()[0]["semantics"]
     share = lambda s, c: np.mean(s == c)

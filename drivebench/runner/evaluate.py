@@ -20,13 +20,8 @@ from drivebench.routing.suites import load_suite, select_routes, suite_path
 from drivebench.runner.jobs import Job, file_digest, make_jobs, parse_shard, shard_jobs
 from drivebench.runner.worker import WorkerConfig, record_path, worker_main
 from drivebench.scoring.penalties import penalties
-from drivebench.scoring.records import (
-    STATUS_AGENT_CRASHED,
-    STATUS_SIM_CRASHED,
-    RouteRecord,
-    checkpoint,
-    write_json_atomic,
-)
+from drivebench.scoring.records import (STATUS_AGENT_CRASHED, STATUS_SIM_CRASHED, RouteRecord, checkpoint,
+                                        write_json_atomic)
 from drivebench.scoring.statistics import route_frame
 from drivebench.sensors.rig import sensor_options
 

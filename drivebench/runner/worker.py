@@ -17,13 +17,8 @@ from drivebench.runner.jobs import Job
 from drivebench.runner.trace import TraceWriter
 from drivebench.scoring.criteria import RouteCriteria, Tick
 from drivebench.scoring.penalties import penalties
-from drivebench.scoring.records import (
-    STATUS_AGENT_CRASHED,
-    RouteRecord,
-    infraction_score,
-    route_status,
-    write_json_atomic,
-)
+from drivebench.scoring.records import (STATUS_AGENT_CRASHED, RouteRecord, infraction_score, route_status,
+                                        write_json_atomic)
 from drivebench.sensors.rig import sensor_options
 
 HEARTBEAT_PERIOD = 0.5  # [s] wall between heartbeats

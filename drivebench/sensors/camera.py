@@ -19,7 +19,7 @@ import numpy as np
 from drivebench.routing.weather import Weather
 from drivebench.sensors.ground_paint import LIGHT_SCALE, town_paint
 from drivebench.sensors.prism_cast import first_hits
-from drivebench.sensors.scene import SIGN_PLATE, SceneBoxes
+from drivebench.sensors.scene import SIGN_PLATE, SceneBoxes, within
 from drivebench.sensors.shading import SKY_DEPTH, lighting, shade
 
 __all__ = ["SKY_DEPTH", "CameraFrame", "CameraSpec", "pixel_rays", "render"]  # SKY_DEPTH: the sky's depth
@@ -74,8 +74,7 @@ def render(spec: CameraSpec, boxes: SceneBoxes, town_name: str, ego_xy: np.ndarr
     cam = np.asarray(ego_xy, float) + spec.mount_x * np.array([c, s])
     # boxes in the camera frame, within range
     rel = boxes.center - cam
-    reach = np.hypot(boxes.length, boxes.width) / 2  # long boxes (barriers, sidewalks) count by their extent
-    near = np.flatnonzero(np.hypot(rel[:, 0], rel[:, 1]) - reach < spec.max_range)
+    near = np.flatnonzero(within(boxes, cam, spec.max_range))
     rel = rel[near]
     center = np.ascontiguousarray(np.stack([rel[:, 0] * c + rel[:, 1] * s, -rel[:, 0] * s + rel[:, 1] * c], 1))
     yaw = boxes.heading[near] - ego_heading

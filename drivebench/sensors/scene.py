@@ -71,6 +71,13 @@ def select(boxes: SceneBoxes, keep: np.ndarray) -> SceneBoxes:
     return SceneBoxes(*(getattr(boxes, f.name)[keep] for f in fields(SceneBoxes)))
 
 
+def within(boxes: SceneBoxes, point: np.ndarray, radius: float) -> np.ndarray:
+    """Boxes any part of which may lie within `radius` of a point: long boxes (barriers, sidewalks)
+    count by their extent, not by their centre."""
+    d = np.hypot(boxes.center[:, 0] - point[0], boxes.center[:, 1] - point[1])
+    return d - np.hypot(boxes.length, boxes.width) / 2 <= radius
+
+
 @lru_cache(maxsize=8)
 def town_layout(town_name: str) -> SceneBoxes:
     """Every static object of a town, with the stop-sign plates and street-lamp heads sensors add."""
@@ -102,7 +109,8 @@ def scene_boxes(world: World, radius: float = 90.0) -> SceneBoxes:
     if len(w.ids):
         parts.append(_boxes(w.positions, w.headings, WALKER_SIZE, WALKER_SIZE, 0.0, WALKER_HEIGHT, PEDESTRIAN,
                             (_palette(w.ids) * 0.6).astype(int), PERSON))
-    parts.append(town_layout(world.town.name))
+    layout = town_layout(world.town.name)
+    parts.append(select(layout, within(layout, world.ego.position, radius)))  # the static part first: most boxes
     states = world.light_states()
     lights = world.town.lights
     if lights:
@@ -110,5 +118,4 @@ def scene_boxes(world: World, radius: float = 90.0) -> SceneBoxes:
                             [RED_LIGHT if states[l.id] in ("red", "yellow") else UNLABELED for l in lights],
                             [LAMP_RGB[states[l.id]] for l in lights], SIGNAL_HEAD))
     out = concat(parts)
-    d = np.linalg.norm(out.center - world.ego.position, axis=1)
-    return select(out, d - np.hypot(out.length, out.width) / 2 <= radius)
+    return select(out, within(out, world.ego.position, radius))

@@ -554,7 +554,7 @@ class _Builder:
         and neighbouring streets included) and of every other object. Their own random stream, so
         the rest of the layout does not move when they change."""
         rng = np.random.default_rng(self.spec.seed + 1000)
-        placed = [self.object_boxes()]
+        placed = self.object_boxes()
         for start, along, length, out in self.frontages:
             heading = float(np.arctan2(along[1], along[0]))
             t = rng.uniform(0.0, BUILDING_GAP[1])
@@ -565,10 +565,9 @@ class _Builder:
                 centre = start + along * (t + front / 2) + out * (rng.uniform(*BUILDING_SETBACK) + depth / 2)
                 height = rng.uniform(*self.spec.building_height)
                 box = box_corners(centre, heading, front, depth)[0]
-                if self.clear_of_lanes(table, centre, heading, front, depth) and \
-                        not any(boxes_overlap(box, b).any() for b in placed if len(b)):
+                if self.clear_of_lanes(table, centre, heading, front, depth) and not boxes_overlap(box, placed).any():
                     self.add_object("building", centre, heading, front, depth, height)
-                    placed.append(box[None])
+                    placed = np.concatenate([placed, box[None]])
                 t += front + rng.uniform(*BUILDING_GAP)
 
     def clear_of_lanes(self, table: LaneTable, centre, heading: float, length: float, width: float) -> bool:
