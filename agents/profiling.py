@@ -171,11 +171,6 @@ def profile_models(models: list[tuple[str, nn.Module]], preset: str, device: str
     return out
 
 
-def profile_model(model: nn.Module, name: str, preset: str, device: str = "cpu", runs: int = 20,
-                  warmup: int = 3, heads: str = "driving") -> Profile:
-    return profile_models([(name, model)], preset, device, runs, warmup, heads)[0]
-
-
 def format_table(profiles: list[Profile]) -> str:
     rows = [("component", *[f"{p.model} ms (IQR)" for p in profiles])]
     for c in COMPONENTS + ("total",):

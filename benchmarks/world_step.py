@@ -14,7 +14,7 @@ import time
 import numpy as np
 
 import drivebench
-from agents.base import RoutePlan
+from drivebench.agent import RoutePlan
 from agents.expert import ExpertAgent
 from drivebench.routing.suites import load_suite
 

@@ -23,7 +23,7 @@ def main() -> None:
     parser.add_argument("--out", default="docs/results.md")
     args = parser.parse_args()
     results, run, records = load_run(args.results)
-    s = spread(records, len(run["jobs"]) // max(run.get("repetitions", 1), 1))
+    s = spread(records, results["_checkpoint"]["progress"][1], run.get("repetitions", 1))
     frame = route_frame(records)
     game_h = frame["duration_game_s"].sum() / 3600
     lines = [

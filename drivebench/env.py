@@ -3,7 +3,9 @@
 Observations: measurements (speed, position, heading), the next route target
 in the ego frame and, for privileged agents, a world view (nearby vehicles and
 walkers, every light's state). Sensors plug into the same dict. `info["events"]`
-carries the step's raw world events, which the scoring criteria consume.
+carries the step's raw world events; the env scores them with the route's
+`RouteCriteria` (`env.criteria`), which own progress, completion and timeout:
+`terminated` when the route is completed or failed, `truncated` on its timeout.
 """
 from __future__ import annotations
 
@@ -14,9 +16,9 @@ import numpy as np
 from gymnasium import spaces
 
 from drivebench.routing.planner import DenseRoute, plan_route
-from drivebench.routing.progress import advance_progress
 from drivebench.routing.route_file import RouteSpec
 from drivebench.routing.suites import load_suite, select_routes
+from drivebench.scoring.criteria import RouteCriteria
 from drivebench.sensors.bev import BevSpec, histogram
 from drivebench.sensors.camera import SKY_DEPTH, CameraSpec, render
 from drivebench.sensors.labels import OBJECT_COLUMNS, bev_semantics, object_list
@@ -26,15 +28,15 @@ from drivebench.sensors.scene import scene_boxes
 from drivebench.world.ego import Control
 from drivebench.world.geometry import to_local
 from drivebench.world.towns import load_town
-from drivebench.world.world import LIGHT_CODES, World, WorldConfig
+from drivebench.world.actor_tables import VEHICLE_COLUMNS, WALKER_COLUMNS
+from drivebench.world.signals import LIGHT_CODES
+from drivebench.world.world import World, WorldConfig
 
 MAX_VEHICLES = 64      # rows of the privileged vehicle table
 MAX_WALKERS = 64
 MAX_LIGHTS = 128
 VIEW_RADIUS = 80.0     # [m] of the privileged view
 TARGET_MIN_DISTANCE = 7.5  # [m] a target closer than this is skipped (as CARLA's route planner)
-VEHICLE_COLUMNS = ("id", "x", "y", "heading", "speed", "length", "width", "height", "braking", "level")
-WALKER_COLUMNS = ("id", "x", "y", "heading", "speed", "crossing")
 
 
 
@@ -69,7 +71,6 @@ class DriveEnv(gym.Env):
         self.dense: DenseRoute = plan_route(self.town, route.waypoints, name=f"route {route.id}")
         self.sparse_index = np.array([int(np.argmin(np.linalg.norm(self.dense.points - wp[:2], axis=1)))
                                       for wp in route.waypoints])
-        self.timeout = int(0.8 * route.length + 5.0)  # [s] the leaderboard's route budget
         self.action_space = spaces.Box(np.array([-1, 0, 0], np.float32), np.array([1, 1, 1], np.float32))
         obs = {"speed": _box((1,), 0.0, 100.0), "position": _box((2,)),
                "heading": _box((1,), -np.pi, np.pi), "target_point": _box((2,))}
@@ -98,37 +99,58 @@ class DriveEnv(gym.Env):
                 obs[f"{name}_count"] = spaces.Box(0, sensor_spaces[name].shape[0], (1,), np.int32)
         self.observation_space = spaces.Dict(obs)
         self.world: World | None = None
-        self.progress = 0  # index of the last dense route point passed
+        self.criteria: RouteCriteria | None = None  # the route's scoring, made anew by reset()
+        self.last_events = None
         self.steps = 0
 
     # -- gymnasium API ---------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
+        if options:
+            raise ValueError(f"reset(options=...) takes no options, got {sorted(options)}; the route is chosen "
+                             "by make_env(suite, route=...) and the world by its seed")
         world_seed = self.base_seed if seed is None else seed
         self.world = World(self.town, world_seed, self.options.world)
         p, h = self.dense.points[0], self.dense.headings[0]
         self.world.reset(float(p[0]), float(p[1]), float(h))
-        self.progress = 0
+        self.criteria = RouteCriteria(self.dense, self.route.length, self.options.world.substeps)
+        self.last_events = None
         self.steps = 0
+        self.ended = False
         return self._observe(), {"route_id": self.route.id, "town": self.route.town, "seed": world_seed}
 
     def step(self, action):
         if self.world is None:
             raise RuntimeError("call reset() before step()")
-        control = action if isinstance(action, Control) else Control(*(float(a) for a in np.asarray(action)))
+        if self.ended:
+            raise RuntimeError("the episode has ended (terminated or truncated); call reset() before step()")
+        control = as_control(action)
         if not control.is_finite():
             raise ValueError(f"non-finite control {control}: the agent produced NaN or inf")
         clipped, out_of_range = control.clipped()
-        before = self.progress
+        before = self.criteria.completion.distance
         events = self.world.step(clipped)
         self.steps += 1
-        self._advance_progress()
-        done = self.progress >= 0.99 * (len(self.dense.points) - 1) and \
-            np.linalg.norm(self.world.ego.position - self.dense.points[-1]) < 10.0
-        truncated = events.time > self.timeout and not done
-        info = {"events": events, "control": clipped, "clipped": out_of_range,
-                "route_completion": 100.0 * self.progress / max(len(self.dense.points) - 1, 1)}
-        return self._observe(), float(self.progress - before), bool(done), bool(truncated), info
+        self.last_events = events
+        infractions = self.criteria.update(events)
+        truncated = self.criteria.timed_out
+        terminated = self.criteria.done and not truncated
+        if terminated or truncated:
+            infractions += self.end_route()
+            self.ended = True
+        info = {"events": events, "control": clipped, "clipped": out_of_range, "infractions": infractions,
+                "route_completion": self.criteria.completion.percentage}
+        reward = self.criteria.completion.distance - before  # [m] of route completed in this step
+        return self._observe(), float(reward), bool(terminated), bool(truncated), info
+
+    def end_route(self) -> list:
+        """Close the route's scoring (end-of-route infractions); the runner calls it when an agent fails."""
+        return self.criteria.finish(self.last_events) if self.last_events is not None else []
+
+    @property
+    def progress(self) -> int:
+        """Index of the last dense route point passed (the leaderboard's route-completion walk)."""
+        return self.criteria.completion.progress
 
     # -- helpers ---------------------------------------------------------------------------
     def _sensors(self, target_point: np.ndarray) -> dict:
@@ -151,10 +173,6 @@ class DriveEnv(gym.Env):
         if "objects" in want:
             out["objects"], out["objects_count"] = _padded(object_list(world), MAX_VEHICLES + MAX_WALKERS)
         return out
-
-    def _advance_progress(self) -> None:
-        self.progress = advance_progress(self.dense.points, self.dense.headings, self.progress,
-                                         self.world.ego.position, ticks=self.options.world.substeps)
 
     def target_point(self) -> np.ndarray:
         """Next sparse waypoint ahead (ego frame, metres), skipping those closer than 7.5 m."""
@@ -185,6 +203,23 @@ class DriveEnv(gym.Env):
         return obs
 
 
+def as_control(action) -> Control:
+    """A `Control`, or the action space's array (steer, throttle, brake); anything else is refused."""
+    if isinstance(action, Control):
+        return action
+    if isinstance(action, (dict, str, bytes)) or np.isscalar(action):
+        raise ValueError(f"action {action!r}: expected a Control or an array of shape (3,) "
+                         "(steer, throttle, brake)")
+    try:
+        values = np.asarray(action, dtype=float)
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"action {action!r}: expected numbers (steer, throttle, brake)") from err
+    if values.shape != (3,):
+        raise ValueError(f"action of shape {values.shape}: expected a Control or an array of shape (3,) "
+                         "(steer, throttle, brake)")
+    return Control(float(values[0]), float(values[1]), float(values[2]))
+
+
 def _padded(rows: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
     out = np.zeros((size, rows.shape[1]), np.float32)
     n = min(len(rows), size)
@@ -198,5 +233,8 @@ def make_env(suite: str = "mini", route: int | str = 0, seed: int = 0, **options
     if unknown:
         raise TypeError(f"make_env: unknown option(s) {sorted(unknown)}; "
                         f"known: {sorted(EnvOptions.__dataclass_fields__)}")
-    spec = select_routes(load_suite(suite), str(route), source=suite)[0]
+    picked = select_routes(load_suite(suite), str(route), source=suite)
+    if len(picked) != 1:
+        raise ValueError(f"make_env(route={route!r}) picks {len(picked)} routes; an env drives one route id")
+    spec = picked[0]
     return DriveEnv(spec, seed, EnvOptions(**options))

@@ -34,3 +34,37 @@ class CrawlingAgent(ExpertAgent):
     def run_step(self, obs):
         c = super().run_step(obs)
         return type(c)(c.steer, c.throttle * 0.3, c.brake)
+
+
+class MisspeltSensorAgent(ExpertAgent):
+    """Declares a camera id that does not exist ("rgbb")."""
+
+    def sensors(self):
+        from drivebench.agent import SensorSpec
+        return super().sensors() + [SensorSpec("rgbb", "sensor.camera.rgb")]
+
+
+class BrokenSetupAgent(ExpertAgent):
+    """Cannot even be constructed (a missing weights file, say)."""
+
+    def __init__(self):
+        raise FileNotFoundError("weights.safetensors not found")
+
+
+class ExitingAgent(ExpertAgent):
+    """Takes its worker process down on its 15th step (a segfaulting extension, say)."""
+
+    def run_step(self, obs):
+        import os
+        self.steps = getattr(self, "steps", 0) + 1
+        if self.steps == 15:
+            os._exit(3)
+        return super().run_step(obs)
+
+
+class NoneAgent(ExpertAgent):
+    """Returns None instead of a Control on its 12th step."""
+
+    def run_step(self, obs):
+        self.steps = getattr(self, "steps", 0) + 1
+        return None if self.steps == 12 else super().run_step(obs)

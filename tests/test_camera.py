@@ -88,7 +88,7 @@ def test_walkers_occlude_the_road_behind_them():
 
 
 def test_render_command_writes_every_sensor_image(tmp_path):
-    from drivebench.render.sensor_images import render_route
+    from drivebench.cli.render_sensors import render_route
     paths = render_route("mini", "2", 5, tmp_path)
     kinds = sorted(p.name.split("_step5_")[1] for p in paths)
     assert kinds == ["bev.png", "bev_semantics.png", "depth.png", "rgb.png", "semantics.png"]

@@ -7,9 +7,10 @@ import pytest
 
 from drivebench.routing.planner import DenseRoute
 from drivebench.scoring.criteria import (AgentBlocked, Collisions, RouteCompletion, RouteCriteria, RouteTimeout,
-                                         StopSign, Tick, route_timeout)
+                                         StopSign, route_timeout)
 from drivebench.scoring.penalties import PRESETS
 from drivebench.scoring.records import RouteRecord, checkpoint, global_record, infraction_score
+from drivebench.world.ego import EgoState
 from drivebench.world.world import Contact, LaneStatus, LineCrossing, StepEvents
 
 REFERENCE = Path(__file__).resolve().parents[2] / "shared" / "reference" / "data" / "autopilot_longest6.json"
@@ -21,9 +22,8 @@ def straight_route(length: int = 100) -> DenseRoute:
 
 
 def tick(t, x, y=0.0, speed=5.0, contacts=(), crossings=(), zones=(), lateral=0.0, angle=0.0, distance=0.5):
-    ev = StepEvents(t, tuple(contacts), tuple(crossings), tuple(zones), LaneStatus(0, lateral, 3.5, angle, False),
-                    distance)
-    return Tick(t, np.array([x, y], float), 0.0, speed, ev)
+    return StepEvents(t, EgoState(float(x), float(y), 0.0, speed), tuple(contacts), tuple(crossings), tuple(zones),
+                      LaneStatus(0, lateral, 3.5, angle, False), distance)
 
 
 def contact(kind, ident, x, y=0.0):

@@ -86,3 +86,65 @@ def test_sensors_plug_into_the_env_and_pass_check_env():
         drivebench.make_env("mini", 0, sensors=("radar",))
     cheap = drivebench.make_env("mini", 2, seed=0)
     assert "rgb" not in cheap.reset(seed=0)[0]  # nothing computed that was not asked for
+
+
+def test_the_route_criteria_decide_when_an_episode_ends():
+    """terminated when the route fails (here: blocked for 180 s), with the criteria's own reason."""
+    env = drivebench.make_env("mini", 0, seed=0)
+    env.reset(seed=0)
+    terminated = truncated = False
+    steps = 0
+    while not (terminated or truncated):
+        _, reward, terminated, truncated, info = env.step(Control(brake=1.0))
+        steps += 1
+        assert reward == 0.0
+    assert terminated and not truncated and env.criteria.failure == "Agent got blocked"
+    assert [i.key for i in info["infractions"]] == ["vehicle_blocked"]
+    # standing from the first step (t = 0.1 s), blocked 180 s later
+    assert steps == 1801 and info["route_completion"] == env.criteria.completion.percentage == 0.0
+    assert info["events"].ego.speed == 0.0 and info["events"].time == pytest.approx(180.1)
+
+
+def test_privileged_tables_follow_their_named_columns():
+    from drivebench.world.actor_tables import VEHICLE_COLUMNS, WALKER_COLUMNS, VehicleColumn, WalkerColumn
+    env = drivebench.make_env("mini", 2, seed=1)
+    obs, _ = env.reset(seed=1)
+    priv = obs["privileged"]
+    n = int(priv["vehicle_count"][0])
+    assert n > 0 and priv["vehicles"].shape[1] == len(VEHICLE_COLUMNS)
+    assert priv["walkers"].shape[1] == len(WALKER_COLUMNS)
+    npcs = {v.id: v for v in env.world.traffic.npcs}
+    for row in priv["vehicles"][:n]:
+        npc = npcs[int(row[VehicleColumn.ID])]
+        assert row[VehicleColumn.LENGTH] == pytest.approx(npc.length) and row[VehicleColumn.SPEED] == pytest.approx(npc.speed)
+        assert row[VehicleColumn.LEVEL] == env.town.lanes[npc.lane].level
+    for name in ("X", "Y", "HEADING", "SPEED"):   # the pose columns the label code reads from both tables
+        assert VehicleColumn[name] == WalkerColumn[name]
+
+
+@pytest.mark.parametrize("action, message", [
+    (np.array([0.0, 0.5]), r"shape \(2,\)"), (np.zeros(4), r"shape \(4,\)"), (0.5, "expected a Control"),
+    ({"steer": 0.0}, "expected a Control"), (["a", "b", "c"], "expected numbers")])
+def test_actions_outside_the_action_space_are_refused(action, message):
+    env = drivebench.make_env("mini", 0)
+    env.reset()
+    with pytest.raises(ValueError, match=message):
+        env.step(action)
+    env.step(np.array([0.0, 0.5, 0.0], np.float32))      # the action space's own arrays are fine
+
+
+def test_reset_options_route_ranges_and_stepping_past_the_end_are_refused():
+    env = drivebench.make_env("mini", 0)
+    with pytest.raises(ValueError, match=r"takes no options, got \['route'\]"):
+        env.reset(options={"route": 3})
+    with pytest.raises(ValueError, match="picks 3 routes"):
+        drivebench.make_env("mini", "0-2")
+    env.reset()
+    while True:
+        *_, terminated, truncated, _ = env.step(Control(brake=1.0))
+        if terminated or truncated:
+            break
+    with pytest.raises(RuntimeError, match="call reset"):
+        env.step(Control())
+    env.reset()
+    env.step(Control())

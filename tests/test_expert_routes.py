@@ -2,7 +2,7 @@
 import pytest
 
 import drivebench
-from agents.base import RoutePlan
+from drivebench.agent import RoutePlan
 from agents.expert import ExpertAgent
 
 

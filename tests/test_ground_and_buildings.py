@@ -4,7 +4,7 @@ import pytest
 
 from drivebench.sensors.ground_paint import ASPHALT, WHITE, YELLOW, town_paint
 from drivebench.world.geometry import boxes_overlap, to_local
-from drivebench.world.road_kit import SIDEWALK_WIDTH
+from drivebench.world.town_model import SIDEWALK_WIDTH
 from drivebench.world.towns import TOWN_NAMES, load_town
 
 

@@ -76,6 +76,8 @@ def test_hung_agent_is_caught_by_the_watchdog(short_suite, tmp_path):
     assert time.monotonic() - start < 60
     saved = sorted(p.name for p in (tmp_path / "h" / "records").glob("*.json"))
     assert saved == ["route_0_rep0.json", "route_1_rep0.json"]  # parent-made records persist too
+    rec = json.loads((tmp_path / "h" / "records" / "route_0_rep0.json").read_text())
+    assert rec["duration_game"] == pytest.approx(0.9)  # the 9 steps driven before the hang are kept
 
 
 def test_video_has_camera_and_bev_panels(short_suite, tmp_path):
@@ -145,3 +147,9 @@ def test_regress_fails_on_a_real_drop_and_passes_without(short_suite, tmp_path):
     cli = subprocess.run([sys.executable, "-m", "drivebench.cli", "regress", "--baseline", str(base), "--results",
                           str(worse), "--max-ds-drop", "1"], cwd=ROOT, capture_output=True, text=True)
     assert cli.returncode == 1 and "FAIL" in cli.stdout
+
+
+def test_a_misspelt_sensor_stops_the_run_before_any_route(short_suite, tmp_path):
+    with pytest.raises(RunError, match=r"unknown sensor id 'rgbb'; known ids: rgb"):
+        run(short_suite, tmp_path / "s", agent="tests.fake_agents:MisspeltSensorAgent", routes="0")
+    assert not (tmp_path / "s" / "records").exists()

@@ -9,7 +9,7 @@ from drivebench.sensors.rig import sensor_options
 
 def test_declared_options_shape_the_observation():
     rig = sensor_options([("rgb", {"width": 160, "height": 80, "crop": 352}), ("depth", {}),
-                          ("lidar", {"channels": 16, "columns": 512}), ("bev", {}), ("speed", {})])
+                          ("lidar", {"channels": 16, "columns": 512}), ("bev", {}), ("measurements", {})])
     assert rig["sensors"] == ("rgb", "depth", "lidar", "bev")       # not-env ids (measurements) ignored
     env = drivebench.make_env("mini", 0, seed=0, **rig)
     obs, _ = env.reset()
@@ -34,3 +34,10 @@ def test_a_smaller_camera_sees_the_same_scene():
     share = lambda s, c: np.mean(s == c)
     for cls in (0, 2):                                               # sky/other and road, about the same share
         assert abs(share(a, cls) - share(b, cls)) < 0.05
+
+
+def test_unknown_sensor_ids_are_refused_naming_the_known_ones():
+    with pytest.raises(ValueError, match=r"unknown sensor id 'rgbb'; known ids: rgb, depth, semantics.*privileged"):
+        sensor_options([("measurements", {}), ("rgbb", {})])
+    with pytest.raises(ValueError, match="'privileged' takes no options"):
+        sensor_options([("privileged", {"radius": 10})])

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from drivebench.world.geometry import box_corners, boxes_overlap
-from drivebench.world.road_kit import build_town
+from drivebench.world.town_builder import build_town
 from drivebench.world.towns import TOWN_NAMES, TOWN_SPECS, load_town
 from drivebench.world.world import BoxGrid
 
@@ -74,3 +74,32 @@ def test_build_is_deterministic():
 def test_unknown_town_is_named():
     with pytest.raises(KeyError, match="Town07"):
         load_town("Town07")
+
+
+def _with_road(spec, k, **change):
+    from dataclasses import replace
+    roads = list(spec.roads)
+    roads[k] = replace(roads[k], **change)
+    return replace(spec, roads=tuple(roads))
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"b": "zz"}, r"town Town01: road 0 \(A00-zz\): field 'b' names unknown node 'zz'; known nodes: A00"),
+    ({"kind": "highwy"}, r"town Town01: road 0 \(A00-.*\): field 'kind' is 'highwy'; expected one of \('urban'"),
+    ({"lanes_ab": 0}, r"town Town01: road 0 \(.*\): field 'lanes_ab' is 0; every road needs at least 1 lane"),
+])
+def test_bad_town_specs_name_the_town_road_and_field(change, message):
+    from drivebench.world.town_builder import TownSpecError
+    spec = _with_road(TOWN_SPECS["Town01"](), 0, **change)
+    with pytest.raises(TownSpecError, match=message):
+        build_town(spec)
+
+
+def test_a_bad_node_control_is_named():
+    from dataclasses import replace
+
+    from drivebench.world.town_builder import TownSpecError
+    spec = TOWN_SPECS["Town01"]()
+    spec = replace(spec, nodes=(replace(spec.nodes[0], control="signall"),) + spec.nodes[1:])
+    with pytest.raises(TownSpecError, match=r"node A00: field 'control' is 'signall'; expected one of"):
+        build_town(spec)

@@ -5,15 +5,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from agents.base import Agent, RoutePlan, SensorSpec
+from drivebench.agent import Agent, RoutePlan, SensorSpec
 from agents.expert.controller import ControllerParams, control_from, pure_pursuit_steer
 from agents.expert.hazards import Obstacle, actors_in_corridor, swept_conflict, yield_conflict
+from drivebench.world.actor_tables import VehicleColumn as V
+from drivebench.world.actor_tables import WalkerColumn as W
 from drivebench.world.ego import Control, VehicleParams
 from drivebench.world.geometry import to_local
+from drivebench.world.signals import LightCode
 from drivebench.world.towns import load_town
 from drivebench.world.traffic import DriverParams, idm_accel
 
-LIGHT_RED, LIGHT_YELLOW = 3, 2
 WALKER_TIMES = (0.0, 1.0, 2.0, 3.0)  # [s] walkers are checked where they will be
 
 
@@ -103,23 +105,26 @@ class ExpertAgent(Agent):
         out: list[Obstacle] = []
         priv = obs["privileged"]
         nv, nw = int(priv["vehicle_count"][0]), int(priv["walker_count"][0])
-        V, W = priv["vehicles"][:nv].astype(float), priv["walkers"][:nw].astype(float)
+        veh_rows, walker_rows = priv["vehicles"][:nv].astype(float), priv["walkers"][:nw].astype(float)
         level = self.levels[self.progress]
-        V = V[V[:, 9] == level]  # flyovers: what passes under (or over) us is not in our way
-        for k, v_along, i in actors_in_corridor(self.route, self.progress, V[:, 1:3], V[:, 3], V[:, 4],
-                                                V[:, 6] / 2, veh.width / 2, p.horizon):
-            rel = V[i, 3] - self.route.headings[min(self.progress + int(k), len(self.route.headings) - 1)]
-            extent = abs(np.cos(rel)) * V[i, 5] / 2 + abs(np.sin(rel)) * V[i, 6] / 2  # along our route
+        veh_rows = veh_rows[veh_rows[:, V.LEVEL] == level]  # flyovers: what passes under (or over) us is not in our way
+        xy, heading, v, length, width = (veh_rows[:, V.X:V.Y + 1], veh_rows[:, V.HEADING], veh_rows[:, V.SPEED],
+                                         veh_rows[:, V.LENGTH], veh_rows[:, V.WIDTH])
+        for k, v_along, i in actors_in_corridor(self.route, self.progress, xy, heading, v, width / 2,
+                                                veh.width / 2, p.horizon):
+            rel = heading[i] - self.route.headings[min(self.progress + int(k), len(self.route.headings) - 1)]
+            extent = abs(np.cos(rel)) * length[i] / 2 + abs(np.sin(rel)) * width[i] / 2  # along our route
             out.append(Obstacle(k - extent - veh.length / 2, max(v_along, 0.0), "vehicle"))
-        for k, _, i in actors_in_corridor(self.route, self.progress, W[:, 1:3], W[:, 3], W[:, 4],
-                                          np.full(len(W), 0.3), veh.width / 2, 40, WALKER_TIMES):
+        for k, _, i in actors_in_corridor(self.route, self.progress, walker_rows[:, W.X:W.Y + 1],
+                                          walker_rows[:, W.HEADING], walker_rows[:, W.SPEED],
+                                          np.full(len(walker_rows), 0.3), veh.width / 2, 40, WALKER_TIMES):
             out.append(Obstacle(k - veh.length / 2 - p.walker_gap, 0.0, "walker"))
         changing = self.lane_change_ahead()
-        if swept_conflict(self.route, self.progress, speed, veh.length, veh.width, V[:, 1:3], V[:, 3], V[:, 4],
-                          V[:, 5], V[:, 6], np.asarray(obs["position"], float), float(obs["heading"][0]),
+        if swept_conflict(self.route, self.progress, speed, veh.length, veh.width, xy, heading, v, length, width,
+                          np.asarray(obs["position"], float), float(obs["heading"][0]),
                           times=(0.5, 1.0, 1.5, 2.0) if changing else (0.5, 1.0), margin=1.0 if changing else 0.4):
             out.append(Obstacle(0.0, 0.0, "vehicle"))  # something is about to be where we will be
-        out += self.gate_obstacles(obs, speed, V, out)
+        out += self.gate_obstacles(obs, speed, veh_rows, out)
         out.append(Obstacle(len(self.route.points) - 1 - self.progress + 1.5, 0.0, "route end"))  # pass the last point
         return out
 
@@ -129,7 +134,7 @@ class ExpertAgent(Agent):
         first = self.town.lanes[int(lanes[0])] if len(lanes) else None
         return first is not None and any(int(u) in (first.left, first.right) for u in lanes)
 
-    def gate_obstacles(self, obs: dict, speed: float, V: np.ndarray, ahead: list[Obstacle]) -> list[Obstacle]:
+    def gate_obstacles(self, obs: dict, speed: float, vehicles: np.ndarray, ahead: list[Obstacle]) -> list[Obstacle]:
         p, town = self.params, self.town
         out = []
         lights = obs["privileged"]["lights"]
@@ -146,26 +151,27 @@ class ExpertAgent(Agent):
             if gate.kind == "signal":  # re-decided every step until the line is behind us
                 state = int(lights[gate.light])
                 can_stop = d - 0.5 > speed ** 2 / (2 * p.yellow_dec)  # before the line itself
-                if d > 0.0 and (state == LIGHT_RED or (state == LIGHT_YELLOW and can_stop)):
+                if d > 0.0 and (state == LightCode.RED or (state == LightCode.YELLOW and can_stop)):
                     out.append(Obstacle(stop_at if stop_at > 0.0 else d - 0.5, 0.0, "red light"))
             elif gate.kind == "stop":
                 if gid not in self.stopped:
                     if speed < 0.05 and stop_at < 2.5:
                         self.stopped[gid] = self.time
                     out.append(Obstacle(stop_at, 0.0, "stop sign"))
-                elif self.time - self.stopped[gid] < p.stop_sign_wait or self.junction_busy(gate.junction, V):
+                elif self.time - self.stopped[gid] < p.stop_sign_wait or self.junction_busy(gate.junction, vehicles):
                     out.append(Obstacle(stop_at, 0.0, "stop sign"))
                 else:
                     self.committed.add(gid)
             elif gate.kind == "yield":
                 k = self.route_index.get(gate.lane)
                 nxt = self.route.lanes[k + 1] if k is not None and k + 1 < len(self.route.lanes) else None
-                if nxt is not None and yield_conflict(town, nxt, V[:, 1:3], V[:, 3], V[:, 4]):
+                if nxt is not None and yield_conflict(town, nxt, vehicles):
                     out.append(Obstacle(stop_at, 0.0, "yield"))
                 elif d < 1.0:
                     self.committed.add(gid)
         return out
 
-    def junction_busy(self, junction: str, V: np.ndarray) -> bool:
+    def junction_busy(self, junction: str, vehicles: np.ndarray) -> bool:
         j = self.town.junctions[junction]
-        return bool(len(V)) and bool((np.linalg.norm(V[:, 1:3] - j.center, axis=1) < j.radius + 1.0).any())
+        xy = vehicles[:, V.X:V.Y + 1]
+        return bool(len(xy)) and bool((np.linalg.norm(xy - j.center, axis=1) < j.radius + 1.0).any())

@@ -10,11 +10,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from drivebench.routing.planner import DenseRoute
+from drivebench.world.actor_tables import VehicleColumn as V
 from drivebench.world.geometry import box_corners, boxes_overlap, to_local
-from drivebench.world.road_kit import Town
+from drivebench.world.right_of_way import YieldRule
+from drivebench.world.town_model import Town
 
 CORRIDOR_MARGIN = 0.5     # [m] added to half-widths when deciding what is in our way
 PREDICTION_TIME = 1.5     # [s] crossing actors are also checked where they will be
+YIELD_MARGIN = 1.0        # [m] the expert waits for a little more room than NPCs need at yield gates
 
 
 @dataclass(frozen=True)
@@ -54,28 +57,28 @@ def actors_in_corridor(route: DenseRoute, progress: int, xy: np.ndarray, heading
     return out
 
 
-def yield_conflict(town: Town, connector: int, xy: np.ndarray, heading: np.ndarray, speed: np.ndarray,
-                   gap_time: float = 4.0) -> bool:
-    """Priority traffic near this connector's merge point (same rule NPCs obey)."""
+def yield_conflict(town: Town, connector: int, vehicles: np.ndarray,
+                   rule: YieldRule = YieldRule().with_margin(YIELD_MARGIN)) -> bool:
+    """The NPCs' yield rule (`right_of_way.YieldRule`, with the expert's margin) on the privileged
+    vehicle table: each vehicle is placed on the lanes it overlaps."""
     lanes, length = town.lanes, town.table.length
     if not lanes[connector].yield_to:
         return False
-    pri = set(lanes[connector].yield_to)
-    chain = {p: 0.0 for p in pri}
-    for p in list(pri):
+    chain = {p: 0.0 for p in lanes[connector].yield_to}
+    for p in lanes[connector].yield_to:
         for q in lanes[p].predecessors:
             chain[q] = length[p]
     out_lane = lanes[connector].successors[0]
-    for i in range(len(xy)):
-        found = town.table.project(xy[i], heading[i], radius=3.0, max_angle=np.radians(60))
-        for uid, s, lat, _ in found:
-            if uid == out_lane and s < 12.0:
-                return True
+    rears, distances, speeds = [], [], []
+    for row in vehicles:
+        for uid, s, _, _ in town.table.project(row[V.X:V.Y + 1], row[V.HEADING], radius=3.0,
+                                               max_angle=np.radians(60)):
+            if uid == out_lane:
+                rears.append(s - row[V.LENGTH] / 2)
             if uid in chain:
-                d = length[uid] - s + chain[uid]
-                if d < 15.0 or d < speed[i] * gap_time:
-                    return True
-    return False
+                distances.append(length[uid] - s + chain[uid])
+                speeds.append(row[V.SPEED])
+    return rule.must_yield(rears, distances, speeds)
 
 
 def swept_conflict(route: DenseRoute, progress: int, speed: float, ego_length: float, ego_width: float,

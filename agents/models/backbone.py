@@ -1,10 +1,9 @@
-"""RegNetY backbones from torchvision (no weight downloads) returning the four stage outputs."""
+"""RegNetY backbones from torchvision (no weight downloads): a stem and four stages."""
 from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import partial
 
-import torch
 from torch import nn
 from torchvision.models import regnet
 
@@ -33,8 +32,8 @@ def build_regnet(cfg: BackboneConfig) -> regnet.RegNet:
 
 
 class RegNetBackbone(nn.Module):
-    """stem + four stages; `forward` returns the list of stage outputs. `in_channels` sets the stem
-    (3 for RGB, 2 or 3 for the LiDAR BEV histogram)."""
+    """stem + four stages, run stage by stage by the network (fusion sits between them), so it has
+    no forward of its own. `in_channels` sets the stem (3 for RGB, 2 or 3 for the LiDAR BEV histogram)."""
 
     def __init__(self, cfg: BackboneConfig, in_channels: int = 3) -> None:
         super().__init__()
@@ -46,15 +45,6 @@ class RegNetBackbone(nn.Module):
                                      bias=False)
         self.stages = nn.ModuleList(list(net.trunk_output.children()))
         self.widths = [_out_width(stage) for stage in self.stages]
-
-    def forward(self, x: torch.Tensor) -> list[torch.Tensor]:
-        x = self.stem(x)
-        out = []
-        for stage in self.stages:
-            x = stage(x)
-            out.append(x)
-        return out
-
 
 def _out_width(stage: nn.Module) -> int:
     """Channels a stage outputs: those of its last convolution."""

@@ -20,7 +20,6 @@ class FusionConfig:
     heads: int = 4
     expansion: int = 4
     dropout: float = 0.1
-    anchors: bool = True                           # TransFuser's pooled anchors, else native tokens
     image_anchors: tuple[int, int] = (5, 22)
     lidar_anchors: tuple[int, int] = (8, 8)
     favor_features: int | None = None              # random features (None: d ln d)

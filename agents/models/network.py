@@ -1,6 +1,6 @@
 """The driving network: two RegNetY streams, fusion modules after selected stages, the fused
 512-d vector, and the heads. TransFuser, LightFuser and Late Fusion differ only in the fusion
-modules their builders pass in (see transfuser.py, lightfuser.py, late_fusion.py)."""
+modules their builders pass in (see builders.py)."""
 from __future__ import annotations
 
 from typing import Callable

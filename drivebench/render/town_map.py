@@ -6,7 +6,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from drivebench.world.road_kit import Town
+from drivebench.world.town_model import Town
 
 COLORS = {  # BGR
     "ground": (70, 95, 70), "island": (80, 130, 80), "road": (60, 60, 60), "junction": (75, 75, 75), "sidewalk": (170, 170, 165),
@@ -84,10 +84,6 @@ def draw_town(town: Town, scale: float | None = None, light_states: dict[int, st
         octagon = np.array([[c[0] + r * np.cos(a), c[1] + r * np.sin(a)] for a in np.arange(8) * np.pi / 4 + np.pi / 8])
         cv2.fillPoly(img, [octagon.astype(np.int32)], COLORS["stop"], cv2.LINE_AA)
     return img, view
-
-
-def draw_polyline(img: np.ndarray, view: MapView, xy: np.ndarray, color=COLORS["route"], thickness: int = 2) -> None:
-    cv2.polylines(img, [view.pts(xy)], False, color, thickness, cv2.LINE_AA)
 
 
 def save_png(path: str, img: np.ndarray) -> None:

@@ -1,25 +1,30 @@
 """Text tables of a results folder: summary rows (DS, RC, IS, per-km) and the per-route table."""
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import pandas as pd
 
-from drivebench.scoring.records import LABELS, RouteRecord
+from drivebench.scoring.records import LABELS, RouteRecord, read_json
 from drivebench.scoring.statistics import route_frame, spread
 
 
 def load_run(path: str | Path) -> tuple[dict, dict, list[RouteRecord]]:
-    """(results JSON, run.json, records) of a results folder or of a results.json path."""
+    """(results JSON, run.json, records) of a results folder or of its results.json path."""
     path = Path(path)
-    folder = path if path.is_dir() else path.parent
+    if path.is_file() and path.name == "results.json":
+        folder = path.parent
+    elif path.is_dir():
+        folder = path
+    else:
+        raise FileNotFoundError(f"{path}: no such results folder; pass the --out folder of `drivebench evaluate`")
     results_file = folder / "results.json"
     if not results_file.exists():
-        raise FileNotFoundError(f"{folder}: no results.json; pass the --out folder of `drivebench evaluate`")
-    results = json.loads(results_file.read_text())
-    run = json.loads((folder / "run.json").read_text()) if (folder / "run.json").exists() else {}
-    records = [RouteRecord.from_json(json.loads(p.read_text())) for p in sorted((folder / "records").glob("*.json"))]
+        raise FileNotFoundError(f"{folder}: no results.json, so no run; pass the --out folder of "
+                                "`drivebench evaluate`")
+    results = read_json(results_file)
+    run = read_json(folder / "run.json") if (folder / "run.json").exists() else {}
+    records = [RouteRecord.from_json(read_json(p)) for p in sorted((folder / "records").glob("*.json"))]
     return results, run, sorted(records, key=lambda r: r.index)
 
 
@@ -31,14 +36,15 @@ def summary_text(results: dict, run: dict, records: list[RouteRecord]) -> str:
     lines = [f"agent {run.get('agent', '?')} ({'privileged' if run.get('privileged') else 'sensors only'}) on "
              f"{run.get('suite', '?')}: {results['entry_status']}, {results['_checkpoint']['progress'][0]}/"
              f"{results['_checkpoint']['progress'][1]} routes"]
-    reps = max(run.get("repetitions", 1), 1)
-    routes_per_rep = len(run["jobs"]) // reps if run.get("jobs") else len({r.route_id for r in records})
-    s = spread(records, max(routes_per_rep, 1))
+    s = spread(records, results["_checkpoint"]["progress"][1], run.get("repetitions", 1))
     for name in ("DS", "RC", "IS"):
         x = s[name]
-        lines.append(f"{name}: {x['mean']:.3f} +- {x['std_routes']:.3f} across routes"
+        missing = x["jobs"] - x["finished"]
+        lines.append(f"{name}: {x['mean']:.3f} +- {x['std_routes']:.3f} across {x['jobs']} routes"
                      + (f", +- {x['std_repetitions']:.3f} across {x['repetitions']} repetitions"
-                        if x["repetitions"] > 1 else ""))
+                        if x["repetitions"] > 1 else "")
+                     + (f" ({missing} not run count 0, as in the leaderboard's global record; "
+                        f"{x['finished_mean']:.3f} over the {x['finished']} finished)" if missing else ""))
     lines.append(summary_rows(results).to_string(index=False))
     return "\n".join(lines)
 

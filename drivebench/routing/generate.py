@@ -11,7 +11,7 @@ import numpy as np
 from drivebench.routing.planner import plan_route
 from drivebench.routing.route_file import RouteSpec
 from drivebench.routing.weather import Weather
-from drivebench.world.road_kit import Town
+from drivebench.world.town_model import Town
 
 WAYPOINT_MARGIN = 2.0  # [m] from the lane's end where a junction waypoint sits
 

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drivebench.world.geometry import polyline_lengths, resample_polyline
-from drivebench.world.road_kit import Town
+from drivebench.world.town_model import Town
 
 LANE_CHANGE_COST = 15.0     # [m] equivalent distance of one lane change
 LANE_CHANGE_LENGTH = 20.0   # [m] over which a lane change blends from one lane to the next

@@ -28,17 +28,22 @@ def load_suite(suite: str) -> list[RouteSpec]:
 
 
 def select_routes(routes: list[RouteSpec], selection: str | None, source: str = "suite") -> list[RouteSpec]:
-    """Routes picked by '0,3-5' (route ids), in suite order; None picks all."""
-    if not selection:
+    """Routes picked by '0,3-5' (route ids), in suite order; None picks all. A selection that picks
+    nothing ('5-3', ',') is an error, not an empty run."""
+    if selection is None:
         return routes
     ids: list[str] = []
     for part in selection.split(","):
         part = part.strip()
         if "-" in part and all(p.strip().isdigit() for p in part.split("-", 1)):
             a, b = (int(p) for p in part.split("-", 1))
+            if b < a:
+                raise RouteFileError(f"--routes {selection!r}: range {part} is empty; write low-high, e.g. {b}-{a}")
             ids += [str(i) for i in range(a, b + 1)]
         elif part:
             ids.append(part)
+    if not ids:
+        raise RouteFileError(f"--routes {selection!r} selects no route; give route ids such as 0,3-5")
     known = {r.id: r for r in routes}
     missing = [i for i in ids if i not in known]
     if missing:

@@ -6,26 +6,34 @@ is rebuilt from.
 """
 from __future__ import annotations
 
-import json
 import multiprocessing as mp
 import time
 from dataclasses import dataclass
+from multiprocessing.connection import Connection
+from multiprocessing.process import BaseProcess
 from pathlib import Path
 
-from tqdm import tqdm
-
-from agents.registry import resolve
 from drivebench import __version__
+from drivebench.agent import resolve
+from drivebench.routing.planner import RoutePlanningError, plan_route
+from drivebench.routing.route_file import RouteSpec
 from drivebench.routing.suites import load_suite, select_routes, suite_path
 from drivebench.runner.jobs import Job, file_digest, make_jobs, parse_shard, shard_jobs
+from drivebench.runner.lock import RunLock
+from drivebench.runner.progress import RunProgress
 from drivebench.runner.worker import WorkerConfig, record_path, worker_main
 from drivebench.scoring.penalties import penalties
 from drivebench.scoring.records import (STATUS_AGENT_CRASHED, STATUS_SIM_CRASHED, RouteRecord, checkpoint,
-                                        write_json_atomic)
+                                        read_json, write_json_atomic)
 from drivebench.scoring.statistics import route_frame
 from drivebench.sensors.rig import sensor_options
+from drivebench.world.towns import load_town
 
 RUN_FILE, RESULTS_FILE, CSV_FILE = "run.json", "results.json", "routes.csv"
+
+
+class RunError(ValueError):
+    """A run that cannot start; nothing was overwritten."""
 
 
 @dataclass(frozen=True)
@@ -41,38 +49,59 @@ class RunConfig:
     resume: bool = False
     video: bool = False
     checkpoint: str | None = None
-    preset: str = "longest6"
+    penalties: str = "longest6"   # penalty preset (scoring.penalties.PRESETS)
     step_timeout: float = 120.0   # [s] wall without progress before a worker counts as hung
     retries: int = 2              # re-runs of a route whose worker process died
 
+    def __post_init__(self) -> None:
+        for name, value, low in (("workers", self.workers, 1), ("repetitions", self.repetitions, 1),
+                                 ("retries", self.retries, 0)):
+            if not isinstance(value, int) or value < low:
+                raise RunError(f"--{name} {value!r}: expected an integer >= {low}")
+        if not self.step_timeout > 0:
+            raise RunError(f"--step-timeout {self.step_timeout!r}: expected a number of seconds > 0")
 
-class RunError(ValueError):
-    """A run that cannot start; nothing was overwritten."""
+
+def check_routes(routes: list[RouteSpec], source: str) -> None:
+    """Plan every selected route before any worker starts: a route-file problem is the user's to fix,
+    not a simulator crash to retry."""
+    for r in routes:
+        try:
+            plan_route(load_town(r.town), r.waypoints, name=f"route {r.id}")
+        except KeyError as err:  # unknown town
+            raise RunError(f"{source}: route {r.id}: {err.args[0]}") from err
+        except RoutePlanningError as err:
+            raise RunError(f"{source}: route {r.id}: {err}") from err
 
 
 def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> dict:
     path = suite_path(cfg.suite)
-    agent = agent_cls()
-    try:  # fail before any route runs if the agent's sensor options are bad
-        sensor_options((s.id, s.options) for s in agent.sensors())
+    try:  # the leaderboard's "agent could not be set up": the agent's own error, before any route runs
+        agent = agent_cls()
+        declared = agent.sensors()
+    except Exception as err:  # noqa: BLE001 - whatever the agent raises is the agent's
+        raise RunError(f"agent {cfg.agent!r} could not be set up: {type(err).__name__}: {err}") from err
+    try:  # fail before any route runs if the agent's sensor ids or options are bad
+        sensor_options((s.id, s.options) for s in declared)
     except ValueError as err:
         raise RunError(f"agent {cfg.agent!r}: {err}") from err
     return {"agent": cfg.agent, "privileged": bool(agent_cls.privileged),
-            "sensors": [s.type for s in agent.sensors()], "suite": cfg.suite, "suite_file": str(path),
+            "sensors": [s.type for s in declared], "suite": cfg.suite, "suite_file": str(path),
             "suite_digest": file_digest(path), "routes": cfg.routes, "repetitions": cfg.repetitions,
-            "seed": cfg.seed, "preset": cfg.preset, "checkpoint": cfg.checkpoint, "shard": cfg.shard,
+            "seed": cfg.seed, "penalties": cfg.penalties, "checkpoint": cfg.checkpoint, "shard": cfg.shard,
             "jobs": [{"index": j.index, "route": j.route.id, "repetition": j.repetition, "seed": j.seed}
                      for j in jobs], "all_jobs": all_jobs, "drivebench_version": __version__}
 
 
-SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "preset", "checkpoint", "shard")
+SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "penalties", "checkpoint", "shard")
 
 
 def prepare_out(cfg: RunConfig, run: dict) -> Path:
+    """The results folder, checked: a finished run is never overwritten, a resumed one has the same settings."""
     out = Path(cfg.out)
     existing = out / RUN_FILE
     if existing.exists():
-        old = json.loads(existing.read_text())
+        old = read_json(existing)
         if not cfg.resume:
             raise RunError(f"{out} already holds a run ({old.get('agent')} on {old.get('suite')}); "
                            "pass --resume to continue it or choose another --out")
@@ -81,7 +110,6 @@ def prepare_out(cfg: RunConfig, run: dict) -> Path:
             raise RunError(f"{out}: --resume with different settings ({', '.join(diff)}) than the run there; "
                            "use the same options or another --out")
     out.mkdir(parents=True, exist_ok=True)
-    write_json_atomic(existing, run)
     return out
 
 
@@ -90,7 +118,7 @@ def load_records(out: Path, jobs: list[Job]) -> dict[int, RouteRecord]:
     for job in jobs:
         path = record_path(out, job)
         if path.exists():
-            done[job.index] = RouteRecord.from_json(json.loads(path.read_text()))
+            done[job.index] = RouteRecord.from_json(read_json(path))
     return done
 
 
@@ -105,33 +133,56 @@ def write_results(out: Path, records: list[RouteRecord], total: int, run: dict) 
     return data
 
 
+@dataclass
+class RunningJob:
+    """A job whose worker process is alive, with what its last heartbeat said."""
+    job: Job
+    process: BaseProcess
+    conn: Connection
+    last_beat: float      # [s] monotonic wall time of the last message
+    sim_time: float = 0.0  # [s] simulated time reached
+    rc: float = 0.0       # route completion reached [%]
+    in_agent: bool = False  # the agent, not the simulator, was running at the last heartbeat
+
+
 def failed_record(job: Job, status: str, message: str, sim_time: float, rc: float) -> RouteRecord:
+    """The record the parent writes for a job whose worker hung or died."""
     r = job.route
-    return RouteRecord(r.id, job.index, job.repetition, job.seed, r.town, r.weather.weather, r.weather.daylight,
-                       status, r.length, rc, 1.0, sim_time, 0.0, [], 0.0, 0, message)
+    return RouteRecord(route_id=r.id, index=job.index, repetition=job.repetition, seed=job.seed, town=r.town,
+                       weather=r.weather.weather, daylight=r.weather.daylight, status=status, route_length=r.length,
+                       score_route=rc, score_penalty=1.0, duration_game=sim_time, duration_system=0.0,
+                       infractions=[], outside_percentage=0.0, clipped_controls=0, message=message)
 
 
 def evaluate(cfg: RunConfig, progress: bool = True) -> dict:
     """Run (or resume) a suite; returns the leaderboard checkpoint dict."""
-    penalties(cfg.preset)  # validate early
+    penalties(cfg.penalties)  # validate early
     agent_cls = resolve(cfg.agent)
     if cfg.checkpoint and not Path(cfg.checkpoint).exists():
         raise RunError(f"--checkpoint {cfg.checkpoint}: no such file; train one or pass an existing path")
     routes = select_routes(load_suite(cfg.suite), cfg.routes, source=cfg.suite)
+    check_routes(routes, cfg.suite)
     all_jobs = make_jobs(routes, cfg.repetitions, cfg.seed)
     jobs = shard_jobs(all_jobs, parse_shard(cfg.shard))
     run = describe_run(cfg, jobs, agent_cls, len(all_jobs))
     out = prepare_out(cfg, run)
+    with RunLock(out):
+        write_json_atomic(out / RUN_FILE, run)
+        return drive_jobs(cfg, out, run, jobs, progress)
+
+
+def drive_jobs(cfg: RunConfig, out: Path, run: dict, jobs: list[Job], progress: bool = True) -> dict:
+    """Run the jobs without a record in `out`, `cfg.workers` processes at a time; returns the results."""
     done = load_records(out, jobs)
-    wcfg = WorkerConfig(cfg.agent, {"checkpoint": cfg.checkpoint} if cfg.checkpoint else {}, cfg.preset,
+    wcfg = WorkerConfig(cfg.agent, {"checkpoint": cfg.checkpoint} if cfg.checkpoint else {}, cfg.penalties,
                         str(out), cfg.video)
     todo = [j for j in jobs if j.index not in done]
     results = write_results(out, list(done.values()), len(jobs), run)
     ctx = mp.get_context("spawn")
-    bar = tqdm(total=len(jobs), initial=len(done), disable=not progress, unit="route", dynamic_ncols=True)
+    bar = RunProgress(len(jobs), len(done), enabled=progress)
     attempts: dict[int, int] = {}
     jobs_by_index = {j.index: j for j in jobs}
-    active: dict[int, tuple] = {}  # job index -> (process, conn, job, last beat wall, sim time, rc)
+    active: dict[int, RunningJob] = {}
 
     def finish(record: RouteRecord) -> None:
         nonlocal results
@@ -151,16 +202,17 @@ def evaluate(cfg: RunConfig, progress: bool = True) -> dict:
                 proc = ctx.Process(target=worker_main, args=(job, wcfg, child), daemon=True)
                 proc.start()
                 child.close()
-                active[job.index] = [proc, parent, job, time.monotonic(), 0.0, 0.0]
+                active[job.index] = RunningJob(job, proc, parent, time.monotonic())
             for index in list(active):
-                proc, conn, job, last, sim_time, rc = active[index]
+                running = active[index]
+                job, proc = running.job, running.process
                 finished = None
                 try:
-                    while conn.poll():
-                        msg = conn.recv()
-                        if msg[0] == "beat":
-                            last, sim_time, rc = time.monotonic(), msg[1], msg[2]
-                            active[index][3:6] = [last, sim_time, rc]
+                    while running.conn.poll():
+                        msg = running.conn.recv()
+                        if msg[0] in ("act", "sim"):
+                            running.last_beat, running.sim_time, running.rc = time.monotonic(), msg[1], msg[2]
+                            running.in_agent = msg[0] == "act"
                         elif msg[0] == "done":
                             finished = RouteRecord.from_json(msg[1])
                 except (EOFError, OSError):
@@ -170,6 +222,11 @@ def evaluate(cfg: RunConfig, progress: bool = True) -> dict:
                     del active[index]
                     finish(finished)
                     continue
+                if not proc.is_alive() and running.in_agent:  # the agent took its process down: no retry
+                    del active[index]
+                    finish(failed_record(job, STATUS_AGENT_CRASHED, f"the worker exited with code {proc.exitcode} "
+                                         "while the agent was running", running.sim_time, running.rc))
+                    continue
                 if not proc.is_alive():
                     del active[index]
                     attempts[index] = attempts.get(index, 0) + 1
@@ -177,21 +234,21 @@ def evaluate(cfg: RunConfig, progress: bool = True) -> dict:
                         todo.insert(0, job)  # the worker died: try the route again
                     else:
                         finish(failed_record(job, STATUS_SIM_CRASHED, f"worker exited with code {proc.exitcode} "
-                                             f"{attempts[index]} times", sim_time, rc))
+                                             f"{attempts[index]} times", running.sim_time, running.rc))
                     continue
-                if time.monotonic() - last > cfg.step_timeout:
+                if time.monotonic() - running.last_beat > cfg.step_timeout:
                     proc.kill()
                     proc.join()
                     del active[index]
                     finish(failed_record(job, STATUS_AGENT_CRASHED, f"watchdog: no progress for "
-                                         f"{cfg.step_timeout:.0f} s (agent hung?)", sim_time, rc))
+                                         f"{cfg.step_timeout:.0f} s (agent hung?)", running.sim_time, running.rc))
             ds = [r.score_composed for r in done.values()]
-            bar.set_postfix_str(f"DS {sum(ds) / max(len(ds), 1):.1f} | " +
-                                " ".join(f"{a[2].route.id}:{a[5]:.0f}%" for a in active.values()))
+            bar.status(f"DS {sum(ds) / max(len(ds), 1):.1f} | " +
+                       " ".join(f"{a.job.route.id}:{a.rc:.0f}%" for a in active.values()))
             time.sleep(0.05)
     finally:
-        for proc, *_ in active.values():
-            proc.kill()
+        for running in active.values():
+            running.process.kill()
         bar.close()
     return results
 

@@ -23,7 +23,7 @@ class TraceWriter:
                                 "crossings": [asdict(c) for c in events.crossings],
                                 "stop_zones": list(events.stop_zones)})
 
-    def save(self, path: Path, predicted: list | None = None) -> None:
+    def save(self, path: Path) -> None:
         data = np.array(self.rows, dtype=np.float32).reshape(-1, len(COLUMNS))
         tmp = path.with_name(f".{path.name}.tmp.npz")
         np.savez_compressed(tmp, columns=np.array(COLUMNS), data=data, events=np.array(json.dumps(self.events)))

@@ -1,34 +1,34 @@
 """One (route, repetition) in its own process: env + agent + criteria -> RouteRecord.
 
-The worker reports heartbeats to the parent through a pipe so a hung agent can be
+The worker reports a heartbeat every step to the parent through a pipe (who runs now, agent or
+simulator, and how far the route is), so a hung agent can be
 caught by the parent's watchdog, and writes its record and trace atomically.
 """
 from __future__ import annotations
 
+import signal
+import sys
 import time
 import traceback
 from dataclasses import dataclass
 from pathlib import Path
 
-from agents.base import RoutePlan
-from agents.registry import resolve
+from drivebench.agent import Control, RoutePlan, resolve
 from drivebench.env import DriveEnv, EnvOptions
 from drivebench.runner.jobs import Job
 from drivebench.runner.trace import TraceWriter
-from drivebench.scoring.criteria import RouteCriteria, Tick
 from drivebench.scoring.penalties import penalties
 from drivebench.scoring.records import (STATUS_AGENT_CRASHED, RouteRecord, infraction_score, route_status,
                                         write_json_atomic)
 from drivebench.sensors.rig import sensor_options
 
-HEARTBEAT_PERIOD = 0.5  # [s] wall between heartbeats
 
 
 @dataclass(frozen=True)
 class WorkerConfig:
     agent: str
     agent_config: dict
-    preset: str
+    penalties: str                   # penalty preset name (scoring.penalties.PRESETS)
     out_dir: str
     video: bool = False
 
@@ -45,8 +45,13 @@ def trace_path(out_dir: str | Path, job: Job) -> Path:
     return Path(out_dir) / "traces" / f"{job.key}.npz"
 
 
+def log_path(out_dir: str | Path, job: Job) -> Path:
+    return Path(out_dir) / "logs" / f"{job.key}.log"
+
+
 def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
-    """Drive one route to its end and score it."""
+    """Drive one route to its end and score it. `beat(phase, sim_time, rc)` tells the parent, every
+    step, whether the agent ("act") or the simulator ("sim") runs now and how far the route is."""
     wall0 = time.perf_counter()
     route = job.route
     agent_cls = resolve(cfg.agent)
@@ -56,7 +61,6 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
     except Exception as err:  # noqa: BLE001 - any agent failure is the agent's
         agent, rig, construction_error = None, {}, f"agent construction failed: {err!r}"
     env = DriveEnv(route, job.seed, EnvOptions(privileged=agent_cls.privileged, **rig))
-    criteria = RouteCriteria(env.dense, route.length)
     trace = TraceWriter()
     recorder = None
     if cfg.video:
@@ -64,7 +68,7 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
         recorder = RouteVideo(env.town, env.dense, weather=route.weather)
     status_override, message, clipped = None, "", 0
     obs, _ = env.reset(seed=job.seed)
-    tick = Tick(0.0, env.world.ego.position, env.world.ego.heading, 0.0, None)
+    criteria = env.criteria
     try:
         try:
             if construction_error:
@@ -73,41 +77,45 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
             agent.reset(RoutePlan(route.id, route.town, route.waypoints, env.dense))
         except Exception as err:  # noqa: BLE001 - any agent failure is the agent's
             raise AgentError(f"agent setup/reset failed: {err!r}") from err
-        last_beat = 0.0
-        while not criteria.done:
+        ended, sim_time, rc = False, 0.0, 0.0
+        while not ended:
+            beat("act", sim_time, rc)
             try:
                 control = agent.act(obs)
             except Exception as err:  # noqa: BLE001
                 raise AgentError(f"agent.act raised {err!r}") from err
+            if not isinstance(control, Control):
+                raise AgentError(f"agent.act returned {type(control).__name__} {control!r}; it must return a "
+                                 "drivebench.agent.Control")
             if not control.is_finite():
                 raise AgentError(f"agent returned a non-finite control {control}")
-            obs, _, _, _, info = env.step(control)
-            ego = env.world.ego
-            tick = Tick(info["events"].time, ego.position, ego.heading, ego.speed, info["events"])
-            criteria.update(tick)
+            beat("sim", sim_time, rc)
+            obs, _, terminated, truncated, info = env.step(control)
+            ended = terminated or truncated
+            ev, c = info["events"], info["control"]
+            ego = ev.ego
             clipped += int(info["clipped"])
-            c = info["control"]
-            trace.add((tick.time, ego.x, ego.y, ego.heading, ego.speed, ego.accel, c.steer, c.throttle, c.brake,
-                       float(info["clipped"]), criteria.completion.percentage), info["events"])
+            trace.add((ev.time, ego.x, ego.y, ego.heading, ego.speed, ego.accel, c.steer, c.throttle, c.brake,
+                       float(info["clipped"]), info["route_completion"]), ev)
             if recorder is not None:
                 recorder.add(env, agent, criteria.infractions)
-            now = time.perf_counter()
-            if now - last_beat > HEARTBEAT_PERIOD:
-                beat(tick.time, criteria.completion.percentage)
-                last_beat = now
+            sim_time, rc = ev.time, info["route_completion"]
     except AgentError as err:
         status_override, message = STATUS_AGENT_CRASHED, str(err)
-        traceback.print_exc()
-    if tick.events is not None:
-        criteria.finish(tick)
-    p = penalties(cfg.preset)
+        log = log_path(cfg.out_dir, job)
+        log.parent.mkdir(parents=True, exist_ok=True)
+        log.write_text(traceback.format_exc())
+        print(f"route {route.id} (rep {job.repetition}): {message} (traceback in {log})", file=sys.stderr)
+    env.end_route()
+    game_time = env.last_events.time if env.last_events is not None else 0.0
+    p = penalties(cfg.penalties)
     record = RouteRecord(
         route_id=route.id, index=job.index, repetition=job.repetition, seed=job.seed, town=route.town,
         weather=route.weather.weather, daylight=route.weather.daylight,
         status=status_override or route_status(criteria.completion.completed, criteria.failure),
         route_length=route.length, score_route=criteria.completion.percentage,
         score_penalty=infraction_score(criteria.infractions, criteria.outside.percentage, p),
-        duration_game=float(tick.time), duration_system=time.perf_counter() - wall0,
+        duration_game=float(game_time), duration_system=time.perf_counter() - wall0,
         infractions=[{"key": i.key, "message": i.message, "position": [float(i.position[0]), float(i.position[1])],
                       "time": float(i.time)} for i in criteria.infractions],
         outside_percentage=criteria.outside.percentage, clipped_controls=clipped, message=message)
@@ -123,9 +131,11 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
 
 
 def worker_main(job: Job, cfg: WorkerConfig, conn) -> None:
-    """Entry point of a worker process: run the job, report through `conn`."""
-    def beat(sim_time: float, rc: float) -> None:
-        conn.send(("beat", sim_time, rc))
+    """Entry point of a worker process: run the job, report through `conn`. Ctrl-C is the parent's
+    to handle (it stops the workers and says how to resume), so a worker ignores it."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    def beat(phase: str, sim_time: float, rc: float) -> None:
+        conn.send((phase, sim_time, rc))
     record = run_job(job, cfg, beat)
     conn.send(("done", record.to_json()))
     conn.close()

@@ -1,8 +1,9 @@
-"""One small class per leaderboard-1.0 rule. Each reads one agent step (`Tick`) at a time.
+"""One small class per leaderboard-1.0 rule. Each reads one agent step's `StepEvents` at a time.
 
 A criterion returns the infractions the step produced and sets `failure` (the
 status reason) when its rule ends the route. All thresholds are the leaderboard's
-(see ../shared/reference/scoring.md).
+(see ../shared/reference/scoring.md). `RouteCriteria` is the one owner of route
+progress, completion and timeout: the env and the runner read them from it.
 """
 from __future__ import annotations
 
@@ -25,15 +26,6 @@ def at(pos) -> str:
 
 
 @dataclass(frozen=True)
-class Tick:
-    time: float               # [s] simulated, after the step
-    position: np.ndarray      # ego (x, y) [m]
-    heading: float            # [rad]
-    speed: float              # [m/s]
-    events: StepEvents
-
-
-@dataclass(frozen=True)
 class Infraction:
     key: str                  # one of INFRACTION_KEYS
     message: str
@@ -44,10 +36,10 @@ class Infraction:
 class Criterion:
     failure: str | None = None
 
-    def update(self, tick: Tick) -> list[Infraction]:
+    def update(self, ev: StepEvents) -> list[Infraction]:
         return []
 
-    def finish(self, tick: Tick) -> list[Infraction]:
+    def finish(self, ev: StepEvents) -> list[Infraction]:
         return []
 
 
@@ -69,10 +61,10 @@ class RouteCompletion(Criterion):
     def percentage(self) -> float:
         return 100.0 if self.completed else 100.0 * self.distance / self.s[-1]
 
-    def update(self, tick: Tick) -> list[Infraction]:
-        self.progress = advance_progress(self.route.points, self.route.headings, self.progress, tick.position,
+    def update(self, ev: StepEvents) -> list[Infraction]:
+        self.progress = advance_progress(self.route.points, self.route.headings, self.progress, ev.ego.position,
                                          self.ticks)
-        if self.distance > 0.99 * self.s[-1] and np.linalg.norm(tick.position - self.route.points[-1]) < 10.0:
+        if self.distance > 0.99 * self.s[-1] and np.linalg.norm(ev.ego.position - self.route.points[-1]) < 10.0:
             self.completed = True
         return []
 
@@ -91,8 +83,8 @@ class OutsideRouteLanes(Criterion):
         self.outside = 0.0
         self.percentage = 0.0
 
-    def update(self, tick: Tick) -> list[Infraction]:
-        lane = tick.events.lane
+    def update(self, ev: StepEvents) -> list[Infraction]:
+        lane = ev.lane
         out = lane.lane < 0 or abs(lane.lateral) > lane.width / 2 + self.MARGIN or lane.angle > self.MAX_ANGLE
         advanced = self.completion.distance - self.last
         self.last = self.completion.distance
@@ -100,14 +92,14 @@ class OutsideRouteLanes(Criterion):
             self.outside += advanced
         return []
 
-    def finish(self, tick: Tick) -> list[Infraction]:
+    def finish(self, ev: StepEvents) -> list[Infraction]:
         driven = self.completion.distance
         if self.outside <= 0.0 or driven <= 0.0:
             return []
         self.percentage = 100.0 * self.outside / driven
         msg = (f"Agent went outside its route lanes for about {self.outside:.3f} meters "
                f"({self.percentage:.2f}% of the completed route)")
-        return [Infraction("outside_route_lanes", msg, tuple(tick.position), tick.time)]
+        return [Infraction("outside_route_lanes", msg, tuple(ev.ego.position), ev.time)]
 
 
 class RouteDeviation(Criterion):
@@ -120,16 +112,16 @@ class RouteDeviation(Criterion):
         self.completion, self.route_length = completion, route_length
         self.off_driven = 0.0
 
-    def update(self, tick: Tick) -> list[Infraction]:
+    def update(self, ev: StepEvents) -> list[Infraction]:
         pts = self.completion.route.points
         k = self.completion.progress
-        d = float(np.min(np.linalg.norm(pts[k + 1:k + 6] - tick.position, axis=1))) if k + 1 < len(pts) else 0.0
+        d = float(np.min(np.linalg.norm(pts[k + 1:k + 6] - ev.ego.position, axis=1))) if k + 1 < len(pts) else 0.0
         if d >= self.OFF_DISTANCE:
-            self.off_driven += tick.events.distance
+            self.off_driven += ev.distance
         if d >= self.MAX_DISTANCE or self.off_driven > self.OFF_FRACTION * self.route_length:
             self.failure = "Agent deviated from the route"
-            return [Infraction("route_dev", f"Agent deviated from the route {at(tick.position)}",
-                               tuple(tick.position), tick.time)]
+            return [Infraction("route_dev", f"Agent deviated from the route {at(ev.ego.position)}",
+                               tuple(ev.ego.position), ev.time)]
         return []
 
 
@@ -141,15 +133,15 @@ class AgentBlocked(Criterion):
     def __init__(self) -> None:
         self.since: float | None = None
 
-    def update(self, tick: Tick) -> list[Infraction]:
-        if tick.speed >= self.MIN_SPEED:
+    def update(self, ev: StepEvents) -> list[Infraction]:
+        if ev.ego.speed >= self.MIN_SPEED:
             self.since = None
             return []
-        self.since = tick.time if self.since is None else self.since
-        if tick.time - self.since >= self.MAX_TIME:
+        self.since = ev.time if self.since is None else self.since
+        if ev.time - self.since >= self.MAX_TIME:
             self.failure = "Agent got blocked"
-            return [Infraction("vehicle_blocked", f"Agent got blocked {at(tick.position)}",
-                               tuple(tick.position), tick.time)]
+            return [Infraction("vehicle_blocked", f"Agent got blocked {at(ev.ego.position)}",
+                               tuple(ev.ego.position), ev.time)]
         return []
 
 
@@ -162,10 +154,10 @@ class RouteTimeout(Criterion):
     def __init__(self, route_length: float) -> None:
         self.budget = route_timeout(route_length)
 
-    def update(self, tick: Tick) -> list[Infraction]:
-        if tick.time > self.budget:
+    def update(self, ev: StepEvents) -> list[Infraction]:
+        if ev.time > self.budget:
             self.failure = "Agent timed out"
-            return [Infraction("route_timeout", "Route timeout.", tuple(tick.position), tick.time)]
+            return [Infraction("route_timeout", "Route timeout.", tuple(ev.ego.position), ev.time)]
         return []
 
 
@@ -182,29 +174,29 @@ class Collisions(Criterion):
         self.last: tuple[str, int, float] | None = None   # (type, id, time)
         self.spots: list[np.ndarray] = []
 
-    def update(self, tick: Tick) -> list[Infraction]:
-        self.spots = [s for s in self.spots if np.linalg.norm(tick.position - s) <= self.SPOT_FORGET]
+    def update(self, ev: StepEvents) -> list[Infraction]:
+        self.spots = [s for s in self.spots if np.linalg.norm(ev.ego.position - s) <= self.SPOT_FORGET]
         out = []
-        for c in tick.events.contacts:
-            if self.last and self.last[:2] == (c.other_type, c.other_id) and tick.time - self.last[2] < self.SAME_ACTOR_TIME:
+        for c in ev.contacts:
+            if self.last and self.last[:2] == (c.other_type, c.other_id) and ev.time - self.last[2] < self.SAME_ACTOR_TIME:
                 continue
-            if any(np.linalg.norm(tick.position - s) < self.SPOT_RADIUS for s in self.spots):
+            if any(np.linalg.norm(ev.ego.position - s) < self.SPOT_RADIUS for s in self.spots):
                 continue
-            self.last = (c.other_type, c.other_id, tick.time)
-            self.spots.append(np.array(tick.position, dtype=float))
+            self.last = (c.other_type, c.other_id, ev.time)
+            self.spots.append(np.array(ev.ego.position, dtype=float))
             type_id = {"vehicle": f"vehicle.{c.other_kind}", "walker": "walker.pedestrian"}.get(
                 c.other_type, f"static.{c.other_kind}")
             msg = f"Agent collided against object with type={type_id} and id={c.other_id} {at(c.position)}"
-            out.append(Infraction(COLLISION_KEYS[c.other_type], msg, c.position, tick.time))
+            out.append(Infraction(COLLISION_KEYS[c.other_type], msg, c.position, ev.time))
         return out
 
 
 class RedLight(Criterion):
     """Crossing a signal's stop line while it shows red."""
 
-    def update(self, tick: Tick) -> list[Infraction]:
-        return [Infraction("red_light", f"Agent ran a red light {c.id} {at(c.position)}", c.position, tick.time)
-                for c in tick.events.crossings if c.kind == "light" and c.state == "red"]
+    def update(self, ev: StepEvents) -> list[Infraction]:
+        return [Infraction("red_light", f"Agent ran a red light {c.id} {at(c.position)}", c.position, ev.time)
+                for c in ev.crossings if c.kind == "light" and c.state == "red"]
 
 
 class StopSign(Criterion):
@@ -215,45 +207,63 @@ class StopSign(Criterion):
     def __init__(self) -> None:
         self.inside: dict[int, bool] = {}  # sign id -> stopped while inside
 
-    def update(self, tick: Tick) -> list[Infraction]:
+    def update(self, ev: StepEvents) -> list[Infraction]:
         out = []
-        now = set(tick.events.stop_zones)
+        now = set(ev.stop_zones)
         for sign in now:
-            stopped = self.inside.get(sign, False) or tick.speed < self.MIN_SPEED
+            stopped = self.inside.get(sign, False) or ev.ego.speed < self.MIN_SPEED
             self.inside[sign] = stopped
         for sign in [s for s in self.inside if s not in now]:
             if not self.inside.pop(sign):
-                out.append(Infraction("stop_infraction", f"Agent ran a stop with id={sign} {at(tick.position)}",
-                                      tuple(tick.position), tick.time))
+                out.append(Infraction("stop_infraction", f"Agent ran a stop with id={sign} {at(ev.ego.position)}",
+                                      tuple(ev.ego.position), ev.time))
         return out
 
 
 @dataclass
 class RouteCriteria:
-    """All criteria of one route, updated together."""
+    """All criteria of one route, updated together: the one owner of progress, completion and timeout."""
     route: DenseRoute
     route_length: float                     # leaderboard length (sparse waypoints) [m]
+    ticks_per_step: int = 2                 # physics ticks per agent step (the progress window scans per tick)
     infractions: list[Infraction] = field(default_factory=list)
 
     def __post_init__(self) -> None:
-        self.completion = RouteCompletion(self.route)
+        self.completion = RouteCompletion(self.route, self.ticks_per_step)
         self.outside = OutsideRouteLanes(self.completion)
+        self.timeout = RouteTimeout(self.route_length)
         self.criteria: list[Criterion] = [self.completion, self.outside,
                                           RouteDeviation(self.completion, self.route_length), AgentBlocked(),
-                                          RouteTimeout(self.route_length), Collisions(), RedLight(), StopSign()]
+                                          self.timeout, Collisions(), RedLight(), StopSign()]
+        self.finished = False
 
-    def update(self, tick: Tick) -> None:
+    def update(self, ev: StepEvents) -> list[Infraction]:
+        """Score one step; returns the infractions it produced."""
+        new: list[Infraction] = []
         for c in self.criteria:
-            self.infractions += c.update(tick)
+            new += c.update(ev)
+        self.infractions += new
+        return new
 
     @property
     def failure(self) -> str | None:
         return next((c.failure for c in self.criteria if c.failure), None)
 
     @property
+    def timed_out(self) -> bool:
+        return self.timeout.failure is not None
+
+    @property
     def done(self) -> bool:
         return self.completion.completed or self.failure is not None
 
-    def finish(self, tick: Tick) -> None:
+    def finish(self, ev: StepEvents) -> list[Infraction]:
+        """End-of-route infractions (outside-lane share); once per route, whoever ends it."""
+        if self.finished:
+            return []
+        self.finished = True
+        new: list[Infraction] = []
         for c in self.criteria:
-            self.infractions += c.finish(tick)
+            new += c.finish(ev)
+        self.infractions += new
+        return new

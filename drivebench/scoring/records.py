@@ -130,6 +130,16 @@ def checkpoint(records: list[RouteRecord], total_jobs: int, sensors: list[str], 
             "values": [f"{v:.3f}" for v in values], "labels": LABELS}
 
 
+def read_json(path: str | Path) -> dict:
+    """A JSON file written by drivebench; a truncated or corrupt one is an error naming the file."""
+    path = Path(path)
+    try:
+        return json.loads(path.read_text())
+    except json.JSONDecodeError as err:
+        raise ValueError(f"{path}: not valid JSON ({err.msg} at line {err.lineno}); the file is truncated or "
+                         "corrupt: delete it (a record is re-driven by --resume) or restore it") from err
+
+
 def write_json_atomic(path: str | Path, data: dict) -> None:
     """Write JSON with sorted keys and indent 4, via a temporary file and a rename."""
     path = Path(path)

@@ -23,16 +23,19 @@ def route_frame(records: list[RouteRecord]) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def spread(records: list[RouteRecord], total_per_rep: int) -> dict:
-    """DS/RC/IS means with std across routes and across repetitions (per-repetition means)."""
+def spread(records: list[RouteRecord], total_jobs: int, repetitions: int = 1) -> dict:
+    """DS/RC/IS over every job of the run, as the leaderboard's global record counts them (a job
+    that never ran counts 0): the mean, its std across routes over the same jobs, the std of the
+    per-repetition means; and, apart, the mean over the finished jobs only."""
     out = {}
-    reps = sorted({r.repetition for r in records})
+    total, reps = max(total_jobs, len(records), 1), max(repetitions, 1)
     for name, get in (("DS", lambda r: r.score_composed), ("RC", lambda r: r.score_route),
                       ("IS", lambda r: r.score_penalty)):
-        values = np.array([get(r) for r in records])
-        per_rep = [sum(get(r) for r in records if r.repetition == k) / max(total_per_rep, 1) for k in reps]
-        out[name] = {"mean": float(np.mean(per_rep)) if per_rep else 0.0,
-                     "std_routes": float(values.std()) if len(values) else 0.0,
-                     "std_repetitions": float(np.std(per_rep)) if len(per_rep) > 1 else 0.0,
-                     "repetitions": len(reps)}
+        finished = np.array([get(r) for r in records], dtype=float)
+        values = np.concatenate([finished, np.zeros(total - len(records))])
+        per_rep = [sum(get(r) for r in records if r.repetition == k) / max(total // reps, 1) for k in range(reps)]
+        out[name] = {"mean": float(values.mean()), "std_routes": float(values.std()),
+                     "std_repetitions": float(np.std(per_rep)) if reps > 1 else 0.0, "repetitions": reps,
+                     "jobs": total, "finished": len(records),
+                     "finished_mean": float(finished.mean()) if len(finished) else 0.0}
     return out

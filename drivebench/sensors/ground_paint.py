@@ -13,7 +13,7 @@ from functools import lru_cache
 import cv2
 import numpy as np
 
-from drivebench.world.road_kit import Town
+from drivebench.world.town_model import Town
 from drivebench.world.towns import load_town
 
 TERRAIN, ASPHALT, WHITE, YELLOW = 0, 1, 2, 3

@@ -7,6 +7,8 @@ import numpy as np
 
 from drivebench.sensors.bev import BevSpec
 from drivebench.sensors.ground_paint import PAINT_TO_BEV, TERRAIN, town_paint
+from drivebench.world.actor_tables import VehicleColumn as V
+from drivebench.world.actor_tables import WalkerColumn as W
 from drivebench.world.world import World
 
 OTHER, ROAD, LANE_MARKING = 0, 1, 2  # BEV classes
@@ -42,13 +44,13 @@ def object_list(world: World, radius: float = 50.0) -> np.ndarray:
     e = world.ego
     rows = []
     for cls, table in ((1, near["vehicles"]), (4, near["walkers"])):
-        for r in table:
-            rel = r[1:3] - e.position
+        for r in table:  # X, Y, HEADING and SPEED are the same columns in both tables
+            rel = r[V.X:V.Y + 1] - e.position
             x = rel[0] * np.cos(e.heading) + rel[1] * np.sin(e.heading)
             y = -rel[0] * np.sin(e.heading) + rel[1] * np.cos(e.heading)
-            yaw = (r[3] - e.heading + np.pi) % (2 * np.pi) - np.pi
+            yaw = (r[V.HEADING] - e.heading + np.pi) % (2 * np.pi) - np.pi
             if cls == 1:
-                rows.append([cls, x, y, r[5], r[6], r[7], yaw, r[4], r[8]])
+                rows.append([cls, x, y, r[V.LENGTH], r[V.WIDTH], r[V.HEIGHT], yaw, r[V.SPEED], r[V.BRAKING]])
             else:
-                rows.append([cls, x, y, 0.6, 0.6, 1.8, yaw, r[4], 0.0])
+                rows.append([cls, x, y, 0.6, 0.6, 1.8, yaw, r[W.SPEED], 0.0])
     return np.array(rows, dtype=np.float32).reshape(-1, len(OBJECT_COLUMNS))

@@ -2,9 +2,10 @@
 
 Each entry is (id, options). Camera ids (rgb, depth, semantics) share one camera rig; their options
 are CameraSpec fields (width, height, fov, crop, mount_x, mount_z, ...). `lidar` takes LidarSpec
-fields (channels, columns, range, ...) and `bev` BevSpec fields. Unknown ids are ignored (they are
-not sensors the env computes: measurements, privileged); unknown options or conflicting camera
-options are errors that name the sensor, the option and what is allowed.
+fields (channels, columns, range, ...) and `bev` BevSpec fields. `measurements` and `privileged` are
+always in the observation (the latter for privileged agents) and take no options. An unknown id,
+an unknown option or conflicting camera options are errors that name the sensor, the option and
+what is allowed, raised before any route runs.
 """
 from __future__ import annotations
 
@@ -17,6 +18,8 @@ from drivebench.sensors.lidar import LidarSpec
 
 CAMERA_IDS = ("rgb", "depth", "semantics")
 SENSORS = CAMERA_IDS + ("lidar", "bev", "bev_semantics", "objects")  # what the env can compute
+ALWAYS_OBSERVED = ("measurements", "privileged")  # in every observation, nothing to compute
+SENSOR_IDS = SENSORS + ALWAYS_OBSERVED
 
 
 def _apply(spec, sensor_id: str, options: dict):
@@ -35,10 +38,14 @@ def sensor_options(declared: Iterable[tuple[str, dict]]) -> dict:
     camera, lidar, bev = CameraSpec(), LidarSpec(), BevSpec()
     camera_from: tuple[str, dict] | None = None
     for sensor_id, options in declared:
-        if sensor_id not in SENSORS:
+        if sensor_id not in SENSOR_IDS:
+            raise ValueError(f"unknown sensor id {sensor_id!r}; known ids: {', '.join(SENSOR_IDS)}")
+        options = dict(options or {})
+        if sensor_id in ALWAYS_OBSERVED:
+            if options:
+                raise ValueError(f"sensor {sensor_id!r} takes no options, got {sorted(options)}")
             continue
         ids.append(sensor_id)
-        options = dict(options or {})
         if sensor_id in CAMERA_IDS and options:
             if camera_from is not None and camera_from[1] != options:
                 raise ValueError(f"sensor {sensor_id!r}: camera options {options} differ from those of "

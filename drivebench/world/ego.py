@@ -37,7 +37,7 @@ class VehicleParams:
     drag: float = 0.05             # [1/s] speed-proportional deceleration off throttle (engine, rolling)
 
 
-@dataclass
+@dataclass(frozen=True)
 class EgoState:
     x: float
     y: float

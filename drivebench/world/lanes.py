@@ -152,13 +152,6 @@ class LaneTable:
                  if (i, j) in self.grid]
         return np.concatenate(found) if found else np.zeros(0, dtype=int)
 
-    def lanes_near(self, point: np.ndarray, radius: float) -> np.ndarray:
-        idx = self.samples_near(point, radius)
-        if len(idx) == 0:
-            return idx
-        close = np.linalg.norm(self.xy[idx] - point, axis=1) <= radius
-        return np.unique(self.owner[idx[close]])
-
     def project(self, point: np.ndarray, heading: float | None = None, radius: float = 6.0,
                 max_angle: float = np.pi, candidates: np.ndarray | None = None
                 ) -> list[tuple[int, float, float, float]]:

@@ -9,8 +9,20 @@ from __future__ import annotations
 
 import zlib
 from dataclasses import dataclass
+from enum import IntEnum
 
 GREEN, YELLOW, RED = "green", "yellow", "red"
+
+
+class LightCode(IntEnum):
+    """A light's state as a number, in the privileged observation's `lights` array."""
+    NONE = 0    # no light with this id
+    GREEN = 1
+    YELLOW = 2
+    RED = 3
+
+
+LIGHT_CODES = {GREEN: LightCode.GREEN, YELLOW: LightCode.YELLOW, RED: LightCode.RED}
 
 
 @dataclass(frozen=True)

@@ -3,7 +3,8 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from drivebench.world.road_kit import NodeSpec, RoadSpec, Town, TownSpec, build_town
+from drivebench.world.town_builder import build_town
+from drivebench.world.town_model import NodeSpec, RoadSpec, Town, TownSpec
 
 TOWN_NAMES = ("Town01", "Town02", "Town03", "Town04", "Town05", "Town06")
 

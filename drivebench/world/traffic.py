@@ -15,7 +15,8 @@ import numpy as np
 from highway_env.vehicle.behavior import IDMVehicle
 from highway_env.vehicle.controller import ControlledVehicle
 
-from drivebench.world.road_kit import Town
+from drivebench.world.right_of_way import YieldRule
+from drivebench.world.town_model import Town
 from drivebench.world.signals import RED, YELLOW
 
 
@@ -35,7 +36,7 @@ class DriverParams:
     max_brake: float = 8.0           # [m/s^2] emergency limit
     lateral_speed: float = 1.0       # [m/s] during a lane change
     look_ahead: float = 60.0         # [m] leader search range
-    yield_gap: float = 4.0           # [s] accepted time gap at yield gates
+    yield_rule: YieldRule = YieldRule()  # when to wait at yield gates (shared with the expert)
     lane_change_period: float = 1.0  # [s] between MOBIL decisions of one NPC
 
 
@@ -275,24 +276,21 @@ class Traffic:
         return False
 
     def must_yield(self, connector: int, occ: Occupancy, actor: int) -> bool:
-        """Priority traffic closer than the accepted gap to this connector's merge point."""
+        """Whether the lane merged into is occupied near its start or priority traffic is too close."""
         lanes = self.town.lanes
         if not lanes[connector].yield_to:
             return False
         out = lanes[connector].successors[0]
-        for (so, hl, v, aid) in occ.on(out):  # the merge target is occupied near its start
-            if aid != actor and so - hl < 10.0:
-                return True
+        rears = [so - hl for (so, hl, v, aid) in occ.on(out) if aid != actor]
+        distances, speeds = [], []
         for pri in lanes[connector].yield_to:
             chain = [(pri, 0.0)] + [(p, self.lane_length[pri]) for p in lanes[pri].predecessors]
             for lane, extra in chain:
                 for (so, hl, v, aid) in occ.on(lane):
-                    if aid == actor:
-                        continue
-                    d = self.lane_length[lane] - so + extra
-                    if d < 15.0 or d < v * self.driver.yield_gap:
-                        return True
-        return False
+                    if aid != actor:
+                        distances.append(self.lane_length[lane] - so + extra)
+                        speeds.append(v)
+        return self.driver.yield_rule.must_yield(rears, distances, speeds)
 
     def walker_gap(self, xy: np.ndarray, heading: np.ndarray, widths: np.ndarray, walkers: np.ndarray) -> np.ndarray:
         """Distance to the nearest crossing walker in each NPC's corridor (inf if none)."""

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drivebench.world.geometry import point_segment_distance
-from drivebench.world.road_kit import SIDEWALK_WIDTH, Town
+from drivebench.world.town_model import SIDEWALK_WIDTH, Town
 
 WALKER_SIZE = 0.6    # [m] footprint side
 WALKER_HEIGHT = 1.8  # [m]

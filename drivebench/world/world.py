@@ -1,8 +1,8 @@
 """The world: one town, its signals, NPC traffic, walkers and the ego, stepped at 20 Hz.
 
 It knows nothing of routes, sensors or scores: each agent step it returns the
-raw events (contacts, stop-line crossings, lane status, distance) that the
-scoring criteria consume.
+raw events (ego pose, contacts, stop-line crossings, lane status, distance) that
+the scoring criteria consume.
 """
 from __future__ import annotations
 
@@ -10,15 +10,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from drivebench.world.actor_tables import VEHICLE_COLUMNS, WALKER_COLUMNS
 from drivebench.world.ego import Control, EgoState, VehicleParams, step_ego
 from drivebench.world.geometry import box_corners, boxes_overlap, to_local
-from drivebench.world.road_kit import Town
-from drivebench.world.signals import GREEN, RED, SignalTiming, light_state
+from drivebench.world.town_model import Town
+from drivebench.world.signals import RED, SignalTiming, light_state
 from drivebench.world.traffic import Occupancy, Traffic, TrafficConfig, TrafficContext
 from drivebench.world.walkers import WALKER_SIZE, WalkerConfig, Walkers
 
 EGO_ID = 1
-LIGHT_CODES = {GREEN: 1, "yellow": 2, RED: 3}
 
 
 @dataclass(frozen=True)
@@ -65,7 +65,9 @@ class LaneStatus:
 
 @dataclass(frozen=True)
 class StepEvents:
+    """What one agent step produced: everything the scoring criteria read."""
     time: float                      # [s] simulated time after the step
+    ego: EgoState                    # pose and speed after the step
     contacts: tuple[Contact, ...]
     crossings: tuple[LineCrossing, ...]
     stop_zones: tuple[int, ...]      # stop signs whose zone holds the ego
@@ -230,7 +232,7 @@ class World:
         if self.time >= self._next_populate:
             self._populate()
             self._next_populate = self.time + self.config.populate_period
-        return StepEvents(self.time, tuple(contacts.values()), tuple(crossings), self._in_stop_zones(),
+        return StepEvents(self.time, self.ego, tuple(contacts.values()), tuple(crossings), self._in_stop_zones(),
                           self.lane_status(), float(np.linalg.norm(self.ego.position - start)))
 
     def _busy_junctions(self, occ: Occupancy) -> dict[str, dict[int, tuple | None]]:
@@ -319,7 +321,8 @@ class World:
 
     # -- privileged view -------------------------------------------------------------------
     def actors_near(self, radius: float) -> dict[str, np.ndarray]:
-        """Vehicles and walkers within radius of the ego, nearest first, in world coordinates."""
+        """Vehicles and walkers within radius of the ego, nearest first, in world coordinates
+        (columns: `actor_tables.VehicleColumn`, `WalkerColumn`)."""
         e = self.ego.position
         out = {}
         npcs = self.traffic.npcs
@@ -330,9 +333,10 @@ class World:
             lanes = self.town.lanes
             out["vehicles"] = np.array([[npcs[i].id, xy[i, 0], xy[i, 1], hd[i], npcs[i].speed, npcs[i].length,
                                          npcs[i].width, npcs[i].height, npcs[i].accel < -1.0,
-                                         lanes[npcs[i].lane].level] for i in order], dtype=float).reshape(-1, 10)
+                                         lanes[npcs[i].lane].level] for i in order],
+                                       dtype=float).reshape(-1, len(VEHICLE_COLUMNS))
         else:
-            out["vehicles"] = np.zeros((0, 10))
+            out["vehicles"] = np.zeros((0, len(VEHICLE_COLUMNS)))
         w = self.walkers
         if len(w.ids):
             wxy = w.positions
@@ -341,7 +345,7 @@ class World:
             hd = w.headings
             sp = np.where((w.mode == 1) | w.hit, 0.0, w.speed)
             out["walkers"] = np.array([[w.ids[i], wxy[i, 0], wxy[i, 1], hd[i], sp[i], w.on_road[i]] for i in order],
-                                      dtype=float).reshape(-1, 6)
+                                      dtype=float).reshape(-1, len(WALKER_COLUMNS))
         else:
-            out["walkers"] = np.zeros((0, 6))
+            out["walkers"] = np.zeros((0, len(WALKER_COLUMNS)))
         return out

@@ -11,7 +11,7 @@ models:
     image_backbone: {arch: custom, depth: 8, w_0: 24, w_a: 16.0, w_m: 2.0, group_width: 8, stem_width: 16}
     lidar_backbone: {arch: custom, depth: 8, w_0: 24, w_a: 16.0, w_m: 2.0, group_width: 8, stem_width: 16}
     fusion: {stages: [0, 1, 2, 3], attention: [exact, exact, exact, exact], layers: [4, 4, 4, 4], heads: 4,
-             expansion: 4, dropout: 0.1, anchors: true, image_anchors: [2, 6], lidar_anchors: [2, 2]}
+             expansion: 4, dropout: 0.1, image_anchors: [2, 6], lidar_anchors: [2, 2]}
     feature_dim: 128
     bev_fpn_channels: 16
     decoder_width: 16
@@ -19,7 +19,7 @@ models:
     image_backbone: {arch: custom, depth: 8, w_0: 16, w_a: 12.0, w_m: 2.0, group_width: 8, stem_width: 16}
     lidar_backbone: {arch: custom, depth: 8, w_0: 16, w_a: 12.0, w_m: 2.0, group_width: 8, stem_width: 16}
     fusion: {stages: [1, 2, 3], attention: [favor, exact, exact], width: [32, 64, 128], layers: [2, 2, 2],
-             heads: 4, expansion: 4, dropout: 0.1, anchors: false, favor_features: 32, favor_redraw: 1000}
+             heads: 4, expansion: 4, dropout: 0.1, favor_features: 32, favor_redraw: 1000}
     feature_dim: 128
     bev_fpn_channels: 16
     decoder_width: 16

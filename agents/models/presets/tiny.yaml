@@ -8,7 +8,7 @@ models:
     image_backbone: {arch: custom, depth: 6, w_0: 16, w_a: 16.0, w_m: 2.0, group_width: 8, stem_width: 8}
     lidar_backbone: {arch: custom, depth: 6, w_0: 16, w_a: 16.0, w_m: 2.0, group_width: 8, stem_width: 8}
     fusion: {stages: [0, 1, 2, 3], attention: [exact, exact, exact, exact], layers: [1, 1, 1, 1], heads: 2,
-             expansion: 2, dropout: 0.1, anchors: true, image_anchors: [1, 4], lidar_anchors: [1, 1]}
+             expansion: 2, dropout: 0.1, image_anchors: [1, 4], lidar_anchors: [1, 1]}
     feature_dim: 32
     bev_fpn_channels: 16
     decoder_width: 16
@@ -16,7 +16,7 @@ models:
     image_backbone: {arch: custom, depth: 6, w_0: 8, w_a: 8.0, w_m: 2.0, group_width: 8, stem_width: 8}
     lidar_backbone: {arch: custom, depth: 6, w_0: 8, w_a: 8.0, w_m: 2.0, group_width: 8, stem_width: 8}
     fusion: {stages: [1, 2, 3], attention: [favor, exact, exact], width: [16, 16, 32], layers: [1, 1, 1],
-             heads: 2, expansion: 2, dropout: 0.1, anchors: false, favor_features: 16, favor_redraw: 10}
+             heads: 2, expansion: 2, dropout: 0.1, favor_features: 16, favor_redraw: 10}
     feature_dim: 32
     bev_fpn_channels: 16
     decoder_width: 16

@@ -1,8 +1,9 @@
-"""The agent interface: what every driver (expert, TransFuser, LightFuser) implements.
+"""The agent contract: what every driver (expert, TransFuser, LightFuser, a user's own) implements.
 
 Shaped like the CARLA leaderboard's AutonomousAgent: `sensors()` declares what
 the agent reads, `reset(route)` hands the global plan, `act(obs)` returns a
-control. The base class times every `act` call, failing ones too.
+control. The base class times every `act` call, failing ones too. It lives in
+`drivebench` so that the benchmark depends on the contract, never on the drivers.
 """
 from __future__ import annotations
 

@@ -1,13 +1,11 @@
-"""Road kit: turn a town spec (junction nodes + roads) into lanes, junctions and layout.
+"""Town builder: turn a town spec (junction nodes + roads) into lanes, junctions and layout.
 
 A town is a graph of nodes (junctions of several kinds) joined by straight roads.
-Right-hand traffic; lane slot 0 lies next to the centre line. Every junction
-connects each incoming lane to at least one outgoing lane and never by a
-U-turn, so routes and NPCs never dead-end.
+Every junction connects each incoming lane to at least one outgoing lane and never
+by a U-turn, so routes and NPCs never dead-end. A spec is validated before anything
+is built, so a typo names the town, the road or node, and the field.
 """
 from __future__ import annotations
-
-from dataclasses import dataclass, field
 
 import numpy as np
 from highway_env.road.lane import CircularLane, LineType, StraightLane
@@ -15,165 +13,17 @@ from highway_env.road.road import RoadNetwork
 
 from drivebench.world.geometry import box_corners, boxes_overlap, cubic_bezier, to_local, wrap_angle
 from drivebench.world.lanes import Lane, LaneTable, PolylineLane
+from drivebench.world.town_model import (CONTROLS, CROSSWALK_WIDTH, ROAD_KINDS, SHOULDER_WIDTH, SIDEWALK_WIDTH,
+                                         SPEED_LIMITS, URBAN_LANE_WIDTH, Arm, Crosswalk, Gate, Junction, RoadSpec,
+                                         Sidewalk, StaticObject, StopSign, Town, TownSpec, TrafficLight, lane_width)
 
-URBAN_LANE_WIDTH = 3.5     # [m]
-HIGHWAY_LANE_WIDTH = 3.75  # [m]
-SIDEWALK_WIDTH = 3.0       # [m]
-SHOULDER_WIDTH = 3.0       # [m] highway shoulder outside the last lane
-CROSSWALK_WIDTH = 3.0      # [m] along the road
 MAX_LATERAL_ACC = 2.0      # [m/s^2] sets the speed limit of curved lanes
-SPEED_LIMITS = {"urban": 13.9, "highway": 25.0, "ramp": 16.7}  # [m/s]: 50, 90, 60 km/h
-CONTROLS = ("signal", "stop", "interchange", "roundabout", "curve")
 ROUNDABOUT_RADIUS = 16.0   # [m] to the centre of the ring lane
 BUILDING_SETBACK = (1.0, 4.0)   # [m] behind the sidewalk
 BUILDING_DEPTH = (8.0, 16.0)    # [m]
 BUILDING_FRONT = (10.0, 30.0)   # [m] along the street
 BUILDING_GAP = (2.0, 8.0)       # [m] between neighbours
 BUILDING_CLEARANCE = SIDEWALK_WIDTH + 0.5  # [m] from any lane's edge
-
-
-@dataclass(frozen=True)
-class NodeSpec:
-    name: str
-    x: float  # [m]
-    y: float  # [m]
-    control: str = "signal"  # one of CONTROLS
-
-
-@dataclass(frozen=True)
-class RoadSpec:
-    a: str
-    b: str
-    lanes_ab: int = 1  # lanes driving from a to b
-    lanes_ba: int = 1
-    kind: str = "urban"  # urban | highway | ramp
-
-
-@dataclass(frozen=True)
-class TownSpec:
-    name: str
-    description: str
-    nodes: tuple[NodeSpec, ...]
-    roads: tuple[RoadSpec, ...]
-    npc_spacing: float = 30.0   # [m] of lane per NPC vehicle near the ego (dense)
-    pedestrians: int = 40       # walkers kept near the ego
-    seed: int = 0               # static-object placement
-    building_height: tuple[float, float] = (6.0, 16.0)  # [m] range of the buildings along urban streets
-
-
-@dataclass(frozen=True)
-class StaticObject:
-    """A collidable layout object: a box with a height, drawn by sensors."""
-    id: int
-    kind: str  # sidewalk | island | barrier | pole | parked_vehicle | light_pole | sign_post | building
-    center: tuple[float, float]
-    heading: float
-    length: float
-    width: float
-    height: float
-
-
-@dataclass(frozen=True)
-class TrafficLight:
-    id: int
-    junction: str
-    phase: int                    # which phase of the junction's cycle is green for it
-    position: tuple[float, float]  # pole, kerb side of the stop line
-    stop_line: tuple[tuple[float, float], tuple[float, float]]
-    lanes: tuple[int, ...]        # incoming lanes it controls
-
-
-@dataclass(frozen=True)
-class StopSign:
-    id: int
-    junction: str
-    position: tuple[float, float]
-    stop_line: tuple[tuple[float, float], tuple[float, float]]
-    lanes: tuple[int, ...]
-    zone_length: float = 6.0      # [m] before the stop line where the ego must stop
-
-
-@dataclass(frozen=True)
-class Crosswalk:
-    id: int
-    junction: str | None
-    corners: np.ndarray           # (4, 2)
-    walk: tuple[tuple[float, float], tuple[float, float]]  # sidewalk to sidewalk
-    phase: int | None             # pedestrians cross when this phase is NOT green (signals)
-
-
-@dataclass(frozen=True)
-class Sidewalk:
-    """A walkable strip along one side of an urban road; its centre line is walked."""
-    id: int
-    start: tuple[float, float]
-    end: tuple[float, float]
-    crosswalk_start: int | None   # crosswalk at each end, if any
-    crosswalk_end: int | None
-    opposite: int | None = None   # sidewalk on the other side of the same road
-
-
-@dataclass
-class Arm:
-    road: RoadSpec
-    angle: float                  # [rad] direction from the node along the road
-    lanes_in: list[int] = field(default_factory=list)   # uids by slot
-    lanes_out: list[int] = field(default_factory=list)
-
-    @property
-    def axis(self) -> np.ndarray:
-        return np.array([np.cos(self.angle), np.sin(self.angle)])
-
-    @property
-    def normal(self) -> np.ndarray:  # left of the axis: incoming lanes lie on this side
-        return np.array([-np.sin(self.angle), np.cos(self.angle)])
-
-
-@dataclass
-class Junction:
-    name: str
-    center: np.ndarray
-    control: str
-    radius: float                 # [m] of the junction box (crosswalks start here)
-    stop_distance: float          # [m] from the centre to the stop lines
-    arms: list[Arm]
-    connectors: list[int] = field(default_factory=list)
-    lights: list[int] = field(default_factory=list)
-    stop_signs: list[int] = field(default_factory=list)
-    phases: int = 0               # number of signal phases (one per arm: split phasing)
-
-
-@dataclass
-class Gate:
-    """Control at the end of an incoming lane: signal, stop or yield."""
-    id: int
-    lane: int
-    junction: str
-    kind: str                     # signal | stop | yield | free
-    light: int | None = None
-    stop_sign: int | None = None
-
-
-@dataclass
-class Town:
-    name: str
-    spec: TownSpec
-    network: RoadNetwork
-    lanes: list[Lane]
-    table: LaneTable
-    junctions: dict[str, Junction]
-    gates: list[Gate]
-    lights: list[TrafficLight]
-    stop_signs: list[StopSign]
-    crosswalks: list[Crosswalk]
-    sidewalks: list[Sidewalk]
-    objects: list[StaticObject]
-    object_boxes: np.ndarray      # (N, 4, 2) corners of `objects`
-    bounds: tuple[float, float, float, float]  # xmin, ymin, xmax, ymax
-
-
-def _lane_width(kind: str) -> float:
-    return HIGHWAY_LANE_WIDTH if kind in ("highway", "ramp") else URBAN_LANE_WIDTH
 
 
 def _curve_speed(points: np.ndarray, limit: float) -> float:
@@ -187,6 +37,39 @@ def _curve_speed(points: np.ndarray, limit: float) -> float:
     kappa = np.abs(np.diff(h)) / np.maximum(ds[1:], 1e-6)
     k = float(np.convolve(kappa, np.ones(5) / 5, mode="same").max())
     return float(min(limit, np.sqrt(MAX_LATERAL_ACC / max(k, 1e-6))))
+
+
+class TownSpecError(ValueError):
+    """A town spec that cannot be built; the message names the town, the node or road, and the field."""
+
+
+def validate_spec(spec: TownSpec) -> None:
+    """Check a spec's names, kinds and counts before anything is built."""
+    where = f"town {spec.name}"
+    names = [n.name for n in spec.nodes]
+    dupes = sorted({n for n in names if names.count(n) > 1})
+    if dupes:
+        raise TownSpecError(f"{where}: node name(s) {dupes} used twice; give every node its own name")
+    for node in spec.nodes:
+        if node.control not in CONTROLS:
+            raise TownSpecError(f"{where}: node {node.name}: field 'control' is {node.control!r}; "
+                                f"expected one of {CONTROLS}")
+    known = set(names)
+    for k, road in enumerate(spec.roads):
+        label = f"{where}: road {k} ({road.a}-{road.b})"
+        for fld in ("a", "b"):
+            if getattr(road, fld) not in known:
+                raise TownSpecError(f"{label}: field {fld!r} names unknown node {getattr(road, fld)!r}; "
+                                    f"known nodes: {', '.join(sorted(known))}")
+        if road.a == road.b:
+            raise TownSpecError(f"{label}: fields 'a' and 'b' name the same node; a road joins two nodes")
+        if road.kind not in ROAD_KINDS:
+            raise TownSpecError(f"{label}: field 'kind' is {road.kind!r}; expected one of {ROAD_KINDS}")
+        for fld in ("lanes_ab", "lanes_ba"):
+            count = getattr(road, fld)
+            if not isinstance(count, int) or count < 1:
+                raise TownSpecError(f"{label}: field {fld!r} is {count!r}; every road needs at least 1 lane "
+                                    "each way (an integer >= 1)")
 
 
 class _Builder:
@@ -234,12 +117,9 @@ class _Builder:
         for name, node in self.nodes.items():
             arm_list = sorted(arms[name], key=lambda a: a.angle)
             if len(arm_list) < 2:
-                raise ValueError(f"town {self.spec.name}: node {name} has {len(arm_list)} road(s); "
-                                 "every node needs at least 2 so that no route dead-ends")
-            if node.control not in CONTROLS:
-                raise ValueError(f"town {self.spec.name}: node {name} control {node.control!r}, "
-                                 f"expected one of {CONTROLS}")
-            half = max(max(a.road.lanes_ab, a.road.lanes_ba) * _lane_width(a.road.kind) for a in arm_list)
+                raise TownSpecError(f"town {self.spec.name}: node {name} has {len(arm_list)} road(s); "
+                                    "every node needs at least 2 so that no route dead-ends")
+            half = max(max(a.road.lanes_ab, a.road.lanes_ba) * lane_width(a.road.kind) for a in arm_list)
             urban = all(a.road.kind == "urban" for a in arm_list)
             if node.control == "roundabout":
                 radius = stop = ROUNDABOUT_RADIUS + 14.0
@@ -265,11 +145,11 @@ class _Builder:
             pa, pb = self.pos(road.a), self.pos(road.b)
             u = (pb - pa) / np.linalg.norm(pb - pa)
             n = np.array([-u[1], u[0]])
-            w = _lane_width(road.kind)
+            w = lane_width(road.kind)
             da, db = self.junctions[road.a].stop_distance, self.junctions[road.b].stop_distance
             if np.linalg.norm(pb - pa) < da + db + 10.0:
-                raise ValueError(f"town {self.spec.name}: road {road.a}-{road.b} is too short for "
-                                 "its junctions; move the nodes apart")
+                raise TownSpecError(f"town {self.spec.name}: road {road.a}-{road.b} is too short for "
+                                    "its junctions; move the nodes apart")
             for (src, dst, count, sign) in ((road.a, road.b, road.lanes_ab, -1.0),
                                             (road.b, road.a, road.lanes_ba, 1.0)):
                 uids = []
@@ -295,7 +175,7 @@ class _Builder:
 
     def make_roadside(self, road: RoadSpec, pa, pb, u, n, da, db) -> None:
         """Sidewalks and poles along urban roads; shoulders' barriers along highways."""
-        w = _lane_width(road.kind)
+        w = lane_width(road.kind)
         length = float(np.linalg.norm(pb - pa))
         heading = float(np.arctan2(u[1], u[0]))
         if road.kind == "urban":
@@ -337,7 +217,7 @@ class _Builder:
     # -- junction internals ------------------------------------------------------------
     def connector(self, j: Junction, a_in: Arm, slot_in: int, a_out: Arm, slot_out: int,
                   turn: str) -> Lane:
-        w_in, w_out = _lane_width(a_in.road.kind), _lane_width(a_out.road.kind)
+        w_in, w_out = lane_width(a_in.road.kind), lane_width(a_out.road.kind)
         p0 = j.center + a_in.axis * j.stop_distance + a_in.normal * (slot_in + 0.5) * w_in
         p3 = j.center + a_out.axis * j.stop_distance - a_out.normal * (slot_out + 0.5) * w_out
         h0, h3 = a_in.angle + np.pi, a_out.angle
@@ -376,7 +256,6 @@ class _Builder:
                     continue  # never a U-turn
                 turn = "straight" if abs(delta) < np.radians(35) else ("left" if delta > 0 else "right")
                 if j.control == "curve":
-                    turn = "straight" if abs(delta) < np.radians(35) else turn
                     pairs = [(i, min(i, len(a_out.lanes_out) - 1)) for i in range(len(a_in.lanes_in))]
                 elif j.control == "interchange":
                     main_in, main_out = a_in.road.kind == "highway", a_out.road.kind == "highway"
@@ -488,7 +367,7 @@ class _Builder:
             self.lanes[uid].gate = gate.id
 
     def stop_line(self, j: Junction, arm: Arm) -> tuple[tuple[float, float], tuple[float, float]]:
-        w = _lane_width(arm.road.kind)
+        w = lane_width(arm.road.kind)
         base = j.center + arm.axis * j.stop_distance
         a, b = base, base + arm.normal * len(arm.lanes_in) * w
         return (tuple(a), tuple(b))
@@ -500,7 +379,7 @@ class _Builder:
                 if not arm.lanes_in:
                     continue
                 line = self.stop_line(j, arm)
-                w = _lane_width(arm.road.kind)
+                w = lane_width(arm.road.kind)
                 pole = j.center + arm.axis * (j.stop_distance - 0.5) + arm.normal * (len(arm.lanes_in) * w + 1.0)
                 if j.control == "signal":
                     light = TrafficLight(len(self.lights), j.name, k, tuple(pole), line, tuple(arm.lanes_in))
@@ -524,7 +403,7 @@ class _Builder:
 
     def make_crosswalks(self, j: Junction) -> None:
         for k, arm in enumerate(j.arms):
-            w = _lane_width(arm.road.kind)
+            w = lane_width(arm.road.kind)
             n_in, n_out = len(arm.lanes_in), len(arm.lanes_out)
             mid_along = j.radius + CROSSWALK_WIDTH / 2
             center = j.center + arm.axis * mid_along + arm.normal * (n_in - n_out) * w / 2
@@ -603,5 +482,6 @@ class _Builder:
 
 
 def build_town(spec: TownSpec) -> Town:
-    """Build a town deterministically from its spec."""
+    """Build a town deterministically from its spec (validated first)."""
+    validate_spec(spec)
     return _Builder(spec).build()

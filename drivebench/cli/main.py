@@ -2,7 +2,9 @@
 from __future__ import annotations
 
 import argparse
+import shlex
 import sys
+from pathlib import Path
 
 
 def _town(args: argparse.Namespace) -> int:
@@ -32,9 +34,17 @@ def _evaluate(args: argparse.Namespace) -> int:
     from drivebench.runner.evaluate import RunConfig, evaluate
     cfg = RunConfig(agent=args.agent, suite=args.suite, routes=args.routes, repetitions=args.repetitions,
                     seed=args.seed, workers=args.workers, shard=args.shard, out=args.out, resume=args.resume,
-                    video=args.video, checkpoint=args.checkpoint, preset=args.preset,
+                    video=args.video, checkpoint=args.checkpoint, penalties=args.penalties,
                     step_timeout=args.step_timeout, retries=args.retries)
-    evaluate(cfg, progress=not args.quiet)
+    try:
+        evaluate(cfg, progress=not args.quiet)
+    except KeyboardInterrupt:
+        saved = len(list(Path(args.out, "records").glob("*.json")))
+        again = shlex.join(["drivebench", *(args.argv or sys.argv[1:])])
+        again += "" if args.resume else " --resume"
+        print(f"\ninterrupted: {saved} finished route(s) are saved in {args.out}; continue with:\n  {again}",
+              file=sys.stderr)
+        return 130
     results, run, records = load_run(args.out)
     print(per_route_text(records))
     print(summary_text(results, run, records))
@@ -62,7 +72,7 @@ def _compare(args: argparse.Namespace) -> int:
 
 def _regress(args: argparse.Namespace) -> int:
     from drivebench.reports.regress import regress
-    result = regress(args.baseline, args.results, args.max_ds_drop, args.max_route_drop)
+    result = regress(args.baseline, args.results, args.max_ds_drop, args.max_route_drop, args.allow_missing)
     print(result.report)
     return 0 if result.ok else 1
 
@@ -118,7 +128,7 @@ def _export(args: argparse.Namespace) -> int:
 
 
 def _render(args: argparse.Namespace) -> int:
-    from drivebench.render.sensor_images import render_route
+    from drivebench.cli.render_sensors import render_route
     for path in render_route(args.suite, args.route, args.step, args.out, args.seed):
         print(f"wrote {path}")
     return 0
@@ -156,7 +166,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--resume", action="store_true", help="skip finished routes of the run in --out")
     p.add_argument("--video", action="store_true", help="write an MP4 per route")
     p.add_argument("--checkpoint", default=None, help="model weights for learned agents")
-    p.add_argument("--preset", default="longest6", help="penalty preset: longest6 | leaderboard-1.0")
+    p.add_argument("--penalties", default="longest6", help="penalty preset: longest6 | leaderboard-1.0")
     p.add_argument("--step-timeout", type=float, default=120.0, help="[s] watchdog for a hung agent")
     p.add_argument("--retries", type=int, default=2, help="re-runs of a route whose worker died")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -176,6 +186,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--results", required=True, help="results folder of the new run")
     p.add_argument("--max-ds-drop", type=float, required=True, help="allowed drop of the global DS")
     p.add_argument("--max-route-drop", type=float, default=None, help="allowed DS drop of any one route")
+    p.add_argument("--allow-missing", action="store_true",
+                   help="gate even when routes are missing or extra (a missing route scores 0)")
     p.set_defaults(run=_regress)
 
     p = sub.add_parser("merge", help="merge shard folders into one suite result")
@@ -215,12 +227,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    args.argv = argv
     try:
         return args.run(args)
     except (ValueError, KeyError, FileNotFoundError, OSError) as err:  # bad input: one clear line, no traceback
         print(f"drivebench {args.command}: error: {err}", file=sys.stderr)
         return 2
 
-
-if __name__ == "__main__":
-    sys.exit(main())

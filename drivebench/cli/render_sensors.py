@@ -6,7 +6,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from agents.base import RoutePlan
+from drivebench.agent import RoutePlan
 from agents.expert import ExpertAgent
 from drivebench.env import make_env
 from drivebench.render.town_map import save_png

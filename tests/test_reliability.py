@@ -1,0 +1,191 @@
+"""The CI gate cannot pass by mistake, bad input is refused before anything runs, summaries agree."""
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from drivebench.reports.regress import regress
+from drivebench.reports.tables import load_run, summary_text
+from drivebench.routing.route_file import RouteFileError, RouteSpec, write_routes
+from drivebench.routing.weather import Weather
+from drivebench.runner.evaluate import RunConfig, RunError
+from drivebench.runner.merge import merge
+from tests.test_runner import ROOT, run, short_suite  # noqa: F401 - the fixture
+
+
+@pytest.fixture(scope="module")
+def base_and_partial(short_suite, tmp_path_factory):  # noqa: F811
+    """A 3-route baseline and a run of route 0 only, both by the expert."""
+    root = tmp_path_factory.mktemp("gate")
+    run(short_suite, root / "base", workers=2)
+    run(short_suite, root / "partial", routes="0")
+    return root / "base", root / "partial"
+
+
+def test_regress_fails_when_routes_are_missing_unless_allowed(base_and_partial):
+    base, partial = base_and_partial
+    result = regress(str(base), str(partial), max_ds_drop=100.0)
+    assert not result.ok and "2 route(s) missing from the results: 1 (rep 0), 2 (rep 0)" in result.report
+    assert "differ in" not in result.report   # same agent, suite, seed and penalties
+    assert regress(str(base), str(partial), max_ds_drop=100.0, allow_missing=True).ok
+    extra = regress(str(partial), str(base), max_ds_drop=100.0)
+    assert not extra.ok and "2 route(s) not in the baseline" in extra.report
+
+
+def test_regress_refuses_runs_that_cannot_be_compared(base_and_partial, short_suite, tmp_path):  # noqa: F811
+    base, _ = base_and_partial
+    other = tmp_path / "seed1"
+    run(short_suite, other, seed=1, routes="0,1,2")
+    result = regress(str(base), str(other), max_ds_drop=100.0)
+    assert not result.ok and "the runs differ in seed: baseline 0, results 1" in result.report
+
+
+def test_a_path_without_a_run_is_an_error_naming_it(base_and_partial):
+    base, _ = base_and_partial
+    with pytest.raises(FileNotFoundError, match=f"{base / 'typo'}: no such results folder"):
+        load_run(base / "typo")
+    cli = subprocess.run([sys.executable, "-m", "drivebench.cli", "regress", "--baseline", str(base),
+                          "--results", str(base / "typo"), "--max-ds-drop", "1"], cwd=ROOT, capture_output=True,
+                         text=True)
+    assert cli.returncode == 2 and f"{base / 'typo'}: no such results folder" in cli.stderr
+
+
+def test_regress_on_an_empty_run_fails_cleanly(base_and_partial, tmp_path):
+    base, partial = base_and_partial
+    empty = tmp_path / "empty"
+    shutil.copytree(partial, empty)
+    shutil.rmtree(empty / "records")
+    result = regress(str(base), str(empty), max_ds_drop=1.0)
+    assert not result.ok and "3 route(s) missing" in result.report
+    with pytest.raises(ValueError, match="the baseline holds no finished route"):
+        regress(str(empty), str(base), max_ds_drop=1.0)
+
+
+def test_a_truncated_file_is_named(base_and_partial, tmp_path):
+    _, partial = base_and_partial
+    broken = tmp_path / "broken"
+    shutil.copytree(partial, broken)
+    text = (broken / "run.json").read_text()
+    (broken / "run.json").write_text(text[: len(text) // 2])
+    with pytest.raises(ValueError, match=f"{broken / 'run.json'}: not valid JSON"):
+        load_run(broken)
+
+
+@pytest.mark.parametrize("selection", ["5-3", ",", ""])
+def test_an_empty_route_selection_is_refused_before_anything_runs(short_suite, tmp_path, selection):  # noqa: F811
+    with pytest.raises(RouteFileError, match="--routes"):
+        run(short_suite, tmp_path / "e", routes=selection)
+    assert not (tmp_path / "e").exists()
+
+
+@pytest.mark.parametrize("field, value", [("workers", 0), ("workers", -1), ("step_timeout", 0.0),
+                                          ("retries", -1), ("repetitions", 0)])
+def test_nonsense_run_settings_are_refused(field, value):
+    with pytest.raises(RunError, match="expected"):
+        RunConfig(agent="expert", **{field: value})
+
+
+def test_negative_allowed_drops_are_refused(base_and_partial):
+    base, _ = base_and_partial
+    with pytest.raises(ValueError, match="--max-ds-drop -5"):
+        regress(str(base), str(base), max_ds_drop=-5)
+
+
+def test_merge_refuses_its_own_input_as_output_and_a_shard_twice(short_suite, tmp_path):  # noqa: F811
+    parts = [tmp_path / f"s{i}" for i in range(2)]
+    for i, p in enumerate(parts):
+        run(short_suite, p, routes="0,1", shard=f"{i}/2")
+    before = (parts[0] / "run.json").read_text()
+    with pytest.raises(RunError, match="is one of the shards"):
+        merge(parts[0], parts)
+    assert (parts[0] / "run.json").read_text() == before
+    with pytest.raises(RunError, match="given twice"):
+        merge(tmp_path / "m", [parts[0], parts[0], parts[1]])
+    copy = tmp_path / "copy"
+    shutil.copytree(parts[0], copy)
+    with pytest.raises(RunError, match="shard 0/2 appears in more than one folder"):
+        merge(tmp_path / "m", [parts[0], copy, parts[1]])
+    # a merge that lacks a shard says one thing: the leaderboard's DS over all jobs, the finished apart
+    merged = merge(tmp_path / "half", [parts[0]])
+    results, run_info, records = load_run(tmp_path / "half")
+    text = summary_text(results, run_info, records)
+    ds = float(results["values"][0])
+    assert merged["_checkpoint"]["progress"] == [1, 2] and ds == pytest.approx(50.0, abs=0.5)
+    assert f"DS: {ds:.3f} +- " in text and "across 2 routes (1 not run count 0" in text
+
+
+def _suite(tmp_path, town: str, waypoints) -> Path:
+    path = tmp_path / "bad.xml"
+    write_routes(path, [RouteSpec("7", town, np.array(waypoints, float), Weather("Cloudy", "Noon"))])
+    return path
+
+
+def test_route_file_problems_stop_the_run_in_the_parent(tmp_path):
+    with pytest.raises(RunError, match=r"route 7: unknown town 'Town99'"):
+        run(_suite(tmp_path, "Town99", [[0, 0, 0], [50, 0, 0]]), tmp_path / "t")
+    with pytest.raises(RunError, match=r"route 7: route 7 waypoint #0 at \(x=5000.0.*move it onto a lane"):
+        run(_suite(tmp_path, "Town01", [[5000, 5000, 0], [5100, 5000, 0]]), tmp_path / "w")
+    assert not (tmp_path / "t").exists() and not (tmp_path / "w").exists()
+    cli = subprocess.run([sys.executable, "-m", "drivebench.cli", "evaluate", "--agent", "expert", "--suite",
+                          str(tmp_path / "bad.xml"), "--out", str(tmp_path / "c"), "--quiet"], cwd=ROOT,
+                         capture_output=True, text=True)
+    assert cli.returncode == 2 and "waypoint #0" in cli.stderr and "Traceback" not in cli.stderr
+
+
+def test_an_agent_that_cannot_be_set_up_is_reported_with_its_own_error(short_suite, tmp_path):  # noqa: F811
+    cli = subprocess.run([sys.executable, "-m", "drivebench.cli", "evaluate", "--agent",
+                          "tests.fake_agents:BrokenSetupAgent", "--suite", str(short_suite), "--out",
+                          str(tmp_path / "b"), "--quiet"], cwd=ROOT, capture_output=True, text=True)
+    assert cli.returncode == 2 and "Traceback" not in cli.stderr
+    assert ("could not be set up: FileNotFoundError: weights.safetensors not found" in cli.stderr)
+
+
+def test_a_second_writer_is_refused_and_a_stale_lock_taken_over(base_and_partial, short_suite, tmp_path):  # noqa: F811
+    import os
+    import socket
+
+    from drivebench.runner.lock import LOCK_FILE, FolderLocked
+    _, partial = base_and_partial
+    out = tmp_path / "locked"
+    shutil.copytree(partial, out)
+    lock = out / LOCK_FILE
+    lock.write_text(json.dumps({"pid": os.getpid(), "host": socket.gethostname(), "since": "now"}))
+    with pytest.raises(FolderLocked, match=f"being written by another drivebench \\(pid {os.getpid()}"):
+        run(short_suite, out, routes="0", resume=True)
+    lock.write_text(json.dumps({"pid": 2 ** 22 + 12345, "host": socket.gethostname(), "since": "long ago"}))
+    res = run(short_suite, out, routes="0", resume=True)   # its writer is gone: the lock is stale
+    assert res["_checkpoint"]["progress"] == [1, 1] and not lock.exists()
+
+
+def test_agent_faults_are_the_agents_and_keep_what_was_driven(short_suite, tmp_path):  # noqa: F811
+    res = run(short_suite, tmp_path / "x", agent="tests.fake_agents:ExitingAgent", routes="0")
+    rec = res["_checkpoint"]["records"][0]
+    saved = json.loads((tmp_path / "x" / "records" / "route_0_rep0.json").read_text())
+    assert rec["status"] == "Failed - Agent crashed" and "while the agent was running" in saved["message"]
+    assert saved["score_route"] > 0 and saved["duration_game"] == pytest.approx(1.4)   # 14 steps driven, no retry
+    res = run(short_suite, tmp_path / "n", agent="tests.fake_agents:NoneAgent", routes="0")
+    saved = json.loads((tmp_path / "n" / "records" / "route_0_rep0.json").read_text())
+    assert saved["status"] == "Failed - Agent crashed" and "returned NoneType None" in saved["message"]
+    assert saved["score_route"] > 0 and saved["duration_game"] == pytest.approx(1.1)
+    assert (tmp_path / "n" / "logs" / "route_0_rep0.log").read_text().startswith("Traceback")
+
+
+def test_ctrl_c_says_what_was_saved_and_how_to_resume(short_suite, tmp_path):  # noqa: F811
+    import os
+    import signal
+    import time
+    out = tmp_path / "int"
+    proc = subprocess.Popen([sys.executable, "-m", "drivebench.cli", "evaluate", "--agent", "expert", "--suite",
+                             str(short_suite), "--out", str(out), "--quiet"], cwd=ROOT, stderr=subprocess.PIPE,
+                            stdout=subprocess.PIPE, text=True, start_new_session=True)
+    deadline = time.monotonic() + 120
+    while not list((out / "records").glob("*.json")) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGINT)       # as a terminal's Ctrl-C: the whole process group
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130 and "Traceback" not in err
+    assert "finished route(s) are saved in" in err and f"--out {out} --quiet --resume" in err
