@@ -189,3 +189,16 @@ def test_ctrl_c_says_what_was_saved_and_how_to_resume(short_suite, tmp_path):  #
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130 and "Traceback" not in err
     assert "finished route(s) are saved in" in err and f"--out {out} --quiet --resume" in err
+
+
+def test_a_parent_made_record_keeps_the_reported_infractions(short_suite):  # noqa: F811
+    from drivebench.routing.suites import load_suite
+    from drivebench.runner.evaluate import RunningJob, failed_record
+    from drivebench.runner.jobs import make_jobs
+    job = make_jobs(load_suite(str(short_suite)), 1, 0)[0]
+    running = RunningJob(job, process=None, conn=None, last_beat=0.0, sim_time=12.3, rc=40.0)
+    running.infractions.append({"key": "collisions_vehicle", "message": "Agent collided ...", "position": [1.0, 2.0],
+                                "time": 11.0})
+    rec = failed_record(running, "Failed - Agent crashed", "watchdog", "longest6")
+    assert (rec.score_route, rec.duration_game, rec.count("collisions_vehicle")) == (40.0, 12.3, 1)
+    assert rec.score_penalty == pytest.approx(0.6)      # the vehicle-collision coefficient

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from multiprocessing.connection import Connection
 from multiprocessing.process import BaseProcess
 from pathlib import Path
@@ -23,8 +23,9 @@ from drivebench.runner.lock import RunLock
 from drivebench.runner.progress import RunProgress
 from drivebench.runner.worker import WorkerConfig, record_path, worker_main
 from drivebench.scoring.penalties import penalties
+from drivebench.scoring.criteria import Infraction
 from drivebench.scoring.records import (STATUS_AGENT_CRASHED, STATUS_SIM_CRASHED, RouteRecord, checkpoint,
-                                        read_json, write_json_atomic)
+                                        infraction_score, read_json, write_json_atomic)
 from drivebench.scoring.statistics import route_frame
 from drivebench.sensors.rig import sensor_options
 from drivebench.world.towns import load_town
@@ -143,15 +144,19 @@ class RunningJob:
     sim_time: float = 0.0  # [s] simulated time reached
     rc: float = 0.0       # route completion reached [%]
     in_agent: bool = False  # the agent, not the simulator, was running at the last heartbeat
+    infractions: list[dict] = field(default_factory=list)  # reported so far, as records store them
 
 
-def failed_record(job: Job, status: str, message: str, sim_time: float, rc: float) -> RouteRecord:
-    """The record the parent writes for a job whose worker hung or died."""
-    r = job.route
+def failed_record(running: RunningJob, status: str, message: str, penalty_preset: str) -> RouteRecord:
+    """The record the parent writes for a job whose worker hung or died: what its heartbeats said
+    (RC, game time, infractions so far); its trace up to the last flush stays in traces/."""
+    job, r = running.job, running.job.route
+    found = [Infraction(i["key"], i["message"], tuple(i["position"]), i["time"]) for i in running.infractions]
     return RouteRecord(route_id=r.id, index=job.index, repetition=job.repetition, seed=job.seed, town=r.town,
                        weather=r.weather.weather, daylight=r.weather.daylight, status=status, route_length=r.length,
-                       score_route=rc, score_penalty=1.0, duration_game=sim_time, duration_system=0.0,
-                       infractions=[], outside_percentage=0.0, clipped_controls=0, message=message)
+                       score_route=running.rc, score_penalty=infraction_score(found, 0.0, penalties(penalty_preset)),
+                       duration_game=running.sim_time, duration_system=0.0, infractions=list(running.infractions),
+                       outside_percentage=0.0, clipped_controls=0, message=message)
 
 
 def evaluate(cfg: RunConfig, progress: bool = True) -> dict:
@@ -213,6 +218,8 @@ def drive_jobs(cfg: RunConfig, out: Path, run: dict, jobs: list[Job], progress: 
                         if msg[0] in ("act", "sim"):
                             running.last_beat, running.sim_time, running.rc = time.monotonic(), msg[1], msg[2]
                             running.in_agent = msg[0] == "act"
+                        elif msg[0] == "infractions":
+                            running.infractions += msg[3]
                         elif msg[0] == "done":
                             finished = RouteRecord.from_json(msg[1])
                 except (EOFError, OSError):
@@ -224,8 +231,8 @@ def drive_jobs(cfg: RunConfig, out: Path, run: dict, jobs: list[Job], progress: 
                     continue
                 if not proc.is_alive() and running.in_agent:  # the agent took its process down: no retry
                     del active[index]
-                    finish(failed_record(job, STATUS_AGENT_CRASHED, f"the worker exited with code {proc.exitcode} "
-                                         "while the agent was running", running.sim_time, running.rc))
+                    finish(failed_record(running, STATUS_AGENT_CRASHED, f"the worker exited with code "
+                                         f"{proc.exitcode} while the agent was running", cfg.penalties))
                     continue
                 if not proc.is_alive():
                     del active[index]
@@ -233,15 +240,15 @@ def drive_jobs(cfg: RunConfig, out: Path, run: dict, jobs: list[Job], progress: 
                     if attempts[index] <= cfg.retries:
                         todo.insert(0, job)  # the worker died: try the route again
                     else:
-                        finish(failed_record(job, STATUS_SIM_CRASHED, f"worker exited with code {proc.exitcode} "
-                                             f"{attempts[index]} times", running.sim_time, running.rc))
+                        finish(failed_record(running, STATUS_SIM_CRASHED, f"worker exited with code "
+                                             f"{proc.exitcode} {attempts[index]} times", cfg.penalties))
                     continue
                 if time.monotonic() - running.last_beat > cfg.step_timeout:
                     proc.kill()
                     proc.join()
                     del active[index]
-                    finish(failed_record(job, STATUS_AGENT_CRASHED, f"watchdog: no progress for "
-                                         f"{cfg.step_timeout:.0f} s (agent hung?)", running.sim_time, running.rc))
+                    finish(failed_record(running, STATUS_AGENT_CRASHED, f"watchdog: no progress for "
+                                         f"{cfg.step_timeout:.0f} s (agent hung?)", cfg.penalties))
             ds = [r.score_composed for r in done.values()]
             bar.status(f"DS {sum(ds) / max(len(ds), 1):.1f} | " +
                        " ".join(f"{a.job.route.id}:{a.rc:.0f}%" for a in active.values()))

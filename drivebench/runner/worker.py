@@ -18,7 +18,8 @@ from drivebench.env import DriveEnv, EnvOptions
 from drivebench.runner.jobs import Job
 from drivebench.runner.trace import TraceWriter
 from drivebench.scoring.penalties import penalties
-from drivebench.scoring.records import (STATUS_AGENT_CRASHED, RouteRecord, infraction_score, route_status,
+from drivebench.scoring.records import (STATUS_AGENT_CRASHED, RouteRecord, infraction_json, infraction_score,
+                                        route_status,
                                         write_json_atomic)
 from drivebench.sensors.rig import sensor_options
 
@@ -45,6 +46,9 @@ def trace_path(out_dir: str | Path, job: Job) -> Path:
     return Path(out_dir) / "traces" / f"{job.key}.npz"
 
 
+TRACE_FLUSH_STEPS = 200  # agent steps between saves of the partial trace
+
+
 def log_path(out_dir: str | Path, job: Job) -> Path:
     return Path(out_dir) / "logs" / f"{job.key}.log"
 
@@ -62,6 +66,8 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
         agent, rig, construction_error = None, {}, f"agent construction failed: {err!r}"
     env = DriveEnv(route, job.seed, EnvOptions(privileged=agent_cls.privileged, **rig))
     trace = TraceWriter()
+    partial_trace = trace_path(cfg.out_dir, job)
+    partial_trace.parent.mkdir(parents=True, exist_ok=True)
     recorder = None
     if cfg.video:
         from drivebench.render.video import RouteVideo
@@ -91,6 +97,8 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
                 raise AgentError(f"agent returned a non-finite control {control}")
             beat("sim", sim_time, rc)
             obs, _, terminated, truncated, info = env.step(control)
+            if info["infractions"]:  # the parent keeps them should this process die or hang later
+                beat("infractions", sim_time, rc, [infraction_json(i) for i in info["infractions"]])
             ended = terminated or truncated
             ev, c = info["events"], info["control"]
             ego = ev.ego
@@ -100,6 +108,8 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
             if recorder is not None:
                 recorder.add(env, agent, criteria.infractions)
             sim_time, rc = ev.time, info["route_completion"]
+            if env.steps % TRACE_FLUSH_STEPS == 0:  # the trace up to a fault survives a killed worker
+                trace.save(partial_trace)
     except AgentError as err:
         status_override, message = STATUS_AGENT_CRASHED, str(err)
         log = log_path(cfg.out_dir, job)
@@ -116,8 +126,7 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
         route_length=route.length, score_route=criteria.completion.percentage,
         score_penalty=infraction_score(criteria.infractions, criteria.outside.percentage, p),
         duration_game=float(game_time), duration_system=time.perf_counter() - wall0,
-        infractions=[{"key": i.key, "message": i.message, "position": [float(i.position[0]), float(i.position[1])],
-                      "time": float(i.time)} for i in criteria.infractions],
+        infractions=[infraction_json(i) for i in criteria.infractions],
         outside_percentage=criteria.outside.percentage, clipped_controls=clipped, message=message)
     out = Path(cfg.out_dir)
     trace_path(out, job).parent.mkdir(parents=True, exist_ok=True)
@@ -134,8 +143,16 @@ def worker_main(job: Job, cfg: WorkerConfig, conn) -> None:
     """Entry point of a worker process: run the job, report through `conn`. Ctrl-C is the parent's
     to handle (it stops the workers and says how to resume), so a worker ignores it."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    def beat(phase: str, sim_time: float, rc: float) -> None:
-        conn.send((phase, sim_time, rc))
-    record = run_job(job, cfg, beat)
+    def beat(phase: str, sim_time: float, rc: float, infractions: list | None = None) -> None:
+        conn.send((phase, sim_time, rc, infractions or []))
+    try:
+        record = run_job(job, cfg, beat)
+    except Exception as err:  # noqa: BLE001 - a simulator fault: one line here, the traceback in the log
+        log = log_path(cfg.out_dir, job)
+        log.parent.mkdir(parents=True, exist_ok=True)
+        log.write_text(traceback.format_exc())
+        print(f"route {job.route.id} (rep {job.repetition}): worker failed: {err!r} (traceback in {log})",
+              file=sys.stderr)
+        sys.exit(1)
     conn.send(("done", record.to_json()))
     conn.close()

@@ -76,6 +76,12 @@ class RouteRecord:
         return cls(**data)
 
 
+def infraction_json(inf: Infraction) -> dict:
+    """An infraction as a record stores it."""
+    return {"key": inf.key, "message": inf.message, "position": [float(inf.position[0]), float(inf.position[1])],
+            "time": float(inf.time)}
+
+
 def infraction_score(infractions: list[Infraction], outside_percentage: float, p: Penalties) -> float:
     """IS = product of one coefficient per event, times (1 - off-route percentage / 100)."""
     score = 1.0
