@@ -202,3 +202,14 @@ def test_a_parent_made_record_keeps_the_reported_infractions(short_suite):  # no
     rec = failed_record(running, "Failed - Agent crashed", "watchdog", "longest6")
     assert (rec.score_route, rec.duration_game, rec.count("collisions_vehicle")) == (40.0, 12.3, 1)
     assert rec.score_penalty == pytest.approx(0.6)      # the vehicle-collision coefficient
+
+
+def test_a_baseline_from_before_the_penalties_rename_still_gates(base_and_partial, tmp_path):
+    base, _ = base_and_partial
+    old = tmp_path / "old"
+    shutil.copytree(base, old)
+    run_info = json.loads((old / "run.json").read_text())
+    run_info["preset"] = run_info.pop("penalties")
+    (old / "run.json").write_text(json.dumps(run_info))
+    assert load_run(old)[1]["penalties"] == "longest6"
+    assert regress(str(old), str(base), max_ds_drop=0.0).ok

@@ -5,6 +5,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from drivebench.runner.evaluate import RUN_FILE, read_run
 from drivebench.scoring.records import LABELS, RouteRecord, read_json
 from drivebench.scoring.statistics import route_frame, spread
 
@@ -23,7 +24,7 @@ def load_run(path: str | Path) -> tuple[dict, dict, list[RouteRecord]]:
         raise FileNotFoundError(f"{folder}: no results.json, so no run; pass the --out folder of "
                                 "`drivebench evaluate`")
     results = read_json(results_file)
-    run = read_json(folder / "run.json") if (folder / "run.json").exists() else {}
+    run = read_run(folder / RUN_FILE) if (folder / RUN_FILE).exists() else {}
     records = [RouteRecord.from_json(read_json(p)) for p in sorted((folder / "records").glob("*.json"))]
     return results, run, sorted(records, key=lambda r: r.index)
 

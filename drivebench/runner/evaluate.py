@@ -97,12 +97,20 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
 SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "penalties", "checkpoint", "shard")
 
 
+def read_run(path: str | Path) -> dict:
+    """A run.json; one written before the penalty preset was renamed (`preset`) reads the same."""
+    run = read_json(path)
+    if "penalties" not in run and "preset" in run:
+        run["penalties"] = run.pop("preset")
+    return run
+
+
 def prepare_out(cfg: RunConfig, run: dict) -> Path:
     """The results folder, checked: a finished run is never overwritten, a resumed one has the same settings."""
     out = Path(cfg.out)
     existing = out / RUN_FILE
     if existing.exists():
-        old = read_json(existing)
+        old = read_run(existing)
         if not cfg.resume:
             raise RunError(f"{out} already holds a run ({old.get('agent')} on {old.get('suite')}); "
                            "pass --resume to continue it or choose another --out")

@@ -4,7 +4,7 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
-from drivebench.runner.evaluate import RUN_FILE, SAME_RUN_KEYS, RunError, write_results
+from drivebench.runner.evaluate import RUN_FILE, SAME_RUN_KEYS, RunError, read_run, write_results
 from drivebench.scoring.records import RouteRecord, read_json, write_json_atomic
 
 
@@ -21,7 +21,7 @@ def merge(out: str | Path, folders: list[str | Path]) -> dict:
         path = Path(folder) / RUN_FILE
         if not path.exists():
             raise RunError(f"{folder}: no {RUN_FILE}; pass folders written by `drivebench evaluate --shard`")
-        runs.append(read_json(path))
+        runs.append(read_run(path))
     base = runs[0]
     for folder, run in zip(folders[1:], runs[1:]):
         diff = [k for k in SAME_RUN_KEYS if k != "shard" and run.get(k) != base.get(k)]
