@@ -2,6 +2,11 @@
 (image backbone, LiDAR backbone, fusion, decoder, head) as median and IQR over N runs after
 warm-up (synchronised on CUDA), total and FPS; parameters and MACs per component; peak memory.
 
+What is timed: each component by forward hooks around its modules within the pass (summed when a
+component has several modules), and the total as the wall time of the whole forward, timed on
+its own: the total is not the sum of the components; it also holds the glue between modules
+(pooling, concatenation, the heads' small ops), a few percent.
+
 By default the inference pipeline is profiled (heads="driving": what the agent reads at test time,
 as the paper and TransFuser's agent do); heads="all" adds the auxiliary training-only decoders.
 Latency, MACs and memory follow the heads profiled; parameters are always the whole model's."""
@@ -13,7 +18,9 @@ from dataclasses import dataclass, field
 import numpy as np
 import torch
 from torch import nn
-from torch.utils.flop_counter import FlopCounterMode
+from torch.utils.flop_counter import FlopCounterMode, sdpa_flop_count
+
+from agents.live_memory import LiveTensorBytes
 
 COMPONENTS = ("image_backbone", "lidar_backbone", "fusion", "decoder", "head")
 PREFIXES = {"image_backbone": "image_backbone", "lidar_backbone": "lidar_backbone", "fusion": "fusion",
@@ -76,9 +83,19 @@ def count_params(model: nn.Module) -> dict[str, int]:
     return out
 
 
+def _cpu_attention_flops(query_shape, key_shape, value_shape, *args, out_shape=None, **kwargs) -> int:
+    """torch's counter has no formula for the CPU attention kernel: the same as its CUDA kernels'."""
+    return sdpa_flop_count(query_shape, key_shape, value_shape)
+
+
+# kernels the flop counter would otherwise count as 0 FLOPs
+EXTRA_FLOP_FORMULAS = {torch.ops.aten._scaled_dot_product_flash_attention_for_cpu: _cpu_attention_flops}
+
+
 def count_macs(model: nn.Module, inputs, heads: str = "driving") -> dict[str, float]:
-    """Multiply-accumulates per component (torch's flop counter counts 2 FLOPs per MAC)."""
-    counter = FlopCounterMode(display=False)
+    """Multiply-accumulates per component (torch's flop counter counts 2 FLOPs per MAC), exact
+    attention included on every device."""
+    counter = FlopCounterMode(display=False, custom_mapping=EXTRA_FLOP_FORMULAS)
     with torch.no_grad(), counter:
         model(*inputs, heads=heads)
     flops = counter.get_flop_counts()
@@ -93,7 +110,8 @@ def count_macs(model: nn.Module, inputs, heads: str = "driving") -> dict[str, fl
 
 
 def peak_memory(model: nn.Module, inputs, device: str, heads: str = "driving") -> float:
-    """[MB] CUDA: peak allocated during one forward; CPU: peak of live activation bytes (profiler)."""
+    """[MB] of activations at their peak during one forward, above what was allocated before it.
+    CUDA: the allocator's peak; CPU: the peak of live tensor bytes (`live_memory.LiveTensorBytes`)."""
     with torch.no_grad():
         if device.startswith("cuda"):
             torch.cuda.synchronize()
@@ -102,11 +120,9 @@ def peak_memory(model: nn.Module, inputs, device: str, heads: str = "driving") -
             model(*inputs, heads=heads)
             torch.cuda.synchronize()
             return (torch.cuda.max_memory_allocated() - base) / 2 ** 20
-        with torch.profiler.profile(activities=[torch.profiler.ProfilerActivity.CPU], profile_memory=True) as prof:
+        with LiveTensorBytes() as meter:
             model(*inputs, heads=heads)
-    events = sorted((e for e in prof.events() if e.cpu_memory_usage), key=lambda e: e.time_range.start)
-    live = np.cumsum([e.cpu_memory_usage for e in events]) if events else np.zeros(1)
-    return float(live.max()) / 2 ** 20
+    return meter.peak / 2 ** 20
 
 
 class _Timer:

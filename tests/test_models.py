@@ -3,8 +3,9 @@ import math
 
 import pytest
 import torch
+from torch import nn
 
-from agents.models.attention import FavorAttention, MultiHeadAttention, orthogonal_gaussian
+from agents.models.attention import FavorAttention, MultiHeadAttention, orthogonal_gaussian, redraw_favor_features
 from agents.models.builders import build_model
 from agents.models.config import load_preset
 
@@ -114,18 +115,50 @@ def test_favor_kernel_is_unbiased_over_draws():
     assert abs(float(torch.stack(est).mean() / true) - 1.0) < 0.02
 
 
-def test_favor_features_redraw_in_training_only():
-    attn = FavorAttention(16, 2, features=8, redraw_every=2)
-    x = torch.randn(1, 10, 16)
+def test_favor_features_change_only_when_redrawn():
+    attn = FavorAttention(16, 2, features=8)
+    x = torch.randn(1, 10, 16, requires_grad=True)
     before = attn.projection.clone()
-    attn.eval()
-    for _ in range(5):
-        attn(x)
-    assert torch.equal(before, attn.projection)  # fixed at inference
     attn.train()
-    for _ in range(3):
-        attn(x)
+    for _ in range(5):
+        out = attn(x)
+    assert torch.equal(before, attn.projection)       # no forward pass redraws, in train mode neither
+    assert redraw_favor_features(nn.Sequential(attn)) == 1
     assert not torch.equal(before, attn.projection)
+    out.sum().backward()                               # a graph built before the redraw stays valid
+    assert x.grad is not None
+
+
+def test_every_favor_layer_has_its_own_features_and_the_same_seed_repeats_them():
+    a, b = build_model("lightfuser", "compact"), build_model("lightfuser", "compact")   # two FAVOR+ layers
+    layers = [m for m in a.modules() if isinstance(m, FavorAttention)]
+    assert len(layers) >= 2
+    assert not torch.equal(layers[0].projection, layers[1].projection)
+    for la, lb in zip(layers, (m for m in b.modules() if isinstance(m, FavorAttention))):
+        assert torch.equal(la.projection, lb.projection)
+
+
+@pytest.mark.parametrize("scale, max_error", [(1, 0.02), (2, 0.15)])
+def test_favor_follows_exact_softmax_at_moderate_logits(scale, max_error):
+    errors = []
+    for seed in range(3):
+        exact, favor = _attention_pair(4096, seed, dim=16)
+        g = torch.Generator().manual_seed(seed)
+        q, k, v = (torch.randn(1, 1, 64, 16, generator=g) * s for s in (0.3 * scale, 0.3 * scale, 1.0))
+        e, f = exact.attend(q, k, v), favor.attend(q, k, v)
+        errors.append(float((f - e).norm() / e.norm()))
+    assert sum(errors) / 3 < max_error
+
+
+def test_favor_does_not_collapse_to_the_mean_at_large_logits():
+    """At 5x the logits the features used to fall to the floor and every output became mean(v)."""
+    exact, favor = _attention_pair(4096, 0, dim=16)
+    g = torch.Generator().manual_seed(0)
+    q, k, v = (torch.randn(1, 1, 64, 16, generator=g) * s for s in (1.5, 1.5, 1.0))
+    mean = v.mean(2, keepdim=True)
+    e, f = exact.attend(q, k, v) - mean, favor.attend(q, k, v) - mean
+    assert f.norm() > 0.3 * e.norm()
+    assert float((f.flatten() @ e.flatten()) / (f.norm() * e.norm())) > 0.2   # it still points the right way
 
 
 def test_unknown_preset_and_keys_are_named(tmp_path):
@@ -135,3 +168,13 @@ def test_unknown_preset_and_keys_are_named(tmp_path):
     bad.write_text("inputs: {image_size: [32, 128]}\nmodels:\n  transfuser: {fusin: null}\n")
     with pytest.raises(ValueError, match="fusin"):
         load_preset(str(bad), "transfuser")
+
+
+def test_favor_error_falls_like_one_over_sqrt_features():
+    import sys
+    from pathlib import Path
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+    from favor_error import relative_error
+    err = {m: sum(relative_error(512, 16, m, 0.3, s) for s in range(4)) / 4 for m in (16, 256)}
+    rate = (err[16] * 16 ** 0.5) / (err[256] * 256 ** 0.5)     # 1 for an exact 1/sqrt(m) law
+    assert 0.7 < rate < 1.4 and err[256] < err[16] / 3

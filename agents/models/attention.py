@@ -3,12 +3,23 @@
 FAVOR+ (Choromanski et al.): softmax(q k^T / sqrt(d)) is approximated by phi(q) phi(k)^T with
     x_hat = x * d^(-1/4),  phi(x) = m^(-1/2) exp(W x_hat - |x_hat|^2 / 2 - c)
 W (m x d) is built from blocks of orthogonal rows (QR of Gaussian matrices) rescaled to
-chi-distributed norms; c is a detached stabiliser (per row for queries, a global max for keys)
-that cancels in the normalisation. out = D^-1 phi(Q) (phi(K)^T V): linear in the token count.
+chi-distributed norms; c is a detached stabiliser, the max of the whole exponent
+W x_hat - |x_hat|^2 / 2 (per row for queries, over rows and features for keys), which cancels in
+the normalisation; taking the max of the logits alone lets large |x_hat|^2 push every feature to
+the floor. out = D^-1 phi(Q) (phi(K)^T V): linear in the token count.
+
+Features are fixed until `redraw()`: the trainer redraws them every N optimizer steps
+(`redraw_favor_features`), never a forward pass. Each layer draws from its own stream, seeded
+from the model's seed and the layer's name (`seed_favor_features`).
+
+Dropout: exact attention drops attention weights (TransFuser's attn_drop); FAVOR+ never forms
+the weights, so it drops its attention output instead: one attention-level dropout on both paths,
+plus the block's residual dropout after the projection (transformer.Block), also on both.
 """
 from __future__ import annotations
 
 import math
+import zlib
 
 import torch
 import torch.nn.functional as F
@@ -55,43 +66,59 @@ class MultiHeadAttention(nn.Module):
 
 
 class FavorAttention(MultiHeadAttention):
-    """FAVOR+ multi-head attention; features redrawn every `redraw_every` training steps, fixed in eval."""
+    """FAVOR+ multi-head attention with m positive orthogonal random features per head."""
 
     def __init__(self, dim: int, heads: int, dropout: float = 0.0, features: int | None = None,
-                 redraw_every: int = 1000, seed: int = 0) -> None:
+                 seed: int = 0) -> None:
         super().__init__(dim, heads, dropout)
         d = dim // heads
         self.features = features or max(int(d * math.log(d)), 16)
-        self.redraw_every = redraw_every
         self.generator = torch.Generator().manual_seed(seed)
         self.register_buffer("projection", orthogonal_gaussian(self.features, d, self.generator))
-        self.register_buffer("steps", torch.zeros((), dtype=torch.long))
+
+    def seed_features(self, seed: int) -> None:
+        """Restart this layer's stream from `seed` and draw its features from it."""
+        self.generator.manual_seed(seed)
+        self.redraw()
 
     def redraw(self) -> None:
+        """New features, as a new tensor: a graph built with the old ones stays valid."""
         d = self.projection.shape[1]
-        self.projection.copy_(orthogonal_gaussian(self.features, d, self.generator).to(self.projection))
+        self.projection = orthogonal_gaussian(self.features, d, self.generator).to(self.projection)
 
     def feature_map(self, x: torch.Tensor, is_query: bool) -> torch.Tensor:
-        d = x.shape[-1]
-        x = x * d ** -0.25
-        logits = x @ self.projection.T                              # (B, H, N, m)
-        sq = (x * x).sum(-1, keepdim=True) / 2
-        if is_query:
-            stab = logits.amax(dim=-1, keepdim=True).detach()
-        else:
-            stab = logits.amax(dim=(-1, -2), keepdim=True).detach()
-        return torch.exp(logits - sq - stab) * self.features ** -0.5 + 1e-6
+        x = x * x.shape[-1] ** -0.25
+        exponent = x @ self.projection.T - (x * x).sum(-1, keepdim=True) / 2     # (B, H, N, m)
+        dims = (-1,) if is_query else (-1, -2)
+        stab = exponent.detach().amax(dim=dims, keepdim=True)
+        return torch.exp(exponent - stab) * self.features ** -0.5
 
     def attend(self, q, k, v) -> torch.Tensor:
-        if self.training:
-            if self.redraw_every and int(self.steps) % self.redraw_every == 0 and int(self.steps) > 0:
-                self.redraw()
-            self.steps += 1
         qp, kp = self.feature_map(q, True), self.feature_map(k, False)
         kv = kp.transpose(-2, -1) @ v                               # (B, H, m, Dh): linear in N
         norm = qp @ kp.sum(dim=-2, keepdim=True).transpose(-2, -1)  # (B, H, N, 1)
-        out = (qp @ kv) / norm
+        out = (qp @ kv) / norm.clamp_min(torch.finfo(norm.dtype).tiny)
         return F.dropout(out, self.dropout, self.training)
+
+
+def layer_seed(model_seed: int, layer_name: str) -> int:
+    """A stable seed per (model seed, layer name): the same in every process and run."""
+    return zlib.crc32(f"{model_seed}:{layer_name}".encode()) & 0x7FFFFFFF
+
+
+def seed_favor_features(model: nn.Module, model_seed: int) -> None:
+    """Give every FAVOR+ layer its own feature stream, derived from the model seed and its name."""
+    for name, module in model.named_modules():
+        if isinstance(module, FavorAttention):
+            module.seed_features(layer_seed(model_seed, name))
+
+
+def redraw_favor_features(model: nn.Module) -> int:
+    """Redraw every FAVOR+ layer's features (call between optimizer steps); returns the layer count."""
+    layers = [m for m in model.modules() if isinstance(m, FavorAttention)]
+    for m in layers:
+        m.redraw()
+    return len(layers)
 
 
 def make_attention(kind: str, dim: int, heads: int, dropout: float, **kw) -> MultiHeadAttention:

@@ -44,7 +44,7 @@ def lightfuser(cfg: ModelConfig) -> DrivingNetwork:
     img, lid = _stage_sizes(cfg)
     return DrivingNetwork(cfg, lambda widths: {
         k: HybridFusion(widths[k], f.width[i] if f.width else widths[k], img[k], lid[k], f.layers[i], f.heads,
-                        f.expansion, f.dropout, f.attention[i], f.favor_features, f.favor_redraw)
+                        f.expansion, f.dropout, f.attention[i], f.favor_features)
         for i, k in enumerate(f.stages)})
 
 

@@ -23,7 +23,8 @@ class FusionConfig:
     image_anchors: tuple[int, int] = (5, 22)
     lidar_anchors: tuple[int, int] = (8, 8)
     favor_features: int | None = None              # random features (None: d ln d)
-    favor_redraw: int = 1000                       # training steps between redraws
+    favor_redraw: int = 1000                       # optimizer steps between redraws (the trainer's job)
+    favor_seed: int = 0                            # each FAVOR+ layer's features derive from it and its name
 
 
 @dataclass(frozen=True)

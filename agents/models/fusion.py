@@ -45,7 +45,7 @@ class HybridFusion(nn.Module):
 
     def __init__(self, channels: int, width: int, image_hw: tuple[int, int], lidar_hw: tuple[int, int],
                  layers: int, heads: int, expansion: int, dropout: float, attention: str,
-                 favor_features: int | None = None, favor_redraw: int = 1000) -> None:
+                 favor_features: int | None = None) -> None:
         super().__init__()
         self.image_hw, self.lidar_hw = tuple(image_hw), tuple(lidar_hw)
         n = image_hw[0] * image_hw[1] + lidar_hw[0] * lidar_hw[1]
@@ -54,7 +54,7 @@ class HybridFusion(nn.Module):
         self.out_image, self.out_lidar = nn.Conv2d(width, channels, 1), nn.Conv2d(width, channels, 1)
         self.pos = nn.Parameter(torch.zeros(1, n, width))
         self.velocity = nn.Linear(1, width)
-        kw = {"features": favor_features, "redraw_every": favor_redraw} if attention == "favor" else {}
+        kw = {"features": favor_features} if attention == "favor" else {}
         self.attn = Transformer(width, layers, heads, expansion, dropout, attention, **kw)
 
     def forward(self, image: torch.Tensor, lidar: torch.Tensor, speed: torch.Tensor):

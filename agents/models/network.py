@@ -9,6 +9,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from agents.models.attention import seed_favor_features
 from agents.models.backbone import RegNetBackbone
 from agents.models.config import ModelConfig
 from agents.models.heads import BevFPN, BevHeads, ImageDecoder, WaypointGRU
@@ -33,6 +34,7 @@ class DrivingNetwork(nn.Module):
         self.lidar_backbone = RegNetBackbone(cfg.lidar_backbone, cfg.bev_channels)
         fusion = make_fusion(self.image_backbone.widths)
         self.fusion = nn.ModuleDict({str(k): m for k, m in fusion.items()})
+        seed_favor_features(self.fusion, cfg.fusion.favor_seed if cfg.fusion else 0)
         wi, wl = self.image_backbone.widths, self.lidar_backbone.widths
         d = cfg.feature_dim
         self.image_proj, self.lidar_proj = nn.Conv2d(wi[3], d, 1), nn.Conv2d(wl[3], d, 1)
