@@ -24,8 +24,8 @@ from agents.live_memory import LiveTensorBytes
 
 COMPONENTS = ("image_backbone", "lidar_backbone", "fusion", "decoder", "head")
 PREFIXES = {"image_backbone": "image_backbone", "lidar_backbone": "lidar_backbone", "fusion": "fusion",
-            "image_proj": "decoder", "lidar_proj": "decoder", "late": "fusion", "image_decoder": "decoder",
-            "bev_fpn": "decoder", "waypoints": "head", "bev_heads": "head"}
+            "image_proj": "decoder", "lidar_proj": "decoder", "late": "fusion", "semantics_decoder": "decoder",
+            "depth_decoder": "decoder", "bev_decoder": "decoder", "waypoints": "head", "bev_heads": "head"}
 
 
 def component_of(name: str) -> str:
@@ -68,7 +68,7 @@ class Profile:
 
 def example_inputs(cfg, batch: int = 1, device: str = "cpu"):
     g = torch.Generator().manual_seed(0)
-    rgb = torch.randn(batch, 3, *cfg.image_size, generator=g)
+    rgb = torch.rand(batch, 3, *cfg.image_size, generator=g) * 255  # camera pixels, as the agent feeds them
     bev = torch.rand(batch, cfg.bev_channels, cfg.bev_size, cfg.bev_size, generator=g)
     tp = torch.tensor([[10.0, 0.0]]).repeat(batch, 1)
     speed = torch.full((batch, 1), 5.0)

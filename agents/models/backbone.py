@@ -3,7 +3,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import partial
+from pathlib import Path
 
+import torch
 from torch import nn
 from torchvision.models import regnet
 
@@ -50,3 +52,44 @@ def _out_width(stage: nn.Module) -> int:
     """Channels a stage outputs: those of its last convolution."""
     convs = [m for m in stage.modules() if isinstance(m, nn.Conv2d)]
     return convs[-1].out_channels
+
+
+def torchvision_to_backbone_keys(state: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+    """A torchvision RegNet state dict in RegNetBackbone's names: trunk_output.blockK -> stages.(K-1);
+    the classifier (fc) is dropped."""
+    out = {}
+    for key, value in state.items():
+        if key.startswith("fc."):
+            continue
+        if key.startswith("trunk_output.block"):
+            block, rest = key[len("trunk_output.block"):].split(".", 1)
+            key = f"stages.{int(block) - 1}.{rest}"
+        out[key] = value
+    return out
+
+
+def load_backbone_weights(backbone: RegNetBackbone, path: str | Path) -> None:
+    """Load a torchvision RegNetY state dict (e.g. ImageNet weights a user has as a file) into a backbone.
+    Nothing is downloaded; a file that does not fit is an error naming the file and the tensors."""
+    path = Path(path)
+    if not path.exists():
+        raise FileNotFoundError(f"backbone weights {path}: no such file")
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as err:  # noqa: BLE001 - pickles that need code, truncated files, not a torch file
+        raise ValueError(f"backbone weights {path}: not a tensor state dict torch can load safely ({err})") from err
+    if isinstance(state, dict) and "state_dict" in state and isinstance(state["state_dict"], dict):
+        state = state["state_dict"]
+    state = torchvision_to_backbone_keys(state)
+    own = backbone.state_dict()
+    missing = sorted(set(own) - set(state))
+    unexpected = sorted(set(state) - set(own))
+    shapes = sorted(f"{k} {tuple(state[k].shape)} vs {tuple(own[k].shape)}" for k in set(own) & set(state)
+                    if state[k].shape != own[k].shape)
+    if missing or unexpected or shapes:
+        parts = [f"{len(missing)} missing (e.g. {', '.join(missing[:3])})" if missing else "",
+                 f"{len(unexpected)} unexpected (e.g. {', '.join(unexpected[:3])})" if unexpected else "",
+                 f"{len(shapes)} of another shape (e.g. {'; '.join(shapes[:3])})" if shapes else ""]
+        raise ValueError(f"backbone weights {path} do not fit this backbone: " + ", ".join(p for p in parts if p)
+                         + "; use the torchvision state dict of the preset's architecture")
+    backbone.load_state_dict(state)

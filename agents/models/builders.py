@@ -3,8 +3,7 @@ from __future__ import annotations
 
 from typing import Callable
 
-from torch import nn
-
+from agents.models.backbone import load_backbone_weights
 from agents.models.config import ModelConfig, load_preset
 from agents.models.fusion import AnchorFusion, HybridFusion
 from agents.models.network import DrivingNetwork
@@ -13,7 +12,11 @@ BUILDERS: dict[str, Callable[[ModelConfig], DrivingNetwork]] = {}
 
 
 def register(name: str):
+    """Register a builder under a name; a second builder for the same name is an error."""
     def wrap(fn):
+        if name in BUILDERS and BUILDERS[name] is not fn:
+            raise ValueError(f"model {name!r} is already registered by {BUILDERS[name].__module__}."
+                             f"{BUILDERS[name].__name__}; choose another name")
         BUILDERS[name] = fn
         return fn
     return wrap
@@ -33,7 +36,8 @@ def transfuser(cfg: ModelConfig) -> DrivingNetwork:
     """Teacher: GPT fusion on 5x22 + 8x8 anchors after each of the four stages."""
     f = cfg.fusion
     return DrivingNetwork(cfg, lambda widths: {
-        k: AnchorFusion(widths[k], f.image_anchors, f.lidar_anchors, f.layers[i], f.heads, f.expansion, f.dropout)
+        k: AnchorFusion(widths[k], f.image_anchors, f.lidar_anchors, f.layers[i], f.heads, f.expansion, f.dropout,
+                        f.velocity_embedding)
         for i, k in enumerate(f.stages)})
 
 
@@ -44,7 +48,8 @@ def lightfuser(cfg: ModelConfig) -> DrivingNetwork:
     img, lid = _stage_sizes(cfg)
     return DrivingNetwork(cfg, lambda widths: {
         k: HybridFusion(widths[k], f.width[i] if f.width else widths[k], img[k], lid[k], f.layers[i], f.heads,
-                        f.expansion, f.dropout, f.attention[i], f.favor_features)
+                        f.expansion, f.dropout, f.attention[i], f.favor_features,
+                        f.velocity_embedding)
         for i, k in enumerate(f.stages)})
 
 
@@ -54,7 +59,15 @@ def latefusion(cfg: ModelConfig) -> DrivingNetwork:
     return DrivingNetwork(cfg, lambda widths: {})
 
 
-def build_model(name: str, preset: str = "paper") -> nn.Module:
+def build_model(name: str, preset: str = "paper", backbone_weights: str | None = None,
+                **overrides) -> DrivingNetwork:
+    """The network `name` in `preset`, with keyword overrides of any config field (validated as the
+    preset's YAML is), e.g. build_model("lightfuser", "compact", bev_channels=3,
+    fusion={"favor_features": 64}). `backbone_weights`: a torchvision RegNetY state dict file for the
+    image backbone (ImageNet weights, where a user has them; nothing is downloaded)."""
     if name not in BUILDERS:
         raise ValueError(f"unknown model {name!r}; expected one of {', '.join(sorted(BUILDERS))}")
-    return BUILDERS[name](load_preset(preset, name))
+    model = BUILDERS[name](load_preset(preset, name, overrides))
+    if backbone_weights is not None:
+        load_backbone_weights(model.image_backbone, backbone_weights)
+    return model

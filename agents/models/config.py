@@ -24,7 +24,8 @@ class FusionConfig:
     lidar_anchors: tuple[int, int] = (8, 8)
     favor_features: int | None = None              # random features (None: d ln d)
     favor_redraw: int = 1000                       # optimizer steps between redraws (the trainer's job)
-    favor_seed: int = 0                            # each FAVOR+ layer's features derive from it and its name
+    favor_seed: int = 0
+    velocity_embedding: bool = False               # TransFuser's default: off                            # each FAVOR+ layer's features derive from it and its name
 
 
 @dataclass(frozen=True)
@@ -63,9 +64,24 @@ def _build(cls, data: dict, where: str):
     return cls(**out)
 
 
-def load_preset(preset: str, model: str) -> ModelConfig:
-    """The config of `model` (transfuser | lightfuser | latefusion) in a preset (paper | compact | tiny
-    or a YAML path)."""
+NESTED = ("image_backbone", "lidar_backbone", "fusion")
+
+
+def _merge(base: dict, overrides: dict) -> dict:
+    """Overrides on top of a preset's entries; a dict for a nested config updates its fields."""
+    out = dict(base)
+    for key, value in overrides.items():
+        if key in NESTED and isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = {**out[key], **value}
+        else:
+            out[key] = value
+    return out
+
+
+def load_preset(preset: str, model: str, overrides: dict | None = None) -> ModelConfig:
+    """The config of `model` (transfuser | lightfuser | latefusion | geometricfusion) in a preset
+    (paper | compact | tiny or a YAML path), with `overrides` of any field, validated as the YAML is
+    (e.g. {"bev_channels": 3, "fusion": {"favor_features": 64}})."""
     path = Path(preset) if preset.endswith((".yaml", ".yml")) else PRESETS_DIR / f"{preset}.yaml"
     if not path.exists():
         names = sorted(p.stem for p in PRESETS_DIR.glob("*.yaml"))
@@ -74,4 +90,10 @@ def load_preset(preset: str, model: str) -> ModelConfig:
     if model not in data.get("models", {}):
         raise ValueError(f"{path}: no model {model!r} under 'models' (has {sorted(data.get('models', {}))})")
     merged = {**data.get("inputs", {}), **data["models"][model], "name": model}
-    return _build(ModelConfig, merged, f"{path}:models.{model}")
+    if overrides:
+        merged = _merge(merged, overrides)
+    config = _build(ModelConfig, merged, f"{path}:models.{model}" + (" with overrides" if overrides else ""))
+    if config.bev_channels not in (2, 3):
+        raise ValueError(f"{path}:models.{model}: bev_channels {config.bev_channels}; expected 2 (below and above "
+                         "the ground threshold) or 3 (with the target-point disc)")
+    return config

@@ -5,30 +5,34 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from agents.models.transformer import Transformer
+from agents.models.transformer import Transformer, gpt_init
 
 
 class AnchorFusion(nn.Module):
     """TransFuser's fusion after one stage: average-pool both maps to fixed anchors (image 5x22,
-    LiDAR 8x8), add learned positional and velocity embeddings, run a GPT stack, split, upsample
-    bilinearly to each map's size and add to the backbone features."""
+    LiDAR 8x8), add a learned positional embedding (and a velocity embedding when configured), run a
+    GPT stack, split, upsample bilinearly to each map's size and add to the backbone features."""
 
     def __init__(self, channels: int, image_anchors: tuple[int, int], lidar_anchors: tuple[int, int],
-                 layers: int, heads: int, expansion: int, dropout: float) -> None:
+                 layers: int, heads: int, expansion: int, dropout: float, velocity_embedding: bool = False) -> None:
         super().__init__()
         self.image_anchors, self.lidar_anchors = tuple(image_anchors), tuple(lidar_anchors)
         n = image_anchors[0] * image_anchors[1] + lidar_anchors[0] * lidar_anchors[1]
         self.pos = nn.Parameter(torch.zeros(1, n, channels))
-        self.velocity = nn.Linear(1, channels)
+        self.velocity = nn.Linear(1, channels) if velocity_embedding else None
         self.drop = nn.Dropout(dropout)
         self.gpt = Transformer(channels, layers, heads, expansion, dropout, "exact")
+        self.apply(gpt_init)
 
     def forward(self, image: torch.Tensor, lidar: torch.Tensor, speed: torch.Tensor):
         b, c = image.shape[:2]
         ti = F.adaptive_avg_pool2d(image, self.image_anchors).flatten(2)
         tl = F.adaptive_avg_pool2d(lidar, self.lidar_anchors).flatten(2)
         tokens = torch.cat([ti, tl], 2).transpose(1, 2)
-        tokens = self.drop(tokens + self.pos + self.velocity(speed).unsqueeze(1))
+        tokens = tokens + self.pos
+        if self.velocity is not None:
+            tokens = tokens + self.velocity(speed).unsqueeze(1)
+        tokens = self.drop(tokens)
         out = self.gpt(tokens).transpose(1, 2)
         ni = ti.shape[2]
         oi = out[:, :, :ni].reshape(b, c, *self.image_anchors)
@@ -45,7 +49,7 @@ class HybridFusion(nn.Module):
 
     def __init__(self, channels: int, width: int, image_hw: tuple[int, int], lidar_hw: tuple[int, int],
                  layers: int, heads: int, expansion: int, dropout: float, attention: str,
-                 favor_features: int | None = None) -> None:
+                 favor_features: int | None = None, velocity_embedding: bool = False) -> None:
         super().__init__()
         self.image_hw, self.lidar_hw = tuple(image_hw), tuple(lidar_hw)
         n = image_hw[0] * image_hw[1] + lidar_hw[0] * lidar_hw[1]
@@ -53,9 +57,10 @@ class HybridFusion(nn.Module):
         self.in_image, self.in_lidar = nn.Conv2d(channels, width, 1), nn.Conv2d(channels, width, 1)
         self.out_image, self.out_lidar = nn.Conv2d(width, channels, 1), nn.Conv2d(width, channels, 1)
         self.pos = nn.Parameter(torch.zeros(1, n, width))
-        self.velocity = nn.Linear(1, width)
+        self.velocity = nn.Linear(1, width) if velocity_embedding else None
         kw = {"features": favor_features} if attention == "favor" else {}
         self.attn = Transformer(width, layers, heads, expansion, dropout, attention, **kw)
+        self.apply(gpt_init)
 
     def forward(self, image: torch.Tensor, lidar: torch.Tensor, speed: torch.Tensor):
         b = image.shape[0]
@@ -65,7 +70,9 @@ class HybridFusion(nn.Module):
         ti = self.in_image(image).flatten(2)
         tl = self.in_lidar(lidar).flatten(2)
         ni = ti.shape[2]
-        tokens = torch.cat([ti, tl], 2).transpose(1, 2) + self.pos + self.velocity(speed).unsqueeze(1)
+        tokens = torch.cat([ti, tl], 2).transpose(1, 2) + self.pos
+        if self.velocity is not None:
+            tokens = tokens + self.velocity(speed).unsqueeze(1)
         out = self.attn(tokens).transpose(1, 2)
         oi = out[:, :, :ni].reshape(b, -1, *self.image_hw)
         ol = out[:, :, ni:].reshape(b, -1, *self.lidar_hw)

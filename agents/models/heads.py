@@ -1,9 +1,7 @@
-"""Decoders and heads: waypoint GRU, image decoders (semantics, depth), LiDAR BEV FPN, BEV semantics,
-CenterNet-style detection."""
+"""Heads: the waypoint GRU, BEV semantics and the CenterNet-style detector (decoders: decoders.py)."""
 from __future__ import annotations
 
 import torch
-import torch.nn.functional as F
 from torch import nn
 
 
@@ -32,38 +30,6 @@ class WaypointGRU(nn.Module):
             wp = wp + self.delta(h)
             out.append(wp)
         return torch.stack(out, 1)  # (B, steps, 2), ego frame, metres
-
-
-class ImageDecoder(nn.Module):
-    """Top-down decoder from two image stages to full resolution: 7-class semantics and depth."""
-
-    def __init__(self, deep_channels: int, mid_channels: int, width: int = 64, classes: int = 7) -> None:
-        super().__init__()
-        self.deep, self.mid = nn.Conv2d(deep_channels, width, 1), nn.Conv2d(mid_channels, width, 1)
-        self.refine = conv_block(width, width)
-        self.semantics = nn.Conv2d(width, classes, 1)
-        self.depth = nn.Conv2d(width, 1, 1)
-
-    def forward(self, mid: torch.Tensor, deep: torch.Tensor, size: tuple[int, int]) -> dict[str, torch.Tensor]:
-        x = self.mid(mid) + F.interpolate(self.deep(deep), size=mid.shape[2:], mode="bilinear", align_corners=False)
-        x = F.interpolate(self.refine(x), size=size, mode="bilinear", align_corners=False)
-        return {"semantics": self.semantics(x), "depth": torch.sigmoid(self.depth(x))}  # depth / 50 m
-
-
-class BevFPN(nn.Module):
-    """Top-down FPN over the LiDAR stages to a 64-channel map at 1/4 of the BEV grid (64x64 of 256x256)."""
-
-    def __init__(self, widths: list[int], top_channels: int, channels: int = 64) -> None:
-        super().__init__()
-        self.top = nn.Conv2d(top_channels, channels, 1)
-        self.lateral = nn.ModuleList(nn.Conv2d(w, channels, 1) for w in widths[:3])
-        self.smooth = conv_block(channels, channels)
-
-    def forward(self, stages: list[torch.Tensor], top: torch.Tensor) -> torch.Tensor:
-        x = self.top(top)
-        for lat, feat in zip(reversed(self.lateral), reversed(stages[:3])):
-            x = lat(feat) + F.interpolate(x, size=feat.shape[2:], mode="bilinear", align_corners=False)
-        return self.smooth(x)
 
 
 class BevHeads(nn.Module):

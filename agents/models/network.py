@@ -12,15 +12,18 @@ from torch import nn
 from agents.models.attention import seed_favor_features
 from agents.models.backbone import RegNetBackbone
 from agents.models.config import ModelConfig
-from agents.models.heads import BevFPN, BevHeads, ImageDecoder, WaypointGRU
+from agents.models.decoders import BevTopDown, DenseImageDecoder
+from agents.models.heads import BevHeads, WaypointGRU
 
 
 HEADS = ("all", "driving")  # every head (training), or what the driving agent reads (inference)
+IMAGENET_MEAN, IMAGENET_STD = (0.485, 0.456, 0.406), (0.229, 0.224, 0.225)
 
 
 class DrivingNetwork(nn.Module):
     """forward(rgb, bev, target_point, speed) -> dict of head outputs, plus named "features"
-    (image_s*, lidar_s*, fused) that distillation aligns.
+    (image_s*, lidar_s*, fused) that distillation aligns. `rgb` is the camera image as it comes,
+    0..255 (B, 3, H, W); the network normalises it (ImageNet mean and std after /255), as TransFuser.
 
     heads="driving" runs the deployed pipeline, as TransFuser's agent does at test time: waypoints
     and the BEV detector only; the auxiliary dense decoders (image semantics and depth, BEV
@@ -30,6 +33,8 @@ class DrivingNetwork(nn.Module):
         """`make_fusion(stage_widths)` returns the fusion module after each fused stage (none: Late Fusion)."""
         super().__init__()
         self.cfg = cfg
+        self.register_buffer("rgb_mean", torch.tensor(IMAGENET_MEAN).view(1, 3, 1, 1) * 255, persistent=False)
+        self.register_buffer("rgb_std", torch.tensor(IMAGENET_STD).view(1, 3, 1, 1) * 255, persistent=False)
         self.image_backbone = RegNetBackbone(cfg.image_backbone, 3)
         self.lidar_backbone = RegNetBackbone(cfg.lidar_backbone, cfg.bev_channels)
         fusion = make_fusion(self.image_backbone.widths)
@@ -40,8 +45,9 @@ class DrivingNetwork(nn.Module):
         self.image_proj, self.lidar_proj = nn.Conv2d(wi[3], d, 1), nn.Conv2d(wl[3], d, 1)
         self.late = nn.Linear(2 * d, d) if not fusion else None  # Late Fusion: concatenated pooled features
         self.waypoints = WaypointGRU(d, 64, cfg.waypoints)
-        self.image_decoder = ImageDecoder(wi[3], wi[1], cfg.decoder_width, cfg.semantic_classes)
-        self.bev_fpn = BevFPN(wl, d, cfg.bev_fpn_channels)
+        self.semantics_decoder = DenseImageDecoder(d, cfg.semantic_classes, cfg.decoder_width)
+        self.depth_decoder = DenseImageDecoder(d, 1, cfg.decoder_width)
+        self.bev_decoder = BevTopDown(d, cfg.bev_fpn_channels)
         self.bev_heads = BevHeads(cfg.bev_fpn_channels, cfg.bev_classes, cfg.detection_classes, cfg.yaw_bins)
 
     @staticmethod
@@ -54,7 +60,7 @@ class DrivingNetwork(nn.Module):
             raise ValueError(f"heads={heads!r}; expected one of {HEADS}")
         if speed is None:
             speed = torch.zeros(rgb.shape[0], 1, dtype=rgb.dtype, device=rgb.device)
-        img, lid = rgb, bev
+        img, lid = (rgb - self.rgb_mean) / self.rgb_std, bev
         image_stages, lidar_stages = [], []
         for k in range(4):
             img = self._stem_stage(self.image_backbone, img, k)
@@ -68,8 +74,10 @@ class DrivingNetwork(nn.Module):
         fused = self.late(torch.cat([gi, gl], 1)) if self.late is not None else gi + gl
         out = {"waypoints": self.waypoints(fused, target_point)}
         if heads == "all":
-            out.update(self.image_decoder(image_stages[1], image_stages[3], tuple(rgb.shape[2:])))
-        bev_map = self.bev_fpn(lidar_stages, pl)
+            size = tuple(rgb.shape[2:])
+            out["semantics"] = self.semantics_decoder(pi, size)
+            out["depth"] = torch.sigmoid(self.depth_decoder(pi, size))  # depth / 50 m
+        bev_map = self.bev_decoder(pl)
         out.update(self.bev_heads(bev_map, semantics=heads == "all"))
         out["features"] = {**{f"image_s{k + 1}": f for k, f in enumerate(image_stages)},
                            **{f"lidar_s{k + 1}": f for k, f in enumerate(lidar_stages)},

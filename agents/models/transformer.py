@@ -6,6 +6,18 @@ from torch import nn
 from agents.models.attention import make_attention
 
 
+def gpt_init(module: nn.Module) -> None:
+    """GPT's initialisation, as TransFuser applies it to its fusion transformers: linear weights
+    N(0, 0.02) and zero biases; LayerNorm weight 1, bias 0. Use as `fusion.apply(gpt_init)`."""
+    if isinstance(module, nn.Linear):
+        nn.init.normal_(module.weight, mean=0.0, std=0.02)
+        if module.bias is not None:
+            nn.init.zeros_(module.bias)
+    elif isinstance(module, nn.LayerNorm):
+        nn.init.ones_(module.weight)
+        nn.init.zeros_(module.bias)
+
+
 class Block(nn.Module):
     def __init__(self, dim: int, heads: int, expansion: int = 4, dropout: float = 0.1, attention: str = "exact",
                  **attention_kw) -> None:
