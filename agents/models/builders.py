@@ -6,6 +6,7 @@ from typing import Callable
 from agents.models.backbone import load_backbone_weights
 from agents.models.config import ModelConfig, load_preset
 from agents.models.fusion import AnchorFusion, HybridFusion
+from agents.models.geometric_fusion import GeometricFusion, bev_for_grid, camera_for_image
 from agents.models.network import DrivingNetwork
 
 BUILDERS: dict[str, Callable[[ModelConfig], DrivingNetwork]] = {}
@@ -50,6 +51,18 @@ def lightfuser(cfg: ModelConfig) -> DrivingNetwork:
         k: HybridFusion(widths[k], f.width[i] if f.width else widths[k], img[k], lid[k], f.layers[i], f.heads,
                         f.expansion, f.dropout, f.attention[i], f.favor_features,
                         f.velocity_embedding)
+        for i, k in enumerate(f.stages)})
+
+
+@register("geometricfusion")
+def geometricfusion(cfg: ModelConfig) -> DrivingNetwork:
+    """Baseline (Table 4): after each stage, BEV cells gather image features at their pixels and image
+    pixels the BEV features of their ground cell (the rig's geometry), through a small MLP, added."""
+    f = cfg.fusion
+    img, lid = _stage_sizes(cfg)
+    cam, bev = camera_for_image(*cfg.image_size), bev_for_grid(cfg.bev_size)
+    return DrivingNetwork(cfg, lambda widths: {
+        k: GeometricFusion(widths[k], f.width[i] if f.width else widths[k], img[k], lid[k], cam, bev)
         for i, k in enumerate(f.stages)})
 
 

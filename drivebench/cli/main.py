@@ -95,7 +95,8 @@ def _profile(args: argparse.Namespace) -> int:
         torch.set_num_threads(args.threads)
     elif args.device == "cpu":  # one core: per-core figures, IQRs of ~3 % instead of ~20 % on two threads here
         torch.set_num_threads(1)
-    names = ["transfuser", "lightfuser"] if args.compare else [args.model]
+    names = (args.models.split(",") if args.models else
+             ["transfuser", "lightfuser"] if args.compare else [args.model])
     models = []
     for name in names:
         torch.manual_seed(0)
@@ -196,7 +197,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=_merge)
 
     p = sub.add_parser("profile", help="per-component latency, parameters, MACs and memory of a model")
-    p.add_argument("--model", default="lightfuser", help="transfuser | lightfuser | latefusion")
+    p.add_argument("--model", default="lightfuser", help="transfuser | lightfuser | latefusion | geometricfusion")
+    p.add_argument("--models", default=None, help="several side by side, e.g. transfuser,lightfuser,geometricfusion")
     p.add_argument("--preset", default="paper", help="paper | compact | tiny | PATH.yaml")
     p.add_argument("--device", default="cpu", help="cpu | cuda")
     p.add_argument("--runs", type=int, default=20, help="timed runs after 3 warm-up runs")

@@ -22,3 +22,8 @@ models:
     image_backbone: {arch: regnet_y_3_2gf}
     lidar_backbone: {arch: regnet_y_3_2gf}
     fusion: null
+  geometricfusion:
+    # Table 4's Geometric Fusion: the teacher's backbones, rig-geometry gathers + MLP after every stage
+    image_backbone: {arch: regnet_y_3_2gf}
+    lidar_backbone: {arch: regnet_y_3_2gf}
+    fusion: {stages: [0, 1, 2, 3]}

@@ -27,3 +27,11 @@ models:
     feature_dim: 32
     bev_fpn_channels: 16
     decoder_width: 16
+  geometricfusion:
+    # Table 4's Geometric Fusion: the teacher's backbones, rig-geometry gathers + MLP after every stage
+    image_backbone: {arch: custom, depth: 6, w_0: 16, w_a: 16.0, w_m: 2.0, group_width: 8, stem_width: 8}
+    lidar_backbone: {arch: custom, depth: 6, w_0: 16, w_a: 16.0, w_m: 2.0, group_width: 8, stem_width: 8}
+    fusion: {stages: [0, 1, 2, 3]}
+    feature_dim: 32
+    bev_fpn_channels: 16
+    decoder_width: 16
