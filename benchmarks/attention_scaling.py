@@ -17,6 +17,7 @@ os.environ.setdefault("KINETO_LOG_LEVEL", "5")
 import numpy as np  # noqa: E402
 import torch  # noqa: E402
 
+from agents.live_memory import LiveTensorBytes  # noqa: E402
 from agents.models.attention import FavorAttention, MultiHeadAttention  # noqa: E402
 
 
@@ -29,11 +30,9 @@ def measure(module: torch.nn.Module, tokens: int, dim: int, runs: int) -> tuple[
             t0 = time.perf_counter()
             module(x)
             times.append(time.perf_counter() - t0)
-        with torch.profiler.profile(activities=[torch.profiler.ProfilerActivity.CPU], profile_memory=True) as prof:
+        with LiveTensorBytes() as meter:   # the true peak of live tensor bytes (agents/live_memory.py)
             module(x)
-    events = sorted((e for e in prof.events() if e.cpu_memory_usage), key=lambda e: e.time_range.start)
-    peak = float(np.cumsum([e.cpu_memory_usage for e in events]).max()) if events else 0.0
-    return float(np.median(times)) * 1000, peak / 2 ** 20
+    return float(np.median(times)) * 1000, meter.peak / 2 ** 20
 
 
 def main() -> None:

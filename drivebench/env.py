@@ -100,7 +100,8 @@ class DriveEnv(gym.Env):
         self.observation_space = spaces.Dict(obs)
         self.world: World | None = None
         self.criteria: RouteCriteria | None = None  # the route's scoring, made anew by reset()
-        self.last_events = None
+        self.last_events = None  # the last step's StepEvents
+        self.ended = False       # terminated or truncated: step() needs a reset() first
         self.steps = 0
 
     # -- gymnasium API ---------------------------------------------------------------------
