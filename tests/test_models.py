@@ -178,3 +178,29 @@ def test_favor_error_falls_like_one_over_sqrt_features():
     err = {m: sum(relative_error(512, 16, m, 0.3, s) for s in range(4)) / 4 for m in (16, 256)}
     rate = (err[16] * 16 ** 0.5) / (err[256] * 256 ** 0.5)     # 1 for an exact 1/sqrt(m) law
     assert 0.7 < rate < 1.4 and err[256] < err[16] / 3
+
+
+def test_exact_and_favor_attention_each_drop_once_inside_attention():
+    """Exact: on the attention weights (TransFuser's attn_drop); FAVOR+: on its output (it forms no
+    weights); the block's residual dropout after the projection is the same for both."""
+    from torch.utils._python_dispatch import TorchDispatchMode
+
+    class Masks(TorchDispatchMode):  # dropout draws a keep-mask with bernoulli_(keep probability)
+        def __init__(self):
+            super().__init__()
+            self.masks = []
+
+        def __torch_dispatch__(self, func, types, args=(), kwargs=None):
+            if func.overloadpacket.__name__ in ("bernoulli_", "bernoulli", "native_dropout"):
+                self.masks.append((tuple(args[0].shape), float(args[1])))
+            return func(*args, **(kwargs or {}))
+
+    x = torch.randn(1, 12, 16)
+    for attn, mask_shape in ((MultiHeadAttention(16, 2, dropout=0.25), (1, 2, 12, 12)),
+                             (FavorAttention(16, 2, dropout=0.25, features=8), (1, 2, 12, 8))):
+        with Masks() as seen:
+            attn.train()(x)
+        assert seen.masks == [(mask_shape, 0.75)], type(attn).__name__
+        with Masks() as seen:
+            attn.eval()(x)
+        assert seen.masks == []
