@@ -20,12 +20,19 @@ def _town(args: argparse.Namespace) -> int:
 
 def _routes(args: argparse.Namespace) -> int:
     from drivebench.reports.route_table import route_table
-    from drivebench.routing.suites import load_suite, select_routes
+    from drivebench.routing.scenario_file import read_scenarios
+    from drivebench.routing.suites import load_suite, select_routes, suite_scenarios
     routes = select_routes(load_suite(args.suite), args.routes, source=args.suite)
-    table = route_table(routes)
+    scenario_file = suite_scenarios(args.suite) if args.scenarios == "suite" else \
+        (None if args.scenarios == "none" else args.scenarios)
+    triggers = read_scenarios(scenario_file) if scenario_file else None
+    table = route_table(routes, triggers, args.seed)
     print(table.to_string(index=False))
     print(f"\n{len(table)} routes, {table.length_m.sum() / 1000:.1f} km, "
           f"mean {table.length_m.mean():.0f} m (min {table.length_m.min():.0f}, max {table.length_m.max():.0f})")
+    if triggers is not None:
+        print(f"scenarios ({scenario_file}, seed {args.seed}): {int(table.scenarios.sum())} on {len(table)} routes, "
+              f"{table.scenarios.sum() / (table.length_m.sum() / 1000):.1f} per km")
     return 0
 
 
@@ -153,6 +160,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("routes", help="list the routes of a suite")
     p.add_argument("--suite", default="longest6-like", help="longest6-like | mini | training | PATH.xml")
     p.add_argument("--routes", default=None, help="route ids, e.g. 0,3-5")
+    p.add_argument("--scenarios", default="suite",
+                   help="scenario file: suite (the suite's own), none, or a leaderboard-1.0 scenario JSON path")
+    p.add_argument("--seed", type=int, default=0, help="seed of the per-position scenario draw")
     p.set_defaults(run=_routes)
 
     p = sub.add_parser("evaluate", help="drive a suite with an agent and score it like the CARLA leaderboard")

@@ -7,6 +7,7 @@ from drivebench.routing.route_file import RouteFileError, RouteSpec, read_routes
 
 ROUTES_DIR = Path(__file__).resolve().parents[2] / "routes"
 SUITES = {"longest6-like": "longest6-like.xml", "mini": "mini.xml", "training": "training.xml"}
+SCENARIO_FILE = ROUTES_DIR / "scenarios.json"   # every town's triggers, one file as Longest6 ships
 
 # per-town length ranges [m] of Longest6 (../shared/reference/scoring.md)
 LONGEST6_LENGTHS = {"Town01": (700, 1100), "Town02": (800, 1000), "Town03": (1400, 2300),
@@ -21,6 +22,11 @@ def suite_path(suite: str) -> Path:
     if path.suffix.lower() != ".xml" and not path.exists():
         raise RouteFileError(f"unknown suite {suite!r}: use one of {', '.join(SUITES)} or a route XML path")
     return path
+
+
+def suite_scenarios(suite: str) -> Path | None:
+    """The scenario file of a suite: the shipped one for the named suites, none for a route file path."""
+    return SCENARIO_FILE if suite in SUITES else None
 
 
 def load_suite(suite: str) -> list[RouteSpec]:

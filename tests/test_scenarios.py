@@ -1,0 +1,90 @@
+"""Scenario files in the leaderboard-1.0 format and the route parser's trigger matching."""
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from drivebench.routing.planner import DenseRoute, plan_route
+from drivebench.routing.route_file import RouteFileError
+from drivebench.routing.scenario_file import Pose, ScenarioTrigger, read_scenarios, write_scenarios
+from drivebench.routing.scenario_match import match_point, match_scenarios
+from drivebench.routing.suites import SCENARIO_FILE, load_suite
+from drivebench.world.towns import load_town
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def straight_route(n: int = 100) -> DenseRoute:
+    pts = np.stack([np.arange(n + 1, dtype=float), np.zeros(n + 1)], 1)
+    return DenseRoute("Town01", (0,), pts, np.zeros(n + 1), np.zeros(n + 1, dtype=int), (), 0)
+
+
+def trigger(x, y, yaw, kind="Scenario1", actors=None):
+    return ScenarioTrigger("Town01", kind, Pose(x, y, yaw), actors or {})
+
+
+def test_round_trip_in_the_leaderboard_layout(tmp_path):
+    path = tmp_path / "s.json"
+    t = [trigger(1.0, 2.0, 90.0, "Scenario3"),
+         trigger(5.0, 6.0, 0.0, "Scenario7", {"left": (Pose(7.0, 8.0, -90.0),)})]
+    write_scenarios(path, t)
+    data = json.loads(path.read_text())
+    conf = data["available_scenarios"][0]["Town01"][1]["available_event_configurations"][0]
+    assert conf["transform"]["x"] == "5.000" and conf["other_actors"]["left"][0]["yaw"] == "-90.000"
+    back = read_scenarios(path)
+    assert back == t and back[1].other_actors == t[1].other_actors
+
+
+@pytest.mark.parametrize("conf, message", [
+    ({"scenario_type": "Scenario2", "available_event_configurations": []}, r"Town01 scenario #0: scenario_type 'Scenario2'"),
+    ({"scenario_type": "Scenario3", "available_event_configurations": [{"transform": {"y": "1"}}]},
+     r"Town01 scenario #0 \(Scenario3\) configuration #0 transform: missing field 'x'"),
+    ({"scenario_type": "Scenario7", "available_event_configurations": [
+        {"transform": {"x": "1", "y": "2"}, "other_actors": {"back": []}}]}, "other_actors side 'back'"),
+])
+def test_bad_scenario_files_name_file_town_and_field(tmp_path, conf, message):
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps({"available_scenarios": [{"Town01": [conf]}]}))
+    with pytest.raises(RouteFileError, match=message):
+        read_scenarios(path)
+
+
+def test_matching_radius_and_heading_as_the_route_parser():
+    route = straight_route()
+    assert match_point(route, trigger(10.0, 1.0, 5.0)) == 9            # the first point within 2 m: (9, 0)
+    assert match_point(route, trigger(10.0, 1.9, 5.0)) == 10           # (9, 0) is 2.15 m away
+    assert match_point(route, trigger(10.0, 2.1, 0.0)) is None         # too far
+    assert match_point(route, trigger(10.0, 0.0, 12.0)) is None        # heading off by more than 10 deg
+    assert match_point(route, trigger(10.0, 0.0, 365.0)) is not None   # yaw mod 360
+    assert match_point(route, trigger(10.0, 0.0, 180.0)) is None       # the other way
+
+
+def test_one_scenario_per_position_drawn_per_seed():
+    route, town = straight_route(), load_town("Town01")
+    both = [trigger(40.0, 0.0, 0.0, "Scenario1"), trigger(40.5, 0.5, 3.0, "Scenario3"), trigger(80.0, 0.0, 0.0)]
+    picks = [match_scenarios(route, town, both, "r", seed) for seed in range(20)]
+    assert all(len(p) == 2 and p[1].index == 79 for p in picks)         # two positions, in route order
+    assert {p[0].type for p in picks} == {"Scenario1", "Scenario3"}      # either type, by the draw
+    assert picks[3] == match_scenarios(route, town, both, "r", 3)        # same seed, same choice
+
+
+def test_junction_types_follow_the_routes_manoeuvre():
+    triggers = read_scenarios(SCENARIO_FILE)
+    needed = {"Scenario7": {"straight"}, "Scenario8": {"left"}, "Scenario9": {"right"}, "Scenario4": {"left", "right"}}
+    met = []
+    for r in load_suite("longest6-like")[:12]:
+        town = load_town(r.town)
+        met += match_scenarios(plan_route(town, r.waypoints), town, triggers, r.id, 0)
+    kinds = {m.type for m in met}
+    assert {"Scenario1", "Scenario3", "Scenario4", "Scenario7", "Scenario8"} <= kinds
+    assert all(m.manoeuvre in needed[m.type] for m in met if m.type in needed)
+
+
+def test_the_shipped_scenario_file_is_what_the_script_makes(tmp_path, monkeypatch):
+    sys.path.insert(0, str(ROOT / "routes"))
+    import make_scenarios
+    monkeypatch.setattr(make_scenarios, "ROUTES_DIR", tmp_path)
+    make_scenarios.main()
+    assert (tmp_path / "scenarios.json").read_text() == SCENARIO_FILE.read_text()
