@@ -17,7 +17,9 @@ from gymnasium import spaces
 
 from drivebench.routing.planner import DenseRoute, plan_route
 from drivebench.routing.route_file import RouteSpec
-from drivebench.routing.suites import load_suite, select_routes
+from drivebench.routing.suites import load_suite, select_routes, suite_scenarios
+from drivebench.routing.scenario_file import ScenarioTrigger, read_scenarios
+from drivebench.routing.scenario_match import match_scenarios
 from drivebench.scoring.criteria import RouteCriteria
 from drivebench.sensors.bev import BevSpec, histogram
 from drivebench.sensors.camera import SKY_DEPTH, CameraSpec, render
@@ -30,6 +32,7 @@ from drivebench.world.geometry import to_local
 from drivebench.world.towns import load_town
 from drivebench.world.actor_tables import VEHICLE_COLUMNS, WALKER_COLUMNS
 from drivebench.world.signals import LIGHT_CODES
+from drivebench.world.scenario_director import ScenarioEvent
 from drivebench.world.world import World, WorldConfig
 
 MAX_VEHICLES = 64      # rows of the privileged vehicle table
@@ -49,6 +52,7 @@ class EnvOptions:
     camera: CameraSpec = CameraSpec()  # image size, field of view, mounting
     lidar: LidarSpec = LidarSpec()     # channels, columns, range, mounting
     bev: BevSpec = BevSpec()           # the histogram's grid (and the BEV labels')
+    scenarios: tuple[ScenarioTrigger, ...] = ()  # a scenario file's triggers; the route's are matched per seed
 
     def __post_init__(self) -> None:
         unknown = set(self.sensors) - set(SENSORS)
@@ -111,7 +115,8 @@ class DriveEnv(gym.Env):
             raise ValueError(f"reset(options=...) takes no options, got {sorted(options)}; the route is chosen "
                              "by make_env(suite, route=...) and the world by its seed")
         world_seed = self.base_seed if seed is None else seed
-        self.world = World(self.town, world_seed, self.options.world)
+        self.met = match_scenarios(self.dense, self.town, list(self.options.scenarios), self.route.id, world_seed)
+        self.world = World(self.town, world_seed, self.options.world, self._scenario_events())
         p, h = self.dense.points[0], self.dense.headings[0]
         self.world.reset(float(p[0]), float(p[1]), float(h))
         self.criteria = RouteCriteria(self.dense, self.route.length, self.options.world.substeps)
@@ -143,6 +148,17 @@ class DriveEnv(gym.Env):
                 "route_completion": self.criteria.completion.percentage}
         reward = self.criteria.completion.distance - before  # [m] of route completed in this step
         return self._observe(), float(reward), bool(terminated), bool(truncated), info
+
+    def _scenario_events(self) -> tuple[ScenarioEvent, ...]:
+        """The route's matched scenarios as the world sees them: a pose on a lane."""
+        events = []
+        for k, m in enumerate(self.met):
+            p = m.trigger.pose
+            found = self.town.table.project(np.array([p.x, p.y]), np.radians(p.yaw), radius=3.0,
+                                            max_angle=np.radians(30))
+            lane, s = (found[0][0], found[0][1]) if found else (int(self.dense.lane_of_point[m.index]), 0.0)
+            events.append(ScenarioEvent(k, m.type, (p.x, p.y), float(np.radians(p.yaw)), int(lane), float(s)))
+        return tuple(events)
 
     def end_route(self) -> list:
         """Close the route's scoring (end-of-route infractions); the runner calls it when an agent fails."""
@@ -228,8 +244,19 @@ def _padded(rows: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
     return out, np.array([n], np.int32)
 
 
-def make_env(suite: str = "mini", route: int | str = 0, seed: int = 0, **options) -> DriveEnv:
-    """The env for one route of a suite (name or XML path). Options: fields of EnvOptions."""
+def scenario_triggers(choice: str, suite: str) -> tuple[ScenarioTrigger, ...]:
+    """`none`, `suite` (the suite's own scenario file, if it has one) or a scenario file path."""
+    if choice == "none":
+        return ()
+    path = suite_scenarios(suite) if choice == "suite" else choice
+    return tuple(read_scenarios(path)) if path else ()
+
+
+def make_env(suite: str = "mini", route: int | str = 0, seed: int = 0, scenarios: str = "none",
+             **options) -> DriveEnv:
+    """The env for one route of a suite (name or XML path). scenarios: none | suite | PATH.json.
+    Options: fields of EnvOptions."""
+    options.setdefault("scenarios", scenario_triggers(scenarios, suite))
     unknown = set(options) - set(EnvOptions.__dataclass_fields__)
     if unknown:
         raise TypeError(f"make_env: unknown option(s) {sorted(unknown)}; "

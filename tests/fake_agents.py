@@ -68,3 +68,10 @@ class NoneAgent(ExpertAgent):
     def run_step(self, obs):
         self.steps = getattr(self, "steps", 0) + 1
         return None if self.steps == 12 else super().run_step(obs)
+
+
+class HazardBlindAgent(ExpertAgent):
+    """Follows the route at the lane's pace and ignores everything on it (leaders, walkers, lights)."""
+
+    def obstacles(self, obs, speed):
+        return [o for o in super().obstacles(obs, speed) if o.reason == "route end"]

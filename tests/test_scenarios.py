@@ -88,3 +88,22 @@ def test_the_shipped_scenario_file_is_what_the_script_makes(tmp_path, monkeypatc
     monkeypatch.setattr(make_scenarios, "ROUTES_DIR", tmp_path)
     make_scenarios.main()
     assert (tmp_path / "scenarios.json").read_text() == SCENARIO_FILE.read_text()
+
+
+def test_scenario_table_counts_types_and_infractions_in_their_windows():
+    from drivebench.reports.scenario_table import compare_scenarios, scenario_table
+    from drivebench.scoring.records import RouteRecord, scenario_outcomes
+    infractions = [{"key": "collisions_pedestrian", "message": "", "position": [0, 0], "time": 30.0},
+                   {"key": "red_light", "message": "", "position": [0, 0], "time": 80.0}]
+    met = [{"id": 0, "type": "Scenario3", "x": 0, "y": 0, "triggered_at": 25.0, "adversary": True},
+           {"id": 1, "type": "Scenario3", "x": 0, "y": 0, "triggered_at": 50.0, "adversary": True},
+           {"id": 2, "type": "Scenario1", "x": 0, "y": 0, "triggered_at": None, "adversary": True}]
+    outcomes = scenario_outcomes(met, infractions)
+    assert [o["infractions"] for o in outcomes] == [["collisions_pedestrian"], [], []]   # 80 s is past 50 + 15
+    rec = RouteRecord("0", 0, 0, 0, "Town01", "Cloudy", "Noon", "Completed", 100.0, 100.0, 0.5, 90.0, 1.0,
+                      infractions, scenarios=outcomes)
+    table = scenario_table([rec])
+    assert list(table.index) == ["Scenario1", "Scenario3"]
+    assert table.loc["Scenario3", "met"] == 2 and table.loc["Scenario3", "ped"] == 1
+    assert table.loc["Scenario1", "triggered"] == 0
+    assert "A.met" in compare_scenarios({"A": [rec], "B": [rec]})

@@ -41,7 +41,7 @@ def _evaluate(args: argparse.Namespace) -> int:
     from drivebench.runner.evaluate import RunConfig, evaluate
     cfg = RunConfig(agent=args.agent, suite=args.suite, routes=args.routes, repetitions=args.repetitions,
                     seed=args.seed, workers=args.workers, shard=args.shard, out=args.out, resume=args.resume,
-                    video=args.video, checkpoint=args.checkpoint, penalties=args.penalties,
+                    video=args.video, checkpoint=args.checkpoint, penalties=args.penalties, scenarios=args.scenarios,
                     step_timeout=args.step_timeout, retries=args.retries)
     try:
         evaluate(cfg, progress=not args.quiet)
@@ -55,15 +55,21 @@ def _evaluate(args: argparse.Namespace) -> int:
     results, run, records = load_run(args.out)
     print(per_route_text(records))
     print(summary_text(results, run, records))
+    if cfg.scenarios != "none":
+        from drivebench.reports.scenario_table import scenario_text
+        print(scenario_text(records))
     print(f"results: {args.out}/results.json, {args.out}/routes.csv, traces in {args.out}/traces/")
     return 0
 
 
 def _report(args: argparse.Namespace) -> int:
     from drivebench.reports.tables import load_run, per_route_text, summary_text
+    from drivebench.reports.scenario_table import scenario_text
     results, run, records = load_run(args.results)
     print(per_route_text(records))
     print(summary_text(results, run, records))
+    if any(r.scenarios for r in records):
+        print(scenario_text(records))
     if args.png:
         from drivebench.reports.plots import write_plots
         for path in write_plots(records, args.png):
@@ -178,6 +184,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--video", action="store_true", help="write an MP4 per route")
     p.add_argument("--checkpoint", default=None, help="model weights for learned agents")
     p.add_argument("--penalties", default="longest6", help="penalty preset: longest6 | leaderboard-1.0")
+    p.add_argument("--scenarios", default="none",
+                   help="none (default for now) | suite (the suite's scenario file) | PATH.json (leaderboard 1.0)")
     p.add_argument("--step-timeout", type=float, default=120.0, help="[s] watchdog for a hung agent")
     p.add_argument("--retries", type=int, default=2, help="re-runs of a route whose worker died")
     p.add_argument("--quiet", action="store_true", help="no progress bar")

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import pandas as pd
 
+from drivebench.reports.scenario_table import compare_scenarios
 from drivebench.reports.tables import load_run
 from drivebench.scoring.records import LABELS
 from drivebench.scoring.statistics import route_frame
@@ -14,9 +15,10 @@ COUNTS = {"collisions_pedestrian": "ped", "collisions_vehicle": "veh", "collisio
 
 def compare(folders: list[str]) -> str:
     names = [chr(ord("A") + k) for k in range(len(folders))]
-    frames, summaries = [], []
+    frames, summaries, runs = [], [], {}
     for name, folder in zip(names, folders):
         results, _, records = load_run(folder)
+        runs[name] = records
         f = route_frame(records)
         if f.empty:
             f = pd.DataFrame(columns=["route", "repetition", "town", "DS", "RC", "IS"] + list(COUNTS))
@@ -28,7 +30,9 @@ def compare(folders: list[str]) -> str:
         for col in ("DS", "RC", "IS") + tuple(COUNTS.values()):
             table[f"{name}-A.{col}"] = pd.to_numeric(table[f"{name}.{col}"]) - pd.to_numeric(table[f"A.{col}"])
     legend = "\n".join(f"{n}: {f}" for n, f in zip(names, folders))
+    scenarios = compare_scenarios(runs) if any(r.scenarios for recs in runs.values() for r in recs) else ""
     summary = pd.concat(summaries, axis=1)
     for name in names[1:]:
         summary[f"{name}-A"] = (summary[name].astype(float) - summary["A"].astype(float)).map(lambda v: f"{v:+.3f}")
-    return f"{legend}\n\n{table.reset_index().to_string(index=False)}\n\n{summary.to_string()}"
+    out = f"{legend}\n\n{table.reset_index().to_string(index=False)}\n\n{summary.to_string()}"
+    return out + (f"\n\nscenarios (infractions within 15 s of the trigger):\n{scenarios}" if scenarios else "")

@@ -15,9 +15,10 @@ from pathlib import Path
 
 from drivebench import __version__
 from drivebench.agent import resolve
+from drivebench.env import scenario_triggers
 from drivebench.routing.planner import RoutePlanningError, plan_route
 from drivebench.routing.route_file import RouteSpec
-from drivebench.routing.suites import load_suite, select_routes, suite_path
+from drivebench.routing.suites import load_suite, select_routes, suite_path, suite_scenarios
 from drivebench.runner.jobs import Job, file_digest, make_jobs, parse_shard, shard_jobs
 from drivebench.runner.lock import RunLock
 from drivebench.runner.progress import RunProgress
@@ -51,6 +52,7 @@ class RunConfig:
     video: bool = False
     checkpoint: str | None = None
     penalties: str = "longest6"   # penalty preset (scoring.penalties.PRESETS)
+    scenarios: str = "none"       # none | suite (the suite's scenario file) | PATH.json
     step_timeout: float = 120.0   # [s] wall without progress before a worker counts as hung
     retries: int = 2              # re-runs of a route whose worker process died
 
@@ -61,6 +63,11 @@ class RunConfig:
                 raise RunError(f"--{name} {value!r}: expected an integer >= {low}")
         if not self.step_timeout > 0:
             raise RunError(f"--step-timeout {self.step_timeout!r}: expected a number of seconds > 0")
+
+
+def _scenario_digest(cfg: RunConfig) -> str | None:
+    path = suite_scenarios(cfg.suite) if cfg.scenarios == "suite" else None if cfg.scenarios == "none" else cfg.scenarios
+    return file_digest(Path(path)) if path else None
 
 
 def check_routes(routes: list[RouteSpec], source: str) -> None:
@@ -89,19 +96,25 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
     return {"agent": cfg.agent, "privileged": bool(agent_cls.privileged),
             "sensors": [s.type for s in declared], "suite": cfg.suite, "suite_file": str(path),
             "suite_digest": file_digest(path), "routes": cfg.routes, "repetitions": cfg.repetitions,
-            "seed": cfg.seed, "penalties": cfg.penalties, "checkpoint": cfg.checkpoint, "shard": cfg.shard,
+            "seed": cfg.seed, "penalties": cfg.penalties, "scenarios": cfg.scenarios,
+            "scenario_digest": _scenario_digest(cfg),
+            "checkpoint": cfg.checkpoint, "shard": cfg.shard,
             "jobs": [{"index": j.index, "route": j.route.id, "repetition": j.repetition, "seed": j.seed}
                      for j in jobs], "all_jobs": all_jobs, "drivebench_version": __version__}
 
 
-SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "penalties", "checkpoint", "shard")
+SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "penalties", "scenarios",
+                 "scenario_digest", "checkpoint", "shard")
 
 
 def read_run(path: str | Path) -> dict:
-    """A run.json; one written before the penalty preset was renamed (`preset`) reads the same."""
+    """A run.json; one written before the penalty preset was renamed (`preset`), or before scenarios,
+    reads the same."""
     run = read_json(path)
     if "penalties" not in run and "preset" in run:
         run["penalties"] = run.pop("preset")
+    run.setdefault("scenarios", "none")         # runs from before scenarios existed drove without them
+    run.setdefault("scenario_digest", None)
     return run
 
 
@@ -188,7 +201,7 @@ def drive_jobs(cfg: RunConfig, out: Path, run: dict, jobs: list[Job], progress: 
     """Run the jobs without a record in `out`, `cfg.workers` processes at a time; returns the results."""
     done = load_records(out, jobs)
     wcfg = WorkerConfig(cfg.agent, {"checkpoint": cfg.checkpoint} if cfg.checkpoint else {}, cfg.penalties,
-                        str(out), cfg.video)
+                        str(out), cfg.video, scenario_triggers(cfg.scenarios, cfg.suite))
     todo = [j for j in jobs if j.index not in done]
     results = write_results(out, list(done.values()), len(jobs), run)
     ctx = mp.get_context("spawn")

@@ -19,7 +19,7 @@ from drivebench.runner.jobs import Job
 from drivebench.runner.trace import TraceWriter
 from drivebench.scoring.penalties import penalties
 from drivebench.scoring.records import (STATUS_AGENT_CRASHED, RouteRecord, infraction_json, infraction_score,
-                                        route_status,
+                                        route_status, scenario_outcomes,
                                         write_json_atomic)
 from drivebench.sensors.rig import sensor_options
 
@@ -32,6 +32,7 @@ class WorkerConfig:
     penalties: str                   # penalty preset name (scoring.penalties.PRESETS)
     out_dir: str
     video: bool = False
+    scenarios: tuple = ()            # the scenario file's triggers (env.scenario_triggers)
 
 
 class AgentError(Exception):
@@ -64,7 +65,7 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
         rig = sensor_options((s.id, s.options) for s in agent.sensors())
     except Exception as err:  # noqa: BLE001 - any agent failure is the agent's
         agent, rig, construction_error = None, {}, f"agent construction failed: {err!r}"
-    env = DriveEnv(route, job.seed, EnvOptions(privileged=agent_cls.privileged, **rig))
+    env = DriveEnv(route, job.seed, EnvOptions(privileged=agent_cls.privileged, scenarios=cfg.scenarios, **rig))
     trace = TraceWriter()
     partial_trace = trace_path(cfg.out_dir, job)
     partial_trace.parent.mkdir(parents=True, exist_ok=True)
@@ -127,7 +128,8 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
         score_penalty=infraction_score(criteria.infractions, criteria.outside.percentage, p),
         duration_game=float(game_time), duration_system=time.perf_counter() - wall0,
         infractions=[infraction_json(i) for i in criteria.infractions],
-        outside_percentage=criteria.outside.percentage, clipped_controls=clipped, message=message)
+        outside_percentage=criteria.outside.percentage, clipped_controls=clipped, message=message,
+        scenarios=scenario_outcomes(env.world.scenarios.summary(), [infraction_json(i) for i in criteria.infractions]))
     out = Path(cfg.out_dir)
     trace_path(out, job).parent.mkdir(parents=True, exist_ok=True)
     trace.save(trace_path(out, job))

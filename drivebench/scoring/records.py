@@ -48,6 +48,7 @@ class RouteRecord:
     outside_percentage: float = 0.0
     clipped_controls: int = 0
     message: str = ""               # what went wrong (crashes)
+    scenarios: list[dict] = field(default_factory=list)  # met: {id, type, x, y, triggered_at, adversary, infractions}
 
     @property
     def score_composed(self) -> float:
@@ -74,6 +75,19 @@ class RouteRecord:
     @classmethod
     def from_json(cls, data: dict) -> "RouteRecord":
         return cls(**data)
+
+
+SCENARIO_WINDOW = 15.0  # [s] after a scenario's trigger in which an infraction counts as the scenario's
+
+
+def scenario_outcomes(scenarios: list[dict], infractions: list[dict]) -> list[dict]:
+    """Each met scenario with the infraction keys that fell within its window (trigger to +15 s)."""
+    out = []
+    for sc in scenarios:
+        t0 = sc.get("triggered_at")
+        hit = [] if t0 is None else [i["key"] for i in infractions if t0 <= i["time"] <= t0 + SCENARIO_WINDOW]
+        out.append({**sc, "infractions": hit})
+    return out
 
 
 def infraction_json(inf: Infraction) -> dict:

@@ -109,6 +109,11 @@ def scene_boxes(world: World, radius: float = 90.0) -> SceneBoxes:
     if len(w.ids):
         parts.append(_boxes(w.positions, w.headings, WALKER_SIZE, WALKER_SIZE, 0.0, WALKER_HEIGHT, PEDESTRIAN,
                             (_palette(w.ids) * 0.6).astype(int), PERSON))
+    props = world.scenarios.props  # what scenarios place (the van that hides a walker)
+    if props:
+        parts.append(_boxes([p.center for p in props], [p.heading for p in props], [p.length for p in props],
+                            [p.width for p in props], 0.0, [p.height for p in props], VEHICLE,
+                            _palette([p.id + 10_000 for p in props]), CAR_BODY))
     layout = town_layout(world.town.name)
     parts.append(select(layout, within(layout, world.ego.position, radius)))  # the static part first: most boxes
     states = world.light_states()

@@ -14,7 +14,7 @@ from drivebench.world.town_model import SIDEWALK_WIDTH, Town
 
 WALKER_SIZE = 0.6    # [m] footprint side
 WALKER_HEIGHT = 1.8  # [m]
-SIDEWALK, WAITING, CROSSING = 0, 1, 2
+SIDEWALK, WAITING, CROSSING, HIDDEN = 0, 1, 2, 3  # HIDDEN: a scenario's walker, standing until it is sent
 
 
 @dataclass(frozen=True)
@@ -41,6 +41,7 @@ class Walkers:
         self.toward_end = np.zeros(0, dtype=bool)
         self.crosswalk = np.full(0, -1)
         self.hit = np.zeros(0, dtype=bool)       # struck by the ego: stands still
+        self.scripted = np.zeros(0, dtype=bool)  # a scenario's walker on its crossing: no pausing, no retiring
         self.paused_for = np.zeros(0)            # [s] a vehicle has stood in its way
         sw = town.sidewalks
         self.sw_start = np.array([s.start for s in sw]).reshape(-1, 2)
@@ -60,11 +61,13 @@ class Walkers:
     def on_road(self) -> np.ndarray:
         return self.mode == CROSSING
 
-    def _append(self, p0, p1, mode, sidewalk, toward_end, crosswalk=-1) -> None:
+    def _append(self, p0, p1, mode, sidewalk, toward_end, crosswalk=-1, speed: float | None = None,
+                scripted: bool = False) -> None:
         self.ids = np.append(self.ids, self.next_id); self.next_id += 1
         self.p0 = np.vstack([self.p0, p0]); self.p1 = np.vstack([self.p1, p1])
         self.t = np.append(self.t, 0.0); self.length = np.append(self.length, np.linalg.norm(np.subtract(p1, p0)))
-        self.speed = np.append(self.speed, self.rng.uniform(*self.config.speed_range))
+        self.speed = np.append(self.speed, self.rng.uniform(*self.config.speed_range) if speed is None else speed)
+        self.scripted = np.append(self.scripted, scripted)
         self.mode = np.append(self.mode, mode); self.sidewalk = np.append(self.sidewalk, sidewalk)
         self.toward_end = np.append(self.toward_end, toward_end); self.crosswalk = np.append(self.crosswalk, crosswalk)
         self.hit = np.append(self.hit, False)
@@ -72,13 +75,14 @@ class Walkers:
 
     def _keep(self, mask: np.ndarray) -> None:
         for name in ("ids", "p0", "p1", "t", "length", "speed", "mode", "sidewalk", "toward_end", "crosswalk", "hit",
-                     "paused_for"):
+                     "paused_for", "scripted"):
             setattr(self, name, getattr(self, name)[mask])
 
     def populate(self, ego_xy: np.ndarray) -> None:
         cfg = self.config
         if len(self.ids):  # far walkers leave; so do walkers struck by the ego
-            self._keep((np.linalg.norm(self.positions - ego_xy, axis=1) <= cfg.retire_radius) & ~self.hit)
+            near = np.linalg.norm(self.positions - ego_xy, axis=1) <= cfg.retire_radius
+            self._keep((near | self.scripted) & ~self.hit)
         if len(self.sw_start) == 0:
             return
         mid = (self.sw_start + self.sw_end) / 2
@@ -115,8 +119,9 @@ class Walkers:
         vehicle near a mid-block crossing point; paused: walkers a vehicle stands in front of."""
         if len(self.ids) == 0:
             return
-        moving = (self.mode != WAITING) & ~self.hit
+        moving = (self.mode != WAITING) & (self.mode != HIDDEN) & ~self.hit
         if paused is not None:
+            paused = paused & ~self.scripted  # a scenario's walker does not give way: that is the hazard
             moving &= ~paused
             self.paused_for = np.where(paused, self.paused_for + dt, 0.0)
             for i in np.flatnonzero(self.paused_for > 2.0):  # give way: walk back to where it came from
@@ -126,8 +131,22 @@ class Walkers:
                 self.paused_for[i] = 0.0
                 self.sidewalk[i] = self.nearest_sidewalk(self.p1[i])
         self.t = np.where(moving, self.t + self.speed * dt, self.t)
-        for i in np.flatnonzero((self.t >= self.length) | (self.mode == WAITING)):
+        for i in np.flatnonzero(((self.t >= self.length) & (self.mode != HIDDEN)) | (self.mode == WAITING)):
+            self.scripted[i] = False  # a scenario's walker that has crossed walks on like the others
             self._next_leg(int(i), crossing_allowed, road_clear)
+
+    def add_hidden(self, at: np.ndarray, to: np.ndarray, far_sidewalk: int, speed: float) -> int:
+        """A scenario's walker standing at `at` until `send` makes it cross to `to` (then on along
+        `far_sidewalk`); returns its id."""
+        self._append(np.asarray(at, float), np.asarray(to, float), HIDDEN, far_sidewalk, False, speed=speed,
+                     scripted=True)
+        return int(self.ids[-1])
+
+    def send(self, walker_id: int) -> None:
+        """Start a hidden walker's crossing."""
+        i = np.flatnonzero(self.ids == walker_id)
+        if len(i) and self.mode[i[0]] == HIDDEN:
+            self.mode[i[0]] = CROSSING
 
     def nearest_sidewalk(self, point: np.ndarray) -> int:
         return int(np.argmin(point_segment_distance(point[None], self.sw_start, self.sw_end)[0]))

@@ -13,10 +13,11 @@ import numpy as np
 from drivebench.world.actor_tables import VEHICLE_COLUMNS, WALKER_COLUMNS
 from drivebench.world.ego import Control, EgoState, VehicleParams, step_ego
 from drivebench.world.geometry import box_corners, boxes_overlap, to_local
-from drivebench.world.town_model import Town
+from drivebench.world.scenario_director import ScenarioConfig, ScenarioDirector, ScenarioEvent
 from drivebench.world.signals import RED, SignalTiming, light_state
+from drivebench.world.town_model import Town
 from drivebench.world.traffic import Occupancy, Traffic, TrafficConfig, TrafficContext
-from drivebench.world.walkers import WALKER_SIZE, WalkerConfig, Walkers
+from drivebench.world.walkers import HIDDEN, WAITING, WALKER_SIZE, WalkerConfig, Walkers
 
 EGO_ID = 1
 
@@ -32,6 +33,7 @@ class WorldConfig:
     walkers: WalkerConfig = field(default_factory=WalkerConfig)
     signals: SignalTiming = field(default_factory=SignalTiming)
     ego: VehicleParams = field(default_factory=VehicleParams)
+    scenarios: ScenarioConfig = field(default_factory=ScenarioConfig)
 
     @property
     def agent_dt(self) -> float:
@@ -97,7 +99,8 @@ class BoxGrid:
 class World:
     """Steps one town with its actors; deterministic for a given seed."""
 
-    def __init__(self, town: Town, seed: int, config: WorldConfig = WorldConfig()) -> None:
+    def __init__(self, town: Town, seed: int, config: WorldConfig = WorldConfig(),
+                 scenarios: tuple[ScenarioEvent, ...] = ()) -> None:
         self.town, self.config = town, config
         self.rng = np.random.default_rng(seed)
         traffic_cfg = TrafficConfig(**{**config.traffic.__dict__,
@@ -107,6 +110,7 @@ class World:
                                      "count": int(round(town.spec.pedestrians * config.pedestrian_density))})
         self.traffic = Traffic(town, np.random.default_rng(self.rng.integers(2 ** 32)), traffic_cfg)
         self.walkers = Walkers(town, np.random.default_rng(self.rng.integers(2 ** 32)), walker_cfg)
+        self.scenarios = ScenarioDirector(town, scenarios, seed, config.scenarios)
         self.time = 0.0
         self.ego = EgoState(0.0, 0.0, 0.0, 0.0)
         self.layout = BoxGrid(town.object_boxes)
@@ -144,6 +148,7 @@ class World:
         self.time = 0.0
         self._next_populate = 0.0
         self._populate(initial=True)
+        self.scenarios.place(self.walkers)
 
     def light_states(self) -> dict[int, str]:
         if self._light_cache[0] != self.time:
@@ -224,8 +229,9 @@ class World:
             self.traffic.step(dt, ctx, occ)
             self.walkers.step(dt, self._crossing_allowed, self._road_clear, self._walkers_paused())
             prev = self.ego.position
-            self.ego = step_ego(self.ego, control, dt, self.config.ego)
+            self.ego = step_ego(self.ego, self.scenarios.perturb(control, self.time), dt, self.config.ego)
             self.time = round(self.time + dt, 6)
+            self.scenarios.update(self.time, self.ego, self.walkers)
             crossings += self._line_crossings(prev, self.ego.position, states)
             for c in self._contacts():
                 contacts.setdefault((c.other_type, c.other_id), c)
@@ -271,6 +277,10 @@ class World:
                 for i in near[boxes_overlap(box, boxes)]:
                     out.append(Contact("walker", int(w.ids[i]), "pedestrian", pos))
                     w.hit[i] = True
+        props = self.scenarios.props
+        if props:
+            for k in np.flatnonzero(boxes_overlap(box, self.scenarios.prop_boxes)):
+                out.append(Contact("layout", 10_000 + props[k].id, props[k].kind, pos))
         cand = self.layout.near(e.position, 4.0)
         if len(cand):
             for k in cand[boxes_overlap(box, self.town.object_boxes[cand])]:
@@ -343,7 +353,7 @@ class World:
             d = np.linalg.norm(wxy - e, axis=1)
             order = [i for i in np.argsort(d, kind="stable") if d[i] <= radius]
             hd = w.headings
-            sp = np.where((w.mode == 1) | w.hit, 0.0, w.speed)
+            sp = np.where(np.isin(w.mode, (WAITING, HIDDEN)) | w.hit, 0.0, w.speed)
             out["walkers"] = np.array([[w.ids[i], wxy[i, 0], wxy[i, 1], hd[i], sp[i], w.on_road[i]] for i in order],
                                       dtype=float).reshape(-1, len(WALKER_COLUMNS))
         else:
