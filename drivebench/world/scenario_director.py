@@ -32,8 +32,8 @@ OCCLUDER = ("van", 5.6, 2.1, 2.3)   # kind, length, width, height [m]
 @dataclass(frozen=True)
 class ScenarioConfig:
     control_loss_time: float = 2.5      # [s] of perturbed control after the trigger
-    control_loss_steer: float = 0.12    # std of the steering noise (of full lock)
-    control_loss_throttle: float = 0.2  # std of the throttle noise
+    control_loss_steer: float = 0.04    # std of the steering noise (of full lock: 1.4 degrees of wheel)
+    control_loss_throttle: float = 0.1  # std of the throttle noise
     occluder_ahead: float = 15.0        # [m] from the trigger to the crossing line
     walker_speed: float = 2.0           # [m/s] a brisk walk
     lead_time: float = 1.2              # [s] a watching driver gets between seeing the walker and it reaching its lane
