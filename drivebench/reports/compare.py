@@ -4,13 +4,11 @@ from __future__ import annotations
 import pandas as pd
 
 from drivebench.reports.scenario_table import compare_scenarios
-from drivebench.reports.tables import load_run
+from drivebench.reports.tables import INFRACTION_SHORT, load_run
 from drivebench.scoring.records import LABELS
 from drivebench.scoring.statistics import route_frame
 
-COUNTS = {"collisions_pedestrian": "ped", "collisions_vehicle": "veh", "collisions_layout": "lay",
-          "red_light": "red", "stop_infraction": "stop", "route_dev": "dev", "route_timeout": "tout",
-          "vehicle_blocked": "blk"}
+COUNTS = INFRACTION_SHORT
 
 
 def compare(folders: list[str]) -> str:

@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import pandas as pd
 
+from drivebench.reports.tables import INFRACTION_SHORT
 from drivebench.scoring.records import RouteRecord
 
-SHORT = {"collisions_pedestrian": "ped", "collisions_vehicle": "veh", "collisions_layout": "lay",
-         "red_light": "red", "stop_infraction": "stop", "route_dev": "dev", "route_timeout": "tout",
-         "vehicle_blocked": "blk", "outside_route_lanes": "off"}
+SHORT = {**INFRACTION_SHORT, "outside_route_lanes": "off"}
 
 
 def scenario_table(records: list[RouteRecord]) -> pd.DataFrame:

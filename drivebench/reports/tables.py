@@ -10,6 +10,12 @@ from drivebench.scoring.records import LABELS, RouteRecord, read_json
 from drivebench.scoring.statistics import route_frame, spread
 
 
+# short column names of the infraction counts, for every table that prints them
+INFRACTION_SHORT = {"collisions_pedestrian": "ped", "collisions_vehicle": "veh", "collisions_layout": "lay",
+                    "red_light": "red", "stop_infraction": "stop", "route_dev": "dev", "route_timeout": "tout",
+                    "vehicle_blocked": "blk"}
+
+
 def load_run(path: str | Path) -> tuple[dict, dict, list[RouteRecord]]:
     """(results JSON, run.json, records) of a results folder or of its results.json path."""
     path = Path(path)
@@ -57,9 +63,7 @@ def per_route_text(records: list[RouteRecord]) -> str:
     keep = ["route", "repetition", "town", "weather", "daylight", "status", "DS", "RC", "IS", "length_m",
             "duration_game_s", "collisions_pedestrian", "collisions_vehicle", "collisions_layout", "red_light",
             "stop_infraction", "outside_pct", "route_dev", "route_timeout", "vehicle_blocked"]
-    short = {"collisions_pedestrian": "ped", "collisions_vehicle": "veh", "collisions_layout": "lay",
-             "red_light": "red", "stop_infraction": "stop", "outside_pct": "off%", "route_dev": "dev",
-             "route_timeout": "tout", "vehicle_blocked": "blk", "duration_game_s": "game_s", "repetition": "rep"}
+    short = {**INFRACTION_SHORT, "outside_pct": "off%", "duration_game_s": "game_s", "repetition": "rep"}
     return frame[keep].rename(columns=short).to_string(index=False)
 
 
