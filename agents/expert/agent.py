@@ -152,7 +152,7 @@ class ExpertAgent(Agent):
                 state = int(lights[gate.light])
                 can_stop = d - 0.5 > speed ** 2 / (2 * p.yellow_dec)  # before the line itself
                 if d > 0.0 and (state == LightCode.RED or (state == LightCode.YELLOW and can_stop)):
-                    out.append(Obstacle(stop_at if stop_at > 0.0 else d - 0.5, 0.0, "red light"))
+                    out.append(Obstacle(max(stop_at, 0.0), 0.0, "red light"))  # past the stop point: stop now
             elif gate.kind == "stop":
                 if gid not in self.stopped:
                     if speed < 0.05 and stop_at < 2.5:
