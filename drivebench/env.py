@@ -17,7 +17,7 @@ from gymnasium import spaces
 
 from drivebench.routing.planner import DenseRoute, plan_route
 from drivebench.routing.route_file import RouteSpec
-from drivebench.routing.suites import load_suite, select_routes, suite_scenarios
+from drivebench.routing.suites import load_suite, scenario_file, select_routes
 from drivebench.routing.scenario_file import ScenarioTrigger, read_scenarios
 from drivebench.routing.scenario_match import match_scenarios
 from drivebench.scoring.criteria import RouteCriteria
@@ -246,9 +246,7 @@ def _padded(rows: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
 
 def scenario_triggers(choice: str, suite: str) -> tuple[ScenarioTrigger, ...]:
     """`none`, `suite` (the suite's own scenario file, if it has one) or a scenario file path."""
-    if choice == "none":
-        return ()
-    path = suite_scenarios(suite) if choice == "suite" else choice
+    path = scenario_file(choice, suite)
     return tuple(read_scenarios(path)) if path else ()
 
 
@@ -256,7 +254,8 @@ def make_env(suite: str = "mini", route: int | str = 0, seed: int = 0, scenarios
              **options) -> DriveEnv:
     """The env for one route of a suite (name or XML path). scenarios: none | suite | PATH.json.
     Options: fields of EnvOptions."""
-    options.setdefault("scenarios", scenario_triggers(scenarios, suite))
+    if "scenarios" not in options:
+        options["scenarios"] = scenario_triggers(scenarios, suite)
     unknown = set(options) - set(EnvOptions.__dataclass_fields__)
     if unknown:
         raise TypeError(f"make_env: unknown option(s) {sorted(unknown)}; "

@@ -21,17 +21,16 @@ def _town(args: argparse.Namespace) -> int:
 def _routes(args: argparse.Namespace) -> int:
     from drivebench.reports.route_table import route_table
     from drivebench.routing.scenario_file import read_scenarios
-    from drivebench.routing.suites import load_suite, select_routes, suite_scenarios
+    from drivebench.routing.suites import load_suite, scenario_file, select_routes
     routes = select_routes(load_suite(args.suite), args.routes, source=args.suite)
-    scenario_file = suite_scenarios(args.suite) if args.scenarios == "suite" else \
-        (None if args.scenarios == "none" else args.scenarios)
-    triggers = read_scenarios(scenario_file) if scenario_file else None
+    path = scenario_file(args.scenarios, args.suite)
+    triggers = read_scenarios(path) if path else None
     table = route_table(routes, triggers, args.seed)
     print(table.to_string(index=False))
     print(f"\n{len(table)} routes, {table.length_m.sum() / 1000:.1f} km, "
           f"mean {table.length_m.mean():.0f} m (min {table.length_m.min():.0f}, max {table.length_m.max():.0f})")
     if triggers is not None:
-        print(f"scenarios ({scenario_file}, seed {args.seed}): {int(table.scenarios.sum())} on {len(table)} routes, "
+        print(f"scenarios ({path}, seed {args.seed}): {int(table.scenarios.sum())} on {len(table)} routes, "
               f"{table.scenarios.sum() / (table.length_m.sum() / 1000):.1f} per km")
     return 0
 

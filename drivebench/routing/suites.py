@@ -24,9 +24,14 @@ def suite_path(suite: str) -> Path:
     return path
 
 
-def suite_scenarios(suite: str) -> Path | None:
-    """The scenario file of a suite: the shipped one for the named suites, none for a route file path."""
-    return SCENARIO_FILE if suite in SUITES else None
+def scenario_file(choice: str, suite: str) -> Path | None:
+    """The scenario file a run uses: `none` -> None, `suite` -> the suite's own (the shipped one for the
+    named suites, none for a route file path), else `choice` is the path of a scenario JSON."""
+    if choice == "none":
+        return None
+    if choice == "suite":
+        return SCENARIO_FILE if suite in SUITES else None
+    return Path(choice)
 
 
 def load_suite(suite: str) -> list[RouteSpec]:

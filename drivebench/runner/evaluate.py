@@ -18,7 +18,7 @@ from drivebench.agent import resolve
 from drivebench.env import scenario_triggers
 from drivebench.routing.planner import RoutePlanningError, plan_route
 from drivebench.routing.route_file import RouteSpec
-from drivebench.routing.suites import load_suite, select_routes, suite_path, suite_scenarios
+from drivebench.routing.suites import load_suite, scenario_file, select_routes, suite_path
 from drivebench.runner.jobs import Job, file_digest, make_jobs, parse_shard, shard_jobs
 from drivebench.runner.lock import RunLock
 from drivebench.runner.progress import RunProgress
@@ -66,8 +66,8 @@ class RunConfig:
 
 
 def _scenario_digest(cfg: RunConfig) -> str | None:
-    path = suite_scenarios(cfg.suite) if cfg.scenarios == "suite" else None if cfg.scenarios == "none" else cfg.scenarios
-    return file_digest(Path(path)) if path else None
+    path = scenario_file(cfg.scenarios, cfg.suite)
+    return file_digest(path) if path else None
 
 
 def check_routes(routes: list[RouteSpec], source: str) -> None:
