@@ -150,15 +150,29 @@ class DriveEnv(gym.Env):
         return self._observe(), float(reward), bool(terminated), bool(truncated), info
 
     def _scenario_events(self) -> tuple[ScenarioEvent, ...]:
-        """The route's matched scenarios as the world sees them: a pose on a lane."""
+        """The route's matched scenarios as the world sees them: a pose on a lane, the lanes the route
+        takes from there (to two lanes past the next junction) and the other approaches' poses."""
         events = []
         for k, m in enumerate(self.met):
             p = m.trigger.pose
             found = self.town.table.project(np.array([p.x, p.y]), np.radians(p.yaw), radius=3.0,
                                             max_angle=np.radians(30))
             lane, s = (found[0][0], found[0][1]) if found else (int(self.dense.lane_of_point[m.index]), 0.0)
-            events.append(ScenarioEvent(k, m.type, (p.x, p.y), float(np.radians(p.yaw)), int(lane), float(s)))
+            others = tuple((side, q.x, q.y, float(np.radians(q.yaw)))
+                           for side, poses in m.trigger.other_actors.items() for q in poses)
+            events.append(ScenarioEvent(k, m.type, (p.x, p.y), float(np.radians(p.yaw)), int(lane), float(s),
+                                        self._lanes_from(m.index), others))
         return tuple(events)
+
+    def _lanes_from(self, index: int, count: int = 5) -> tuple[int, ...]:
+        """The route's next `count` distinct lanes from dense point `index` on."""
+        out: list[int] = []
+        for uid in self.dense.lane_of_point[index:]:
+            if not out or out[-1] != int(uid):
+                out.append(int(uid))
+                if len(out) == count:
+                    break
+        return tuple(out)
 
     def end_route(self) -> list:
         """Close the route's scoring (end-of-route infractions); the runner calls it when an agent fails."""
@@ -250,9 +264,10 @@ def scenario_triggers(choice: str, suite: str) -> tuple[ScenarioTrigger, ...]:
     return tuple(read_scenarios(path)) if path else ()
 
 
-def make_env(suite: str = "mini", route: int | str = 0, seed: int = 0, scenarios: str = "none",
+def make_env(suite: str = "mini", route: int | str = 0, seed: int = 0, scenarios: str = "suite",
              **options) -> DriveEnv:
-    """The env for one route of a suite (name or XML path). scenarios: none | suite | PATH.json.
+    """The env for one route of a suite (name or XML path). scenarios: suite (default) | none | PATH.json;
+    the traffic mode is `world=WorldConfig(traffic_mode=...)` (default carla).
     Options: fields of EnvOptions."""
     if "scenarios" not in options:
         options["scenarios"] = scenario_triggers(scenarios, suite)

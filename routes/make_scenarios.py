@@ -9,7 +9,9 @@ Trigger points where each Longest6 type makes sense, from each town's geometry:
 - junction approaches, 20 m before the stop line of every road lane of 30 m or more into a
   signalised junction (Scenario4 on urban roads, 7, 8, 9) or a stop-controlled one (Scenario4 on
   urban roads, 10), with the other approaches' start poses as `other_actors` (left, right, front:
-  as the ego sees them), 25 m before their own stop lines.
+  as the ego sees them), 25 m before their own stop lines. A junction type is placed only where
+  the approach its adversary comes from exists (Scenario8: front; Scenario9: left; 7 and 10:
+  left or right; drivebench/world/scenario_vehicles.py).
 A route meets a trigger by the leaderboard's rule (drivebench/routing/scenario_match.py).
 """
 from __future__ import annotations
@@ -24,6 +26,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from drivebench.routing.scenario_file import Pose, ScenarioTrigger, write_scenarios  # noqa: E402
 from drivebench.routing.suites import ROUTES_DIR  # noqa: E402
 from drivebench.world.geometry import wrap_angle  # noqa: E402
+from drivebench.world.scenario_vehicles import ADVERSARY_SIDES  # noqa: E402
 from drivebench.world.towns import TOWN_NAMES, load_town  # noqa: E402
 
 CONTROL_LOSS_MIN, CONTROL_LOSS_AT = 45.0, 0.25      # [m], fraction of the lane
@@ -74,7 +77,8 @@ def town_triggers(town) -> list[ScenarioTrigger]:
         if kind == "urban":
             out.append(ScenarioTrigger(town.name, "Scenario4", at))
         actors = other_actors(town, junction, lane)
-        out += [ScenarioTrigger(town.name, t, at, actors) for t in JUNCTION_TYPES[junction.control]]
+        out += [ScenarioTrigger(town.name, t, at, actors) for t in JUNCTION_TYPES[junction.control]
+                if any(side in actors for side in ADVERSARY_SIDES[t])]
     return out
 
 

@@ -6,8 +6,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from drivebench.agent import Agent, RoutePlan, SensorSpec
+from agents.expert.crossing_traffic import CrossingWatch
 from agents.expert.controller import ControllerParams, control_from, pure_pursuit_steer
-from agents.expert.hazards import Obstacle, actors_in_corridor, swept_conflict, yield_conflict
+from agents.expert.hazards import (Obstacle, actors_in_corridor, rear_gap_conflict, swept_conflict,
+                                   yield_conflict)
 from drivebench.world.actor_tables import VehicleColumn as V
 from drivebench.world.actor_tables import WalkerColumn as W
 from drivebench.world.ego import Control, VehicleParams
@@ -17,6 +19,7 @@ from drivebench.world.towns import load_town
 from drivebench.world.traffic import DriverParams, idm_accel
 
 WALKER_TIMES = (0.0, 1.0, 2.0, 3.0)  # [s] walkers are checked where they will be
+LANE_CHANGE_MAX_DECEL = 4.0          # [m/s^2] we wait before a lane change only if this stops us in time
 
 
 @dataclass(frozen=True)
@@ -58,6 +61,7 @@ class ExpertAgent(Agent):
         self.limits = np.array([self.town.lanes[u].speed_limit for u in self.route.lane_of_point])
         self.levels = np.array([self.town.lanes[u].level for u in self.route.lane_of_point])
         self.route_index = {uid: k for k, uid in enumerate(self.route.lanes)}
+        self.crossing = CrossingWatch(self.town, self.route)
 
     # -- per step ------------------------------------------------------------------------
     def run_step(self, obs: dict) -> Control:
@@ -114,7 +118,10 @@ class ExpertAgent(Agent):
                                                 veh.width / 2, p.horizon):
             rel = heading[i] - self.route.headings[min(self.progress + int(k), len(self.route.headings) - 1)]
             extent = abs(np.cos(rel)) * length[i] / 2 + abs(np.sin(rel)) * width[i] / 2  # along our route
-            out.append(Obstacle(k - extent - veh.length / 2, max(v_along, 0.0), "vehicle"))
+            gap = k - extent - veh.length / 2
+            if gap < self.idm.distance_wanted and v_along > speed + 1.0:
+                continue  # just ahead or beside us and pulling away (it passes, or we merge behind it)
+            out.append(Obstacle(gap, max(v_along, 0.0), "vehicle"))
         for k, _, i in actors_in_corridor(self.route, self.progress, walker_rows[:, W.X:W.Y + 1],
                                           walker_rows[:, W.HEADING], walker_rows[:, W.SPEED],
                                           np.full(len(walker_rows), 0.3), veh.width / 2, 40, WALKER_TIMES):
@@ -125,8 +132,38 @@ class ExpertAgent(Agent):
                           times=(0.5, 1.0, 1.5, 2.0) if changing else (0.5, 1.0), margin=1.0 if changing else 0.4):
             out.append(Obstacle(0.0, 0.0, "vehicle"))  # something is about to be where we will be
         out += self.gate_obstacles(obs, speed, veh_rows, out)
+        out += self.lane_change_obstacles(speed, veh_rows)
+        out += [Obstacle(c.distance, 0.0, "crossing traffic")
+                for c in self.crossing.conflicts(self.progress, speed, veh.length, veh_rows, priv["lights"])]
         out.append(Obstacle(len(self.route.points) - 1 - self.progress + 1.5, 0.0, "route end"))  # pass the last point
         return out
+
+    def lane_change_point(self, horizon: int = 25) -> tuple[int, int] | None:
+        """(route offset [m], target lane) of the next change to a neighbour lane within `horizon`."""
+        lanes = self.route.lane_of_point[self.progress:self.progress + horizon]
+        if not len(lanes):
+            return None
+        first = self.town.lanes[int(lanes[0])]
+        for k, uid in enumerate(lanes):
+            if int(uid) in (first.left, first.right):
+                return k, int(uid)
+        return None
+
+    def lane_change_obstacles(self, speed: float, vehicles: np.ndarray) -> list[Obstacle]:
+        """Wait before the lane change while a car in the target lane closes in from behind."""
+        found = self.lane_change_point(40)
+        if found is None:
+            return []
+        k, target = found
+        here = self.town.table.project(self.route.points[self.progress], None, radius=2.0,
+                                       candidates=np.array([target]))
+        if not here:
+            return []
+        stop_at = k - 2.0
+        if stop_at > 0 and speed ** 2 / (2 * stop_at) < LANE_CHANGE_MAX_DECEL and \
+                rear_gap_conflict(self.town, target, here[0][1], speed, vehicles):
+            return [Obstacle(stop_at, 0.0, "lane change gap")]
+        return []  # no car closing in, or too late to wait without braking hard (our own follower): go
 
     def lane_change_ahead(self, horizon: int = 25) -> bool:
         """The route moves to a neighbour lane within `horizon` metres."""

@@ -38,7 +38,7 @@ def actors_in_corridor(route: DenseRoute, progress: int, xy: np.ndarray, heading
                        ) -> list[tuple[float, float, int]]:
     """Actors whose footprint, now or at the predicted `times` [s], lies on the route ahead.
 
-    Returns (index offset along the route, speed along the route, actor row)."""
+    Returns (index offset along the route, its current speed along the route, actor row)."""
     pts, hds = route_window(route, progress, horizon)
     if len(pts) < 2 or len(xy) == 0:
         return []
@@ -53,7 +53,7 @@ def actors_in_corridor(route: DenseRoute, progress: int, xy: np.ndarray, heading
         inside &= ahead
         for i in np.flatnonzero(inside):
             along = speed[i] * np.cos(heading[i] - hds[k[i]])
-            out.append((float(k[i]), float(along if t == 0.0 else 0.0), int(i)))
+            out.append((float(k[i]), float(along), int(i)))  # a car about to cut in is followed, not braked for
     return out
 
 
@@ -100,4 +100,20 @@ def swept_conflict(route: DenseRoute, progress: int, speed: float, ego_length: f
         pos = xy + t * speed_v[:, None] * np.stack([np.cos(heading), np.sin(heading)], 1)
         if boxes_overlap(ego, box_corners(pos, heading, length, width)).any():
             return True
+    return False
+
+
+def rear_gap_conflict(town: Town, target_lane: int, ego_s: float, speed: float, vehicles: np.ndarray,
+                      time_gap: float = 2.5, look_back: float = 40.0) -> bool:
+    """Whether a car in the lane we are about to change into comes up behind our position so fast that
+    we would cut in less than `time_gap` seconds ahead of it (CARLA-like traffic reacts late)."""
+    for row in vehicles:
+        for uid, s, lat, _ in town.table.project(row[V.X:V.Y + 1], row[V.HEADING], radius=2.5,
+                                                 max_angle=np.radians(30)):
+            if uid != target_lane or not (ego_s - look_back < s < ego_s + 2.0):
+                continue
+            gap = ego_s - s - row[V.LENGTH] / 2 - 2.5            # [m] from its front to our rear, roughly
+            closing = row[V.SPEED] - speed
+            if gap < 5.0 or (row[V.SPEED] > 0.5 and gap < time_gap * row[V.SPEED] and closing > -1.0):
+                return True
     return False

@@ -41,7 +41,7 @@ def _evaluate(args: argparse.Namespace) -> int:
     cfg = RunConfig(agent=args.agent, suite=args.suite, routes=args.routes, repetitions=args.repetitions,
                     seed=args.seed, workers=args.workers, shard=args.shard, out=args.out, resume=args.resume,
                     video=args.video, checkpoint=args.checkpoint, penalties=args.penalties, scenarios=args.scenarios,
-                    step_timeout=args.step_timeout, retries=args.retries)
+                    traffic=args.traffic, step_timeout=args.step_timeout, retries=args.retries)
     try:
         evaluate(cfg, progress=not args.quiet)
     except KeyboardInterrupt:
@@ -70,15 +70,16 @@ def _report(args: argparse.Namespace) -> int:
     if any(r.scenarios for r in records):
         print(scenario_text(records))
     if args.png:
-        from drivebench.reports.plots import write_plots
-        for path in write_plots(records, args.png):
-            print(f"wrote {path}")
+        from drivebench.reports.plots import write_plots, write_scenario_plot
+        for path in write_plots(records, args.png) + [write_scenario_plot(records, args.png)]:
+            if path is not None:
+                print(f"wrote {path}")
     return 0
 
 
 def _compare(args: argparse.Namespace) -> int:
     from drivebench.reports.compare import compare
-    print(compare(args.results))
+    print(compare(args.results, args.png))
     return 0
 
 
@@ -183,8 +184,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--video", action="store_true", help="write an MP4 per route")
     p.add_argument("--checkpoint", default=None, help="model weights for learned agents")
     p.add_argument("--penalties", default="longest6", help="penalty preset: longest6 | leaderboard-1.0")
-    p.add_argument("--scenarios", default="none",
-                   help="none (default for now) | suite (the suite's scenario file) | PATH.json (leaderboard 1.0)")
+    p.add_argument("--scenarios", default="suite",
+                   help="suite (default: the suite's scenario file) | none | PATH.json (leaderboard 1.0)")
+    p.add_argument("--traffic", default="carla", choices=("carla", "orderly"),
+                   help="NPC behaviour: carla (default: finite reaction, cut-ins, denser) | orderly (docs/world.md)")
     p.add_argument("--step-timeout", type=float, default=120.0, help="[s] watchdog for a hung agent")
     p.add_argument("--retries", type=int, default=2, help="re-runs of a route whose worker died")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -192,11 +195,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("report", help="summary and per-route table of a results folder")
     p.add_argument("results", help="results folder (or its results.json)")
-    p.add_argument("--png", default=None, help="folder for town maps with infractions and a bar chart")
+    p.add_argument("--png", default=None, help="folder for town maps with infractions, a bar chart and the scenario heat map")
     p.set_defaults(run=_report)
 
     p = sub.add_parser("compare", help="per-route DS/RC/IS and infractions of several runs side by side")
     p.add_argument("results", nargs="+", help="results folders A B ...")
+    p.add_argument("--png", default=None, help="folder for the runs' scenario x infraction heat maps")
     p.set_defaults(run=_compare)
 
     p = sub.add_parser("regress", help="exit 1 when the driving score regressed (a CI gate)")

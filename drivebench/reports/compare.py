@@ -11,7 +11,8 @@ from drivebench.scoring.statistics import route_frame
 COUNTS = INFRACTION_SHORT
 
 
-def compare(folders: list[str]) -> str:
+def compare(folders: list[str], png: str | None = None) -> str:
+    """The comparison as text; with `png` a folder, also the runs' scenario heat maps there."""
     names = [chr(ord("A") + k) for k in range(len(folders))]
     frames, summaries, runs = [], [], {}
     for name, folder in zip(names, folders):
@@ -33,4 +34,7 @@ def compare(folders: list[str]) -> str:
     for name in names[1:]:
         summary[f"{name}-A"] = (summary[name].astype(float) - summary["A"].astype(float)).map(lambda v: f"{v:+.3f}")
     out = f"{legend}\n\n{table.reset_index().to_string(index=False)}\n\n{summary.to_string()}"
+    if png:
+        from drivebench.reports.plots import write_scenario_comparison
+        out += "".join(f"\nwrote {p}" for p in write_scenario_comparison(runs, png))
     return out + (f"\n\nscenarios (infractions within 15 s of the trigger):\n{scenarios}" if scenarios else "")

@@ -59,3 +59,61 @@ def write_plots(records: list[RouteRecord], folder: str | Path) -> list[Path]:
     path = folder / "infraction_counts.png"
     save_png(str(path), bar_chart(records))
     return paths + [path]
+
+
+def scenario_heatmap(table, title: str = "scenario type x infraction", cell: tuple[int, int] = (74, 34)) -> np.ndarray:
+    """The scenario table (reports.scenario_table) as a heat map: each infraction count shaded by
+    its share of the type's met scenarios, with the count written in the cell."""
+    from drivebench.reports.scenario_table import SHORT
+    kinds = list(dict.fromkeys(SHORT.values()))
+    cols = ["met", "with_infraction"] + kinds + [c for c in table.columns
+                                                 if c not in ("met", "triggered", "with_infraction", *kinds)]
+    w, h = cell
+    left, top = 110, 70
+    img = np.full((top + h * len(table) + 20, left + w * len(cols) + 20, 3), 255, np.uint8)
+    cv2.putText(img, title, (10, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (0, 0, 0), 1, cv2.LINE_AA)
+    for j, col in enumerate(cols):
+        label = "w/ infr." if col == "with_infraction" else col
+        cv2.putText(img, label, (left + j * w + 4, top - 10), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (0, 0, 0), 1,
+                    cv2.LINE_AA)
+    for i, (kind, row) in enumerate(table.iterrows()):
+        y = top + i * h
+        cv2.putText(img, kind, (8, y + h - 12), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1, cv2.LINE_AA)
+        for j, col in enumerate(cols):
+            value = int(row[col]) if col in row.index else 0
+            share = 0.0 if col == "met" else value / max(int(row["met"]), 1)
+            shade = int(255 * (1 - min(share * 2, 1.0)))          # half the scenarios or more: full red
+            x = left + j * w
+            cv2.rectangle(img, (x, y), (x + w - 2, y + h - 2), (shade, shade, 255) if col != "met" else (235, 235, 235), -1)
+            cv2.putText(img, str(value), (x + 6, y + h - 12), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1,
+                        cv2.LINE_AA)
+    return img
+
+
+def write_scenario_plot(records: list[RouteRecord], folder: str | Path, name: str = "scenarios.png") -> Path | None:
+    """`report --png`: the run's scenario heat map (None when it met no scenarios)."""
+    from drivebench.reports.scenario_table import scenario_table
+    table = scenario_table(records)
+    if table.empty:
+        return None
+    path = Path(folder) / name
+    path.parent.mkdir(parents=True, exist_ok=True)
+    save_png(str(path), scenario_heatmap(table, f"scenario type x infraction ({len(records)} routes)"))
+    return path
+
+
+def write_scenario_comparison(runs: dict[str, list[RouteRecord]], folder: str | Path) -> list[Path]:
+    """`compare --png`: one scenario heat map per run, stacked, same columns."""
+    from drivebench.reports.scenario_table import scenario_table
+    tables = {name: scenario_table(recs) for name, recs in runs.items()}
+    tables = {k: t for k, t in tables.items() if not t.empty}
+    if not tables:
+        return []
+    images = [scenario_heatmap(t, f"{name}: scenario type x infraction")
+              for name, t in tables.items()]
+    width = max(i.shape[1] for i in images)
+    stacked = np.vstack([np.pad(i, ((0, 0), (0, width - i.shape[1]), (0, 0)), constant_values=255) for i in images])
+    path = Path(folder) / "scenarios_compare.png"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    save_png(str(path), stacked)
+    return [path]

@@ -9,7 +9,8 @@ from drivebench.reports.tables import load_run
 from drivebench.scoring.statistics import route_frame
 
 # run.json fields two runs must share to be compared (the checkpoint may differ: that is what is gated)
-COMPARABLE_KEYS = ("agent", "suite_digest", "seed", "repetitions", "penalties", "scenarios", "scenario_digest")
+COMPARABLE_KEYS = ("agent", "suite_digest", "seed", "repetitions", "penalties", "scenarios", "scenario_digest",
+                   "traffic")
 
 
 @dataclass(frozen=True)

@@ -30,6 +30,7 @@ from drivebench.scoring.records import (STATUS_AGENT_CRASHED, STATUS_SIM_CRASHED
 from drivebench.scoring.statistics import route_frame
 from drivebench.sensors.rig import sensor_options
 from drivebench.world.towns import load_town
+from drivebench.world.traffic_modes import TRAFFIC_MODES
 
 RUN_FILE, RESULTS_FILE, CSV_FILE = "run.json", "results.json", "routes.csv"
 
@@ -52,7 +53,8 @@ class RunConfig:
     video: bool = False
     checkpoint: str | None = None
     penalties: str = "longest6"   # penalty preset (scoring.penalties.PRESETS)
-    scenarios: str = "none"       # none | suite (the suite's scenario file) | PATH.json
+    scenarios: str = "suite"      # suite (the suite's scenario file) | none | PATH.json
+    traffic: str = "carla"        # NPC behaviour (world/traffic_modes.py)
     step_timeout: float = 120.0   # [s] wall without progress before a worker counts as hung
     retries: int = 2              # re-runs of a route whose worker process died
 
@@ -61,6 +63,8 @@ class RunConfig:
                                  ("retries", self.retries, 0)):
             if not isinstance(value, int) or value < low:
                 raise RunError(f"--{name} {value!r}: expected an integer >= {low}")
+        if self.traffic not in TRAFFIC_MODES:
+            raise RunError(f"--traffic {self.traffic!r}: choose one of {', '.join(TRAFFIC_MODES)}")
         if not self.step_timeout > 0:
             raise RunError(f"--step-timeout {self.step_timeout!r}: expected a number of seconds > 0")
 
@@ -97,24 +101,25 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
             "sensors": [s.type for s in declared], "suite": cfg.suite, "suite_file": str(path),
             "suite_digest": file_digest(path), "routes": cfg.routes, "repetitions": cfg.repetitions,
             "seed": cfg.seed, "penalties": cfg.penalties, "scenarios": cfg.scenarios,
-            "scenario_digest": _scenario_digest(cfg),
+            "traffic": cfg.traffic, "scenario_digest": _scenario_digest(cfg),
             "checkpoint": cfg.checkpoint, "shard": cfg.shard,
             "jobs": [{"index": j.index, "route": j.route.id, "repetition": j.repetition, "seed": j.seed}
                      for j in jobs], "all_jobs": all_jobs, "drivebench_version": __version__}
 
 
 SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "penalties", "scenarios",
-                 "scenario_digest", "checkpoint", "shard")
+                 "scenario_digest", "traffic", "checkpoint", "shard")
 
 
 def read_run(path: str | Path) -> dict:
-    """A run.json; one written before the penalty preset was renamed (`preset`), or before scenarios,
-    reads the same."""
+    """A run.json; one written before the penalty preset was renamed (`preset`), before scenarios or
+    before traffic modes reads the same."""
     run = read_json(path)
     if "penalties" not in run and "preset" in run:
         run["penalties"] = run.pop("preset")
     run.setdefault("scenarios", "none")         # runs from before scenarios existed drove without them
     run.setdefault("scenario_digest", None)
+    run.setdefault("traffic", "orderly")        # ... and before the traffic modes, in today's `orderly` traffic
     return run
 
 
@@ -201,7 +206,7 @@ def drive_jobs(cfg: RunConfig, out: Path, run: dict, jobs: list[Job], progress: 
     """Run the jobs without a record in `out`, `cfg.workers` processes at a time; returns the results."""
     done = load_records(out, jobs)
     wcfg = WorkerConfig(cfg.agent, {"checkpoint": cfg.checkpoint} if cfg.checkpoint else {}, cfg.penalties,
-                        str(out), cfg.video, scenario_triggers(cfg.scenarios, cfg.suite))
+                        str(out), cfg.video, scenario_triggers(cfg.scenarios, cfg.suite), cfg.traffic)
     todo = [j for j in jobs if j.index not in done]
     results = write_results(out, list(done.values()), len(jobs), run)
     ctx = mp.get_context("spawn")

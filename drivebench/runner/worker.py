@@ -22,6 +22,7 @@ from drivebench.scoring.records import (STATUS_AGENT_CRASHED, RouteRecord, infra
                                         route_status, scenario_outcomes,
                                         write_json_atomic)
 from drivebench.sensors.rig import sensor_options
+from drivebench.world.world import WorldConfig
 
 
 
@@ -33,6 +34,7 @@ class WorkerConfig:
     out_dir: str
     video: bool = False
     scenarios: tuple = ()            # the scenario file's triggers (env.scenario_triggers)
+    traffic: str = "carla"           # NPC behaviour (world/traffic_modes.py)
 
 
 class AgentError(Exception):
@@ -65,7 +67,8 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
         rig = sensor_options((s.id, s.options) for s in agent.sensors())
     except Exception as err:  # noqa: BLE001 - any agent failure is the agent's
         agent, rig, construction_error = None, {}, f"agent construction failed: {err!r}"
-    env = DriveEnv(route, job.seed, EnvOptions(privileged=agent_cls.privileged, scenarios=cfg.scenarios, **rig))
+    env = DriveEnv(route, job.seed, EnvOptions(privileged=agent_cls.privileged, scenarios=cfg.scenarios,
+                                               world=WorldConfig(traffic_mode=cfg.traffic), **rig))
     trace = TraceWriter()
     partial_trace = trace_path(cfg.out_dir, job)
     partial_trace.parent.mkdir(parents=True, exist_ok=True)

@@ -15,6 +15,7 @@ import numpy as np
 from highway_env.vehicle.behavior import IDMVehicle
 from highway_env.vehicle.controller import ControlledVehicle
 
+from drivebench.world.lane_paths import arc_between, locate
 from drivebench.world.right_of_way import YieldRule
 from drivebench.world.town_model import Town
 from drivebench.world.signals import RED, YELLOW
@@ -34,10 +35,13 @@ class DriverParams:
     lane_change_gain: float = float(IDMVehicle.LANE_CHANGE_MIN_ACC_GAIN)  # [m/s^2]
     lane_change_max_brake: float = float(IDMVehicle.LANE_CHANGE_MAX_BRAKING_IMPOSED)  # [m/s^2]
     max_brake: float = 8.0           # [m/s^2] emergency limit
-    lateral_speed: float = 1.0       # [m/s] during a lane change
+    lateral_speed: float = 1.0       # [m/s] during a lane change (at most a quarter of the forward speed)
     look_ahead: float = 60.0         # [m] leader search range
     yield_rule: YieldRule = YieldRule()  # when to wait at yield gates (shared with the expert)
     lane_change_period: float = 1.0  # [s] between MOBIL decisions of one NPC
+    reaction_time: float = 0.0       # [s] between an NPC's acceleration decisions (0: every tick)
+    ego_clearance: float = 25.0      # [m] no NPC lane change this close to the ego
+    shield_ego: bool = True          # the hard no-overlap clamp protects the ego too (False: it can be rear-ended)
 
 
 @dataclass(frozen=True)
@@ -48,8 +52,6 @@ class TrafficConfig:
     spacing: float = 30.0           # [m] of lane per NPC (dense: Longest6 fills every spawn point)
     max_vehicles: int = 60
 
-
-EGO_CLEARANCE = 25.0  # [m] no NPC lane change this close to the ego
 
 # (name, length, width, height, probability): a few sizes, as CARLA's blueprint mix
 VEHICLE_TYPES = (("car", 4.5, 1.9, 1.5, 0.55), ("suv", 4.9, 2.0, 1.8, 0.25),
@@ -72,6 +74,14 @@ class NPC:
     stopped_gate: int | None = None  # the stop-sign gate it has stopped at
     accel: float = 0.0
     next_decision: float = 0.0  # [s] time of its next MOBIL decision
+    scripted: bool = False     # a scenario's adversary: runs its gates, keeps `target_speed`, no lane changes
+    target_speed: float | None = None  # [m/s] replaces the lane-limit desired speed while set
+    next_reaction: float = 0.0  # [s] time of its next acceleration decision (finite reaction)
+
+
+def lateral_rate(speed: float, p: DriverParams) -> float:
+    """[m/s] sideways during a lane change: `lateral_speed`, less at walking pace (a car does not crab)."""
+    return min(p.lateral_speed, 0.25 * speed)
 
 
 def idm_accel(v, v0, gap, dv, p: DriverParams) -> np.ndarray:
@@ -97,14 +107,14 @@ class Occupancy:
     def on(self, lane: int) -> list[tuple[float, float, float, int]]:
         return self.by_lane.get(lane, [])
 
-    def leader(self, path: list[int], s: float, actor: int, look_ahead: float
+    def leader(self, path: list[int], s: float, actor: int, look_ahead: float, ignore: int | None = None
                ) -> tuple[float, float, int | None]:
-        """Nearest actor ahead along a lane path from s: (distance to its rear, speed, id)."""
+        """Nearest actor ahead along a lane path from s, other than `ignore`: (distance to its rear, speed, id)."""
         base = -s
         for k, lane in enumerate(path):
             best = None
             for (so, hl, v, aid) in self.by_lane.get(lane, ()):
-                if aid == actor or (k == 0 and so <= s):
+                if aid == actor or aid == ignore or (k == 0 and so <= s):
                     continue
                 d = base + so - hl
                 if best is None or d < best[0]:
@@ -134,6 +144,8 @@ class TrafficContext:
     junction_busy: Callable[[str, int], bool]  # any other actor inside junction (name, asking actor)
     junction_conflict: Callable[[str, tuple, int], bool]  # an actor from another approach inside
     ego_xy: np.ndarray | None = None   # NPCs make no lane change close to the ego
+    ego_stopped_at: np.ndarray | None = None  # the ego's position while it stands still (adversaries brake for it)
+    ego_id: int | None = None          # the ego's id in the occupancy (adversaries do not follow it)
 
 
 class Traffic:
@@ -160,6 +172,8 @@ class Traffic:
         npc = NPC(self.next_id, kind, length, width, height, lane, s, speed,
                   float(self.rng.uniform(0.8, 1.0)))
         npc.next_decision = float(self.rng.uniform(0, self.driver.lane_change_period))
+        if self.driver.reaction_time > 0:
+            npc.next_reaction = float(self.rng.uniform(0, self.driver.reaction_time))
         self.next_id += 1
         self.extend_plan(npc)
         return npc
@@ -216,9 +230,13 @@ class Traffic:
             return np.zeros((0, 2)), np.zeros(0)
         key = (self._version, len(self.npcs))
         if self._pose_cache is None or self._pose_cache[0] != key:
-            pose = self.town.table.pose(np.array([n.lane for n in self.npcs]), np.array([n.s for n in self.npcs]),
-                                        np.array([n.r for n in self.npcs]))
-            self._pose_cache = (key, pose)
+            r = np.array([n.r for n in self.npcs])
+            xy, heading = self.town.table.pose(np.array([n.lane for n in self.npcs]), np.array([n.s for n in self.npcs]), r)
+            if r.any():  # a car changing lanes points where it goes: r glides to 0 at `lateral_speed`
+                speed = np.array([n.speed for n in self.npcs])
+                rate = np.array([lateral_rate(v, self.driver) for v in speed])
+                heading = heading - np.sign(r) * np.arctan2(rate, np.maximum(speed, 0.1))
+            self._pose_cache = (key, (xy, heading))
         return self._pose_cache[1]
 
     def fill_occupancy(self, occ: Occupancy) -> None:
@@ -232,6 +250,8 @@ class Traffic:
 
     def gate_gap(self, npc: NPC, ctx: TrafficContext, occ: Occupancy) -> float:
         """Distance to the stop line the NPC must stop at (inf when it may go)."""
+        if npc.scripted:
+            return np.inf  # a scenario's adversary does not give way (red light, stop sign, busy box)
         town, lanes = self.town, self.town.lanes
         path = [npc.lane] + npc.plan
         dist = -npc.s
@@ -311,12 +331,14 @@ class Traffic:
         xy, heading = self.poses()
         n = len(self.npcs)
         gap = np.empty(n); dv = np.empty(n); v0 = np.empty(n); room = np.empty(n); lead_speed = np.empty(n)
+        leader_id: list[int | None] = [None] * n
         v = np.array([x.speed for x in self.npcs])
         half = np.array([x.length / 2 for x in self.npcs])
         wgap = self.walker_gap(xy, heading, np.array([x.width for x in self.npcs]), ctx.walkers_xy)
         for i, npc in enumerate(self.npcs):
             path = [npc.lane] + npc.plan
-            lead_d, lead_v, _ = occ.leader(path, npc.s, npc.id, p.look_ahead)
+            lead_d, lead_v, leader_id[i] = occ.leader(path, npc.s, npc.id, p.look_ahead,
+                                                      ctx.ego_id if npc.scripted else None)
             g = lead_d - half[i]
             room[i], lead_speed[i] = g, lead_v
             dvi = npc.speed - lead_v
@@ -333,33 +355,63 @@ class Traffic:
             rem = self.lane_length[npc.lane] - npc.s
             vn = self.limits[npc.plan[0]] * npc.speed_factor
             v0[i] = min(self.limits[npc.lane] * npc.speed_factor, np.sqrt(vn ** 2 + 2 * p.comfort_dec * max(rem, 0)))
+            if npc.target_speed is not None:
+                v0[i] = npc.target_speed
+            if npc.scripted and ctx.ego_stopped_at is not None:
+                at = locate(self.town.table, path[:3], ctx.ego_stopped_at, reach=2.5)
+                d = arc_between(self.town.table, path, (0, npc.s), at) if at is not None else np.inf
+                d = d if d > 0 else np.inf
+                if d - half[i] - 2.5 < gap[i]:  # it brakes for a stopped car in its way, not for a moving one
+                    gap[i], dv[i] = d - half[i] - 2.5 + p.distance_wanted, npc.speed
         acc = idm_accel(v, v0, gap, dv, p)
         for i, npc in enumerate(self.npcs):
-            npc.accel = float(acc[i])
+            if npc.scripted or ctx.time >= npc.next_reaction:  # finite reaction: decide, then hold
+                npc.accel = float(acc[i])
+                npc.next_reaction = ctx.time + p.reaction_time
             npc.speed = max(0.0, npc.speed + npc.accel * dt)
             advance = npc.speed * dt
-            if advance > room[i] - 0.3:  # never drive into the leader's rear (hard safety clamp)
+            shielded = p.shield_ego or leader_id[i] != ctx.ego_id
+            if shielded and advance > room[i] - 0.3:  # never drive into the leader's rear (hard safety clamp)
                 advance = max(room[i] - 0.3, 0.0)
                 npc.speed = min(npc.speed, lead_speed[i])
             npc.s += advance
             if npc.r:
-                step = p.lateral_speed * dt
+                step = lateral_rate(npc.speed, p) * dt
                 npc.r = 0.0 if abs(npc.r) <= step else npc.r - np.sign(npc.r) * step
             while npc.s > self.lane_length[npc.lane]:
                 npc.s -= self.lane_length[npc.lane]
+                left_junction = self.town.lanes[npc.lane].kind == "connector"
                 npc.lane = npc.plan.pop(0)
                 npc.stopped_gate = None if self.town.lanes[npc.lane].kind == "road" else npc.stopped_gate
+                if npc.scripted and left_junction and self.town.lanes[npc.lane].kind == "road":
+                    npc.scripted, npc.target_speed = False, None  # past its junction: drives on like the others
                 self.extend_plan(npc)
-        near_ego = (np.linalg.norm(xy - ctx.ego_xy, axis=1) < EGO_CLEARANCE if ctx.ego_xy is not None
+        near_ego = (np.linalg.norm(xy - ctx.ego_xy, axis=1) < p.ego_clearance if ctx.ego_xy is not None
                     else np.zeros(n, dtype=bool))
         self.change_lanes(ctx.time, occ, near_ego)
         self._version += 1  # everyone moved
+
+    def add_scripted(self, lane: int, s: float, speed: float, plan: list[int]) -> NPC:
+        """A scenario's adversary on `lane` at `s`, driving `plan` (then on at random); it joins the traffic."""
+        kind, length, width, height, _ = VEHICLE_TYPES[0]
+        npc = NPC(self.next_id, kind, length, width, height, lane, s, speed, 1.0, list(plan),
+                  next_decision=np.inf, scripted=True, target_speed=speed)
+        self.next_id += 1
+        self.extend_plan(npc)
+        self.npcs.append(npc)
+        self._version += 1
+        return npc
+
+    def clear(self, lanes: set[int], keep: int | None = None) -> None:
+        """Retire every NPC on these lanes (a scenario makes room for its adversary)."""
+        self.npcs = [n for n in self.npcs if n.lane not in lanes or n.id == keep]
+        self._version += 1
 
     def change_lanes(self, t: float, occ: Occupancy, near_ego: np.ndarray) -> None:
         """MOBIL: move to a neighbour lane when it pays and the new follower can take it."""
         p, lanes = self.driver, self.town.lanes
         for npc, close in zip(self.npcs, near_ego):
-            if t < npc.next_decision or npc.r or close:
+            if t < npc.next_decision or npc.r or close or npc.scripted:
                 continue
             npc.next_decision = t + p.lane_change_period
             lane = lanes[npc.lane]

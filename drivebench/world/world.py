@@ -17,6 +17,7 @@ from drivebench.world.scenario_director import ScenarioConfig, ScenarioDirector,
 from drivebench.world.signals import RED, SignalTiming, light_state
 from drivebench.world.town_model import Town
 from drivebench.world.traffic import Occupancy, Traffic, TrafficConfig, TrafficContext
+from drivebench.world.traffic_modes import traffic_mode
 from drivebench.world.walkers import HIDDEN, WAITING, WALKER_SIZE, WalkerConfig, Walkers
 
 EGO_ID = 1
@@ -27,7 +28,8 @@ class WorldConfig:
     physics_dt: float = 0.05         # [s] 20 Hz physics
     substeps: int = 2                # physics ticks per agent step: the agent acts at 10 Hz
     populate_period: float = 0.5     # [s] between NPC / walker spawn-and-retire passes
-    traffic_density: float = 1.0     # x the town's NPC density (0: no NPC vehicles)
+    traffic_mode: str = "carla"      # NPC behaviour: carla | orderly (world/traffic_modes.py)
+    traffic_density: float = 1.0     # x the town's NPC density (0: no NPC vehicles), times the mode's
     pedestrian_density: float = 1.0  # x the town's walker count (0: no walkers)
     traffic: TrafficConfig = field(default_factory=TrafficConfig)
     walkers: WalkerConfig = field(default_factory=WalkerConfig)
@@ -103,14 +105,16 @@ class World:
                  scenarios: tuple[ScenarioEvent, ...] = ()) -> None:
         self.town, self.config = town, config
         self.rng = np.random.default_rng(seed)
+        mode = traffic_mode(config.traffic_mode)
+        density = config.traffic_density * mode.density
         traffic_cfg = TrafficConfig(**{**config.traffic.__dict__,
-                                       "spacing": town.spec.npc_spacing / max(config.traffic_density, 1e-9),
+                                       "spacing": town.spec.npc_spacing / max(density, 1e-9),
                                        "max_vehicles": config.traffic.max_vehicles if config.traffic_density > 0 else 0})
         walker_cfg = WalkerConfig(**{**config.walkers.__dict__,
                                      "count": int(round(town.spec.pedestrians * config.pedestrian_density))})
-        self.traffic = Traffic(town, np.random.default_rng(self.rng.integers(2 ** 32)), traffic_cfg)
+        self.traffic = Traffic(town, np.random.default_rng(self.rng.integers(2 ** 32)), traffic_cfg, mode.driver)
         self.walkers = Walkers(town, np.random.default_rng(self.rng.integers(2 ** 32)), walker_cfg)
-        self.scenarios = ScenarioDirector(town, scenarios, seed, config.scenarios)
+        self.scenarios = ScenarioDirector(town, scenarios, seed, config.scenarios, config.physics_dt)
         self.time = 0.0
         self.ego = EgoState(0.0, 0.0, 0.0, 0.0)
         self.layout = BoxGrid(town.object_boxes)
@@ -156,7 +160,8 @@ class World:
             states = {l.id: light_state(self.time, l.phase, town.junctions[l.junction].phases, l.junction, timing)
                       for l in town.lights}
             self._light_cache = (self.time, states)
-        return self._light_cache[1]
+        held = self.scenarios.light_overrides()
+        return {**self._light_cache[1], **held} if held else self._light_cache[1]
 
     def ego_lanes(self, margin: float = 1.2) -> list[tuple[int, float]]:
         """Lanes the ego's centre overlaps (uid, s): how NPCs see the ego as a leader."""
@@ -225,13 +230,13 @@ class World:
                                  lambda j, actor: any(a != actor for a in busy.get(j, {})),
                                  lambda j, road, actor: any(a != actor and r != road
                                                             for a, r in busy.get(j, {}).items()),
-                                 self.ego.position)
+                                 self.ego.position, self.ego.position if self.ego.speed < 0.5 else None, EGO_ID)
             self.traffic.step(dt, ctx, occ)
             self.walkers.step(dt, self._crossing_allowed, self._road_clear, self._walkers_paused())
             prev = self.ego.position
             self.ego = step_ego(self.ego, self.scenarios.perturb(control, self.time), dt, self.config.ego)
             self.time = round(self.time + dt, 6)
-            self.scenarios.update(self.time, self.ego, self.walkers)
+            self.scenarios.update(self.time, self.ego, self.walkers, self.traffic)
             crossings += self._line_crossings(prev, self.ego.position, states)
             for c in self._contacts():
                 contacts.setdefault((c.other_type, c.other_id), c)

@@ -1,0 +1,66 @@
+"""Traffic modes: CARLA-like NPCs react late enough to rear-end a car that brakes hard and cut in
+next to the ego; orderly ones do neither."""
+import numpy as np
+import pytest
+
+from drivebench.world.ego import Control
+from drivebench.world.traffic_modes import traffic_mode
+from drivebench.world.world import World
+from tests.conftest import EMPTY, place_ego
+from drivebench.world.towns import load_town
+from dataclasses import replace
+
+LANE, MIDDLE, LEFT = 2, 1, 0  # Town06: a 333 m three-lane highway, kerb-side to median
+
+
+def world(mode: str) -> World:
+    return World(load_town("Town06"), 0, replace(EMPTY, traffic_mode=mode))
+
+
+def npc_behind(w: World, lane: int, s: float, speed: float):
+    npc = w.traffic.new_npc(lane, s, speed)
+    npc.kind, npc.length, npc.width = "car", 4.5, 1.9
+    w.traffic.npcs.append(npc)
+    return npc
+
+
+@pytest.mark.parametrize("mode,brake,rear_ended", [("carla", 1.0, True), ("carla", 0.375, False),
+                                                   ("orderly", 1.0, False)])
+def test_a_follower_at_its_own_headway_rear_ends_an_ego_that_brakes_hard_only_in_carla_traffic(mode, brake,
+                                                                                               rear_ended):
+    w = world(mode)
+    p, v = traffic_mode(mode).driver, 12.0
+    place_ego(w, LANE, 150.0, v)
+    gap = p.distance_wanted + v * p.time_wanted                  # the follower's desired bumper gap
+    npc = npc_behind(w, LANE, 150.0 - w.config.ego.length / 2 - gap - npc_half(), v)
+    npc.next_decision = np.inf                                   # it stays in its lane
+    for _ in range(10):                                          # both cruising
+        w.step(Control(throttle=0.35))
+    hits = []
+    for _ in range(60):                                          # full brake: 8 m/s^2; 0.375: 3 m/s^2
+        hits += [c for c in w.step(Control(brake=brake)).contacts if c.other_id == npc.id]
+    assert bool(hits) == rear_ended
+
+
+def npc_half() -> float:
+    return 4.5 / 2
+
+
+@pytest.mark.parametrize("mode,cuts_in", [("carla", True), ("orderly", False)])
+def test_npcs_change_lanes_next_to_the_ego_only_in_carla_traffic(mode, cuts_in):
+    w = world(mode)
+    place_ego(w, MIDDLE, 100.0, 12.0)
+    slow = npc_behind(w, LEFT, 150.0, 3.0)                       # a crawler in the median lane ahead
+    slow.speed_factor = 0.1
+    fast = npc_behind(w, LEFT, 122.0, 13.0)                      # ... makes this one want our lane, 22 m ahead
+    moved_at = None
+    for _ in range(40):
+        w.step(Control(throttle=0.3))
+        if fast.lane == MIDDLE and moved_at is None:
+            moved_at = float(np.linalg.norm(w.traffic.poses()[0][w.traffic.npcs.index(fast)] - w.ego.position))
+    assert (moved_at is not None and moved_at < 25.0) == cuts_in
+
+
+def test_unknown_traffic_mode_is_refused_with_the_choices():
+    with pytest.raises(ValueError, match="carla, orderly"):
+        world("calm")
