@@ -184,9 +184,18 @@ class DriveEnv(gym.Env):
         return self.criteria.completion.progress
 
     # -- helpers ---------------------------------------------------------------------------
-    def _sensors(self, target_point: np.ndarray) -> dict:
+    def sensor_frame(self, names: tuple[str, ...]) -> dict:
+        """Sensors (any of SENSORS, at this env's camera, LiDAR and BEV options) for the current state,
+        whatever the env observes each step: a data collector renders only the frames it keeps."""
+        unknown = set(names) - set(SENSORS)
+        if unknown:
+            raise ValueError(f"unknown sensor(s) {sorted(unknown)}; expected some of {SENSORS}")
+        return self._sensors(self.target_point().astype(np.float32), set(names))
+
+    def _sensors(self, target_point: np.ndarray, want: set[str] | None = None) -> dict:
         """Only the sensors asked for are computed; the scene is gathered once for all of them."""
-        want, world, out = set(self.options.sensors), self.world, {}
+        want = set(self.options.sensors) if want is None else want
+        world, out = self.world, {}
         ego = world.ego
         scene = scene_boxes(world) if want & {"rgb", "depth", "semantics", "lidar", "bev"} else None
         if want & {"rgb", "depth", "semantics"}:

@@ -61,6 +61,22 @@ def _evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _collect(args: argparse.Namespace) -> int:
+    from agents.training.collect import CollectConfig, collect
+    cfg = CollectConfig(suite=args.suite, out=args.out, preset=args.preset, workers=args.workers, hz=args.hz,
+                        resume=args.resume, routes=args.routes, seed=args.seed, recovery=args.recovery,
+                        scenarios=args.scenarios, traffic=args.traffic)
+    try:
+        totals = collect(cfg, progress=not args.quiet)
+    except KeyboardInterrupt:
+        again = shlex.join(["drivebench", *(args.argv or sys.argv[1:])]) + ("" if args.resume else " --resume")
+        print(f"\ninterrupted: finished routes are saved in {args.out}; continue with:\n  {again}", file=sys.stderr)
+        return 130
+    print(f"{totals['routes']} routes, {totals['frames']} frames, {totals['hours']:.2f} h driven, "
+          f"{totals['gigabytes']:.3f} GB in {totals['out']} (index: {totals['out']}/index.parquet)")
+    return 0
+
+
 def _report(args: argparse.Namespace) -> int:
     from drivebench.reports.tables import load_run, per_route_text, summary_text
     from drivebench.reports.scenario_table import scenario_text
@@ -192,6 +208,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--retries", type=int, default=2, help="re-runs of a route whose worker died")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(run=_evaluate)
+
+    p = sub.add_parser("collect", help="drive a suite with the expert and save sensor frames with labels")
+    p.add_argument("--suite", default="training", help="training | longest6-like | mini | PATH.xml")
+    p.add_argument("--out", required=True, help="dataset folder, e.g. data/NAME")
+    p.add_argument("--preset", default="compact", help="model preset whose input sizes the sensors use")
+    p.add_argument("--workers", type=int, default=1, help="routes collected in parallel (one process each)")
+    p.add_argument("--hz", type=float, default=2.0, help="kept frames per second of driving")
+    p.add_argument("--resume", action="store_true", help="skip routes already in --out")
+    p.add_argument("--routes", default=None, help="route ids, e.g. 0,3-5 (default: all)")
+    p.add_argument("--seed", type=int, default=0, help="base seed; per-route world seeds derive from it")
+    p.add_argument("--recovery", default="perturb", choices=("perturb", "none"),
+                   help="perturb (default): steering-noise bursts, frames after them show the expert recovering")
+    p.add_argument("--scenarios", default="suite", help="suite (default) | none | PATH.json")
+    p.add_argument("--traffic", default="carla", choices=("carla", "orderly"))
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(run=_collect)
 
     p = sub.add_parser("report", help="summary and per-route table of a results folder")
     p.add_argument("results", help="results folder (or its results.json)")

@@ -1,0 +1,248 @@
+"""`drivebench collect`: the expert drives a suite with every sensor on at a model preset's input
+size and keeps a frame every 1/hz seconds (2 Hz, as TransFuser collects), with its labels.
+
+Each route is one job, run in its own process, written atomically (frames.py); `--resume` skips
+routes already written, so a killed collection continues where it stopped, and the same seed
+gives the same frames (world seeds derive from (seed, route) as in `drivebench evaluate`).
+
+Recovery data (`--recovery perturb`, the default): an expert that never leaves the lane centre
+teaches a cloned policy nothing about coming back. So every 6-12 s of a route the executed
+control gets a 0.5-1.0 s burst of steering noise (a held offset, std 0.25 of full lock; the expert
+is not told), and the frames after it show the expert steering back. A frame is kept only if
+neither it nor its 2 s label window lies in a burst, so every label is the expert's own driving.
+"""
+from __future__ import annotations
+
+import json
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from agents.expert import ExpertAgent
+from agents.models.config import load_preset
+from agents.models.geometric_fusion import camera_for_image
+from agents.training.frames import (COMMANDS, MEASUREMENTS, WAYPOINT_DT, WAYPOINTS, Frame, future_waypoints,
+                                    stack_frames, write_archive)
+from drivebench.agent import RoutePlan
+from drivebench.env import DriveEnv, EnvOptions, scenario_triggers
+from drivebench.routing.route_file import RouteSpec
+from drivebench.routing.scenario_match import next_manoeuvre
+from drivebench.routing.suites import load_suite, select_routes, suite_path
+from drivebench.runner.jobs import Job, file_digest, make_jobs
+from drivebench.runner.progress import RunProgress
+from drivebench.sensors.bev import BevSpec
+from drivebench.world.ego import Control
+from drivebench.world.world import WorldConfig
+
+SENSORS = ("rgb", "depth", "semantics", "bev", "bev_semantics", "objects")
+CONFIG_FILE, INDEX_FILE = "collect.json", "index.parquet"
+SAME_DATASET_KEYS = ("suite_digest", "preset", "hz", "seed", "recovery", "scenarios", "traffic")
+COMMAND_LOOKAHEAD = 30      # [m] a junction this close ahead sets the route command
+
+
+class CollectError(ValueError):
+    """A problem with the collection's settings or folder, for the user to fix."""
+
+
+@dataclass(frozen=True)
+class CollectConfig:
+    suite: str = "training"
+    out: str = "data/training"
+    preset: str = "compact"           # model preset whose input sizes the sensors use
+    workers: int = 1
+    hz: float = 2.0                   # kept frames per second
+    resume: bool = False
+    routes: str | None = None
+    seed: int = 0
+    recovery: str = "perturb"         # perturb | none
+    scenarios: str = "suite"
+    traffic: str = "carla"
+    max_steps: int | None = None      # cap on agent steps per route (tests, smoke runs)
+
+    def __post_init__(self) -> None:
+        if self.recovery not in ("perturb", "none"):
+            raise CollectError(f"--recovery {self.recovery!r}: choose perturb or none")
+        if not 0 < self.hz <= 10:
+            raise CollectError(f"--hz {self.hz!r}: expected a rate in (0, 10] (the agent runs at 10 Hz)")
+        if not isinstance(self.workers, int) or self.workers < 1:
+            raise CollectError(f"--workers {self.workers!r}: expected an integer >= 1")
+
+
+def sensor_options(preset: str) -> dict:
+    """EnvOptions camera and BEV fields at the preset's input sizes (the teacher's)."""
+    cfg = load_preset(preset, "transfuser")
+    h, w = cfg.image_size
+    return {"camera": camera_for_image(h, w), "bev": BevSpec(pixels_per_meter=cfg.bev_size / 32.0)}
+
+
+@dataclass
+class BurstSchedule:
+    """Steering-noise bursts of the recovery episodes, drawn per route from its seed."""
+    rng: np.random.Generator
+    next_start: float = 0.0
+    until: float = -1.0
+    offset: float = 0.0
+
+    def __post_init__(self) -> None:
+        self.next_start = float(self.rng.uniform(6.0, 12.0))
+
+    def steer(self, t: float) -> float:
+        """The steering offset at time t (0 outside bursts)."""
+        if t >= self.next_start:
+            self.until = t + float(self.rng.uniform(0.5, 1.0))
+            self.offset = float(np.clip(self.rng.normal(0.0, 0.25), -0.5, 0.5))
+            self.next_start = self.until + float(self.rng.uniform(6.0, 12.0))
+        return self.offset if t < self.until else 0.0
+
+
+def route_command(env: DriveEnv) -> int:
+    """CARLA's route command: the turn at a junction within COMMAND_LOOKAHEAD metres, else lane follow."""
+    k = env.progress
+    turn = next_manoeuvre(env.dense, env.town, k)
+    lanes = env.dense.lane_of_point[k:k + COMMAND_LOOKAHEAD]
+    near = any(env.town.lanes[int(u)].kind == "connector" for u in lanes)
+    return COMMANDS[turn] if near and turn in COMMANDS else COMMANDS["follow"]
+
+
+def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
+    """Drive one route with the expert and write its archive; returns its metadata."""
+    wall0 = time.perf_counter()
+    env = DriveEnv(job.route, job.seed, EnvOptions(privileged=True, scenarios=scenario_triggers(cfg.scenarios, cfg.suite),
+                                                   world=WorldConfig(traffic_mode=cfg.traffic),
+                                                   **sensor_options(cfg.preset)))
+    agent = ExpertAgent()
+    obs, _ = env.reset(seed=job.seed)
+    agent.reset(RoutePlan(job.route.id, job.route.town, env.route.waypoints, env.dense))
+    every = max(int(round(10.0 / cfg.hz)), 1)               # agent steps between kept frames
+    per_label = int(round(WAYPOINT_DT / env.options.world.agent_dt))
+    bursts = BurstSchedule(np.random.default_rng([job.seed, 0xB0257])) if cfg.recovery == "perturb" else None
+    poses, perturbed, frames = [], [], []
+    step, done, truncated, infractions = 0, False, False, []
+    while not (done or truncated) and (cfg.max_steps is None or step < cfg.max_steps):
+        e = env.world.ego
+        poses.append((e.x, e.y, e.heading))
+        control = agent.act(obs)
+        offset = bursts.steer(env.world.time) if bursts is not None else 0.0
+        perturbed.append(offset != 0.0)
+        if step % every == 0 and offset == 0.0:
+            m = [e.speed, e.x, e.y, e.heading, *obs["target_point"], route_command(env), control.steer,
+                 control.throttle, control.brake, float(control.brake > 0.1)]
+            frames.append(Frame(step, env.sensor_frame(SENSORS), np.array(m, np.float32)))
+        executed = Control(float(np.clip(control.steer + offset, -1, 1)), control.throttle, control.brake)
+        obs, _, done, truncated, info = env.step(executed)
+        infractions += [i.key for i in info["infractions"]]
+        step += 1
+    e = env.world.ego
+    poses.append((e.x, e.y, e.heading))
+    poses_arr, burst = np.array(poses), np.array(perturbed + [False])
+    kept, labels = [], []
+    for f in frames:
+        wps = future_waypoints(poses_arr, f.step, per_label)
+        if wps is not None and not burst[f.step:f.step + WAYPOINTS * per_label + 1].any():
+            kept.append(f)
+            labels.append(wps)
+    meta = {"route": job.route.id, "town": job.route.town, "weather": job.route.weather.weather, "daylight": job.route.weather.daylight,
+            "seed": job.seed,
+            "frames": len(kept), "steps": step, "driven_s": round(env.world.time, 2),
+            "route_completion": round(env.criteria.completion.percentage, 3), "infractions": infractions,
+            "bursts": burst_intervals(burst), "wall_s": round(time.perf_counter() - wall0, 2)}
+    if kept:
+        write_archive(out / "routes" / f"route_{job.route.id}.npz", stack_frames(kept, labels), meta)
+    else:
+        write_archive(out / "routes" / f"route_{job.route.id}.npz", {"step": np.zeros(0, np.int32)}, meta)
+    return meta
+
+
+def burst_intervals(perturbed: np.ndarray) -> list[list[int]]:
+    """[first, last] agent steps of each run of perturbed steps."""
+    edges = np.diff(np.concatenate([[0], perturbed.astype(int), [0]]))
+    return [[int(a), int(b) - 1] for a, b in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1))]
+
+
+def describe(cfg: CollectConfig) -> dict:
+    path = suite_path(cfg.suite)
+    model = load_preset(cfg.preset, "transfuser")
+    return {**asdict(cfg), "suite_file": str(path), "suite_digest": file_digest(path),
+            "image_size": list(model.image_size), "bev_size": model.bev_size, "sensors": list(SENSORS),
+            "measurements": list(MEASUREMENTS), "waypoints": WAYPOINTS, "waypoint_dt": WAYPOINT_DT,
+            "lidar": "BEV histogram at the preset's bev_size (points not kept)"}
+
+
+def prepare(cfg: CollectConfig, run: dict) -> Path:
+    """The dataset folder, checked: a finished collection is never overwritten, a resumed one has
+    the same settings."""
+    out = Path(cfg.out)
+    existing = out / CONFIG_FILE
+    if existing.exists():
+        old = json.loads(existing.read_text())
+        if not cfg.resume:
+            raise CollectError(f"{out} already holds a collection ({old.get('suite')}, preset {old.get('preset')}); "
+                               "pass --resume to continue it or choose another --out")
+        diff = [k for k in SAME_DATASET_KEYS if old.get(k) != run.get(k)]
+        if diff:
+            raise CollectError(f"{out}: --resume with other settings than the collection there: " +
+                               ", ".join(f"{k} {old.get(k)!r} -> {run.get(k)!r}" for k in diff))
+    out.mkdir(parents=True, exist_ok=True)
+    tmp = existing.with_name(CONFIG_FILE + ".tmp")
+    tmp.write_text(json.dumps(run, indent=1))
+    tmp.replace(existing)
+    return out
+
+
+def write_index(out: Path) -> pd.DataFrame:
+    """index.parquet: one row per kept frame of every collected route (route, frame, step, town,
+    weather, speed, command, brake flag, box count), rebuilt from the archives' side files and arrays."""
+    from agents.training.frames import read_archive
+    rows = []
+    for side in sorted((out / "routes").glob("route_*.json")):
+        if side.name.endswith(".tmp.json"):
+            continue
+        meta = json.loads(side.read_text())
+        if not meta["frames"]:
+            continue
+        arrays = read_archive(side.with_suffix(".npz"))
+        m = arrays["measurements"]
+        for i in range(meta["frames"]):
+            rows.append({"route": meta["route"], "frame": i, "step": int(arrays["step"][i]), "town": meta["town"],
+                         "weather": meta["weather"], "speed": float(m[i, 0]),
+                         "command": int(m[i, MEASUREMENTS.index("command")]),
+                         "brake_flag": bool(m[i, MEASUREMENTS.index("brake_flag")]),
+                         "boxes": int(arrays["box_count"][i]), "file": side.with_suffix(".npz").name})
+    frame = pd.DataFrame(rows)
+    tmp = out / (INDEX_FILE + ".tmp")
+    frame.to_parquet(tmp, index=False)
+    tmp.replace(out / INDEX_FILE)
+    return frame
+
+
+def collect(cfg: CollectConfig, progress: bool = True) -> dict:
+    """Collect every selected route not yet written; returns the totals."""
+    routes: list[RouteSpec] = select_routes(load_suite(cfg.suite), cfg.routes, source=cfg.suite)
+    out = prepare(cfg, describe(cfg))
+    jobs = make_jobs(routes, 1, cfg.seed)
+    done = {p.stem for p in (out / "routes").glob("route_*.json") if not p.name.endswith(".tmp.json")}
+    todo = [j for j in jobs if f"route_{j.route.id}" not in done]
+    bar = RunProgress(len(jobs), len(jobs) - len(todo), enabled=progress)
+    frames = 0
+    if cfg.workers == 1:
+        for job in todo:
+            frames += collect_route(job, cfg, out)["frames"]
+            bar.update()
+            bar.status(f"{frames} frames")
+    else:
+        with ProcessPoolExecutor(cfg.workers) as pool:
+            for fut in as_completed([pool.submit(collect_route, j, cfg, out) for j in todo]):
+                frames += fut.result()["frames"]
+                bar.update()
+                bar.status(f"{frames} frames")
+    bar.close()
+    index = write_index(out)
+    metas = [json.loads(p.read_text()) for p in sorted((out / "routes").glob("route_*.json"))
+             if not p.name.endswith(".tmp.json")]
+    size = sum(p.stat().st_size for p in (out / "routes").glob("*.npz"))
+    return {"routes": len(metas), "frames": len(index), "hours": sum(m["driven_s"] for m in metas) / 3600,
+            "gigabytes": size / 1e9, "out": str(out)}

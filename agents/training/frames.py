@@ -1,0 +1,84 @@
+"""What one saved frame holds, and one route's frames as a compressed archive (written atomically).
+
+A route's archive `routes/route_<id>.npz` stacks its frames (N) per key:
+- rgb (N, H, W, 3) uint8, depth (N, H, W) float16 [m], semantics (N, H, W) uint8 (7 classes);
+- lidar_bev (N, C, Hb, Wb) float16: the preset's LiDAR BEV histogram (the LiDAR points are not
+  kept: the networks read the histogram), bev_semantics (N, Hb, Wb) uint8 (3 classes);
+- boxes (N, MAX_BOXES, 9) float32 in the frame's ego frame (`sensors.labels.OBJECT_COLUMNS`), with
+  box_count (N,);
+- measurements (N, len(MEASUREMENTS)) float32 (speed, pose, target point, route command, the
+  expert's control and brake flag);
+- waypoints (N, WAYPOINTS, 2) float32: where the ego actually was 0.5, 1.0, 1.5 and 2.0 s later,
+  in the frame's ego frame (x forward, y left) - TransFuser's labels.
+"""
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from drivebench.world.geometry import to_local
+
+MEASUREMENTS = ("speed", "x", "y", "heading", "target_x", "target_y", "command", "steer", "throttle", "brake",
+                "brake_flag")
+COMMANDS = {"left": 1, "right": 2, "straight": 3, "follow": 4}  # CARLA RoadOption values
+WAYPOINTS, WAYPOINT_DT = 4, 0.5   # [s] between label waypoints
+MAX_BOXES = 64
+
+
+@dataclass
+class Frame:
+    """One kept frame before its waypoint labels are known (they need the next 2 s)."""
+    step: int                       # agent step of the frame
+    sensors: dict                   # rgb, depth, semantics, bev, bev_semantics, objects, objects_count
+    measurements: np.ndarray        # MEASUREMENTS
+
+
+def future_waypoints(poses: np.ndarray, step: int, steps_per_label: int) -> np.ndarray | None:
+    """(WAYPOINTS, 2) ego-frame positions of `poses` (x, y, heading per agent step) at the label times
+    after `step`, or None when the route ended before the last of them."""
+    last = step + WAYPOINTS * steps_per_label
+    if last >= len(poses):
+        return None
+    x, y, h = poses[step]
+    ahead = poses[step + steps_per_label:last + 1:steps_per_label, :2]
+    return to_local(ahead, np.array([x, y]), float(h)).astype(np.float32)
+
+
+def stack_frames(frames: list[Frame], waypoints: list[np.ndarray]) -> dict[str, np.ndarray]:
+    """The archive arrays of a route's kept frames."""
+    def col(key):
+        return np.stack([f.sensors[key] for f in frames])
+    boxes = np.zeros((len(frames), MAX_BOXES, 9), np.float32)
+    counts = np.zeros(len(frames), np.int16)
+    for i, f in enumerate(frames):
+        n = min(int(f.sensors["objects_count"][0]), MAX_BOXES)
+        boxes[i, :n], counts[i] = f.sensors["objects"][:n], n
+    return {"rgb": col("rgb"), "depth": col("depth").astype(np.float16), "semantics": col("semantics"),
+            "lidar_bev": col("bev").astype(np.float16), "bev_semantics": col("bev_semantics"),
+            "boxes": boxes, "box_count": counts,
+            "measurements": np.stack([f.measurements for f in frames]).astype(np.float32),
+            "waypoints": np.stack(waypoints).astype(np.float32),
+            "step": np.array([f.step for f in frames], np.int32)}
+
+
+def write_archive(path: Path, arrays: dict[str, np.ndarray], meta: dict) -> None:
+    """Compressed .npz and its .json side file, each written to a temporary name and renamed, the
+    .json last: a route counts as collected only once its .json exists."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.stem + ".tmp.npz")
+    np.savez_compressed(tmp, **arrays)
+    os.replace(tmp, path)
+    side = path.with_suffix(".json")
+    tmp_json = side.with_name(side.stem + ".tmp.json")
+    tmp_json.write_text(json.dumps(meta, indent=1))
+    os.replace(tmp_json, side)
+
+
+def read_archive(path: Path) -> dict[str, np.ndarray]:
+    """A route archive's arrays (never unpickled: object arrays are refused)."""
+    with np.load(path, allow_pickle=False) as data:
+        return {k: data[k] for k in data.files}

@@ -1,0 +1,79 @@
+"""`drivebench collect`: archives with the preset's sizes, labels from the driven trajectory, recovery
+bursts kept out of every label, resume, determinism and clear errors."""
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from agents.training.collect import CollectConfig, CollectError, collect
+from agents.training.frames import MEASUREMENTS, WAYPOINTS, read_archive
+from drivebench.world.geometry import to_local
+
+SHORT = dict(suite="mini", routes="0", max_steps=260)
+
+
+@pytest.fixture(scope="module")
+def dataset(tmp_path_factory):
+    out = tmp_path_factory.mktemp("data") / "d"
+    totals = collect(CollectConfig(out=str(out), **SHORT), progress=False)
+    return out, totals
+
+
+def test_archive_holds_every_modality_at_the_presets_size(dataset):
+    out, totals = dataset
+    a = read_archive(out / "routes" / "route_0.npz")
+    n = len(a["step"])
+    assert totals["frames"] == n > 20
+    assert a["rgb"].shape == (n, 48, 192, 3) and a["rgb"].dtype == np.uint8
+    assert a["depth"].shape == (n, 48, 192) and a["semantics"].max() <= 6
+    assert a["lidar_bev"].shape[0] == n and a["lidar_bev"].shape[2:] == (64, 64)
+    assert a["bev_semantics"].shape == (n, 64, 64)
+    assert a["waypoints"].shape == (n, WAYPOINTS, 2) and a["measurements"].shape == (n, len(MEASUREMENTS))
+    index = pd.read_parquet(out / "index.parquet")
+    assert len(index) == n and set(index.columns) >= {"route", "frame", "town", "speed", "command"}
+
+
+def test_waypoint_labels_are_where_the_ego_drove_half_a_second_apart(dataset):
+    out, _ = dataset
+    a = read_archive(out / "routes" / "route_0.npz")
+    step, m = a["step"], a["measurements"]
+    pos, heading = m[:, 1:3], m[:, 3]
+    checked = 0
+    for i in range(len(step)):
+        later = [np.flatnonzero(step == step[i] + 5 * (k + 1)) for k in range(WAYPOINTS)]
+        if all(len(j) for j in later):
+            expect = to_local(np.stack([pos[j[0]] for j in later]), pos[i], float(heading[i]))
+            np.testing.assert_allclose(a["waypoints"][i], expect, atol=1e-3)
+            checked += 1
+    assert checked > 10
+
+
+def test_no_kept_frame_or_its_label_window_lies_in_a_recovery_burst(dataset):
+    out, _ = dataset
+    meta = json.loads((out / "routes" / "route_0.json").read_text())
+    assert meta["bursts"]                                          # 26 s of driving: at least one burst
+    for s in read_archive(out / "routes" / "route_0.npz")["step"]:
+        assert all(s + 20 < a or s > b for a, b in meta["bursts"])
+
+
+def test_same_seed_same_frames_and_resume_fills_in_a_missing_route(tmp_path, dataset):
+    out, _ = dataset
+    again = tmp_path / "again"
+    collect(CollectConfig(out=str(again), **SHORT), progress=False)
+    a, b = read_archive(out / "routes" / "route_0.npz"), read_archive(again / "routes" / "route_0.npz")
+    assert all(np.array_equal(a[k], b[k]) for k in a)
+    (again / "routes" / "route_0.json").unlink()                  # as if killed before the route finished
+    collect(CollectConfig(out=str(again), resume=True, **SHORT), progress=False)
+    assert np.array_equal(read_archive(again / "routes" / "route_0.npz")["rgb"], a["rgb"])
+
+
+def test_an_existing_collection_is_not_overwritten_nor_resumed_with_other_settings(dataset):
+    out, _ = dataset
+    with pytest.raises(CollectError, match="pass --resume"):
+        collect(CollectConfig(out=str(out), **SHORT), progress=False)
+    with pytest.raises(CollectError, match="hz 2.0 -> 1.0"):
+        collect(CollectConfig(out=str(out), resume=True, hz=1.0, **SHORT), progress=False)
+    with pytest.raises(CollectError, match="--recovery"):
+        CollectConfig(recovery="shift")
