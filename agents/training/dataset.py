@@ -1,0 +1,199 @@
+"""A torch Dataset over a collected folder (`drivebench collect`): route-wise train/validation split,
+the paper's reduced photometric jitter, and one geometric transform applied to every modality and label.
+
+- Split: a route is in validation when crc32(route id) % 100 < 100 * val_fraction (stable, no route
+  in both; at least one route on each side when there are two or more).
+- Photometric (training only): brightness and contrast jitter of +-10 % (Section 3.1: brightness and
+  contrast only, at a reduced magnitude). ImageNet normalisation is the network's first operation
+  (DrivingNetwork), so training and the driving agent feed the same 0..255 images.
+- Geometric (training only): a yaw of the ego frame by up to +-5 degrees. The panorama shifts by the
+  matching number of columns (its columns are nearly uniform in azimuth), the BEV grids rotate about
+  the ego, and waypoints, target point and boxes rotate with them, so every modality stays registered.
+- Archives are compressed; on first use each route is unpacked once into `cache/` (.npy files,
+  written atomically) and then memory-mapped, so random access costs no decompression.
+"""
+from __future__ import annotations
+
+import os
+import zlib
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pandas as pd
+import torch
+from torch.utils.data import Dataset
+
+from agents.training.frames import MEASUREMENTS, read_archive
+
+ARRAYS = ("rgb", "depth", "semantics", "lidar_bev", "bev_semantics", "boxes", "box_count", "measurements",
+          "waypoints")
+DEPTH_SCALE = 50.0            # [m] depth targets are depth / 50, clipped to 1 (the decoder's sigmoid range)
+HEAD_STRIDE = 4               # BEV heads run at 1/4 of the BEV grid
+BOX_CLASSES = {1: 0, 4: 1}    # objects' class (vehicle, walker) -> detection channel
+
+
+@dataclass(frozen=True)
+class Augment:
+    brightness: float = 0.10      # +- fraction of 255 added
+    contrast: float = 0.10        # +- fraction of scaling about the mean
+    max_yaw: float = 5.0          # [deg] of the ego-frame rotation
+
+
+def route_split(routes: list[str], val_fraction: float) -> dict[str, str]:
+    """route id -> "train" | "val", stable across machines."""
+    split = {r: ("val" if zlib.crc32(str(r).encode()) % 100 < 100 * val_fraction else "train") for r in routes}
+    if len(routes) >= 2 and len(set(split.values())) == 1:  # never an empty side
+        flip = sorted(routes, key=lambda r: zlib.crc32(str(r).encode()))[0]
+        split[flip] = "train" if split[flip] == "val" else "val"
+    return split
+
+
+def cached_route(root: Path, file: str) -> dict[str, np.ndarray]:
+    """The route's arrays, memory-mapped from cache/ (unpacked from the archive on first use)."""
+    folder = root / "cache" / Path(file).stem
+    if not (folder / "done").exists():
+        folder.mkdir(parents=True, exist_ok=True)
+        arrays = read_archive(root / "routes" / file)
+        for key in ARRAYS:
+            tmp = folder / f"{key}.tmp.npy"
+            np.save(tmp, arrays[key])
+            os.replace(tmp, folder / f"{key}.npy")
+        (folder / "done").write_text("ok")
+    return {key: np.load(folder / f"{key}.npy", mmap_mode="r") for key in ARRAYS}
+
+
+def rotate_points(xy: np.ndarray, yaw: float) -> np.ndarray:
+    """Points in the ego frame expressed in a frame rotated by `yaw` [rad] (counter-clockwise)."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    return xy @ np.array([[c, -s], [s, c]], dtype=xy.dtype)
+
+
+def rotate_bev(grid: np.ndarray, yaw: float, nearest: bool) -> np.ndarray:
+    """(..., H, W) BEV grid (row 0 ahead, ego at the bottom centre) seen from a frame rotated by `yaw`."""
+    h, w = grid.shape[-2:]
+    m = cv2.getRotationMatrix2D((w / 2 - 0.5, h - 0.5), -np.degrees(yaw), 1.0)
+    flags = cv2.INTER_NEAREST if nearest else cv2.INTER_LINEAR
+    planes = grid.reshape(-1, h, w)
+    out = [cv2.warpAffine(np.ascontiguousarray(p), m, (w, h), flags=flags, borderValue=0) for p in planes]
+    return np.stack(out).reshape(grid.shape)
+
+
+def shift_image(img: np.ndarray, columns: int) -> np.ndarray:
+    """Shift an (H, W, ...) image right by `columns`, repeating the edge column."""
+    if columns == 0:
+        return img
+    out = np.roll(img, columns, axis=1)
+    if columns > 0:
+        out[:, :columns] = img[:, :1]
+    else:
+        out[:, columns:] = img[:, -1:]
+    return out
+
+
+def detection_targets(boxes: np.ndarray, grid: int, pixels_per_meter: float, half_width: float, ahead: float,
+                      classes: int = 2, yaw_bins: int = 12) -> dict[str, np.ndarray]:
+    """CenterNet targets on the BEV head grid (grid x grid cells) from ego-frame boxes
+    (class, x, y, length, width, height, yaw, speed, braking)."""
+    heat = np.zeros((classes, grid, grid), np.float32)
+    reg = {"box_size": np.zeros((2, grid, grid), np.float32), "box_offset": np.zeros((2, grid, grid), np.float32),
+           "yaw_class": np.zeros((grid, grid), np.int64), "yaw_res": np.zeros((1, grid, grid), np.float32),
+           "velocity": np.zeros((1, grid, grid), np.float32), "brake": np.zeros((grid, grid), np.int64),
+           "box_mask": np.zeros((grid, grid), np.float32)}
+    cell = HEAD_STRIDE / pixels_per_meter                       # [m] per head cell
+    ys, xs = np.mgrid[0:grid, 0:grid]
+    for cls, x, y, length, width, _, yaw, speed, braking in boxes:
+        ch = BOX_CLASSES.get(int(cls))
+        col, row = (half_width - y) / cell, (ahead - x) / cell
+        if ch is None or not (0 <= col < grid and 0 <= row < grid):
+            continue
+        sigma = max(min(length, width) / cell / 3.0, 0.5)
+        heat[ch] = np.maximum(heat[ch], np.exp(-((xs - col) ** 2 + (ys - row) ** 2) / (2 * sigma ** 2)))
+        c, r = int(col), int(row)
+        heat[ch, r, c] = 1.0
+        reg["box_size"][:, r, c] = (length, width)
+        reg["box_offset"][:, r, c] = (col - c, row - r)
+        angle = (yaw + np.pi) % (2 * np.pi)
+        k = int(angle / (2 * np.pi / yaw_bins)) % yaw_bins
+        reg["yaw_class"][r, c] = k
+        reg["yaw_res"][0, r, c] = angle - (k + 0.5) * 2 * np.pi / yaw_bins
+        reg["velocity"][0, r, c] = speed
+        reg["brake"][r, c] = int(braking > 0.5)
+        reg["box_mask"][r, c] = 1.0
+    return {"heatmap": heat, **reg}
+
+
+class DrivingDataset(Dataset):
+    """Frames of one split of a collected folder, as the training tensors of DrivingNetwork's heads."""
+
+    def __init__(self, root: str | Path, split: str = "train", val_fraction: float = 0.15, bev_channels: int = 2,
+                 augment: Augment | None = Augment(), seed: int = 0) -> None:
+        if split not in ("train", "val", "all"):
+            raise ValueError(f"split {split!r}: expected train, val or all")
+        self.root = Path(root)
+        index_file = self.root / "index.parquet"
+        if not index_file.exists():
+            raise FileNotFoundError(f"{index_file}: no dataset index; collect one with `drivebench collect --out {root}`")
+        index = pd.read_parquet(index_file)
+        sides = route_split(sorted(index.route.unique()), val_fraction)
+        self.index = index[index.route.map(sides) == split].reset_index(drop=True) if split != "all" else index
+        self.split, self.bev_channels, self.seed = split, bev_channels, seed
+        self.augment = augment if split == "train" else None
+        meta = pd.read_json(self.root / "collect.json", typ="series")
+        self.image_size, self.bev_size = tuple(meta["image_size"]), int(meta["bev_size"])
+        self.pixels_per_meter = self.bev_size / 32.0
+        self.routes: dict[str, dict[str, np.ndarray]] = {}
+        self.epoch = 0
+
+    def set_epoch(self, epoch: int) -> None:
+        """Augmentations are drawn from (seed, epoch, item): reproducible, different every epoch."""
+        self.epoch = epoch
+
+    def __len__(self) -> int:
+        return len(self.index)
+
+    def _arrays(self, file: str) -> dict[str, np.ndarray]:
+        if file not in self.routes:
+            self.routes[file] = cached_route(self.root, file)
+        return self.routes[file]
+
+    def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
+        row = self.index.iloc[i]
+        a, k = self._arrays(row.file), int(row.frame)
+        rgb = np.asarray(a["rgb"][k], np.float32)
+        depth, sem = np.asarray(a["depth"][k], np.float32), np.asarray(a["semantics"][k])
+        bev = np.asarray(a["lidar_bev"][k][: self.bev_channels], np.float32)
+        bev_sem = np.asarray(a["bev_semantics"][k])
+        m = np.asarray(a["measurements"][k])
+        wps, target = np.array(a["waypoints"][k], np.float32), m[[4, 5]].astype(np.float32)
+        boxes = np.asarray(a["boxes"][k][: int(a["box_count"][k])], np.float32)
+        if self.augment is not None:
+            rng = np.random.default_rng([self.seed, self.epoch, i])
+            aug = self.augment
+            rgb = (rgb - rgb.mean()) * (1 + rng.uniform(-aug.contrast, aug.contrast)) + rgb.mean() \
+                + 255 * rng.uniform(-aug.brightness, aug.brightness)
+            rgb = np.clip(rgb, 0, 255)
+            yaw = np.radians(rng.uniform(-aug.max_yaw, aug.max_yaw))
+            cols = int(round(np.degrees(yaw) * rgb.shape[0] * 2 / 60.0))  # 2H columns per 60 degree camera
+            rgb, depth, sem = shift_image(rgb, cols), shift_image(depth, cols), shift_image(sem, cols)
+            bev, bev_sem = rotate_bev(bev, yaw, nearest=False), rotate_bev(bev_sem, yaw, nearest=True)
+            wps, target = rotate_points(wps, yaw), rotate_points(target[None], yaw)[0]
+            if len(boxes):
+                boxes = boxes.copy()
+                boxes[:, 1:3] = rotate_points(boxes[:, 1:3], yaw)
+                boxes[:, 6] = (boxes[:, 6] - yaw + np.pi) % (2 * np.pi) - np.pi
+        grid = self.bev_size // HEAD_STRIDE
+        det = detection_targets(boxes, grid, self.pixels_per_meter, 16.0, 32.0)
+        small = cv2.resize(bev_sem, (grid, grid), interpolation=cv2.INTER_NEAREST)
+        sample = {"rgb": torch.from_numpy(np.ascontiguousarray(rgb.transpose(2, 0, 1))),
+                  "bev": torch.from_numpy(np.ascontiguousarray(bev)),
+                  "target_point": torch.from_numpy(target), "speed": torch.tensor([m[0]], dtype=torch.float32),
+                  "waypoints": torch.from_numpy(np.ascontiguousarray(wps)),
+                  "depth": torch.from_numpy(np.clip(depth / DEPTH_SCALE, 0, 1)[None].astype(np.float32)),
+                  "semantics": torch.from_numpy(sem.astype(np.int64)),
+                  "bev_semantics": torch.from_numpy(small.astype(np.int64)),
+                  "command": torch.tensor(int(m[MEASUREMENTS.index("command")])),
+                  "brake_flag": torch.tensor(float(m[MEASUREMENTS.index("brake_flag")]))}
+        sample.update({k: torch.from_numpy(v) for k, v in det.items()})
+        return sample
