@@ -1,0 +1,239 @@
+"""`drivebench train`: supervised multi-task training of a driving network on a collected folder
+(Section 5.2): Adam 1e-4 with cosine annealing over the epochs, gradient-norm clip 5, fp16 mixed
+precision with dynamic loss scaling on CUDA, fp32 (or bf16) on the CPU; validation every epoch,
+the best checkpoint kept by the validation driving (waypoint) loss, a checkpoint every epoch so that
+a killed run resumes (`--resume`), per-epoch and per-step loss logs (CSV) in the output folder.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import math
+import time
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch.utils.data import DataLoader
+
+from agents.models.attention import redraw_favor_features
+from agents.models.builders import build_model
+from agents.training.checkpoints import (config_dict, load_state, load_weights, save_state, save_weights)
+from agents.training.dataset import DrivingDataset
+from agents.training.losses import TASKS, LossWeights, task_losses, weighted_total
+from drivebench.runner.jobs import file_digest
+
+EPOCH_LOG, STEP_LOG, LAST, BEST = "epochs.csv", "steps.csv", "last.json", "best.safetensors"
+STEP_LOG_EVERY = 10
+
+
+class TrainError(ValueError):
+    """A problem with the training settings or folder, for the user to fix."""
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    model: str = "transfuser"
+    preset: str = "compact"
+    data: str = "data/training"
+    out: str = "checkpoints/transfuser"
+    epochs: int = 30
+    batch_size: int = 16
+    lr: float = 1e-4
+    grad_clip: float = 5.0
+    workers: int = 0                  # DataLoader processes
+    seed: int = 0
+    val_fraction: float = 0.15
+    device: str = "auto"              # auto | cpu | cuda
+    precision: str = "auto"           # auto (fp16 AMP on CUDA, fp32 on CPU) | fp32 | bf16
+    weights: LossWeights = field(default_factory=LossWeights)
+    max_steps_per_epoch: int | None = None   # smoke runs and tests
+    resume: bool = False
+
+
+def pick_device(name: str) -> torch.device:
+    if name == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    if name == "cuda" and not torch.cuda.is_available():
+        raise TrainError("--device cuda: no CUDA device here; use --device cpu")
+    return torch.device(name)
+
+
+def autocast_dtype(precision: str, device: torch.device) -> torch.dtype | None:
+    if precision == "auto":
+        return torch.float16 if device.type == "cuda" else None
+    return {"fp32": None, "bf16": torch.bfloat16, "fp16": torch.float16}[precision]
+
+
+def to_device(batch: dict, device: torch.device) -> dict:
+    return {k: v.to(device, non_blocking=True) for k, v in batch.items()}
+
+
+def data_meta(root: Path) -> dict:
+    """What the checkpoint records of its data: the folder, its index digest, its collection settings."""
+    collect = json.loads((root / "collect.json").read_text())
+    return {"folder": str(root), "index_digest": file_digest(root / "index.parquet"),
+            "suite": collect.get("suite"), "seed": collect.get("seed"), "recovery": collect.get("recovery"),
+            "preset": collect.get("preset")}
+
+
+class Trainer:
+    """One training run; `run()` trains the remaining epochs."""
+
+    def __init__(self, cfg: TrainConfig) -> None:
+        self.cfg, self.out = cfg, Path(cfg.out)
+        self.device = pick_device(cfg.device)
+        self.dtype = autocast_dtype(cfg.precision, self.device)
+        torch.manual_seed(cfg.seed)
+        self.model = build_model(cfg.model, cfg.preset).to(self.device)
+        self.model_cfg = self.model.cfg
+        root = Path(cfg.data)
+        self.train_set = DrivingDataset(root, "train", cfg.val_fraction, self.model_cfg.bev_channels, seed=cfg.seed)
+        self.val_set = DrivingDataset(root, "val", cfg.val_fraction, self.model_cfg.bev_channels, augment=None)
+        if not len(self.train_set) or not len(self.val_set):
+            raise TrainError(f"{root}: the route-wise split (validation {cfg.val_fraction:.0%}) leaves "
+                             f"{len(self.train_set)} training and {len(self.val_set)} validation frames; "
+                             "collect more routes (two at least)")
+        if tuple(self.train_set.image_size) != tuple(self.model_cfg.image_size) or \
+                self.train_set.bev_size != self.model_cfg.bev_size:
+            raise TrainError(f"{root}: frames are {self.train_set.image_size} / BEV {self.train_set.bev_size}, "
+                             f"the {cfg.preset} {cfg.model} reads {self.model_cfg.image_size} / BEV "
+                             f"{self.model_cfg.bev_size}; collect with --preset {cfg.preset}")
+        self.optimizer = torch.optim.Adam(self.model.parameters(), lr=cfg.lr)
+        self.scheduler = torch.optim.lr_scheduler.CosineAnnealingLR(self.optimizer, T_max=cfg.epochs)
+        self.scaler = torch.amp.GradScaler("cuda", enabled=self.dtype == torch.float16)
+        self.epoch, self.step, self.best = 0, 0, math.inf
+        self.meta = {"model": cfg.model, "preset": cfg.preset, "model_config": config_dict(self.model_cfg),
+                     "train_config": config_dict(cfg), "data": data_meta(root)}
+        self._prepare()
+
+    def _prepare(self) -> None:
+        last = self.out / LAST
+        if last.exists():
+            if not self.cfg.resume:
+                raise TrainError(f"{self.out} already holds a training run; pass --resume or choose another --out")
+            state = json.loads(last.read_text())
+            old = state["train_config"]
+            same = {k: v for k, v in config_dict(self.cfg).items() if k not in ("resume", "epochs", "workers")}
+            diff = [k for k, v in same.items() if old.get(k) != v]
+            if diff:
+                raise TrainError(f"{self.out}: --resume with other settings: " +
+                                 ", ".join(f"{k} {old.get(k)!r} -> {same[k]!r}" for k in diff))
+            load_weights(self.out / state["weights"], self.model)
+            opt = load_state(self.out / state["optimizer"])
+            self.optimizer.load_state_dict(opt["optimizer"])
+            self.scheduler.load_state_dict(opt["scheduler"])
+            self.scaler.load_state_dict(opt["scaler"])
+            self.epoch, self.step, self.best = state["epoch"], state["step"], state["best"]
+        self.out.mkdir(parents=True, exist_ok=True)
+
+    def _loader(self, dataset, shuffle: bool) -> DataLoader:
+        g = torch.Generator().manual_seed(self.cfg.seed * 1000 + self.epoch)
+        return DataLoader(dataset, batch_size=self.cfg.batch_size, shuffle=shuffle, generator=g,
+                          num_workers=self.cfg.workers, drop_last=shuffle and len(dataset) > self.cfg.batch_size,
+                          persistent_workers=False)
+
+    def _forward(self, batch: dict) -> dict[str, torch.Tensor]:
+        with torch.autocast(self.device.type, dtype=self.dtype or torch.float32, enabled=self.dtype is not None):
+            out = self.model(batch["rgb"], batch["bev"], batch["target_point"], batch["speed"], heads="all")
+        out = {k: (v.float() if torch.is_tensor(v) else v) for k, v in out.items()}
+        return task_losses(out, batch)
+
+    def train_epoch(self, progress) -> dict[str, float]:
+        self.model.train()
+        self.train_set.set_epoch(self.epoch)
+        sums, count = {k: 0.0 for k in (*TASKS, "total")}, 0
+        redraw = self.model_cfg.fusion.favor_redraw if self.model_cfg.fusion else 0
+        for i, batch in enumerate(self._loader(self.train_set, shuffle=True)):
+            if self.cfg.max_steps_per_epoch is not None and i >= self.cfg.max_steps_per_epoch:
+                break
+            batch = to_device(batch, self.device)
+            losses = self._forward(batch)
+            total = weighted_total(losses, self.cfg.weights)
+            self.optimizer.zero_grad(set_to_none=True)
+            self.scaler.scale(total).backward()
+            self.scaler.unscale_(self.optimizer)
+            torch.nn.utils.clip_grad_norm_(self.model.parameters(), self.cfg.grad_clip)
+            self.scaler.step(self.optimizer)
+            self.scaler.update()
+            self.step += 1
+            if redraw and self.step % redraw == 0:
+                redraw_favor_features(self.model)
+            for k, v in losses.items():
+                sums[k] += float(v.detach())
+            sums["total"] += float(total.detach())
+            count += 1
+            if self.step % STEP_LOG_EVERY == 0:
+                self._log(STEP_LOG, {"epoch": self.epoch, "step": self.step, "total": float(total.detach()),
+                                     **{k: float(v.detach()) for k, v in losses.items()}})
+            progress(f"epoch {self.epoch + 1}/{self.cfg.epochs} step {i + 1}: loss {float(total.detach()):.3f} "
+                     f"(wp {float(losses['waypoints'].detach()):.3f})")
+        return {k: v / max(count, 1) for k, v in sums.items()}
+
+    @torch.no_grad()
+    def validate(self) -> dict[str, float]:
+        self.model.eval()
+        sums, count = {k: 0.0 for k in (*TASKS, "total")}, 0
+        for i, batch in enumerate(self._loader(self.val_set, shuffle=False)):
+            if self.cfg.max_steps_per_epoch is not None and i >= self.cfg.max_steps_per_epoch:
+                break
+            losses = self._forward(to_device(batch, self.device))
+            for k, v in losses.items():
+                sums[k] += float(v)
+            sums["total"] += float(weighted_total(losses, self.cfg.weights))
+            count += 1
+        return {k: v / max(count, 1) for k, v in sums.items()}
+
+    def _log(self, name: str, row: dict) -> None:
+        path = self.out / name
+        new = not path.exists()
+        with path.open("a", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(row))
+            if new:
+                w.writeheader()
+            w.writerow(row)
+
+    def _checkpoint(self, val: dict[str, float]) -> None:
+        name = f"epoch_{self.epoch:03d}.safetensors"
+        meta = {**self.meta, "epoch": self.epoch, "step": self.step, "val": val}
+        save_weights(self.out / name, self.model, meta)
+        save_state(self.out / f"epoch_{self.epoch:03d}.state.pt",
+                   {"optimizer": self.optimizer.state_dict(), "scheduler": self.scheduler.state_dict(),
+                    "scaler": self.scaler.state_dict()})
+        if val["waypoints"] < self.best:
+            self.best = val["waypoints"]
+            save_weights(self.out / BEST, self.model, meta)
+        last = {"epoch": self.epoch, "step": self.step, "best": self.best, "weights": name,
+                "optimizer": f"epoch_{self.epoch:03d}.state.pt", "train_config": self.meta["train_config"]}
+        tmp = self.out / (LAST + ".tmp")
+        tmp.write_text(json.dumps(last, indent=1))
+        tmp.replace(self.out / LAST)
+        for old in self.out.glob("epoch_*.state.pt"):      # keep only the newest optimizer state
+            if old.name != last["optimizer"]:
+                old.unlink()
+
+    def run(self, progress=lambda text: None) -> dict:
+        while self.epoch < self.cfg.epochs:
+            t0 = time.perf_counter()
+            train = self.train_epoch(progress)
+            val = self.validate()
+            self.scheduler.step()
+            self.epoch += 1
+            self._log(EPOCH_LOG, {"epoch": self.epoch, "lr": self.optimizer.param_groups[0]["lr"],
+                                  "seconds": round(time.perf_counter() - t0, 1),
+                                  **{f"train_{k}": v for k, v in train.items()},
+                                  **{f"val_{k}": v for k, v in val.items()}})
+            self._checkpoint(val)
+            progress(f"epoch {self.epoch}/{self.cfg.epochs}: train {train['total']:.3f}, val {val['total']:.3f} "
+                     f"(val wp {val['waypoints']:.3f}, best {self.best:.3f})")
+        return {"epochs": self.epoch, "best_val_waypoints": self.best, "out": str(self.out)}
+
+
+def train(cfg: TrainConfig, progress=lambda text: None) -> dict:
+    np.random.seed(cfg.seed)
+    return Trainer(cfg).run(progress)
+
+
+def with_overrides(cfg: TrainConfig, **kw) -> TrainConfig:
+    return replace(cfg, **{k: v for k, v in kw.items() if v is not None})

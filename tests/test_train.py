@@ -1,0 +1,57 @@
+"""`drivebench train`: a few steps of supervised training write loss logs and safetensors checkpoints
+that carry their config and data, resume where they stopped, and refuse weights that do not fit."""
+import csv
+import json
+
+import pytest
+import torch
+
+from agents.models.builders import build_model
+from agents.training.checkpoints import CheckpointError, load_weights, read_meta
+from agents.training.collect import CollectConfig, collect
+from agents.training.train import TrainConfig, TrainError, train
+
+
+@pytest.fixture(scope="module")
+def data(tmp_path_factory):
+    out = tmp_path_factory.mktemp("train") / "d"
+    collect(CollectConfig(suite="mini", routes="0-2", out=str(out), max_steps=100), progress=False)
+    return out
+
+
+def small(data, out, **kw):
+    return TrainConfig(data=str(data), out=str(out), epochs=1, batch_size=4, max_steps_per_epoch=2, **kw)
+
+
+def test_training_logs_every_task_and_keeps_checkpoints_with_their_config(data, tmp_path):
+    train(small(data, tmp_path / "run"))
+    rows = list(csv.DictReader((tmp_path / "run" / "epochs.csv").open()))
+    assert len(rows) == 1 and {"train_waypoints", "val_waypoints", "train_semantics", "val_heatmap"} <= set(rows[0])
+    meta = read_meta(tmp_path / "run" / "best.safetensors")
+    assert meta["model"] == "transfuser" and meta["preset"] == "compact"
+    assert meta["data"]["folder"] == str(data) and meta["model_config"]["image_size"] == [48, 192]
+    model = build_model("transfuser", "compact")
+    load_weights(tmp_path / "run" / "best.safetensors", model)
+
+
+def test_same_seed_same_losses_and_resume_continues_from_the_last_epoch(data, tmp_path):
+    train(small(data, tmp_path / "a"))
+    train(small(data, tmp_path / "b"))
+    first = [list(csv.DictReader((tmp_path / r / "epochs.csv").open()))[0] for r in ("a", "b")]
+    assert first[0]["train_total"] == first[1]["train_total"]
+    train(TrainConfig(**{**small(data, tmp_path / "a").__dict__, "epochs": 2, "resume": True}))
+    assert json.loads((tmp_path / "a" / "last.json").read_text())["epoch"] == 2
+    with pytest.raises(TrainError, match="pass --resume"):
+        train(small(data, tmp_path / "a"))
+
+
+def test_weights_that_do_not_fit_name_the_file_and_the_tensors(data, tmp_path):
+    train(small(data, tmp_path / "run"))
+    student = build_model("lightfuser", "compact")
+    with pytest.raises(CheckpointError, match=r"best\.safetensors does not fit .*(missing|unexpected|shape)"):
+        load_weights(tmp_path / "run" / "best.safetensors", student)
+    bad = tmp_path / "bad.safetensors"
+    bad.write_bytes(b"not a checkpoint")
+    with pytest.raises(CheckpointError, match="not a safetensors checkpoint"):
+        load_weights(bad, student)
+    assert torch.isfinite(next(student.parameters())).all()
