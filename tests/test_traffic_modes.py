@@ -29,7 +29,7 @@ def npc_behind(w: World, lane: int, s: float, speed: float):
 def test_a_follower_at_its_own_headway_rear_ends_an_ego_that_brakes_hard_only_in_carla_traffic(mode, brake,
                                                                                                rear_ended):
     w = world(mode)
-    p, v = traffic_mode(mode).driver, 12.0
+    p, v = traffic_mode(mode).driver, 14.0
     place_ego(w, LANE, 150.0, v)
     gap = p.distance_wanted + v * p.time_wanted                  # the follower's desired bumper gap
     npc = npc_behind(w, LANE, 150.0 - w.config.ego.length / 2 - gap - npc_half(), v)
@@ -37,6 +37,7 @@ def test_a_follower_at_its_own_headway_rear_ends_an_ego_that_brakes_hard_only_in
     for _ in range(10):                                          # both cruising
         w.step(Control(throttle=0.35))
     hits = []
+    npc.next_reaction = w.time + p.reaction_time                 # it has just decided: it reacts a full delay late
     for _ in range(60):                                          # full brake: 8 m/s^2; 0.375: 3 m/s^2
         hits += [c for c in w.step(Control(brake=brake)).contacts if c.other_id == npc.id]
     assert bool(hits) == rear_ended

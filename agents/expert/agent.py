@@ -62,6 +62,8 @@ class ExpertAgent(Agent):
         self.levels = np.array([self.town.lanes[u].level for u in self.route.lane_of_point])
         self.route_index = {uid: k for k, uid in enumerate(self.route.lanes)}
         self.crossing = CrossingWatch(self.town, self.route)
+        self.hold_lane: int | None = None     # our lane while we wait for a gap to change lanes
+        self.hold_change: tuple[int, int] = (0, 0)  # (route index of the change, target lane) meanwhile
 
     # -- per step ------------------------------------------------------------------------
     def run_step(self, obs: dict) -> Control:
@@ -69,8 +71,8 @@ class ExpertAgent(Agent):
         heading, speed = float(obs["heading"][0]), float(obs["speed"][0])
         self.time += 0.1
         self.localize(pos)
-        steer = pure_pursuit_steer(to_local(self.lookahead_point(speed), pos, heading), self.vehicle)
-        accel = self.plan_accel(obs, speed)
+        accel = self.plan_accel(obs, speed)           # decides too whether to hold our lane for now
+        steer = pure_pursuit_steer(to_local(self.lookahead_point(speed, pos), pos, heading), self.vehicle)
         return control_from(accel, steer, speed, self.vehicle)
 
     def localize(self, pos: np.ndarray) -> None:
@@ -78,11 +80,18 @@ class ExpertAgent(Agent):
         k = lo + int(np.argmin(np.linalg.norm(self.route.points[lo:hi] - pos, axis=1)))
         self.progress = max(self.progress, k)
 
-    def lookahead_point(self, speed: float) -> np.ndarray:
+    def lookahead_point(self, speed: float, pos: np.ndarray | None = None) -> np.ndarray:
+        """The pure-pursuit target on the route; on our own lane's centre while we wait for a gap to
+        change lanes (`hold_lane`)."""
         c = self.ctl
         dist = min(c.lookahead_base + c.lookahead_gain * speed, c.lookahead_max)
         k = min(self.progress + int(round(dist)), len(self.route.points) - 1)
         self.predicted = self.route.points[self.progress:k + 1:max(1, int(dist) // 4)]
+        if self.hold_lane is not None and pos is not None:
+            lane = self.town.lanes[self.hold_lane]
+            here = self.town.table.project(pos, None, radius=5.0, candidates=np.array([self.hold_lane]))
+            if here:
+                return lane.geom.position(min(here[0][1] + dist, lane.length), 0.0)
         return self.route.points[k]
 
     # -- speed ---------------------------------------------------------------------------
@@ -150,19 +159,24 @@ class ExpertAgent(Agent):
         return None
 
     def lane_change_obstacles(self, speed: float, vehicles: np.ndarray) -> list[Obstacle]:
-        """Wait before the lane change while a car in the target lane closes in from behind."""
-        found = self.lane_change_point(40)
-        if found is None:
-            return []
-        k, target = found
-        here = self.town.table.project(self.route.points[self.progress], None, radius=2.0,
+        """Wait before a lane change, in our own lane, while a car in the target lane closes in from
+        behind (CARLA-like traffic does not make room); stop at the change point if it takes that."""
+        if self.hold_lane is None:
+            found = self.lane_change_point(40)
+            if found is None:
+                return []
+            change, target = self.progress + found[0], found[1]
+        else:
+            change, target = self.hold_change
+        here = self.town.table.project(self.route.points[self.progress], None, radius=5.0,
                                        candidates=np.array([target]))
-        if not here:
-            return []
-        stop_at = k - 2.0
-        if stop_at > 0 and speed ** 2 / (2 * stop_at) < LANE_CHANGE_MAX_DECEL and \
-                rear_gap_conflict(self.town, target, here[0][1], speed, vehicles):
-            return [Obstacle(stop_at, 0.0, "lane change gap")]
+        stop_at = change - self.progress - 2.0
+        can_wait = self.hold_lane is not None or (stop_at > 0 and speed ** 2 / (2 * stop_at) < LANE_CHANGE_MAX_DECEL)
+        if here and can_wait and rear_gap_conflict(self.town, target, here[0][1], speed, vehicles):
+            if self.hold_lane is None:
+                self.hold_lane, self.hold_change = int(self.route.lane_of_point[self.progress]), (change, target)
+            return [Obstacle(max(stop_at, 0.0), 0.0, "lane change gap")]
+        self.hold_lane = None
         return []  # no car closing in, or too late to wait without braking hard (our own follower): go
 
     def lane_change_ahead(self, horizon: int = 25) -> bool:

@@ -104,9 +104,10 @@ def swept_conflict(route: DenseRoute, progress: int, speed: float, ego_length: f
 
 
 def rear_gap_conflict(town: Town, target_lane: int, ego_s: float, speed: float, vehicles: np.ndarray,
-                      time_gap: float = 2.5, look_back: float = 40.0) -> bool:
-    """Whether a car in the lane we are about to change into comes up behind our position so fast that
-    we would cut in less than `time_gap` seconds ahead of it (CARLA-like traffic reacts late)."""
+                      closing_time: float = 3.5, headway: float = 1.0, look_back: float = 90.0) -> bool:
+    """Whether a car in the lane we are about to change into, behind or beside us, would reach us within
+    `closing_time` seconds or be closer than `headway` seconds behind us once we are in (CARLA-like
+    traffic reacts late and does not make room)."""
     for row in vehicles:
         for uid, s, lat, _ in town.table.project(row[V.X:V.Y + 1], row[V.HEADING], radius=2.5,
                                                  max_angle=np.radians(30)):
@@ -114,6 +115,6 @@ def rear_gap_conflict(town: Town, target_lane: int, ego_s: float, speed: float, 
                 continue
             gap = ego_s - s - row[V.LENGTH] / 2 - 2.5            # [m] from its front to our rear, roughly
             closing = row[V.SPEED] - speed
-            if gap < 5.0 or (row[V.SPEED] > 0.5 and gap < time_gap * row[V.SPEED] and closing > -1.0):
+            if gap < 5.0 or gap < headway * row[V.SPEED] or (closing > 0 and gap < closing_time * closing):
                 return True
     return False

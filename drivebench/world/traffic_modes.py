@@ -2,8 +2,8 @@
 
 - `carla` (default): closer to CARLA's traffic manager than highway-env's textbook drivers. Each
   NPC re-decides its acceleration only every `reaction_time` (1.0 s, staggered), brakes at most
-  5 m/s^2 (highway-env's comfortable limit) and keeps a tailgater's 0.8 s headway, so a car that
-  brakes hard in front of it (full brake from 12 m/s) is rear-ended, one that brakes at 3 m/s^2 is not;
+  6 m/s^2 and keeps a tailgater's 0.8 s headway, so a car that brakes hard in front of it (full
+  brake from 14 m/s, just after the NPC's last decision) is rear-ended, one that brakes at 3 m/s^2 is not;
   only an NPC leader is protected by the hard no-overlap clamp, the ego is not. NPCs change lanes
   next to the ego too (MOBIL still asks that the ego, as the new follower, need not brake harder
   than 2 m/s^2), so they cut in ahead of it at a plausible gap; and 1.25x the town's NPC density.
@@ -30,6 +30,6 @@ def traffic_mode(name: str) -> TrafficMode:
     if name == "orderly":
         return TrafficMode(DriverParams(), 1.0)
     if name == "carla":
-        return TrafficMode(replace(DriverParams(), reaction_time=1.0, max_brake=5.0, time_wanted=0.8,
+        return TrafficMode(replace(DriverParams(), reaction_time=1.0, max_brake=6.0, time_wanted=0.8,
                                    ego_clearance=0.0, shield_ego=False), 1.25)
     raise ValueError(f"unknown traffic mode {name!r}; choose one of {', '.join(TRAFFIC_MODES)}")
