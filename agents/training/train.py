@@ -21,7 +21,7 @@ from agents.models.attention import redraw_favor_features
 from agents.models.builders import build_model
 from agents.training.checkpoints import (config_dict, load_state, load_weights, save_state, save_weights)
 from agents.training.dataset import DrivingDataset
-from agents.training.losses import TASKS, LossWeights, task_losses, weighted_total
+from agents.training.losses import LossWeights, task_losses, weighted_total
 from drivebench.runner.jobs import file_digest
 
 EPOCH_LOG, STEP_LOG, LAST, BEST = "epochs.csv", "steps.csv", "last.json", "best.safetensors"
@@ -100,13 +100,24 @@ class Trainer:
             raise TrainError(f"{root}: frames are {self.train_set.image_size} / BEV {self.train_set.bev_size}, "
                              f"the {cfg.preset} {cfg.model} reads {self.model_cfg.image_size} / BEV "
                              f"{self.model_cfg.bev_size}; collect with --preset {cfg.preset}")
-        self.optimizer = torch.optim.Adam(self.model.parameters(), lr=cfg.lr)
+        self.setup()
+        self.optimizer = torch.optim.Adam(list(self.parameters()), lr=cfg.lr)
         self.scheduler = torch.optim.lr_scheduler.CosineAnnealingLR(self.optimizer, T_max=cfg.epochs)
         self.scaler = torch.amp.GradScaler("cuda", enabled=self.dtype == torch.float16)
         self.epoch, self.step, self.best = 0, 0, math.inf
         self.meta = {"model": cfg.model, "preset": cfg.preset, "model_config": config_dict(self.model_cfg),
                      "train_config": config_dict(cfg), "data": data_meta(root)}
         self._prepare()
+
+    def setup(self) -> None:
+        """Extra modules before the optimizer is made (the distiller's teacher and projections)."""
+
+    def extra_state(self) -> dict:
+        """Trainable state beyond the model's weights, saved with the optimizer (the distiller's projections)."""
+        return {}
+
+    def load_extra_state(self, state: dict) -> None:
+        pass
 
     def _prepare(self) -> None:
         last = self.out / LAST
@@ -125,6 +136,7 @@ class Trainer:
             self.optimizer.load_state_dict(opt["optimizer"])
             self.scheduler.load_state_dict(opt["scheduler"])
             self.scaler.load_state_dict(opt["scaler"])
+            self.load_extra_state(opt.get("extra", {}))
             self.epoch, self.step, self.best = state["epoch"], state["step"], state["best"]
         self.out.mkdir(parents=True, exist_ok=True)
 
@@ -134,35 +146,40 @@ class Trainer:
                           num_workers=self.cfg.workers, drop_last=shuffle and len(dataset) > self.cfg.batch_size,
                           persistent_workers=False)
 
-    def _forward(self, batch: dict) -> dict[str, torch.Tensor]:
+    def _run(self, model, batch: dict) -> dict:
         with torch.autocast(self.device.type, dtype=self.dtype or torch.float32, enabled=self.dtype is not None):
-            out = self.model(batch["rgb"], batch["bev"], batch["target_point"], batch["speed"], heads="all")
-        out = {k: (v.float() if torch.is_tensor(v) else v) for k, v in out.items()}
-        return task_losses(out, batch)
+            out = model(batch["rgb"], batch["bev"], batch["target_point"], batch["speed"], heads="all")
+        return {k: (v.float() if torch.is_tensor(v) else v) for k, v in out.items()}
+
+    def objective(self, batch: dict) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+        """(total loss to minimise, every logged term); the distiller adds its terms here."""
+        losses = task_losses(self._run(self.model, batch), batch)
+        return weighted_total(losses, self.cfg.weights), losses
+
+    def parameters(self):
+        return self.model.parameters()
 
     def train_epoch(self, progress) -> dict[str, float]:
         self.model.train()
         self.train_set.set_epoch(self.epoch)
-        sums, count = {k: 0.0 for k in (*TASKS, "total")}, 0
+        sums, count = {}, 0
         redraw = self.model_cfg.fusion.favor_redraw if self.model_cfg.fusion else 0
         for i, batch in enumerate(self._loader(self.train_set, shuffle=True)):
             if self.cfg.max_steps_per_epoch is not None and i >= self.cfg.max_steps_per_epoch:
                 break
             batch = to_device(batch, self.device)
-            losses = self._forward(batch)
-            total = weighted_total(losses, self.cfg.weights)
+            total, losses = self.objective(batch)
             self.optimizer.zero_grad(set_to_none=True)
             self.scaler.scale(total).backward()
             self.scaler.unscale_(self.optimizer)
-            torch.nn.utils.clip_grad_norm_(self.model.parameters(), self.cfg.grad_clip)
+            torch.nn.utils.clip_grad_norm_(list(self.parameters()), self.cfg.grad_clip)
             self.scaler.step(self.optimizer)
             self.scaler.update()
             self.step += 1
             if redraw and self.step % redraw == 0:
                 redraw_favor_features(self.model)
-            for k, v in losses.items():
-                sums[k] += float(v.detach())
-            sums["total"] += float(total.detach())
+            for k, v in {**losses, "total": total}.items():
+                sums[k] = sums.get(k, 0.0) + float(v.detach())
             count += 1
             if self.step % STEP_LOG_EVERY == 0:
                 self._log(STEP_LOG, {"epoch": self.epoch, "step": self.step, "total": float(total.detach()),
@@ -174,14 +191,13 @@ class Trainer:
     @torch.no_grad()
     def validate(self) -> dict[str, float]:
         self.model.eval()
-        sums, count = {k: 0.0 for k in (*TASKS, "total")}, 0
+        sums, count = {}, 0
         for i, batch in enumerate(self._loader(self.val_set, shuffle=False)):
             if self.cfg.max_steps_per_epoch is not None and i >= self.cfg.max_steps_per_epoch:
                 break
-            losses = self._forward(to_device(batch, self.device))
-            for k, v in losses.items():
-                sums[k] += float(v)
-            sums["total"] += float(weighted_total(losses, self.cfg.weights))
+            total, losses = self.objective(to_device(batch, self.device))
+            for k, v in {**losses, "total": total}.items():
+                sums[k] = sums.get(k, 0.0) + float(v)
             count += 1
         return {k: v / max(count, 1) for k, v in sums.items()}
 
@@ -200,7 +216,7 @@ class Trainer:
         save_weights(self.out / name, self.model, meta)
         save_state(self.out / f"epoch_{self.epoch:03d}.state.pt",
                    {"optimizer": self.optimizer.state_dict(), "scheduler": self.scheduler.state_dict(),
-                    "scaler": self.scaler.state_dict()})
+                    "scaler": self.scaler.state_dict(), "extra": self.extra_state()})
         if val["waypoints"] < self.best:
             self.best = val["waypoints"]
             save_weights(self.out / BEST, self.model, meta)

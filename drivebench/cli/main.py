@@ -78,22 +78,39 @@ def _collect(args: argparse.Namespace) -> int:
     return 0
 
 
+def _epoch_printer():
+    """Training progress: a line per finished epoch, and one every 10 s within an epoch."""
+    last = [0.0]
+
+    def progress(text: str) -> None:
+        now = time.monotonic()
+        if ": train" in text or now - last[0] > 10:
+            print(text, flush=True)
+            last[0] = now
+    return progress
+
+
 def _train(args: argparse.Namespace) -> int:
     from agents.training.train import TrainConfig, train
     cfg = TrainConfig(model=args.model, preset=args.preset, data=args.data, out=args.out, epochs=args.epochs,
                       batch_size=args.batch_size, lr=args.lr, workers=args.workers, seed=args.seed,
                       device=args.device, precision=args.precision, resume=args.resume,
                       max_steps_per_epoch=args.max_steps_per_epoch)
-    last = [0.0]
-
-    def progress(text: str) -> None:  # a line per epoch, and one every 10 s within an epoch
-        now = time.monotonic()
-        if text.startswith("epoch") and (": train" in text or now - last[0] > 10):
-            print(text, flush=True)
-            last[0] = now
-    result = train(cfg, progress)
+    result = train(cfg, _epoch_printer())
     print(f"trained {result['epochs']} epochs; best validation waypoint loss {result['best_val_waypoints']:.4f}; "
           f"checkpoints and loss logs in {result['out']}")
+    return 0
+
+
+def _distill(args: argparse.Namespace) -> int:
+    from agents.training.distill import DistillConfig, distill
+    cfg = DistillConfig(model=args.model, preset=args.preset, data=args.data, out=args.out, epochs=args.epochs,
+                        batch_size=args.batch_size, lr=args.lr, workers=args.workers, seed=args.seed,
+                        device=args.device, precision=args.precision, resume=args.resume,
+                        max_steps_per_epoch=args.max_steps_per_epoch, teacher=args.teacher, regime=args.regime)
+    result = distill(cfg, _epoch_printer())
+    print(f"distilled {result['epochs']} epochs ({args.regime}); best validation waypoint loss "
+          f"{result['best_val_waypoints']:.4f}; checkpoints and loss logs in {result['out']}")
     return 0
 
 
@@ -189,6 +206,23 @@ def _add_heads(p: argparse.ArgumentParser) -> None:
                    help="driving: the inference pipeline (waypoints + detection); all: with the auxiliary decoders")
 
 
+def _add_training(p: argparse.ArgumentParser, model: str) -> None:
+    """The flags `train` and `distill` share."""
+    p.add_argument("--model", default=model, help="transfuser | lightfuser | latefusion | geometricfusion")
+    p.add_argument("--preset", default="compact")
+    p.add_argument("--data", required=True, help="a folder made by `drivebench collect`")
+    p.add_argument("--out", required=True, help="checkpoint folder, e.g. checkpoints/NAME")
+    p.add_argument("--epochs", type=int, default=30)
+    p.add_argument("--batch-size", type=int, default=16)
+    p.add_argument("--lr", type=float, default=1e-4)
+    p.add_argument("--workers", type=int, default=0, help="DataLoader worker processes")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--device", default="auto", help="auto | cpu | cuda")
+    p.add_argument("--precision", default="auto", help="auto (fp16 AMP on CUDA, fp32 on CPU) | fp32 | bf16")
+    p.add_argument("--max-steps-per-epoch", type=int, default=None, help="cap (smoke runs)")
+    p.add_argument("--resume", action="store_true", help="continue the run in --out from its last epoch")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="drivebench", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -246,20 +280,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=_collect)
 
     p = sub.add_parser("train", help="supervised multi-task training on a collected folder")
-    p.add_argument("--model", default="transfuser", help="transfuser | lightfuser | latefusion | geometricfusion")
-    p.add_argument("--preset", default="compact")
-    p.add_argument("--data", required=True, help="a folder made by `drivebench collect`")
-    p.add_argument("--out", required=True, help="checkpoint folder, e.g. checkpoints/NAME")
-    p.add_argument("--epochs", type=int, default=30)
-    p.add_argument("--batch-size", type=int, default=16)
-    p.add_argument("--lr", type=float, default=1e-4)
-    p.add_argument("--workers", type=int, default=0, help="DataLoader worker processes")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--device", default="auto", help="auto | cpu | cuda")
-    p.add_argument("--precision", default="auto", help="auto (fp16 AMP on CUDA, fp32 on CPU) | fp32 | bf16")
-    p.add_argument("--max-steps-per-epoch", type=int, default=None, help="cap (smoke runs)")
-    p.add_argument("--resume", action="store_true", help="continue the run in --out from its last epoch")
+    _add_training(p, "transfuser")
     p.set_defaults(run=_train)
+
+    p = sub.add_parser("distill", help="distil a student from a trained teacher (curriculum KD, Eq. 1-3)")
+    p.add_argument("--teacher", required=True, help="the teacher's checkpoint (.safetensors from `drivebench train`)")
+    p.add_argument("--regime", default="curriculum",
+                   help="curriculum | full | none; ablation arms: step | ramp | task | feature")
+    _add_training(p, "lightfuser")
+    p.set_defaults(run=_distill)
 
     p = sub.add_parser("report", help="summary and per-route table of a results folder")
     p.add_argument("results", help="results folder (or its results.json)")

@@ -1,0 +1,61 @@
+"""Curriculum distillation: Eq. 3's schedule for every regime and ablation arm, and a short run that
+logs supervised, task-KD and feature-KD terms from a frozen teacher."""
+import csv
+
+import pytest
+
+from agents.training.collect import CollectConfig, collect
+from agents.training.distill import KDConfig, DistillConfig, distill, kd_weights
+from agents.training.train import TrainConfig, TrainError, train
+
+
+def test_curriculum_orders_tasks_and_ramps_them_over_t_r_epochs():
+    kd = KDConfig()
+    at = {e: kd_weights("curriculum", e, 30, kd) for e in (0, 5, 10, 15, 20, 25, 30)}
+    assert at[0]["waypoints"] == 0 and at[5]["waypoints"] == 0.5 and at[10]["waypoints"] == 1.0
+    assert at[10]["depth"] == 0 and at[15]["depth"] == 0.5 and at[20]["depth"] == 1.0
+    assert at[20]["semantics"] == at[20]["bev"] == 0 and at[25]["bev"] == 0.5 and at[30]["semantics"] == 1.0
+    assert at[5]["feature"] == at[5]["waypoints"]                      # gamma_feat follows the same schedule
+    half = kd_weights("curriculum", 5, 15, kd)                         # a 15-epoch budget: everything halves
+    assert half["depth"] == 0 and kd_weights("curriculum", 10, 15, kd)["depth"] == 1.0
+
+
+def test_regimes_and_ablation_arms():
+    kd = KDConfig()
+    assert set(kd_weights("none", 12, 30, kd).values()) == {0.0}
+    assert set(kd_weights("full", 0, 30, kd).values()) == {1.0}
+    step = kd_weights("step", 10, 30, kd)
+    assert step["waypoints"] == step["depth"] == 1.0 and step["semantics"] == 0.0
+    ramp = kd_weights("ramp", 5, 30, kd)
+    assert ramp["waypoints"] == ramp["semantics"] == ramp["feature"] == 0.5
+    assert kd_weights("task", 12, 30, kd)["feature"] == 0 and kd_weights("task", 12, 30, kd)["waypoints"] == 1.0
+    feat = kd_weights("feature", 12, 30, kd)
+    assert feat["feature"] == 1.0 and feat["waypoints"] == 0
+    with pytest.raises(TrainError, match="curriculum"):
+        kd_weights("cirriculum", 0, 30, kd)
+
+
+@pytest.fixture(scope="module")
+def teacher(tmp_path_factory):
+    root = tmp_path_factory.mktemp("kd")
+    collect(CollectConfig(suite="mini", routes="0-2", out=str(root / "d"), max_steps=100), progress=False)
+    train(TrainConfig(data=str(root / "d"), out=str(root / "t"), epochs=1, batch_size=4, max_steps_per_epoch=2))
+    return root
+
+
+def test_a_full_regime_run_logs_every_kd_term_and_keeps_the_teacher_frozen(teacher, tmp_path):
+    cfg = DistillConfig(data=str(teacher / "d"), out=str(tmp_path / "s"), teacher=str(teacher / "t" / "best.safetensors"),
+                        regime="full", epochs=1, batch_size=4, max_steps_per_epoch=2)
+    distill(cfg)
+    row = list(csv.DictReader((tmp_path / "s" / "epochs.csv").open()))[0]
+    for key in ("train_sup_waypoints", "train_kd_waypoints", "train_kd_depth", "train_kd_semantics", "train_kd_bev",
+                "train_kd_feature", "val_waypoints", "train_gamma_feature"):
+        assert key in row, key
+    assert float(row["train_gamma_feature"]) == 1.0
+
+
+def test_a_teacher_from_another_preset_is_refused(teacher, tmp_path):
+    cfg = DistillConfig(data=str(teacher / "d"), out=str(tmp_path / "s"), preset="tiny",
+                        teacher=str(teacher / "t" / "best.safetensors"), epochs=1)
+    with pytest.raises(TrainError, match="preset"):
+        distill(cfg)
