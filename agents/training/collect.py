@@ -24,7 +24,7 @@ import pandas as pd
 
 from agents.expert import ExpertAgent
 from agents.models.config import load_preset
-from agents.models.geometric_fusion import camera_for_image
+from agents.driving.inputs import sensor_specs
 from agents.training.frames import (COMMANDS, MEASUREMENTS, WAYPOINT_DT, WAYPOINTS, Frame, future_waypoints,
                                     stack_frames, write_archive)
 from drivebench.agent import RoutePlan
@@ -34,7 +34,6 @@ from drivebench.routing.scenario_match import next_manoeuvre
 from drivebench.routing.suites import load_suite, select_routes, suite_path
 from drivebench.runner.jobs import Job, file_digest, make_jobs
 from drivebench.runner.progress import RunProgress
-from drivebench.sensors.bev import BevSpec
 from drivebench.world.ego import Control
 from drivebench.world.world import WorldConfig
 
@@ -74,9 +73,8 @@ class CollectConfig:
 
 def sensor_options(preset: str) -> dict:
     """EnvOptions camera and BEV fields at the preset's input sizes (the teacher's)."""
-    cfg = load_preset(preset, "transfuser")
-    h, w = cfg.image_size
-    return {"camera": camera_for_image(h, w), "bev": BevSpec(pixels_per_meter=cfg.bev_size / 32.0)}
+    camera, bev = sensor_specs(load_preset(preset, "transfuser"))
+    return {"camera": camera, "bev": bev}
 
 
 @dataclass

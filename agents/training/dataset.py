@@ -25,6 +25,7 @@ import pandas as pd
 import torch
 from torch.utils.data import Dataset
 
+from agents.driving.inputs import network_inputs
 from agents.training.frames import MEASUREMENTS, read_archive
 
 ARRAYS = ("rgb", "depth", "semantics", "lidar_bev", "bev_semantics", "boxes", "box_count", "measurements",
@@ -186,9 +187,7 @@ class DrivingDataset(Dataset):
         grid = self.bev_size // HEAD_STRIDE
         det = detection_targets(boxes, grid, self.pixels_per_meter, 16.0, 32.0)
         small = cv2.resize(bev_sem, (grid, grid), interpolation=cv2.INTER_NEAREST)
-        sample = {"rgb": torch.from_numpy(np.ascontiguousarray(rgb.transpose(2, 0, 1))),
-                  "bev": torch.from_numpy(np.ascontiguousarray(bev)),
-                  "target_point": torch.from_numpy(target), "speed": torch.tensor([m[0]], dtype=torch.float32),
+        sample = {**network_inputs(rgb, bev, target, float(m[0]), self.bev_channels),
                   "waypoints": torch.from_numpy(np.ascontiguousarray(wps)),
                   "depth": torch.from_numpy(np.clip(depth / DEPTH_SCALE, 0, 1)[None].astype(np.float32)),
                   "semantics": torch.from_numpy(sem.astype(np.int64)),

@@ -1,0 +1,101 @@
+"""Learned agents: the full fused network every step (heads="driving": waypoints and the BEV
+detector, as TransFuser's agent at test time) and TransFuser's controller on the waypoints.
+
+`drivebench evaluate --agent lightfuser [--checkpoint PATH]`: without --checkpoint the agent loads
+its shipped weights (`agents/weights/<name>_compact.safetensors`); the preset and model come from the
+checkpoint's metadata, so the sensors match what the network was trained on. A checkpoint of
+another model, or one that does not fit, is an error naming the file and the tensors.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from agents.driving.controller import WaypointController
+from agents.driving.inputs import network_inputs, sensor_specs
+from agents.models.builders import build_model
+from agents.training.checkpoints import CheckpointError, load_weights, read_meta
+from drivebench.agent import Agent, RoutePlan, SensorSpec
+from drivebench.world.ego import Control
+
+WEIGHTS_DIR = Path(__file__).resolve().parents[1] / "weights"
+
+
+def shipped_weights(model: str) -> Path:
+    return WEIGHTS_DIR / f"{model}_compact.safetensors"
+
+
+class LearnedAgent(Agent):
+    """Base of the four learned drivers; subclasses name their model."""
+
+    model_name = "lightfuser"
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.model = None
+        self.predicted: np.ndarray | None = None   # world-frame waypoints of the last step (trace, video)
+
+    def setup(self, config: dict | None = None) -> None:
+        path = Path((config or {}).get("checkpoint") or shipped_weights(self.model_name))
+        if not path.exists():
+            raise FileNotFoundError(f"{path}: no weights for agent {self.model_name!r}; pass --checkpoint PATH "
+                                    "(a .safetensors from `drivebench train` or `drivebench distill`)")
+        meta = read_meta(path)
+        if meta.get("model") != self.model_name:
+            raise CheckpointError(f"{path} holds a {meta.get('model')!r} network, not {self.model_name!r}; "
+                                  f"use --agent {meta.get('model')} or another --checkpoint")
+        torch.set_num_threads(1)                    # one core per worker process
+        self.model = build_model(meta["model"], meta["preset"])
+        load_weights(path, self.model)
+        self.model.eval()
+        self.checkpoint, self.meta = str(path), meta
+
+    def _ready(self) -> None:
+        if self.model is None:
+            self.setup({})
+
+    def sensors(self) -> list[SensorSpec]:
+        self._ready()
+        camera, bev = sensor_specs(self.model.cfg)
+        cam = {"width": camera.width, "height": camera.height, "crop": camera.crop}
+        grid = {"pixels_per_meter": bev.pixels_per_meter}
+        return [SensorSpec("rgb", "sensor.camera.rgb", cam), SensorSpec("bev", "sensor.lidar.bev_histogram", grid),
+                SensorSpec("lidar", "sensor.lidar.ray_cast"), SensorSpec("measurements", "sensor.other.measurements")]
+
+    def reset(self, route: RoutePlan) -> None:
+        self._ready()
+        self.controller = WaypointController()
+
+    @torch.no_grad()
+    def predict(self, obs: dict) -> np.ndarray:
+        """The network's waypoints (4, 2) in the ego frame for one observation."""
+        x = network_inputs(obs["rgb"], obs["bev"], obs["target_point"], float(obs["speed"][0]),
+                           self.model.cfg.bev_channels)
+        out = self.model(*(x[k][None] for k in ("rgb", "bev", "target_point", "speed")), heads="driving")
+        return out["waypoints"][0].numpy().astype(float)
+
+    def run_step(self, obs: dict) -> Control:
+        wps = self.predict(obs)
+        pos, h = np.asarray(obs["position"], float), float(obs["heading"][0])
+        c, s = np.cos(h), np.sin(h)
+        self.predicted = pos + wps @ np.array([[c, s], [-s, c]])
+        lidar = obs["lidar"][: int(obs["lidar_count"][0])] if "lidar" in obs else None
+        return self.controller.control(wps, float(obs["speed"][0]), lidar)
+
+
+class TransFuserAgent(LearnedAgent):
+    model_name = "transfuser"
+
+
+class LightFuserAgent(LearnedAgent):
+    model_name = "lightfuser"
+
+
+class LateFusionAgent(LearnedAgent):
+    model_name = "latefusion"
+
+
+class GeometricFusionAgent(LearnedAgent):
+    model_name = "geometricfusion"

@@ -1,0 +1,87 @@
+"""The learned drivers: TransFuser's controller on hand-made waypoints, training/agent input parity,
+checkpoint errors, and each agent driving a mini route with tiny random weights."""
+import numpy as np
+import pytest
+import torch
+
+from agents.driving.agent import GeometricFusionAgent, LateFusionAgent, LightFuserAgent, TransFuserAgent
+from agents.driving.controller import ControllerConfig, WaypointController
+from agents.driving.inputs import network_inputs
+from agents.models.builders import build_model
+from agents.training.checkpoints import CheckpointError, save_weights
+from drivebench.agent import RoutePlan
+from drivebench.sensors.rig import sensor_options
+
+
+def straight(speed_mps: float) -> np.ndarray:
+    d = speed_mps / 2                                      # waypoints 0.5 s apart
+    return np.array([[d * (k + 1), 0.0] for k in range(4)])
+
+
+def test_controller_straight_stop_turn_and_creep():
+    c = WaypointController()
+    go = c.control(straight(6.0), speed=3.0)
+    assert go.throttle > 0 and go.brake == 0 and abs(go.steer) < 1e-9
+    stop = WaypointController().control(np.zeros((4, 2)), speed=3.0)
+    assert stop.brake == 1.0 and stop.throttle == 0.0
+    left = WaypointController().control(np.array([[2.0, 1.0], [3.5, 2.5], [4.5, 4.0], [5.0, 6.0]]), speed=3.0)
+    assert left.steer < 0                                  # CARLA: negative steers left
+    overspeed = WaypointController().control(straight(4.0), speed=6.0)
+    assert overspeed.brake == 1.0                          # speed / desired > 1.1
+    cfg = ControllerConfig()
+    c = WaypointController(cfg)
+    for _ in range(int(cfg.stuck_time / cfg.dt) + 2):      # 55 s standing with "stay" waypoints
+        out = c.control(np.zeros((4, 2)), speed=0.0)
+    assert out.throttle > 0 and out.brake == 0             # creeping
+    blocked = c.control(np.zeros((4, 2)), speed=0.0, lidar=np.array([[0.5, 0.0, -1.5]]))  # 1.8 m ahead, 1.0 m up
+    assert blocked.brake == 1.0
+
+
+def test_training_and_the_agent_feed_the_network_identical_tensors(tmp_path):
+    from agents.training.collect import CollectConfig, collect
+    from agents.training.dataset import DrivingDataset
+    from agents.training.frames import read_archive
+    collect(CollectConfig(suite="mini", routes="0-2", out=str(tmp_path / "d"), max_steps=60), progress=False)
+    ds = DrivingDataset(tmp_path / "d", "all", augment=None)
+    row = ds.index.iloc[3]
+    a = read_archive(tmp_path / "d" / "routes" / row.file)
+    k = int(row.frame)
+    m = a["measurements"][k]
+    agent_side = network_inputs(a["rgb"][k], a["lidar_bev"][k].astype(np.float32), m[4:6], float(m[0]), 2)
+    sample = ds[3]
+    for key in ("rgb", "bev", "target_point", "speed"):
+        assert torch.equal(sample[key], agent_side[key]), key
+
+
+def random_checkpoint(tmp_path, model: str):
+    net = build_model(model, "compact")
+    path = tmp_path / f"{model}.safetensors"
+    save_weights(path, net, {"model": model, "preset": "compact"})
+    return path
+
+
+def test_a_checkpoint_of_another_model_is_refused_by_name(tmp_path):
+    path = random_checkpoint(tmp_path, "transfuser")
+    with pytest.raises(CheckpointError, match="holds a 'transfuser' network"):
+        LightFuserAgent().setup({"checkpoint": str(path)})
+    with pytest.raises(FileNotFoundError, match="--checkpoint"):
+        LightFuserAgent().setup({"checkpoint": str(tmp_path / "none.safetensors")})
+
+
+@pytest.mark.parametrize("cls", [TransFuserAgent, LightFuserAgent, LateFusionAgent, GeometricFusionAgent])
+def test_each_learned_agent_drives_a_mini_route_with_random_weights(tmp_path, cls):
+    from drivebench.env import DriveEnv, EnvOptions
+    from drivebench.routing.suites import load_suite
+    agent = cls()
+    agent.setup({"checkpoint": str(random_checkpoint(tmp_path, cls.model_name))})
+    rig = sensor_options((s.id, s.options) for s in agent.sensors())
+    route = load_suite("mini")[0]
+    env = DriveEnv(route, 0, EnvOptions(privileged=False, **rig))
+    obs, _ = env.reset(seed=0)
+    assert obs["rgb"].shape == (48, 192, 3) and obs["bev"].shape[1:] == (64, 64)
+    agent.reset(RoutePlan(route.id, route.town, env.route.waypoints, env.dense))
+    for _ in range(15):
+        control = agent.act(obs)
+        assert np.isfinite([control.steer, control.throttle, control.brake]).all()
+        obs, *_ = env.step(control)
+    assert agent.predicted.shape == (4, 2)
