@@ -59,3 +59,11 @@ def test_a_teacher_from_another_preset_is_refused(teacher, tmp_path):
                         teacher=str(teacher / "t" / "best.safetensors"), epochs=1)
     with pytest.raises(TrainError, match="preset"):
         distill(cfg)
+
+
+def test_figure_5_is_drawn_from_the_archived_logs(teacher, tmp_path):
+    from agents.training.figures import plot_training
+    path = plot_training([str(teacher / "t")], str(tmp_path / "fig5.png"))
+    assert path.exists() and path.stat().st_size > 10_000
+    with pytest.raises(FileNotFoundError, match="no epoch log"):
+        plot_training([str(tmp_path)], str(tmp_path / "x.png"))

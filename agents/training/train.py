@@ -172,17 +172,18 @@ class Trainer:
             self.optimizer.zero_grad(set_to_none=True)
             self.scaler.scale(total).backward()
             self.scaler.unscale_(self.optimizer)
-            torch.nn.utils.clip_grad_norm_(list(self.parameters()), self.cfg.grad_clip)
+            grad_norm = float(torch.nn.utils.clip_grad_norm_(list(self.parameters()), self.cfg.grad_clip))
             self.scaler.step(self.optimizer)
             self.scaler.update()
             self.step += 1
             if redraw and self.step % redraw == 0:
                 redraw_favor_features(self.model)
-            for k, v in {**losses, "total": total}.items():
+            for k, v in {**losses, "total": total, "grad_norm": torch.tensor(grad_norm)}.items():
                 sums[k] = sums.get(k, 0.0) + float(v.detach())
             count += 1
             if self.step % STEP_LOG_EVERY == 0:
-                self._log(STEP_LOG, {"epoch": self.epoch, "step": self.step, "total": float(total.detach()),
+                self._log(STEP_LOG, {"epoch": self.epoch, "step": self.step, "lr": self.optimizer.param_groups[0]["lr"],
+                                     "grad_norm": grad_norm, "total": float(total.detach()),
                                      **{k: float(v.detach()) for k, v in losses.items()}})
             progress(f"epoch {self.epoch + 1}/{self.cfg.epochs} step {i + 1}: loss {float(total.detach()):.3f} "
                      f"(wp {float(losses['waypoints'].detach()):.3f})")

@@ -114,6 +114,12 @@ def _distill(args: argparse.Namespace) -> int:
     return 0
 
 
+def _plot_training(args: argparse.Namespace) -> int:
+    from agents.training.figures import plot_training
+    print(f"wrote {plot_training(args.runs, args.out)}")
+    return 0
+
+
 def _report(args: argparse.Namespace) -> int:
     from drivebench.reports.tables import load_run, per_route_text, summary_text
     from drivebench.reports.scenario_table import scenario_text
@@ -289,6 +295,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="curriculum | full | none; ablation arms: step | ramp | task | feature")
     _add_training(p, "lightfuser")
     p.set_defaults(run=_distill)
+
+    p = sub.add_parser("plot-training", help="Figure 5 and every loss term from training/distillation logs")
+    p.add_argument("runs", nargs="+", help="checkpoint folders of `drivebench train` / `distill` runs")
+    p.add_argument("--out", required=True, help="output PNG")
+    p.set_defaults(run=_plot_training)
 
     p = sub.add_parser("report", help="summary and per-route table of a results folder")
     p.add_argument("results", help="results folder (or its results.json)")

@@ -1,0 +1,60 @@
+"""`drivebench plot-training RUN... --out fig.png`: the paper's Figure 5 drawn from archived logs.
+
+Left: each run's total training objective per epoch, normalised by its first epoch (so regimes
+with different KD terms compare by shape), with the curriculum's activation epochs (e0 of depth
+and of segmentation / BEV, scaled to the budget) marked. Right: the driving terms of each run
+(supervised and validation waypoint loss, every `kd_*` term), on a log scale; `epochs.csv` has all.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pandas as pd
+
+from agents.training.distill import PAPER_EPOCHS, KDConfig
+from agents.training.train import EPOCH_LOG, LAST
+
+
+def read_epochs(run: str | Path) -> pd.DataFrame:
+    path = Path(run) / EPOCH_LOG
+    if not path.exists():
+        raise FileNotFoundError(f"{path}: no epoch log; is {run} a `drivebench train` or `distill` folder?")
+    return pd.read_csv(path)
+
+
+def run_label(run: str | Path) -> str:
+    last = Path(run) / LAST
+    cfg = json.loads(last.read_text())["train_config"] if last.exists() else {}
+    return f"{Path(run).name} ({cfg.get('regime', 'supervised')})"
+
+
+def plot_training(runs: list[str], out: str) -> Path:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (left, right) = plt.subplots(1, 2, figsize=(13, 4.8))
+    epochs = 0
+    for run in runs:
+        log = read_epochs(run)
+        epochs = max(epochs, int(log.epoch.max()))
+        left.plot(log.epoch, log.train_total / log.train_total.iloc[0], marker="o", ms=3, label=run_label(run))
+        for col in [c for c in log.columns if c.startswith("train_kd_") or
+                    c in ("train_sup_waypoints", "train_waypoints", "val_waypoints")]:
+            right.plot(log.epoch, log[col].clip(lower=1e-6), lw=1, label=f"{Path(run).name}: {col}")
+    kd = KDConfig()
+    scale = epochs / PAPER_EPOCHS
+    for task, e0 in kd.start.items():
+        if e0:
+            left.axvline(e0 * scale + 1, color="grey", ls="--", lw=0.8)
+            left.text(e0 * scale + 1, left.get_ylim()[1], f" {task} KD on", fontsize=7, va="top", rotation=90)
+    left.set(xlabel="epoch", ylabel="total objective / first epoch", title="Figure 5: training objective")
+    left.legend(fontsize=7)
+    right.set(xlabel="epoch", ylabel="loss", yscale="log", title="terms")
+    right.legend(fontsize=5, ncol=2)
+    fig.tight_layout()
+    path = Path(out)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    return path
