@@ -148,8 +148,8 @@ class Distiller(Trainer):
             total = total + F.mse_loss(s, t)
         return total
 
-    def objective(self, batch: dict) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
-        out = self._run(self.model, batch)
+    def objective(self, batch: dict, net: nn.Module | None = None) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+        out = self._run(net or self.model, batch)
         sup = task_losses(out, batch)
         total = weighted_total(sup, self.cfg.weights)
         gammas = kd_weights(self.cfg.regime, self.epoch, self.cfg.epochs, self.cfg.kd)

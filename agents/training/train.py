@@ -9,13 +9,17 @@ from __future__ import annotations
 import csv
 import json
 import math
+import os
 import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 import torch
-from torch.utils.data import DataLoader
+import torch.distributed as dist
+from torch import nn
+from torch.nn.parallel import DistributedDataParallel
+from torch.utils.data import DataLoader, DistributedSampler
 
 from agents.models.attention import redraw_favor_features
 from agents.models.builders import build_model
@@ -50,9 +54,21 @@ class TrainConfig:
     weights: LossWeights = field(default_factory=LossWeights)
     max_steps_per_epoch: int | None = None   # smoke runs and tests
     resume: bool = False
+    freeze_norm: bool = False         # BatchNorm on running statistics while training (see distributed())
+
+
+def distributed() -> tuple[int, int]:
+    """(rank, world size) of this process: under `torchrun` (WORLD_SIZE > 1) the trainer runs
+    DistributedDataParallel (nccl on CUDA, gloo on the CPU) with a DistributedSampler; the global
+    batch (`batch_size`) is split evenly across processes and rank 0 validates, logs and saves.
+    BatchNorm statistics are per process (SyncBatchNorm is CUDA-only, used there); on the CPU,
+    `freeze_norm` makes the step exactly that of one process with the same global batch."""
+    return int(os.environ.get("RANK", "0")), int(os.environ.get("WORLD_SIZE", "1"))
 
 
 def pick_device(name: str) -> torch.device:
+    if name == "auto" and torch.cuda.is_available() and distributed()[1] > 1:
+        return torch.device("cuda", int(os.environ.get("LOCAL_RANK", "0")))
     if name == "auto":
         return torch.device("cuda" if torch.cuda.is_available() else "cpu")
     if name == "cuda" and not torch.cuda.is_available():
@@ -83,7 +99,12 @@ class Trainer:
 
     def __init__(self, cfg: TrainConfig) -> None:
         self.cfg, self.out = cfg, Path(cfg.out)
+        self.rank, self.world = distributed()
+        if cfg.batch_size % self.world:
+            raise TrainError(f"--batch-size {cfg.batch_size} does not split evenly over {self.world} processes")
         self.device = pick_device(cfg.device)
+        if self.world > 1 and not dist.is_initialized():
+            dist.init_process_group("nccl" if self.device.type == "cuda" else "gloo")
         self.dtype = autocast_dtype(cfg.precision, self.device)
         torch.manual_seed(cfg.seed)
         self.model = build_model(cfg.model, cfg.preset).to(self.device)
@@ -101,6 +122,13 @@ class Trainer:
                              f"the {cfg.preset} {cfg.model} reads {self.model_cfg.image_size} / BEV "
                              f"{self.model_cfg.bev_size}; collect with --preset {cfg.preset}")
         self.setup()
+        self.net: nn.Module = self.model
+        if self.world > 1:
+            if self.device.type == "cuda":
+                self.model = nn.SyncBatchNorm.convert_sync_batchnorm(self.model)
+            # heads whose loss weight is 0 (velocity, brake) get no gradient: find_unused_parameters
+            self.net = DistributedDataParallel(self.model, device_ids=[self.device.index] if self.device.type == "cuda"
+                                               else None, find_unused_parameters=True)
         self.optimizer = torch.optim.Adam(list(self.parameters()), lr=cfg.lr)
         self.scheduler = torch.optim.lr_scheduler.CosineAnnealingLR(self.optimizer, T_max=cfg.epochs)
         self.scaler = torch.amp.GradScaler("cuda", enabled=self.dtype == torch.float16)
@@ -111,6 +139,16 @@ class Trainer:
 
     def setup(self) -> None:
         """Extra modules before the optimizer is made (the distiller's teacher and projections)."""
+
+    def _sync_extra_gradients(self) -> None:
+        """Average (over processes) the gradients of trainable parameters outside the DDP model."""
+        if self.world == 1:
+            return
+        own = {id(p) for p in self.model.parameters()}
+        for p in self.parameters():
+            if id(p) not in own and p.grad is not None:
+                dist.all_reduce(p.grad)
+                p.grad /= self.world
 
     def extra_state(self) -> dict:
         """Trainable state beyond the model's weights, saved with the optimizer (the distiller's projections)."""
@@ -141,19 +179,25 @@ class Trainer:
         self.out.mkdir(parents=True, exist_ok=True)
 
     def _loader(self, dataset, shuffle: bool) -> DataLoader:
-        g = torch.Generator().manual_seed(self.cfg.seed * 1000 + self.epoch)
-        return DataLoader(dataset, batch_size=self.cfg.batch_size, shuffle=shuffle, generator=g,
-                          num_workers=self.cfg.workers, drop_last=shuffle and len(dataset) > self.cfg.batch_size,
-                          persistent_workers=False)
+        """Training: one permutation per (seed, epoch), split over the processes, so that N processes
+        see the same global batches as one; validation: in order, on rank 0."""
+        if shuffle:
+            sampler = DistributedSampler(dataset, self.world, self.rank, shuffle=True, seed=self.cfg.seed,
+                                         drop_last=len(dataset) > self.cfg.batch_size)
+            sampler.set_epoch(self.epoch)
+            return DataLoader(dataset, batch_size=self.cfg.batch_size // self.world, sampler=sampler,
+                              num_workers=self.cfg.workers, drop_last=len(dataset) > self.cfg.batch_size)
+        return DataLoader(dataset, batch_size=self.cfg.batch_size, shuffle=False, num_workers=self.cfg.workers)
 
     def _run(self, model, batch: dict) -> dict:
         with torch.autocast(self.device.type, dtype=self.dtype or torch.float32, enabled=self.dtype is not None):
             out = model(batch["rgb"], batch["bev"], batch["target_point"], batch["speed"], heads="all")
         return {k: (v.float() if torch.is_tensor(v) else v) for k, v in out.items()}
 
-    def objective(self, batch: dict) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
-        """(total loss to minimise, every logged term); the distiller adds its terms here."""
-        losses = task_losses(self._run(self.model, batch), batch)
+    def objective(self, batch: dict, net: nn.Module | None = None) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+        """(total loss to minimise, every logged term); the distiller adds its terms here. `net`: the
+        DDP-wrapped model when training, the plain one when validating."""
+        losses = task_losses(self._run(net or self.model, batch), batch)
         return weighted_total(losses, self.cfg.weights), losses
 
     def parameters(self):
@@ -161,6 +205,10 @@ class Trainer:
 
     def train_epoch(self, progress) -> dict[str, float]:
         self.model.train()
+        if self.cfg.freeze_norm:
+            for m in self.model.modules():
+                if isinstance(m, nn.modules.batchnorm._BatchNorm):
+                    m.eval()
         self.train_set.set_epoch(self.epoch)
         sums, count = {}, 0
         redraw = self.model_cfg.fusion.favor_redraw if self.model_cfg.fusion else 0
@@ -168,9 +216,10 @@ class Trainer:
             if self.cfg.max_steps_per_epoch is not None and i >= self.cfg.max_steps_per_epoch:
                 break
             batch = to_device(batch, self.device)
-            total, losses = self.objective(batch)
+            total, losses = self.objective(batch, self.net)
             self.optimizer.zero_grad(set_to_none=True)
             self.scaler.scale(total).backward()
+            self._sync_extra_gradients()
             self.scaler.unscale_(self.optimizer)
             grad_norm = float(torch.nn.utils.clip_grad_norm_(list(self.parameters()), self.cfg.grad_clip))
             self.scaler.step(self.optimizer)
@@ -203,6 +252,8 @@ class Trainer:
         return {k: v / max(count, 1) for k, v in sums.items()}
 
     def _log(self, name: str, row: dict) -> None:
+        if self.rank:
+            return
         path = self.out / name
         new = not path.exists()
         with path.open("a", newline="") as f:
@@ -212,6 +263,8 @@ class Trainer:
             w.writerow(row)
 
     def _checkpoint(self, val: dict[str, float]) -> None:
+        if self.rank:
+            return
         name = f"epoch_{self.epoch:03d}.safetensors"
         meta = {**self.meta, "epoch": self.epoch, "step": self.step, "val": val}
         save_weights(self.out / name, self.model, meta)
@@ -231,10 +284,14 @@ class Trainer:
                 old.unlink()
 
     def run(self, progress=lambda text: None) -> dict:
+        if self.rank:
+            progress = lambda text: None  # noqa: E731 - rank 0 reports
         while self.epoch < self.cfg.epochs:
             t0 = time.perf_counter()
             train = self.train_epoch(progress)
-            val = self.validate()
+            val = self.validate() if self.rank == 0 else {"waypoints": math.inf, "total": math.inf}
+            if self.world > 1:
+                dist.barrier()
             self.scheduler.step()
             self.epoch += 1
             self._log(EPOCH_LOG, {"epoch": self.epoch, "lr": self.optimizer.param_groups[0]["lr"],

@@ -95,7 +95,7 @@ def _train(args: argparse.Namespace) -> int:
     cfg = TrainConfig(model=args.model, preset=args.preset, data=args.data, out=args.out, epochs=args.epochs,
                       batch_size=args.batch_size, lr=args.lr, workers=args.workers, seed=args.seed,
                       device=args.device, precision=args.precision, resume=args.resume,
-                      max_steps_per_epoch=args.max_steps_per_epoch)
+                      max_steps_per_epoch=args.max_steps_per_epoch, freeze_norm=args.freeze_norm)
     result = train(cfg, _epoch_printer())
     print(f"trained {result['epochs']} epochs; best validation waypoint loss {result['best_val_waypoints']:.4f}; "
           f"checkpoints and loss logs in {result['out']}")
@@ -107,7 +107,8 @@ def _distill(args: argparse.Namespace) -> int:
     cfg = DistillConfig(model=args.model, preset=args.preset, data=args.data, out=args.out, epochs=args.epochs,
                         batch_size=args.batch_size, lr=args.lr, workers=args.workers, seed=args.seed,
                         device=args.device, precision=args.precision, resume=args.resume,
-                        max_steps_per_epoch=args.max_steps_per_epoch, teacher=args.teacher, regime=args.regime)
+                        max_steps_per_epoch=args.max_steps_per_epoch, teacher=args.teacher, regime=args.regime,
+                        freeze_norm=args.freeze_norm)
     result = distill(cfg, _epoch_printer())
     print(f"distilled {result['epochs']} epochs ({args.regime}); best validation waypoint loss "
           f"{result['best_val_waypoints']:.4f}; checkpoints and loss logs in {result['out']}")
@@ -227,6 +228,8 @@ def _add_training(p: argparse.ArgumentParser, model: str) -> None:
     p.add_argument("--precision", default="auto", help="auto (fp16 AMP on CUDA, fp32 on CPU) | fp32 | bf16")
     p.add_argument("--max-steps-per-epoch", type=int, default=None, help="cap (smoke runs)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its last epoch")
+    p.add_argument("--freeze-norm", action="store_true",
+                   help="BatchNorm on running statistics (exact multi-process CPU training; see docs/training.md)")
 
 
 def build_parser() -> argparse.ArgumentParser:
