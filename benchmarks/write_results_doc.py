@@ -1,48 +1,86 @@
-"""Write docs/results.md from a results folder (the expert baseline, or any agent's run).
+"""Write the measured part of docs/results.md from committed result folders; the hand-written
+analysis below the marker line is kept as it is.
 
-    python benchmarks/write_results_doc.py runs/l6 --command "drivebench evaluate ..." --wall 298
+    python benchmarks/write_results_doc.py \
+        --group "expert, scenarios + CARLA-like traffic=docs/results/expert_carla_s0,docs/results/expert_carla_s1,..." \
+        --group "expert, --traffic orderly --scenarios none=docs/results/expert_orderly_s0,..." \
+        --command "expert, scenarios + CARLA-like traffic=drivebench evaluate --agent expert --suite longest6-like --seed S --workers 2" \
+        --command "..."
+
+Per group: DS, RC, IS and every infraction per km as mean +- std across seeds (each seed's value is
+its leaderboard global record), the scenario x infraction table summed over seeds, and the DS of
+every route per seed.
 """
 from __future__ import annotations
 
 import argparse
 from pathlib import Path
 
-from drivebench.reports.tables import load_run, markdown_table, summary_rows
-from drivebench.scoring.statistics import route_frame, spread
+import numpy as np
+import pandas as pd
 
-COLUMNS = ["route", "town", "weather", "daylight", "status", "DS", "RC", "IS", "length_m", "duration_game_s",
-           "collisions_pedestrian", "collisions_vehicle", "collisions_layout", "red_light", "stop_infraction",
-           "outside_pct", "route_dev", "route_timeout", "vehicle_blocked"]
+from drivebench.reports.scenario_table import scenario_table
+from drivebench.reports.tables import load_run, markdown_table
+from drivebench.scoring.records import LABELS
+from drivebench.scoring.statistics import route_frame
+
+MARKER = "<!-- everything above is written by benchmarks/write_results_doc.py; hand-written analysis below -->"
+
+
+def group_tables(folders: list[str]) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
+    """(summary mean +- std across seeds, scenario table summed, per-route DS per seed)."""
+    values, scenarios, routes = [], [], {}
+    for folder in folders:
+        results, run, records = load_run(folder)
+        values.append(pd.Series([float(v) for v in results["values"]], index=LABELS, name=f"seed {run['seed']}"))
+        scenarios.append(scenario_table(records))
+        frame = route_frame(records).set_index("route")
+        routes[f"seed {run['seed']}"] = frame["DS"]
+    table = pd.concat(values, axis=1)
+    summary = pd.DataFrame({"metric": LABELS,
+                            "mean": table.mean(1).round(3).values,
+                            "std across seeds": table.std(1, ddof=0).round(3).values,
+                            **{c: table[c].round(3).values for c in table.columns}})
+    scen = [s for s in scenarios if not s.empty]
+    scen_sum = pd.concat(scen).groupby(level=0).sum().reset_index() if scen else pd.DataFrame()
+    if not scen_sum.empty:
+        order = sorted(scen_sum["type"], key=lambda t: int(t[len("Scenario"):]))
+        scen_sum = scen_sum.set_index("type").loc[order].reset_index()
+    per_route = pd.DataFrame(routes)
+    per_route.index = per_route.index.astype(int)
+    per_route = per_route.sort_index()
+    per_route["min"] = per_route.min(1)
+    return summary, scen_sum, per_route.round(1).reset_index()
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("results")
-    parser.add_argument("--command", required=True)
-    parser.add_argument("--wall", type=float, required=True, help="[s] wall time of the run")
-    parser.add_argument("--out", default="docs/results.md")
-    args = parser.parse_args()
-    results, run, records = load_run(args.results)
-    s = spread(records, results["_checkpoint"]["progress"][1], run.get("repetitions", 1))
-    frame = route_frame(records)
-    game_h = frame["duration_game_s"].sum() / 3600
-    lines = [
-        "# Results", "",
-        f"## {run['agent']} on {run['suite']} ({'privileged' if run['privileged'] else 'sensors only'})", "",
-        f"Command: `{args.command}`", "",
-        f"Machine: the project's 2-core x86-64 machine, no GPU. Wall time {args.wall / 60:.1f} min for "
-        f"{len(records)} routes ({game_h:.2f} simulated hours, {game_h * 3600 / args.wall:.0f}x real time).", "",
-        f"entry_status: {results['entry_status']}; eligible: {results['eligible']}.", "",
-        f"DS {s['DS']['mean']:.2f} +- {s['DS']['std_routes']:.2f}, RC {s['RC']['mean']:.2f} +- "
-        f"{s['RC']['std_routes']:.2f}, IS {s['IS']['mean']:.3f} +- {s['IS']['std_routes']:.3f} (std across routes; "
-        f"one repetition, seed {run['seed']}).", "",
-        "Summary rows (infractions per km; off-road as % of the distance driven), as the leaderboard prints them:", "",
-        markdown_table(summary_rows(results)), "",
-        "For reference, CARLA's autopilot on the real Longest6 (`../shared/reference/data/autopilot_longest6.json`): "
-        "DS 74.49, RC 82.71, IS 0.894, mostly blocked routes.", "",
-        "Per route:", "", markdown_table(frame[COLUMNS]), ""]
-    Path(args.out).write_text("\n".join(lines))
-    print(f"wrote {args.out}")
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--group", action="append", required=True, help="TITLE=folder,folder,...")
+    p.add_argument("--command", action="append", default=[], help="TITLE=the command that made the group")
+    p.add_argument("--out", default="docs/results.md")
+    args = p.parse_args()
+    commands = dict(c.split("=", 1) for c in args.command)
+    lines = ["# Results", "",
+             "Machine: the project's 2-core x86-64 machine, no GPU. Each seed's figures are its leaderboard "
+             "global record (DS, RC, IS; infractions per km; off-road as % of the distance); mean and "
+             "std are across seeds.", ""]
+    for spec in args.group:
+        title, folders = spec.split("=", 1)
+        folders = folders.split(",")
+        summary, scen, per_route = group_tables(folders)
+        lines += [f"## {title}", ""]
+        if title in commands:
+            lines += [f"Command: `{commands[title]}`", ""]
+        lines += ["Result folders: " + ", ".join(f"`{f}`" for f in folders) + ".", "",
+                  markdown_table(summary), ""]
+        if not scen.empty:
+            lines += ["Scenarios met (summed over seeds) and the infractions within 15 s of their trigger:", "",
+                      markdown_table(scen), ""]
+        lines += ["DS per route and seed (`min`: the route's worst seed):", "", markdown_table(per_route), ""]
+    path = Path(args.out)
+    kept = path.read_text().split(MARKER, 1)[1] if path.exists() and MARKER in path.read_text() else "\n"
+    path.write_text("\n".join(lines) + "\n" + MARKER + kept)
+    print(f"wrote {path}")
 
 
 if __name__ == "__main__":
