@@ -90,6 +90,7 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
     path = suite_path(cfg.suite)
     try:  # the leaderboard's "agent could not be set up": the agent's own error, before any route runs
         agent = agent_cls()
+        agent.setup({"checkpoint": cfg.checkpoint} if cfg.checkpoint else {})
         declared = agent.sensors()
     except Exception as err:  # noqa: BLE001 - whatever the agent raises is the agent's
         raise RunError(f"agent {cfg.agent!r} could not be set up: {type(err).__name__}: {err}") from err

@@ -62,8 +62,9 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
     wall0 = time.perf_counter()
     route = job.route
     agent_cls = resolve(cfg.agent)
-    try:  # the agent declares what it reads: the env computes nothing else
+    try:  # set up (weights) first, as CARLA's AutonomousAgent; then it declares what it reads
         agent, construction_error = agent_cls(), None
+        agent.setup(cfg.agent_config)
         rig = sensor_options((s.id, s.options) for s in agent.sensors())
     except Exception as err:  # noqa: BLE001 - any agent failure is the agent's
         agent, rig, construction_error = None, {}, f"agent construction failed: {err!r}"
@@ -83,10 +84,9 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
         try:
             if construction_error:
                 raise RuntimeError(construction_error)
-            agent.setup(cfg.agent_config)
             agent.reset(RoutePlan(route.id, route.town, route.waypoints, env.dense))
         except Exception as err:  # noqa: BLE001 - any agent failure is the agent's
-            raise AgentError(f"agent setup/reset failed: {err!r}") from err
+            raise AgentError(f"agent reset failed: {err!r}") from err
         ended, sim_time, rc = False, 0.0, 0.0
         while not ended:
             beat("act", sim_time, rc)

@@ -41,7 +41,7 @@ class DriverParams:
     lane_change_period: float = 1.0  # [s] between MOBIL decisions of one NPC
     reaction_time: float = 0.0       # [s] between an NPC's acceleration decisions (0: every tick)
     ego_clearance: float = 25.0      # [m] no NPC lane change this close to the ego
-    shield_ego: bool = True          # the hard no-overlap clamp protects the ego too (False: it can be rear-ended)
+    shield_ego: bool = True          # the hard no-overlap clamp protects the ego too (False: not while it brakes hard)
 
 
 @dataclass(frozen=True)
@@ -146,6 +146,7 @@ class TrafficContext:
     ego_xy: np.ndarray | None = None   # NPCs make no lane change close to the ego
     ego_stopped_at: np.ndarray | None = None  # the ego's position while it stands still (adversaries brake for it)
     ego_id: int | None = None          # the ego's id in the occupancy (adversaries do not follow it)
+    ego_braking_hard: bool = False     # the ego braked harder than HARD_BRAKE within the last HARD_BRAKE_MEMORY s
 
 
 class Traffic:
@@ -370,7 +371,7 @@ class Traffic:
                 npc.next_reaction = ctx.time + p.reaction_time
             npc.speed = max(0.0, npc.speed + npc.accel * dt)
             advance = npc.speed * dt
-            shielded = p.shield_ego or leader_id[i] != ctx.ego_id
+            shielded = p.shield_ego or leader_id[i] != ctx.ego_id or not ctx.ego_braking_hard
             if shielded and advance > room[i] - 0.3:  # never drive into the leader's rear (hard safety clamp)
                 advance = max(room[i] - 0.3, 0.0)
                 npc.speed = min(npc.speed, lead_speed[i])

@@ -4,7 +4,9 @@
   NPC re-decides its acceleration only every `reaction_time` (1.0 s, staggered), brakes at most
   6 m/s^2 and keeps a tailgater's 0.8 s headway, so a car that brakes hard in front of it (full
   brake from 14 m/s, just after the NPC's last decision) is rear-ended, one that brakes at 3 m/s^2 is not;
-  only an NPC leader is protected by the hard no-overlap clamp, the ego is not. NPCs change lanes
+  the hard no-overlap clamp that keeps every NPC off its leader's rear does not protect the ego
+  while it brakes harder than 4 m/s^2 (and for 1.5 s after): CARLA's traffic rear-ends a car that
+  brakes hard, not one that merges or slows gently in front of it. NPCs change lanes
   next to the ego too (MOBIL still asks that the ego, as the new follower, need not brake harder
   than 2 m/s^2), so they cut in ahead of it at a plausible gap; and 1.25x the town's NPC density.
 - `orderly`: highway-env's IDM/MOBIL defaults, reacting every tick, a hard clamp that keeps every

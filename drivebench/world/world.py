@@ -21,6 +21,8 @@ from drivebench.world.traffic_modes import traffic_mode
 from drivebench.world.walkers import HIDDEN, WAITING, WALKER_SIZE, WalkerConfig, Walkers
 
 EGO_ID = 1
+HARD_BRAKE = 4.0          # [m/s^2] an ego decelerating harder than this is braking hard ...
+HARD_BRAKE_MEMORY = 1.5   # [s] ... for this long after: CARLA-like NPCs may then rear-end it
 
 
 @dataclass(frozen=True)
@@ -123,6 +125,7 @@ class World:
         self._zones = self._stop_zones()
         self._light_cache: tuple[float, dict[int, str]] = (-1.0, {})
         self._next_populate = 0.0
+        self._hard_brake_at = -np.inf   # [s] when the ego last braked harder than HARD_BRAKE
 
     # -- static tables -----------------------------------------------------------------
     def _stop_lines(self):
@@ -151,6 +154,7 @@ class World:
         self.ego = EgoState(x, y, heading, speed)
         self.time = 0.0
         self._next_populate = 0.0
+        self._hard_brake_at = -np.inf
         self._populate(initial=True)
         self.scenarios.place(self.walkers)
 
@@ -230,11 +234,14 @@ class World:
                                  lambda j, actor: any(a != actor for a in busy.get(j, {})),
                                  lambda j, road, actor: any(a != actor and r != road
                                                             for a, r in busy.get(j, {}).items()),
-                                 self.ego.position, self.ego.position if self.ego.speed < 0.5 else None, EGO_ID)
+                                 self.ego.position, self.ego.position if self.ego.speed < 0.5 else None, EGO_ID,
+                                 self.time - self._hard_brake_at <= HARD_BRAKE_MEMORY)
             self.traffic.step(dt, ctx, occ)
             self.walkers.step(dt, self._crossing_allowed, self._road_clear, self._walkers_paused())
             prev = self.ego.position
             self.ego = step_ego(self.ego, self.scenarios.perturb(control, self.time), dt, self.config.ego)
+            if self.ego.accel < -HARD_BRAKE:
+                self._hard_brake_at = self.time
             self.time = round(self.time + dt, 6)
             self.scenarios.update(self.time, self.ego, self.walkers, self.traffic)
             crossings += self._line_crossings(prev, self.ego.position, states)
