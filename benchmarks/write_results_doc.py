@@ -42,14 +42,14 @@ def group_tables(folders: list[str]) -> tuple[pd.DataFrame, pd.DataFrame, pd.Dat
                             "std across seeds": table.std(1, ddof=0).round(3).values,
                             **{c: table[c].round(3).values for c in table.columns}})
     scen = [s for s in scenarios if not s.empty]
-    scen_sum = pd.concat(scen).groupby(level=0).sum().reset_index() if scen else pd.DataFrame()
+    scen_sum = pd.concat(scen).fillna(0).astype(int).groupby(level=0).sum().reset_index() if scen else pd.DataFrame()
     if not scen_sum.empty:
         order = sorted(scen_sum["type"], key=lambda t: int(t[len("Scenario"):]))
         scen_sum = scen_sum.set_index("type").loc[order].reset_index()
     per_route = pd.DataFrame(routes)
     per_route.index = per_route.index.astype(int)
     per_route = per_route.sort_index()
-    per_route["min"] = per_route.min(1)
+    per_route["min"] = per_route.min(axis=1)
     return summary, scen_sum, per_route.round(1).reset_index()
 
 
