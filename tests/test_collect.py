@@ -1,7 +1,6 @@
 """`drivebench collect`: archives with the preset's sizes, labels from the driven trajectory, recovery
 bursts kept out of every label, resume, determinism and clear errors."""
 import json
-from pathlib import Path
 
 import numpy as np
 import pandas as pd

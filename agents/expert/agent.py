@@ -181,9 +181,7 @@ class ExpertAgent(Agent):
 
     def lane_change_ahead(self, horizon: int = 25) -> bool:
         """The route moves to a neighbour lane within `horizon` metres."""
-        lanes = self.route.lane_of_point[self.progress:self.progress + horizon]
-        first = self.town.lanes[int(lanes[0])] if len(lanes) else None
-        return first is not None and any(int(u) in (first.left, first.right) for u in lanes)
+        return self.lane_change_point(horizon) is not None
 
     def gate_obstacles(self, obs: dict, speed: float, vehicles: np.ndarray, ahead: list[Obstacle]) -> list[Obstacle]:
         p, town = self.params, self.town

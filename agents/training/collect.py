@@ -71,7 +71,7 @@ class CollectConfig:
             raise CollectError(f"--workers {self.workers!r}: expected an integer >= 1")
 
 
-def sensor_options(preset: str) -> dict:
+def preset_sensors(preset: str) -> dict:
     """EnvOptions camera and BEV fields at the preset's input sizes (the teacher's)."""
     camera, bev = sensor_specs(load_preset(preset, "transfuser"))
     return {"camera": camera, "bev": bev}
@@ -111,7 +111,7 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
     wall0 = time.perf_counter()
     env = DriveEnv(job.route, job.seed, EnvOptions(privileged=True, scenarios=scenario_triggers(cfg.scenarios, cfg.suite),
                                                    world=WorldConfig(traffic_mode=cfg.traffic),
-                                                   **sensor_options(cfg.preset)))
+                                                   **preset_sensors(cfg.preset)))
     agent = ExpertAgent()
     obs, _ = env.reset(seed=job.seed)
     agent.reset(RoutePlan(job.route.id, job.route.town, env.route.waypoints, env.dense))
