@@ -11,7 +11,7 @@ import json
 import math
 import os
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -308,6 +308,3 @@ def train(cfg: TrainConfig, progress=lambda text: None) -> dict:
     np.random.seed(cfg.seed)
     return Trainer(cfg).run(progress)
 
-
-def with_overrides(cfg: TrainConfig, **kw) -> TrainConfig:
-    return replace(cfg, **{k: v for k, v in kw.items() if v is not None})

@@ -8,6 +8,11 @@ import numpy as np
 from drivebench.world.lanes import LaneTable
 
 
+def first_connector(lanes, path) -> int | None:
+    """Index in `path` of its first junction connector, or None."""
+    return next((i for i, u in enumerate(path) if lanes[u].kind == "connector" and lanes[u].junction), None)
+
+
 def lane_samples(table: LaneTable, uid: int) -> tuple[np.ndarray, np.ndarray]:
     """The lane's centre-line samples (about 1 m apart) and their arc lengths."""
     a, n = int(table.offset[uid]), int(table.count[uid])

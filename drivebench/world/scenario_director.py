@@ -26,7 +26,7 @@ import numpy as np
 
 from drivebench.world.ego import Control, EgoState
 from drivebench.world.geometry import box_corners
-from drivebench.world.lane_paths import arc_between, locate
+from drivebench.world.lane_paths import arc_between, first_connector, locate
 from drivebench.world.signals import GREEN, RED
 from drivebench.world.scenario_vehicles import ADVERSARY_SIDES, CrossingVehicle, plan_crossing
 from drivebench.world.town_model import Town
@@ -135,7 +135,7 @@ class ScenarioDirector:
     def _exit_lane(self, path: tuple[int, ...]) -> int | None:
         """Index in `path` of the first road lane after the first junction connector."""
         lanes = self.town.lanes
-        k = next((i for i, u in enumerate(path) if lanes[u].kind == "connector"), None)
+        k = first_connector(lanes, path)
         if k is None:
             return None
         return next((i for i in range(k + 1, len(path)) if lanes[path[i]].kind == "road"), None)

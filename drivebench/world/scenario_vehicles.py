@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drivebench.world.ego import EgoState
-from drivebench.world.lane_paths import arc_between, locate, meeting_point
+from drivebench.world.lane_paths import arc_between, first_connector, locate, meeting_point
 from drivebench.world.town_model import Town
 from drivebench.world.traffic import NPC, Traffic
 
@@ -50,7 +50,7 @@ def plan_crossing(town: Town, kind: str, path: tuple[int, ...],
     """The adversary's approach and connector for a scenario met on the ego's lane `path`, or None
     when no approach on the type's sides has a connector that meets the ego's."""
     lanes, table = town.lanes, town.table
-    k = next((i for i, u in enumerate(path) if lanes[u].kind == "connector" and lanes[u].junction), None)
+    k = first_connector(lanes, path)
     if not k:
         return None
     ego_approach, ego_connector = path[k - 1], path[k]
