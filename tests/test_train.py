@@ -55,3 +55,23 @@ def test_weights_that_do_not_fit_name_the_file_and_the_tensors(data, tmp_path):
     with pytest.raises(CheckpointError, match="not a safetensors checkpoint"):
         load_weights(bad, student)
     assert torch.isfinite(next(student.parameters())).all()
+
+
+def test_an_epoch_draw_takes_distinct_frames_anew_each_epoch_and_covers_the_set():
+    from agents.training.train import epoch_draw, evenly_spaced
+    frames = list(range(100))
+    draws = [epoch_draw(frames, 30, seed=0, epoch=e).indices for e in range(10)]
+    assert all(len(set(d)) == 30 for d in draws)
+    assert draws[0] != draws[1] and draws[0] == epoch_draw(frames, 30, seed=0, epoch=0).indices
+    assert draws[0] != epoch_draw(frames, 30, seed=1, epoch=0).indices
+    assert len(set().union(*draws)) > 90              # ten draws of 30 see nearly all of 100
+    assert epoch_draw(frames, None, 0, 0) is frames and epoch_draw(frames, 500, 0, 0) is frames
+    assert evenly_spaced(frames, 5).indices == [0, 25, 50, 74, 99]
+
+
+def test_an_epoch_of_drawn_samples_runs_that_many_steps(data, tmp_path):
+    cfg = TrainConfig(data=str(data), out=str(tmp_path / "run"), epochs=1, batch_size=4, samples_per_epoch=8,
+                      val_samples=4)
+    train(cfg)
+    steps = int(json.loads((tmp_path / "run" / "last.json").read_text())["step"])
+    assert steps == 2

@@ -19,7 +19,7 @@ import torch
 import torch.distributed as dist
 from torch import nn
 from torch.nn.parallel import DistributedDataParallel
-from torch.utils.data import DataLoader, DistributedSampler
+from torch.utils.data import DataLoader, DistributedSampler, Subset
 
 from agents.models.attention import redraw_favor_features
 from agents.models.builders import build_model
@@ -52,6 +52,8 @@ class TrainConfig:
     device: str = "auto"              # auto | cpu | cuda
     precision: str = "auto"           # auto (fp16 AMP on CUDA, fp32 on CPU) | fp32 | bf16
     weights: LossWeights = field(default_factory=LossWeights)
+    samples_per_epoch: int | None = None     # an epoch is this many training frames drawn anew each epoch
+    val_samples: int | None = None           # validate on this many frames, evenly spaced (the same every epoch)
     max_steps_per_epoch: int | None = None   # smoke runs and tests
     resume: bool = False
     freeze_norm: bool = False         # BatchNorm on running statistics while training (see distributed())
@@ -182,12 +184,14 @@ class Trainer:
         """Training: one permutation per (seed, epoch), split over the processes, so that N processes
         see the same global batches as one; validation: in order, on rank 0."""
         if shuffle:
+            dataset = epoch_draw(dataset, self.cfg.samples_per_epoch, self.cfg.seed, self.epoch)
             sampler = DistributedSampler(dataset, self.world, self.rank, shuffle=True, seed=self.cfg.seed,
                                          drop_last=len(dataset) > self.cfg.batch_size)
             sampler.set_epoch(self.epoch)
             return DataLoader(dataset, batch_size=self.cfg.batch_size // self.world, sampler=sampler,
                               num_workers=self.cfg.workers, drop_last=len(dataset) > self.cfg.batch_size)
-        return DataLoader(dataset, batch_size=self.cfg.batch_size, shuffle=False, num_workers=self.cfg.workers)
+        return DataLoader(evenly_spaced(dataset, self.cfg.val_samples), batch_size=self.cfg.batch_size,
+                          shuffle=False, num_workers=self.cfg.workers)
 
     def _run(self, model, batch: dict) -> dict:
         with torch.autocast(self.device.type, dtype=self.dtype or torch.float32, enabled=self.dtype is not None):
@@ -286,6 +290,9 @@ class Trainer:
     def run(self, progress=lambda text: None) -> dict:
         if self.rank:
             progress = lambda text: None  # noqa: E731 - rank 0 reports
+        progress(f"{self.cfg.model} {self.cfg.preset}: {epoch_size(len(self.train_set), self.cfg.samples_per_epoch)}"
+                 f" of {len(self.train_set)} training frames per epoch, validation on "
+                 f"{epoch_size(len(self.val_set), self.cfg.val_samples)} of {len(self.val_set)}")
         while self.epoch < self.cfg.epochs:
             t0 = time.perf_counter()
             train = self.train_epoch(progress)
@@ -302,6 +309,28 @@ class Trainer:
             progress(f"epoch {self.epoch}/{self.cfg.epochs}: train {train['total']:.3f}, val {val['total']:.3f} "
                      f"(val wp {val['waypoints']:.3f}, best {self.best:.3f})")
         return {"epochs": self.epoch, "best_val_waypoints": self.best, "out": str(self.out)}
+
+
+def epoch_size(frames: int, samples: int | None) -> int:
+    return frames if samples is None else min(frames, samples)
+
+
+def epoch_draw(dataset, samples: int | None, seed: int, epoch: int):
+    """The frames of one epoch when the data is larger than an epoch's budget: `samples` distinct
+    frames drawn from the whole set, a new draw for every (seed, epoch), so that over the epochs
+    training sees all of it; the whole set when `samples` is None or not smaller."""
+    if samples is None or samples >= len(dataset):
+        return dataset
+    generator = torch.Generator().manual_seed(seed * 100_003 + epoch)
+    return Subset(dataset, torch.randperm(len(dataset), generator=generator)[:samples].tolist())
+
+
+def evenly_spaced(dataset, samples: int | None):
+    """A fixed validation subset (`samples` frames spread evenly over the set, so every route
+    counts), the same every epoch so that the curves compare; the whole set when None."""
+    if samples is None or samples >= len(dataset):
+        return dataset
+    return Subset(dataset, np.linspace(0, len(dataset) - 1, samples).round().astype(int).tolist())
 
 
 def train(cfg: TrainConfig, progress=lambda text: None) -> dict:

@@ -90,12 +90,18 @@ def _epoch_printer():
     return progress
 
 
+def _training_settings(args: argparse.Namespace) -> dict:
+    """The TrainConfig fields that `train` and `distill` share, from their shared flags."""
+    return dict(model=args.model, preset=args.preset, data=args.data, out=args.out, epochs=args.epochs,
+                batch_size=args.batch_size, lr=args.lr, workers=args.workers, seed=args.seed,
+                device=args.device, precision=args.precision, resume=args.resume,
+                samples_per_epoch=args.samples_per_epoch, val_samples=args.val_samples,
+                max_steps_per_epoch=args.max_steps_per_epoch, freeze_norm=args.freeze_norm)
+
+
 def _train(args: argparse.Namespace) -> int:
     from agents.training.train import TrainConfig, train
-    cfg = TrainConfig(model=args.model, preset=args.preset, data=args.data, out=args.out, epochs=args.epochs,
-                      batch_size=args.batch_size, lr=args.lr, workers=args.workers, seed=args.seed,
-                      device=args.device, precision=args.precision, resume=args.resume,
-                      max_steps_per_epoch=args.max_steps_per_epoch, freeze_norm=args.freeze_norm)
+    cfg = TrainConfig(**_training_settings(args))
     result = train(cfg, _epoch_printer())
     print(f"trained {result['epochs']} epochs; best validation waypoint loss {result['best_val_waypoints']:.4f}; "
           f"checkpoints and loss logs in {result['out']}")
@@ -104,11 +110,7 @@ def _train(args: argparse.Namespace) -> int:
 
 def _distill(args: argparse.Namespace) -> int:
     from agents.training.distill import DistillConfig, distill
-    cfg = DistillConfig(model=args.model, preset=args.preset, data=args.data, out=args.out, epochs=args.epochs,
-                        batch_size=args.batch_size, lr=args.lr, workers=args.workers, seed=args.seed,
-                        device=args.device, precision=args.precision, resume=args.resume,
-                        max_steps_per_epoch=args.max_steps_per_epoch, teacher=args.teacher, regime=args.regime,
-                        freeze_norm=args.freeze_norm)
+    cfg = DistillConfig(**_training_settings(args), teacher=args.teacher, regime=args.regime)
     result = distill(cfg, _epoch_printer())
     print(f"distilled {result['epochs']} epochs ({args.regime}); best validation waypoint loss "
           f"{result['best_val_waypoints']:.4f}; checkpoints and loss logs in {result['out']}")
@@ -226,6 +228,10 @@ def _add_training(p: argparse.ArgumentParser, model: str) -> None:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--device", default="auto", help="auto | cpu | cuda")
     p.add_argument("--precision", default="auto", help="auto (fp16 AMP on CUDA, fp32 on CPU) | fp32 | bf16")
+    p.add_argument("--samples-per-epoch", type=int, default=None,
+                   help="an epoch is this many frames drawn anew from the whole training set (default: all)")
+    p.add_argument("--val-samples", type=int, default=None,
+                   help="validate on this many frames spread evenly over the validation routes (default: all)")
     p.add_argument("--max-steps-per-epoch", type=int, default=None, help="cap (smoke runs)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its last epoch")
     p.add_argument("--freeze-norm", action="store_true",
