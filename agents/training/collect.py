@@ -18,6 +18,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import Iterator
 
 import numpy as np
 import pandas as pd
@@ -61,6 +62,8 @@ class CollectConfig:
     scenarios: str = "suite"
     traffic: str = "carla"
     max_steps: int | None = None      # cap on agent steps per route (tests, smoke runs)
+    executor: str = "local"           # local (a process pool) | ray (a Ray task per route)
+    address: str | None = None        # the Ray cluster to join; None: a local Ray with `workers` CPUs
 
     def __post_init__(self) -> None:
         if self.recovery not in ("perturb", "none"):
@@ -69,6 +72,8 @@ class CollectConfig:
             raise CollectError(f"--hz {self.hz!r}: expected a rate in (0, 10] (the agent runs at 10 Hz)")
         if not isinstance(self.workers, int) or self.workers < 1:
             raise CollectError(f"--workers {self.workers!r}: expected an integer >= 1")
+        if self.executor not in ("local", "ray"):
+            raise CollectError(f"--executor {self.executor!r}: choose local or ray")
 
 
 def preset_sensors(preset: str) -> dict:
@@ -217,6 +222,20 @@ def write_index(out: Path) -> pd.DataFrame:
     return frame
 
 
+def collected_routes(todo: list[Job], cfg: CollectConfig, out: Path) -> Iterator[dict]:
+    """collect_route for every job, in this process, a process pool or Ray tasks (`cfg.executor`);
+    the route metadata as each finishes. Every route writes its own files, so the order is free."""
+    if cfg.executor == "ray":
+        from drivebench.runner.ray_executor import ray_map
+        yield from ray_map(collect_route, [(j, cfg, out) for j in todo], cfg.address, cfg.workers)
+    elif cfg.workers == 1:
+        yield from (collect_route(j, cfg, out) for j in todo)
+    else:
+        with ProcessPoolExecutor(cfg.workers) as pool:
+            for fut in as_completed([pool.submit(collect_route, j, cfg, out) for j in todo]):
+                yield fut.result()
+
+
 def collect(cfg: CollectConfig, progress: bool = True) -> dict:
     """Collect every selected route not yet written; returns the totals."""
     routes: list[RouteSpec] = select_routes(load_suite(cfg.suite), cfg.routes, source=cfg.suite)
@@ -226,17 +245,10 @@ def collect(cfg: CollectConfig, progress: bool = True) -> dict:
     todo = [j for j in jobs if f"route_{j.route.id}" not in done]
     bar = RunProgress(len(jobs), len(jobs) - len(todo), enabled=progress)
     frames = 0
-    if cfg.workers == 1:
-        for job in todo:
-            frames += collect_route(job, cfg, out)["frames"]
-            bar.update()
-            bar.status(f"{frames} frames")
-    else:
-        with ProcessPoolExecutor(cfg.workers) as pool:
-            for fut in as_completed([pool.submit(collect_route, j, cfg, out) for j in todo]):
-                frames += fut.result()["frames"]
-                bar.update()
-                bar.status(f"{frames} frames")
+    for meta in collected_routes(todo, cfg, out):
+        frames += meta["frames"]
+        bar.update()
+        bar.status(f"{frames} frames")
     bar.close()
     index = write_index(out)
     metas = [json.loads(p.read_text()) for p in sorted((out / "routes").glob("route_*.json"))

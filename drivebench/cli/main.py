@@ -42,7 +42,8 @@ def _evaluate(args: argparse.Namespace) -> int:
     cfg = RunConfig(agent=args.agent, suite=args.suite, routes=args.routes, repetitions=args.repetitions,
                     seed=args.seed, workers=args.workers, shard=args.shard, out=args.out, resume=args.resume,
                     video=args.video, checkpoint=args.checkpoint, penalties=args.penalties, scenarios=args.scenarios,
-                    traffic=args.traffic, step_timeout=args.step_timeout, retries=args.retries)
+                    traffic=args.traffic, step_timeout=args.step_timeout, retries=args.retries,
+                    executor=args.executor, address=args.address)
     try:
         evaluate(cfg, progress=not args.quiet)
     except KeyboardInterrupt:
@@ -66,7 +67,8 @@ def _collect(args: argparse.Namespace) -> int:
     from agents.training.collect import CollectConfig, collect
     cfg = CollectConfig(suite=args.suite, out=args.out, preset=args.preset, workers=args.workers, hz=args.hz,
                         resume=args.resume, routes=args.routes, seed=args.seed, recovery=args.recovery,
-                        scenarios=args.scenarios, traffic=args.traffic)
+                        scenarios=args.scenarios, traffic=args.traffic, executor=args.executor,
+                        address=args.address)
     try:
         totals = collect(cfg, progress=not args.quiet)
     except KeyboardInterrupt:
@@ -215,6 +217,15 @@ def _add_heads(p: argparse.ArgumentParser) -> None:
                    help="driving: the inference pipeline (waypoints + detection); all: with the auxiliary decoders")
 
 
+def _add_executor(p: argparse.ArgumentParser) -> None:
+    """The flags `evaluate` and `collect` share: where the routes run."""
+    p.add_argument("--executor", default="local", choices=("local", "ray"),
+                   help="local (default): one process per route | ray: one Ray task per route (pip install -e '.[ray]')")
+    p.add_argument("--address", default=None,
+                   help="--executor ray: the cluster to join (e.g. ray://head:10001 or auto); default a local Ray "
+                        "with --workers CPUs")
+
+
 def _add_training(p: argparse.ArgumentParser, model: str) -> None:
     """The flags `train` and `distill` share."""
     p.add_argument("--model", default=model, help="transfuser | lightfuser | latefusion | geometricfusion")
@@ -275,6 +286,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="NPC behaviour: carla (default: finite reaction, cut-ins, denser) | orderly (docs/world.md)")
     p.add_argument("--step-timeout", type=float, default=120.0, help="[s] watchdog for a hung agent")
     p.add_argument("--retries", type=int, default=2, help="re-runs of a route whose worker died")
+    _add_executor(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(run=_evaluate)
 
@@ -291,6 +303,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="perturb (default): steering-noise bursts, frames after them show the expert recovering")
     p.add_argument("--scenarios", default="suite", help="suite (default) | none | PATH.json")
     p.add_argument("--traffic", default="carla", choices=("carla", "orderly"))
+    _add_executor(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(run=_collect)
 

@@ -1,4 +1,4 @@
-"""Run a suite: one process per (route, repetition), a watchdog, retries, resume, shards.
+"""Run a suite: one process (or Ray task) per (route, repetition), a watchdog, retries, resume, shards.
 
 Results (leaderboard JSON, per-route CSV) are rewritten atomically after every
 route; per-job records and traces are the ground truth a resumed or merged run
@@ -33,6 +33,7 @@ from drivebench.world.towns import load_town
 from drivebench.world.traffic_modes import TRAFFIC_MODES
 
 RUN_FILE, RESULTS_FILE, CSV_FILE = "run.json", "results.json", "routes.csv"
+EXECUTORS = ("local", "ray")
 
 
 class RunError(ValueError):
@@ -57,12 +58,16 @@ class RunConfig:
     traffic: str = "carla"        # NPC behaviour (world/traffic_modes.py)
     step_timeout: float = 120.0   # [s] wall without progress before a worker counts as hung
     retries: int = 2              # re-runs of a route whose worker process died
+    executor: str = "local"       # local (one process per job) | ray (one Ray task per job)
+    address: str | None = None    # the Ray cluster to join (--executor ray); None: a local Ray
 
     def __post_init__(self) -> None:
         for name, value, low in (("workers", self.workers, 1), ("repetitions", self.repetitions, 1),
                                  ("retries", self.retries, 0)):
             if not isinstance(value, int) or value < low:
                 raise RunError(f"--{name} {value!r}: expected an integer >= {low}")
+        if self.executor not in EXECUTORS:
+            raise RunError(f"--executor {self.executor!r}: choose one of {', '.join(EXECUTORS)}")
         if self.traffic not in TRAFFIC_MODES:
             raise RunError(f"--traffic {self.traffic!r}: choose one of {', '.join(TRAFFIC_MODES)}")
         if not self.step_timeout > 0:
@@ -165,7 +170,7 @@ def write_results(out: Path, records: list[RouteRecord], total: int, run: dict) 
 class RunningJob:
     """A job whose worker process is alive, with what its last heartbeat said."""
     job: Job
-    process: BaseProcess
+    process: "LocalWorker"  # or a ray_executor.RayWorker: the same interface
     conn: Connection
     last_beat: float      # [s] monotonic wall time of the last message
     sim_time: float = 0.0  # [s] simulated time reached
@@ -190,6 +195,9 @@ def evaluate(cfg: RunConfig, progress: bool = True) -> dict:
     """Run (or resume) a suite; returns the leaderboard checkpoint dict."""
     penalties(cfg.penalties)  # validate early
     agent_cls = resolve(cfg.agent)
+    if cfg.executor == "ray":
+        from drivebench.runner.ray_executor import require_ray
+        require_ray()
     if cfg.checkpoint and not Path(cfg.checkpoint).exists():
         raise RunError(f"--checkpoint {cfg.checkpoint}: no such file; train one or pass an existing path")
     routes = select_routes(load_suite(cfg.suite), cfg.routes, source=cfg.suite)
@@ -203,6 +211,43 @@ def evaluate(cfg: RunConfig, progress: bool = True) -> dict:
         return drive_jobs(cfg, out, run, jobs, progress)
 
 
+@dataclass
+class LocalWorker:
+    """A job in its own spawned process, reporting through a pipe (`conn`)."""
+    process: BaseProcess
+    conn: Connection
+
+    def is_alive(self) -> bool:
+        return self.process.is_alive()
+
+    @property
+    def exitcode(self) -> int | None:
+        return self.process.exitcode
+
+    def kill(self) -> None:
+        self.process.kill()
+
+    def join(self, timeout: float | None = None) -> None:
+        self.process.join(timeout)
+
+
+def start_local(job: Job, wcfg: WorkerConfig) -> LocalWorker:
+    ctx = mp.get_context("spawn")
+    parent, child = ctx.Pipe(duplex=False)
+    proc = ctx.Process(target=worker_main, args=(job, wcfg, child), daemon=True)
+    proc.start()
+    child.close()
+    return LocalWorker(proc, parent)
+
+
+def worker_starter(cfg: RunConfig):
+    """`start(job, wcfg)` of the chosen executor; both give an object with a process's interface."""
+    if cfg.executor == "ray":
+        from drivebench.runner.ray_executor import ray_worker_factory
+        return ray_worker_factory(cfg.address, cfg.workers)
+    return start_local
+
+
 def drive_jobs(cfg: RunConfig, out: Path, run: dict, jobs: list[Job], progress: bool = True) -> dict:
     """Run the jobs without a record in `out`, `cfg.workers` processes at a time; returns the results."""
     done = load_records(out, jobs)
@@ -210,7 +255,7 @@ def drive_jobs(cfg: RunConfig, out: Path, run: dict, jobs: list[Job], progress: 
                         str(out), cfg.video, scenario_triggers(cfg.scenarios, cfg.suite), cfg.traffic)
     todo = [j for j in jobs if j.index not in done]
     results = write_results(out, list(done.values()), len(jobs), run)
-    ctx = mp.get_context("spawn")
+    start = worker_starter(cfg)
     bar = RunProgress(len(jobs), len(done), enabled=progress)
     attempts: dict[int, int] = {}
     jobs_by_index = {j.index: j for j in jobs}
@@ -230,11 +275,8 @@ def drive_jobs(cfg: RunConfig, out: Path, run: dict, jobs: list[Job], progress: 
         while todo or active:
             while todo and len(active) < max(cfg.workers, 1):
                 job = todo.pop(0)
-                parent, child = ctx.Pipe(duplex=False)
-                proc = ctx.Process(target=worker_main, args=(job, wcfg, child), daemon=True)
-                proc.start()
-                child.close()
-                active[job.index] = RunningJob(job, proc, parent, time.monotonic())
+                proc = start(job, wcfg)
+                active[job.index] = RunningJob(job, proc, proc.conn, time.monotonic())
             for index in list(active):
                 running = active[index]
                 job, proc = running.job, running.process

@@ -144,6 +144,20 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
     return record
 
 
+def run_logged(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
+    """run_job, with a simulator fault written to the job's log (and one line to stderr) before it
+    propagates, so that a failed worker or Ray task leaves its traceback beside the run."""
+    try:
+        return run_job(job, cfg, beat)
+    except Exception as err:  # noqa: BLE001 - a simulator fault: one line here, the traceback in the log
+        log = log_path(cfg.out_dir, job)
+        log.parent.mkdir(parents=True, exist_ok=True)
+        log.write_text(traceback.format_exc())
+        print(f"route {job.route.id} (rep {job.repetition}): worker failed: {err!r} (traceback in {log})",
+              file=sys.stderr)
+        raise
+
+
 def worker_main(job: Job, cfg: WorkerConfig, conn) -> None:
     """Entry point of a worker process: run the job, report through `conn`. Ctrl-C is the parent's
     to handle (it stops the workers and says how to resume), so a worker ignores it."""
@@ -151,13 +165,8 @@ def worker_main(job: Job, cfg: WorkerConfig, conn) -> None:
     def beat(phase: str, sim_time: float, rc: float, infractions: list | None = None) -> None:
         conn.send((phase, sim_time, rc, infractions or []))
     try:
-        record = run_job(job, cfg, beat)
-    except Exception as err:  # noqa: BLE001 - a simulator fault: one line here, the traceback in the log
-        log = log_path(cfg.out_dir, job)
-        log.parent.mkdir(parents=True, exist_ok=True)
-        log.write_text(traceback.format_exc())
-        print(f"route {job.route.id} (rep {job.repetition}): worker failed: {err!r} (traceback in {log})",
-              file=sys.stderr)
+        record = run_logged(job, cfg, beat)
+    except Exception:  # noqa: BLE001 - logged by run_logged; the parent retries or records the failure
         sys.exit(1)
     conn.send(("done", record.to_json()))
     conn.close()
