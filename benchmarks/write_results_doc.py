@@ -5,11 +5,12 @@ analysis below the marker line is kept as it is.
         --group "expert, scenarios + CARLA-like traffic=docs/results/expert_carla_s0,docs/results/expert_carla_s1,..." \
         --group "expert, --traffic orderly --scenarios none=docs/results/expert_orderly_s0,..." \
         --command "expert, scenarios + CARLA-like traffic=drivebench evaluate --agent expert --suite longest6-like --seed S --workers 2" \
-        --command "..."
+        --command "..." \
+        --pair "TransFuser teacher|LightFuser (curriculum)"
 
 Per group: DS, RC, IS and every infraction per km as mean +- std across seeds (each seed's value is
 its leaderboard global record), the scenario x infraction table summed over seeds, and the DS of
-every route per seed.
+every route per seed; with `--pair A|B`, a paired bootstrap interval on DS(A) - DS(B).
 """
 from __future__ import annotations
 
@@ -18,6 +19,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from drivebench.reports.bootstrap import ds_matrix, paired_bootstrap
 from drivebench.reports.scenario_table import scenario_table
 from drivebench.reports.tables import load_run, markdown_table
 from drivebench.scoring.records import LABELS
@@ -37,8 +39,8 @@ def group_tables(folders: list[str]) -> tuple[pd.DataFrame, pd.DataFrame, pd.Dat
         routes[f"seed {run['seed']}"] = frame["DS"]
     table = pd.concat(values, axis=1)
     summary = pd.DataFrame({"metric": LABELS,
-                            "mean": table.mean(1).round(3).values,
-                            "std across seeds": table.std(1, ddof=0).round(3).values,
+                            "mean": table.mean(axis=1).round(3).values,
+                            "std across seeds": table.std(axis=1, ddof=0).round(3).values,
                             **{c: table[c].round(3).values for c in table.columns}})
     scen = [s for s in scenarios if not s.empty]
     scen_sum = pd.concat(scen).fillna(0).astype(int).groupby(level=0).sum().reset_index() if scen else pd.DataFrame()
@@ -52,10 +54,30 @@ def group_tables(folders: list[str]) -> tuple[pd.DataFrame, pd.DataFrame, pd.Dat
     return summary, scen_sum, per_route.round(1).reset_index()
 
 
+def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
+    """A paired bootstrap (over routes and seeds) of the DS difference of two groups."""
+    frames = {t: [route_frame(load_run(f)[2]) for f in groups[t]] for t in (a, b)}
+    ma, routes = ds_matrix(frames[a])
+    mb, routes_b = ds_matrix(frames[b])
+    if routes != routes_b or ma.shape != mb.shape:
+        raise SystemExit(f"--pair {a}|{b}: the groups cover different routes or seeds")
+    res = paired_bootstrap(ma, mb)
+    return [f"## DS({a}) - DS({b}): paired bootstrap", "",
+            f"Over {res.seeds} seeds x {res.routes} routes, {res.resamples} replicates drawing seeds and routes "
+            f"with replacement (`drivebench/reports/bootstrap.py`), {res.level:.0%} percentile intervals:", "",
+            "| | estimate | interval |", "| --- | --- | --- |",
+            f"| DS({a}) | {res.mean_a:.2f} | |", f"| DS({b}) | {res.mean_b:.2f} | |",
+            f"| DS({a}) - DS({b}) | {res.difference:.2f} | [{res.difference_interval[0]:.2f}, "
+            f"{res.difference_interval[1]:.2f}] |",
+            f"| DS({b}) / DS({a}) | {res.ratio:.3f} | [{res.ratio_interval[0]:.3f}, {res.ratio_interval[1]:.3f}] |", ""]
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--group", action="append", required=True, help="TITLE=folder,folder,...")
     p.add_argument("--command", action="append", default=[], help="TITLE=the command that made the group")
+    p.add_argument("--pair", action="append", default=[],
+                   help="A|B: a paired bootstrap interval on DS(A) - DS(B) and DS(B) / DS(A), A and B group titles")
     p.add_argument("--out", default="docs/results.md")
     args = p.parse_args()
     commands = dict(c.split("=", 1) for c in args.command)
@@ -63,9 +85,8 @@ def main() -> None:
              "Machine: the project's 2-core x86-64 machine, no GPU. Each seed's figures are its leaderboard "
              "global record (DS, RC, IS; infractions per km; off-road as % of the distance); mean and "
              "std are across seeds.", ""]
-    for spec in args.group:
-        title, folders = spec.split("=", 1)
-        folders = folders.split(",")
+    groups = {spec.split("=", 1)[0]: spec.split("=", 1)[1].split(",") for spec in args.group}
+    for title, folders in groups.items():
         summary, scen, per_route = group_tables(folders)
         lines += [f"## {title}", ""]
         if title in commands:
@@ -76,6 +97,8 @@ def main() -> None:
             lines += ["Scenarios met (summed over seeds) and the infractions within 15 s of their trigger:", "",
                       markdown_table(scen), ""]
         lines += ["DS per route and seed (`min`: the route's worst seed):", "", markdown_table(per_route), ""]
+    for spec in args.pair:
+        lines += pair_section(*spec.split("|", 1), groups)
     path = Path(args.out)
     kept = path.read_text().split(MARKER, 1)[1] if path.exists() and MARKER in path.read_text() else "\n"
     path.write_text("\n".join(lines) + "\n" + MARKER + kept)

@@ -1,0 +1,39 @@
+"""The paired bootstrap on DS(A) - DS(B) over routes and seeds, on hand-made cases."""
+import numpy as np
+import pandas as pd
+import pytest
+
+from drivebench.reports.bootstrap import ds_matrix, paired_bootstrap
+
+
+def test_a_constant_offset_and_a_constant_ratio_have_no_spread():
+    rng = np.random.default_rng(1)
+    a = rng.uniform(20, 100, size=(3, 36))
+    res = paired_bootstrap(a, a - 5.0, resamples=2000)
+    assert res.difference == pytest.approx(5.0) and res.difference_interval == pytest.approx((5.0, 5.0))
+    res = paired_bootstrap(a, 0.9 * a, resamples=2000)
+    assert res.ratio == pytest.approx(0.9) and res.ratio_interval == pytest.approx((0.9, 0.9))
+
+
+def test_noisy_differences_give_an_interval_around_the_estimate_that_narrows_with_more_routes():
+    rng = np.random.default_rng(2)
+    widths = []
+    for routes in (12, 120):
+        a = rng.uniform(40, 100, size=(3, routes))
+        b = a - 10 + rng.normal(0, 15, size=a.shape)
+        res = paired_bootstrap(a, b, resamples=4000)
+        low, high = res.difference_interval
+        assert low < res.difference < high
+        widths.append(high - low)
+    assert widths[1] < widths[0] / 2
+    assert paired_bootstrap(a, b, resamples=500, seed=3) == paired_bootstrap(a, b, resamples=500, seed=3)
+
+
+def test_runs_that_do_not_pair_are_refused():
+    with pytest.raises(ValueError, match="one shape"):
+        paired_bootstrap(np.ones((3, 5)), np.ones((2, 5)))
+    one = pd.DataFrame({"route": ["0", "1", "2"], "DS": [10.0, 20.0, 30.0]})
+    m, routes = ds_matrix([one, one.assign(DS=[1.0, 2.0, 3.0])])
+    assert routes == ["0", "1", "2"] and m.tolist() == [[10, 20, 30], [1, 2, 3]]
+    with pytest.raises(ValueError, match="different routes"):
+        ds_matrix([one, one.iloc[:2]])
