@@ -85,3 +85,16 @@ def test_each_learned_agent_drives_a_mini_route_with_random_weights(tmp_path, cl
         assert np.isfinite([control.steer, control.throttle, control.brake]).all()
         obs, *_ = env.step(control)
     assert agent.predicted.shape == (4, 2)
+
+
+def test_the_trace_keeps_the_predicted_waypoints_nan_padded(tmp_path):
+    from types import SimpleNamespace
+    from drivebench.runner.trace import TraceWriter, load_trace
+    quiet = SimpleNamespace(contacts=[], crossings=[], stop_zones=[])
+    writer = TraceWriter()
+    writer.add(tuple(float(k) for k in range(11)), quiet, np.arange(8.0).reshape(4, 2))
+    writer.add(tuple(float(k) for k in range(11)), quiet, None)
+    writer.save(tmp_path / "t.npz")
+    p = load_trace(tmp_path / "t.npz")["predicted"]
+    assert p.shape == (2, 8, 2) and p[0, :4].tolist() == np.arange(8.0).reshape(4, 2).tolist()
+    assert np.isnan(p[0, 4:]).all() and np.isnan(p[1]).all()

@@ -54,6 +54,7 @@ def test_run_writes_leaderboard_results_and_is_deterministic(short_suite, tmp_pa
     assert (tmp_path / "a" / "routes.csv").read_text().count("\n") == 4
     trace = load_trace(tmp_path / "a" / "traces" / "route_0_rep0.npz")
     assert len(trace["time"]) > 10 and comfort_metrics(trace)["mean_abs_accel"] > 0
+    assert trace["predicted"].shape == (len(trace["time"]), 8, 2) and np.isfinite(trace["predicted"][:, 0]).all()
     with pytest.raises(RunError, match="--resume"):
         run(short_suite, tmp_path / "a")  # never overwrites a finished run
 

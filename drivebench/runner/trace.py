@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
+PREDICTED_POINTS = 8  # the agent's planned points kept per step (world frame; NaN where it has fewer)
 COLUMNS = ("time", "x", "y", "heading", "speed", "accel", "steer", "throttle", "brake", "clipped", "route_completion")
 
 
@@ -15,9 +16,16 @@ class TraceWriter:
     def __init__(self) -> None:
         self.rows: list[tuple] = []
         self.events: list[dict] = []
+        self.predicted: list[np.ndarray] = []
 
-    def add(self, row: tuple, events) -> None:
+    def add(self, row: tuple, events, predicted=None) -> None:
+        """One step; `predicted`: the agent's planned points (world x, y), e.g. a learned agent's waypoints."""
         self.rows.append(row)
+        points = np.full((PREDICTED_POINTS, 2), np.nan, np.float32)
+        if predicted is not None and len(predicted):
+            given = np.asarray(predicted, np.float32).reshape(-1, 2)[:PREDICTED_POINTS]
+            points[:len(given)] = given
+        self.predicted.append(points)
         if events.contacts or events.crossings or events.stop_zones:
             self.events.append({"step": len(self.rows) - 1, "contacts": [asdict(c) for c in events.contacts],
                                 "crossings": [asdict(c) for c in events.crossings],
@@ -26,16 +34,21 @@ class TraceWriter:
     def save(self, path: Path) -> None:
         data = np.array(self.rows, dtype=np.float32).reshape(-1, len(COLUMNS))
         tmp = path.with_name(f".{path.name}.tmp.npz")
-        np.savez_compressed(tmp, columns=np.array(COLUMNS), data=data, events=np.array(json.dumps(self.events)))
+        predicted = np.array(self.predicted, np.float32).reshape(-1, PREDICTED_POINTS, 2)
+        np.savez_compressed(tmp, columns=np.array(COLUMNS), data=data, events=np.array(json.dumps(self.events)),
+                            predicted=predicted)
         os.replace(tmp, path)
 
 
 def load_trace(path: str | Path) -> dict:
-    """Columns as arrays plus the list of steps with events."""
+    """Columns as arrays, the list of steps with events, and `predicted` (steps, 8, 2): the agent's
+    planned points in the world frame (NaN-padded; absent from traces written before it existed)."""
     with np.load(path) as z:
         cols = [str(c) for c in z["columns"]]
         out = {c: z["data"][:, k] for k, c in enumerate(cols)}
         out["events"] = json.loads(str(z["events"]))
+        if "predicted" in z.files:
+            out["predicted"] = z["predicted"]
     return out
 
 
