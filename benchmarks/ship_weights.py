@@ -1,0 +1,74 @@
+"""Ship a trained run's best checkpoint as an agent's default weights, with its provenance.
+
+    python benchmarks/ship_weights.py checkpoints/teacher_s0 [--out agents/weights]
+
+writes, for the run's model M (transfuser, lightfuser, ...):
+- `M_compact.safetensors`: the run's `best.safetensors` (at most 25 MB);
+- `M_compact.json`: the model and training config, the data it was trained on, the epoch and
+  validation losses of the checkpoint, and the commands that made it (collect, train or distill,
+  rebuilt from the recorded settings);
+- `M_compact.epochs.csv`, `M_compact.steps.csv`: the run's loss logs.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+from pathlib import Path
+
+from agents.training.checkpoints import read_meta
+
+MAX_MB = 25.0
+TRAIN_FLAGS = ("model", "preset", "data", "out", "epochs", "batch_size", "lr", "seed", "samples_per_epoch",
+               "val_samples", "precision")
+
+
+def training_command(train_config: dict) -> str:
+    """The `drivebench train` / `distill` command that the recorded settings come from."""
+    distill = bool(train_config.get("teacher"))
+    words = ["drivebench", "distill" if distill else "train"]
+    if distill:
+        words += ["--teacher", train_config["teacher"], "--regime", train_config["regime"]]
+    for key in TRAIN_FLAGS:
+        value = train_config.get(key)
+        if value is not None:
+            words += ["--" + key.replace("_", "-"), str(value)]
+    if train_config.get("freeze_norm"):
+        words.append("--freeze-norm")
+    return " ".join(words)
+
+
+def collect_command(data: dict) -> str:
+    return (f"drivebench collect --suite {data.get('suite')} --out {data.get('folder')} --preset {data.get('preset')} "
+            f"--seed {data.get('seed')} --recovery {data.get('recovery')} --workers 2")
+
+
+def ship(run: Path, out: Path) -> Path:
+    best = run / "best.safetensors"
+    meta = read_meta(best)
+    size_mb = best.stat().st_size / 1e6
+    if size_mb > MAX_MB:
+        raise SystemExit(f"{best}: {size_mb:.1f} MB, over the {MAX_MB:.0f} MB limit for shipped weights")
+    name = f"{meta['model']}_{meta['preset']}"
+    out.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(best, out / f"{name}.safetensors")
+    for log in ("epochs", "steps"):
+        shutil.copyfile(run / f"{log}.csv", out / f"{name}.{log}.csv")
+    card = {"model": meta["model"], "preset": meta["preset"], "epoch": meta.get("epoch"), "val": meta.get("val"),
+            "size_mb": round(size_mb, 2), "run": str(run),
+            "commands": [collect_command(meta["data"]), training_command(meta["train_config"])],
+            "data": meta["data"], "train_config": meta["train_config"], "model_config": meta["model_config"]}
+    (out / f"{name}.json").write_text(json.dumps(card, indent=1) + "\n")
+    return out / f"{name}.safetensors"
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("run", type=Path, help="a `drivebench train` or `distill` output folder")
+    p.add_argument("--out", type=Path, default=Path(__file__).resolve().parents[1] / "agents" / "weights")
+    args = p.parse_args()
+    print(f"shipped {ship(args.run, args.out)}")
+
+
+if __name__ == "__main__":
+    main()
