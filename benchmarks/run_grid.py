@@ -1,0 +1,127 @@
+"""The project's training and evaluation grid (issues 13 and 14), run in priority order, resumable.
+
+    nohup python benchmarks/run_grid.py [--root DIR] [--only NAME,...] [--list] > runs/grid.log 2>&1 &
+
+Every job is a drivebench command with `--resume`, so a grid killed at any point (a session's
+end) continues where it stopped when started again; a finished job is skipped. Outputs go under
+`--root` (default: the repository): `data/`, `checkpoints/`, `runs/`, each job's log in
+`runs/grid_logs/NAME.log`. The order is what the results need first: the data, the teacher, the
+curriculum student, their evaluations, then the regimes, the second training seed, the ablation
+arms and the other fusion baselines. On this 2-core machine the whole grid is about 30 hours.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+BUDGET = ["--epochs", "30", "--samples-per-epoch", "6500", "--val-samples", "1500"]
+EVAL_SEEDS = (0, 1, 2)
+ARMS = ("none", "full", "step", "ramp", "task", "feature")
+
+
+@dataclass(frozen=True)
+class Job:
+    name: str
+    argv: list[str]
+    output: str          # the folder the job fills
+    kind: str            # collect | train | evaluate
+
+    def done(self, root: Path) -> bool:
+        out = root / self.output
+        if self.kind == "train":
+            last = out / "last.json"
+            return last.exists() and json.loads(last.read_text())["epoch"] >= int(BUDGET[1])
+        if self.kind == "evaluate":
+            res = out / "results.json"
+            if not res.exists():
+                return False
+            done, total = json.loads(res.read_text())["_checkpoint"]["progress"]
+            return done >= total
+        return (out / "index.parquet").exists() and (out / "collect.json").exists()
+
+
+def jobs(root: Path) -> list[Job]:
+    data, ck, runs = root / "data", root / "checkpoints", root / "runs"
+
+    def collect(name: str, recovery: str) -> Job:
+        return Job(name, ["collect", "--suite", "training", "--out", str(data / name), "--workers", "2",
+                          "--seed", "0", "--recovery", recovery, "--resume", "--quiet"], f"data/{name}", "collect")
+
+    def train(name: str, model: str, seed: int, dataset: str = "train_s0") -> Job:
+        return Job(name, ["train", "--model", model, "--preset", "compact", "--data", str(data / dataset),
+                          "--out", str(ck / name), *BUDGET, "--seed", str(seed), "--resume"],
+                   f"checkpoints/{name}", "train")
+
+    def distill(name: str, regime: str, teacher: str, seed: int) -> Job:
+        return Job(name, ["distill", "--teacher", str(ck / teacher / "best.safetensors"), "--preset", "compact",
+                          "--data", str(data / "train_s0"), "--out", str(ck / name), "--regime", regime, *BUDGET,
+                          "--seed", str(seed), "--resume"], f"checkpoints/{name}", "train")
+
+    def evaluate(name: str, agent: str, checkpoint: str, seed: int, suite: str = "longest6-like") -> Job:
+        return Job(name, ["evaluate", "--agent", agent, "--checkpoint", str(ck / checkpoint / "best.safetensors"),
+                          "--suite", suite, "--seed", str(seed), "--workers", "2", "--out", str(runs / name),
+                          "--resume", "--quiet"], f"runs/{name}", "evaluate")
+
+    grid = [collect("train_s0", "perturb"),
+            train("teacher_s0", "transfuser", 0),
+            distill("student_curriculum_s0", "curriculum", "teacher_s0", 0)]
+    grid += [evaluate(f"{agent}_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS
+             for agent, ckpt in (("transfuser", "teacher_s0"), ("lightfuser", "student_curriculum_s0"))]
+    for regime in ARMS[:2]:                                  # Table 5: the paper's other two regimes
+        grid += [distill(f"student_{regime}_s0", regime, "teacher_s0", 0),
+                 evaluate(f"lightfuser_{regime}_l6_s0", "lightfuser", f"student_{regime}_s0", 0)]
+    grid += [train("teacher_s1", "transfuser", 1),          # the second training seed
+             distill("student_curriculum_s1", "curriculum", "teacher_s1", 1),
+             evaluate("transfuser_t1_l6_s0", "transfuser", "teacher_s1", 0),
+             evaluate("lightfuser_t1_l6_s0", "lightfuser", "student_curriculum_s1", 0)]
+    for regime in ARMS[2:]:                                  # Section 8's component ablation
+        grid += [distill(f"student_{regime}_s0", regime, "teacher_s0", 0),
+                 evaluate(f"lightfuser_{regime}_l6_s0", "lightfuser", f"student_{regime}_s0", 0)]
+    for model in ("latefusion", "geometricfusion"):          # Table 4's other fusion baselines
+        grid += [train(f"{model}_s0", model, 0)]
+        grid += [evaluate(f"{model}_l6_s{s}", model, f"{model}_s0", s) for s in EVAL_SEEDS]
+    grid += [collect("train_s0_norecovery", "none"),         # recovery data on/off, same budget
+             train("teacher_norecovery_s0", "transfuser", 0, "train_s0_norecovery"),
+             evaluate("transfuser_norecovery_l6_s0", "transfuser", "teacher_norecovery_s0", 0)]
+    return grid
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--root", type=Path, default=REPO, help="where data/, checkpoints/ and runs/ live")
+    p.add_argument("--only", default=None, help="comma-separated job names")
+    p.add_argument("--list", action="store_true", help="print the jobs and whether each is done")
+    args = p.parse_args()
+    root = args.root.resolve()
+    todo = jobs(root)
+    if args.only:
+        names = set(args.only.split(","))
+        todo = [j for j in todo if j.name in names]
+    if args.list:
+        for j in todo:
+            print(f"{'done' if j.done(root) else 'todo':4}  {j.name:32} drivebench {' '.join(j.argv)}")
+        return
+    logs = root / "runs" / "grid_logs"
+    logs.mkdir(parents=True, exist_ok=True)
+    for j in todo:
+        if j.done(root):
+            continue
+        start = time.time()
+        print(f"{time.strftime('%H:%M:%S')} start {j.name}", flush=True)
+        with (logs / f"{j.name}.log").open("a") as log:
+            rc = subprocess.call([sys.executable, "-m", "drivebench.cli", *j.argv], cwd=REPO, stdout=log,
+                                 stderr=subprocess.STDOUT)
+        print(f"{time.strftime('%H:%M:%S')} {j.name}: exit {rc} after {(time.time() - start) / 60:.1f} min",
+              flush=True)
+        if rc != 0:
+            sys.exit(f"{j.name} failed (exit {rc}); its log: {logs / f'{j.name}.log'}")
+
+
+if __name__ == "__main__":
+    main()
