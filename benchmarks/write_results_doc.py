@@ -54,6 +54,20 @@ def group_tables(folders: list[str]) -> tuple[pd.DataFrame, pd.DataFrame, pd.Dat
     return summary, scen_sum, per_route.round(1).reset_index()
 
 
+SHORT = ["DS", "RC", "IS", "Ped", "Veh", "Lay", "Red", "Stop", "Off", "Dev", "TO", "Block"]
+
+
+def overview_table(groups: dict[str, list[str]]) -> pd.DataFrame:
+    """One row per group, as the paper's Table 4: every global figure as mean +- std across seeds."""
+    rows = []
+    for title, folders in groups.items():
+        values = pd.DataFrame([[float(v) for v in load_run(f)[0]["values"]] for f in folders], columns=SHORT)
+        rows.append({"agent": title, "seeds": len(folders),
+                     **{c: f"{values[c].mean():.2f} +- {values[c].std(ddof=0):.2f}" if len(values) > 1
+                        else f"{values[c].mean():.2f}" for c in SHORT}})
+    return pd.DataFrame(rows)
+
+
 def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
     """A paired bootstrap (over routes and seeds) of the DS difference of two groups."""
     frames = {t: [route_frame(load_run(f)[2]) for f in groups[t]] for t in (a, b)}
@@ -81,11 +95,14 @@ def main() -> None:
     p.add_argument("--out", default="docs/results.md")
     args = p.parse_args()
     commands = dict(c.split("=", 1) for c in args.command)
+    groups = {spec.split("=", 1)[0]: spec.split("=", 1)[1].split(",") for spec in args.group}
     lines = ["# Results", "",
              "Machine: the project's 2-core x86-64 machine, no GPU. Each seed's figures are its leaderboard "
              "global record (DS, RC, IS; infractions per km; off-road as % of the distance); mean and "
-             "std are across seeds.", ""]
-    groups = {spec.split("=", 1)[0]: spec.split("=", 1)[1].split(",") for spec in args.group}
+             "std are across seeds.", "",
+             "Overview (DS, RC, IS; then infractions per km: pedestrian, vehicle and layout collisions, red "
+             "lights, stop signs, off-road (% of distance), route deviations, timeouts, blocked):", "",
+             markdown_table(overview_table(groups)), ""]
     for title, folders in groups.items():
         summary, scen, per_route = group_tables(folders)
         lines += [f"## {title}", ""]
