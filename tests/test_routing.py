@@ -90,3 +90,16 @@ def test_training_and_mini_suites():
     assert len({r.weather.id for r in tr}) > 12
     assert len(mini) == 6 and len({r.town for r in mini}) == 6
     assert all(300 <= r.length <= 500 for r in mini)
+
+
+def test_a_lane_change_is_made_early_in_the_road_not_in_its_queue():
+    """Each change is centred LANE_CHANGE_LEAD m after the road is entered (or spread evenly on a
+    short road), so a route is in its turning lane before the queue at the stop line."""
+    from drivebench.routing.planner import LANE_CHANGE_LEAD, _pieces
+    town = load_town("Town05")
+    lane = next(l for l in town.lanes if l.kind == "road" and l.length > 70 and l.left is not None
+                and town.lanes[l.left].kind == "road" and town.lanes[l.left].length > 70)
+    pieces = _pieces(town, [lane.uid, lane.left], 0.0, (lane.left, 60.0))
+    assert pieces[0][:2] == [lane.uid, 0.0] and pieces[0][2] == pytest.approx(LANE_CHANGE_LEAD)
+    short = _pieces(town, [lane.uid, lane.left], lane.length - 20.0, (lane.left, lane.length - 1.0))
+    assert short[0][2] == pytest.approx(lane.length - 10.0)   # 20 m left: the middle of it

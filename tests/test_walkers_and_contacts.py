@@ -79,3 +79,17 @@ def test_red_light_crossing_event_carries_state():
         crossings += world.step(Control(throttle=0.5)).crossings
     assert [(c.kind, c.id) for c in crossings] == [("light", light.id)]
     assert crossings[0].state in ("red", "yellow", "green")
+
+
+def test_after_a_collision_the_npc_is_stopped_once_and_then_drives_on():
+    world = empty_world("Town01")
+    lane = next(l for l in world.town.lanes if l.kind == "road" and l.length > 80)
+    place_ego(world, lane.uid, 20.0)
+    npc = world.traffic.new_npc(lane.uid, 23.0, 6.0)      # overlapping the ego's front: an impact
+    world.traffic.npcs.append(npc)
+    ev = world.step(Control(brake=1.0))
+    assert [c.other_id for c in ev.contacts] == [npc.id] and npc.speed < 1.0
+    touching = 1
+    for _ in range(50):                                    # 5 s: it pulls away instead of standing welded
+        touching += bool(world.step(Control(brake=1.0)).contacts)
+    assert npc.s > 28.0 and npc.speed > 1.0 and touching <= 30

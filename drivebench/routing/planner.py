@@ -16,6 +16,7 @@ from drivebench.world.town_model import Town
 
 LANE_CHANGE_COST = 15.0     # [m] equivalent distance of one lane change
 LANE_CHANGE_LENGTH = 20.0   # [m] over which a lane change blends from one lane to the next
+LANE_CHANGE_LEAD = 15.0     # [m] after entering a road: the middle of its first lane change
 SNAP_RADIUS = 6.0           # [m] a waypoint must lie this close to a lane going its way
 
 
@@ -95,8 +96,10 @@ def _is_neighbour(town: Town, a: int, b: int) -> bool:
 def _pieces(town: Town, seq: list[int], s_start: float, end_snap: tuple[int, float]) -> list[list]:
     """Split the lane sequence into (lane, s_from, s_to, change_to, blend) pieces.
 
-    A run of k lane changes on one road is spread evenly over the road's remaining length,
-    each blending over at most LANE_CHANGE_LENGTH metres."""
+    A run of k lane changes on one road is made as early as the blends allow (the first centred
+    LANE_CHANGE_LEAD metres after entering, the next ones a blend and 5 m apart), so that the
+    route is in its turning lane before the queue at the road's end; on a road too short for that
+    the changes are spread evenly. Each blends over at most LANE_CHANGE_LENGTH metres."""
     pieces, s_in, k = [], s_start, 0
     while k < len(seq):
         run = [seq[k]]
@@ -106,7 +109,8 @@ def _pieces(town: Town, seq: list[int], s_start: float, end_snap: tuple[int, flo
         # n changes at s_in + step * (i + 1), step = room / (n + 1): blends never overlap
         step = (end - s_in) / len(run)
         blend = min(LANE_CHANGE_LENGTH, 0.8 * step)
-        cuts = [s_in + step * (i + 1) for i in range(len(run) - 1)]
+        early = [s_in + LANE_CHANGE_LEAD + (LANE_CHANGE_LENGTH + 5.0) * i for i in range(len(run) - 1)]
+        cuts = [min(e, s_in + step * (i + 1)) for i, e in enumerate(early)]
         bounds = [s_in] + cuts + [end]
         for i, uid in enumerate(run):
             change_to = run[i + 1] if i + 1 < len(run) else None

@@ -126,6 +126,7 @@ class World:
         self._light_cache: tuple[float, dict[int, str]] = (-1.0, {})
         self._next_populate = 0.0
         self._hard_brake_at = -np.inf   # [s] when the ego last braked harder than HARD_BRAKE
+        self._touching: set[int] = set()  # NPCs overlapping the ego at the last physics tick
 
     # -- static tables -----------------------------------------------------------------
     def _stop_lines(self):
@@ -155,6 +156,7 @@ class World:
         self.time = 0.0
         self._next_populate = 0.0
         self._hard_brake_at = -np.inf
+        self._touching = set()
         self._populate(initial=True)
         self.scenarios.place(self.walkers)
 
@@ -279,7 +281,9 @@ class World:
                 boxes = box_corners(xy[near], hd[near], [npcs[i].length for i in near], [npcs[i].width for i in near])
                 for i in near[boxes_overlap(box, boxes)]:
                     out.append(Contact("vehicle", npcs[i].id, npcs[i].kind, pos))
-                    npcs[i].speed = 0.0
+                    if npcs[i].id not in self._touching:
+                        npcs[i].speed = 0.0  # the impact stops it; then it drives on, as CARLA traffic does
+        self._touching = {c.other_id for c in out}
         w = self.walkers
         if len(w.ids):
             wxy = w.positions
