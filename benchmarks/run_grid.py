@@ -63,14 +63,16 @@ def jobs(root: Path) -> list[Job]:
                           "--data", str(data / "train_s0"), "--out", str(ck / name), "--regime", regime, *BUDGET,
                           "--seed", str(seed), "--resume"], f"checkpoints/{name}", "train")
 
-    def evaluate(name: str, agent: str, checkpoint: str, seed: int, suite: str = "longest6-like") -> Job:
-        return Job(name, ["evaluate", "--agent", agent, "--checkpoint", str(ck / checkpoint / "best.safetensors"),
-                          "--suite", suite, "--seed", str(seed), "--workers", "2", "--out", str(runs / name),
-                          "--resume", "--quiet"], f"runs/{name}", "evaluate")
+    def evaluate(name: str, agent: str, checkpoint: str | None, seed: int, suite: str = "longest6-like") -> Job:
+        weights = ["--checkpoint", str(ck / checkpoint / "best.safetensors")] if checkpoint else []
+        return Job(name, ["evaluate", "--agent", agent, *weights, "--suite", suite, "--seed", str(seed),
+                          "--workers", "2", "--out", str(runs / name), "--resume", "--quiet"], f"runs/{name}",
+                   "evaluate")
 
     grid = [collect("train_s0", "perturb"),
-            train("teacher_s0", "transfuser", 0),
-            distill("student_curriculum_s0", "curriculum", "teacher_s0", 0)]
+            train("teacher_s0", "transfuser", 0)]
+    grid += [evaluate(f"expert_l6_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # the world the others meet
+    grid += [distill("student_curriculum_s0", "curriculum", "teacher_s0", 0)]
     grid += [evaluate(f"{agent}_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS
              for agent, ckpt in (("transfuser", "teacher_s0"), ("lightfuser", "student_curriculum_s0"))]
     for regime in ARMS[:2]:                                  # Table 5: the paper's other two regimes
