@@ -5,7 +5,7 @@ all outputs are (distance along the route to the stop point [m], speed of what i
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -43,18 +43,33 @@ def actors_in_corridor(route: DenseRoute, progress: int, xy: np.ndarray, heading
     if len(pts) < 2 or len(xy) == 0:
         return []
     out = []
+    forward = np.array([np.cos(hds[0]), np.sin(hds[0])])
+    reach = half_width + ego_half_width + CORRIDOR_MARGIN
+    # our follower (behind us now, in our lane) is not predicted through us: it brakes for us
+    lateral_now = np.abs((xy - pts[0]) @ np.array([-forward[1], forward[0]]))
+    follower = ((xy - pts[0]) @ forward <= 0) & (lateral_now < reach)
     for t in times:
         pos = xy + t * speed[:, None] * np.stack([np.cos(heading), np.sin(heading)], 1)
         d = np.linalg.norm(pos[:, None, :] - pts[None], axis=2)   # (N, W)
         k = d.argmin(1)
         lat = d[np.arange(len(xy)), k]
-        inside = lat < half_width + ego_half_width + CORRIDOR_MARGIN
-        ahead = (pos - pts[0]) @ np.array([np.cos(hds[0]), np.sin(hds[0])]) > 0
-        inside &= ahead
+        inside = lat < reach
+        ahead = (pos - pts[0]) @ forward > 0
+        inside &= ahead & ~follower
         for i in np.flatnonzero(inside):
             along = speed[i] * np.cos(heading[i] - hds[k[i]])
             out.append((float(k[i]), float(along), int(i)))  # a car about to cut in is followed, not braked for
     return out
+
+
+def merge_rule(town: Town, connector: int, speed: float, ego_length: float, accel: float) -> YieldRule:
+    """The NPCs' yield rule with the expert's margin, its gap time long enough for us to clear the
+    merge: priority traffic must not reach the merge point before we have driven the connector
+    and our length at `accel` from `speed` (+1 s). NPCs use 4 s; a 40 m turn from a stop takes 6.5."""
+    base = YieldRule().with_margin(YIELD_MARGIN)
+    distance = float(town.table.length[connector]) + ego_length
+    clear = (np.sqrt(speed ** 2 + 2 * accel * distance) - speed) / accel
+    return replace(base, gap_time=max(base.gap_time, clear + 1.0))
 
 
 def yield_conflict(town: Town, connector: int, vehicles: np.ndarray,
