@@ -67,3 +67,15 @@ def test_figure_5_is_drawn_from_the_archived_logs(teacher, tmp_path):
     assert path.exists() and path.stat().st_size > 10_000
     with pytest.raises(FileNotFoundError, match="no epoch log"):
         plot_training([str(tmp_path)], str(tmp_path / "x.png"))
+
+
+def test_figure_5_marks_the_activation_epochs_of_the_ordered_runs_only(tmp_path):
+    import json
+    from agents.training.figures import activation_epochs
+    for name, cfg in {"sup": {"epochs": 30}, "cur": {"epochs": 30, "regime": "curriculum"},
+                      "short": {"epochs": 15, "regime": "step"}, "full": {"epochs": 30, "regime": "full"}}.items():
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "last.json").write_text(json.dumps({"train_config": cfg}))
+    assert activation_epochs([str(tmp_path / "sup"), str(tmp_path / "full")]) == {}
+    assert activation_epochs([str(tmp_path / "cur")]) == {11.0: ["depth"], 21.0: ["bev", "semantics"]}
+    assert activation_epochs([str(tmp_path / "short")]) == {6.0: ["depth"], 11.0: ["bev", "semantics"]}

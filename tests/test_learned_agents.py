@@ -98,3 +98,19 @@ def test_the_trace_keeps_the_predicted_waypoints_nan_padded(tmp_path):
     p = load_trace(tmp_path / "t.npz")["predicted"]
     assert p.shape == (2, 8, 2) and p[0, :4].tolist() == np.arange(8.0).reshape(4, 2).tolist()
     assert np.isnan(p[0, 4:]).all() and np.isnan(p[1]).all()
+
+
+@pytest.mark.parametrize("model", ["transfuser", "lightfuser"])
+def test_shipped_weights_load_into_their_agent_with_their_provenance(model):
+    """Each shipped file is what `--agent NAME` loads by default, with its config, logs and commands."""
+    import json
+    from agents.driving.agent import shipped_weights
+    path = shipped_weights(model)
+    if not path.exists():
+        pytest.skip(f"{path.name} is not shipped yet")
+    agent = {"transfuser": TransFuserAgent, "lightfuser": LightFuserAgent}[model]()
+    agent.setup({})
+    assert agent.checkpoint == str(path) and path.stat().st_size <= 25e6
+    card = json.loads(path.with_suffix(".json").read_text())
+    assert card["model"] == model and any(c.startswith("drivebench collect") for c in card["commands"])
+    assert path.with_name(f"{model}_compact.epochs.csv").exists()

@@ -23,10 +23,29 @@ def read_epochs(run: str | Path) -> pd.DataFrame:
     return pd.read_csv(path)
 
 
-def run_label(run: str | Path) -> str:
+def train_config(run: str | Path) -> dict:
     last = Path(run) / LAST
-    cfg = json.loads(last.read_text())["train_config"] if last.exists() else {}
-    return f"{Path(run).name} ({cfg.get('regime', 'supervised')})"
+    return json.loads(last.read_text())["train_config"] if last.exists() else {}
+
+
+def run_label(run: str | Path) -> str:
+    return f"{Path(run).name} ({train_config(run).get('regime', 'supervised')})"
+
+
+def activation_epochs(runs: list[str]) -> dict[float, list[str]]:
+    """(1-based) epoch -> the KD tasks that switch on there, from each ordered-regime run's own
+    config and budget (Eq. 3's e0 scaled to its epochs); supervised and unordered runs mark none."""
+    marks: dict[float, set[str]] = {}
+    for run in runs:
+        cfg = train_config(run)
+        if cfg.get("regime") not in ("curriculum", "step"):
+            continue
+        start = cfg.get("kd", {}).get("start", KDConfig().start)
+        scale = cfg.get("epochs", PAPER_EPOCHS) / PAPER_EPOCHS
+        for task, e0 in start.items():
+            if e0:
+                marks.setdefault(e0 * scale + 1, set()).add(task)
+    return {e: sorted(tasks) for e, tasks in sorted(marks.items())}
 
 
 def plot_training(runs: list[str], out: str) -> Path:
@@ -34,20 +53,15 @@ def plot_training(runs: list[str], out: str) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, (left, right) = plt.subplots(1, 2, figsize=(13, 4.8))
-    epochs = 0
     for run in runs:
         log = read_epochs(run)
-        epochs = max(epochs, int(log.epoch.max()))
         left.plot(log.epoch, log.train_total / log.train_total.iloc[0], marker="o", ms=3, label=run_label(run))
         for col in [c for c in log.columns if c.startswith("train_kd_") or
                     c in ("train_sup_waypoints", "train_waypoints", "val_waypoints")]:
             right.plot(log.epoch, log[col].clip(lower=1e-6), lw=1, label=f"{Path(run).name}: {col}")
-    kd = KDConfig()
-    scale = epochs / PAPER_EPOCHS
-    for task, e0 in kd.start.items():
-        if e0:
-            left.axvline(e0 * scale + 1, color="grey", ls="--", lw=0.8)
-            left.text(e0 * scale + 1, left.get_ylim()[1], f" {task} KD on", fontsize=7, va="top", rotation=90)
+    for epoch, tasks in activation_epochs(runs).items():
+        left.axvline(epoch, color="grey", ls="--", lw=0.8)
+        left.text(epoch, left.get_ylim()[1], f" {' / '.join(tasks)} KD on", fontsize=7, va="top", rotation=90)
     left.set(xlabel="epoch", ylabel="total objective / first epoch", title="Figure 5: training objective")
     left.legend(fontsize=7)
     right.set(xlabel="epoch", ylabel="loss", yscale="log", title="terms")
