@@ -1,6 +1,5 @@
 """One yield rule for NPCs and the expert, on hand-made gaps."""
 import numpy as np
-import pytest
 
 from drivebench.world.right_of_way import YieldRule
 from drivebench.world.traffic import DriverParams
@@ -25,17 +24,6 @@ def test_the_expert_is_the_npc_rule_plus_a_named_margin():
     assert expert.merge_clear == npc.merge_clear + YIELD_MARGIN and expert.gap_time == npc.gap_time
     assert expert.must_yield([npc.merge_clear + 0.5 * YIELD_MARGIN], [], [])   # more cautious, never less
     assert not npc.must_yield([npc.merge_clear + 0.5 * YIELD_MARGIN], [], [])
-
-
-def test_the_expert_waits_for_a_gap_it_can_clear_a_long_merge_in():
-    """A turn that merges into a priority lane: the gap must cover the time to drive the connector."""
-    from types import SimpleNamespace
-    from agents.expert.hazards import merge_rule
-    town = SimpleNamespace(table=SimpleNamespace(length=np.array([38.0, 5.0])))
-    from_stop = merge_rule(town, 0, speed=0.0, ego_length=4.5, accel=2.0)
-    assert from_stop.gap_time == pytest.approx(np.sqrt(2 * 2.0 * 42.5) / 2.0 + 1.0)   # 7.5 s
-    assert merge_rule(town, 1, speed=8.0, ego_length=4.5, accel=2.0).gap_time == 4.0  # short and moving: NPCs' 4 s
-    assert from_stop.merge_clear == YieldRule().merge_clear + 1.0
 
 
 def test_a_faster_car_behind_us_in_our_lane_is_not_predicted_through_us():

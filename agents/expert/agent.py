@@ -8,7 +8,7 @@ import numpy as np
 from drivebench.agent import Agent, RoutePlan, SensorSpec
 from agents.expert.crossing_traffic import CrossingWatch
 from agents.expert.controller import ControllerParams, control_from, pure_pursuit_steer
-from agents.expert.hazards import (Obstacle, actors_in_corridor, merge_rule, rear_gap_conflict, swept_conflict,
+from agents.expert.hazards import (Obstacle, actors_in_corridor, rear_gap_conflict, swept_conflict,
                                    yield_conflict)
 from drivebench.world.actor_tables import VehicleColumn as V
 from drivebench.world.actor_tables import WalkerColumn as W
@@ -214,9 +214,7 @@ class ExpertAgent(Agent):
             elif gate.kind == "yield":
                 k = self.route_index.get(gate.lane)
                 nxt = self.route.lanes[k + 1] if k is not None and k + 1 < len(self.route.lanes) else None
-                rule = merge_rule(town, nxt, speed, self.vehicle.length, self.idm.comfort_acc) if nxt is not None \
-                    else None
-                if nxt is not None and yield_conflict(town, nxt, vehicles, rule):
+                if nxt is not None and yield_conflict(town, nxt, vehicles):
                     out.append(Obstacle(stop_at, 0.0, "yield"))
                 elif d < 1.0:
                     self.committed.add(gid)

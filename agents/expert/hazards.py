@@ -5,7 +5,7 @@ all outputs are (distance along the route to the stop point [m], speed of what i
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -60,16 +60,6 @@ def actors_in_corridor(route: DenseRoute, progress: int, xy: np.ndarray, heading
             along = speed[i] * np.cos(heading[i] - hds[k[i]])
             out.append((float(k[i]), float(along), int(i)))  # a car about to cut in is followed, not braked for
     return out
-
-
-def merge_rule(town: Town, connector: int, speed: float, ego_length: float, accel: float) -> YieldRule:
-    """The NPCs' yield rule with the expert's margin, its gap time long enough for us to clear the
-    merge: priority traffic must not reach the merge point before we have driven the connector
-    and our length at `accel` from `speed` (+1 s). NPCs use 4 s; a 40 m turn from a stop takes 6.5."""
-    base = YieldRule().with_margin(YIELD_MARGIN)
-    distance = float(town.table.length[connector]) + ego_length
-    clear = (np.sqrt(speed ** 2 + 2 * accel * distance) - speed) / accel
-    return replace(base, gap_time=max(base.gap_time, clear + 1.0))
 
 
 def yield_conflict(town: Town, connector: int, vehicles: np.ndarray,
