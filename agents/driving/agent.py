@@ -40,8 +40,9 @@ class LearnedAgent(Agent):
     def setup(self, config: dict | None = None) -> None:
         path = Path((config or {}).get("checkpoint") or shipped_weights(self.model_name))
         if not path.exists():
-            raise FileNotFoundError(f"{path}: no weights for agent {self.model_name!r}; pass --checkpoint PATH "
-                                    "(a .safetensors from `drivebench train` or `drivebench distill`)")
+            raise FileNotFoundError(f"{path}: no weights for agent {self.model_name!r} (none shipped yet, see "
+                                    "agents/weights/README.md); pass --checkpoint PATH (a .safetensors from "
+                                    "`drivebench train` or `drivebench distill`, docs/training.md)")
         meta = read_meta(path)
         if meta.get("model") != self.model_name:
             raise CheckpointError(f"{path} holds a {meta.get('model')!r} network, not {self.model_name!r}; "
