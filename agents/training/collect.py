@@ -14,6 +14,7 @@ neither it nor its 2 s label window lies in a burst, so every label is the exper
 from __future__ import annotations
 
 import json
+import multiprocessing as mp
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass
@@ -231,7 +232,8 @@ def collected_routes(todo: list[Job], cfg: CollectConfig, out: Path) -> Iterator
     elif cfg.workers == 1:
         yield from (collect_route(j, cfg, out) for j in todo)
     else:
-        with ProcessPoolExecutor(cfg.workers) as pool:
+        # spawn, not fork: the parent may hold threads (torch, a Ray driver) that a forked child deadlocks on
+        with ProcessPoolExecutor(cfg.workers, mp_context=mp.get_context("spawn")) as pool:
             for fut in as_completed([pool.submit(collect_route, j, cfg, out) for j in todo]):
                 yield fut.result()
 
