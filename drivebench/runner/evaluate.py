@@ -170,8 +170,7 @@ def write_results(out: Path, records: list[RouteRecord], total: int, run: dict) 
 class RunningJob:
     """A job whose worker process is alive, with what its last heartbeat said."""
     job: Job
-    process: "LocalWorker"  # or a ray_executor.RayWorker: the same interface
-    conn: Connection
+    process: "LocalWorker"  # or a ray_executor.RayWorker: the same interface, its messages in `.conn`
     last_beat: float      # [s] monotonic wall time of the last message
     sim_time: float = 0.0  # [s] simulated time reached
     rc: float = 0.0       # route completion reached [%]
@@ -276,14 +275,14 @@ def drive_jobs(cfg: RunConfig, out: Path, run: dict, jobs: list[Job], progress: 
             while todo and len(active) < max(cfg.workers, 1):
                 job = todo.pop(0)
                 proc = start(job, wcfg)
-                active[job.index] = RunningJob(job, proc, proc.conn, time.monotonic())
+                active[job.index] = RunningJob(job, proc, time.monotonic())
             for index in list(active):
                 running = active[index]
                 job, proc = running.job, running.process
                 finished = None
                 try:
-                    while running.conn.poll():
-                        msg = running.conn.recv()
+                    while proc.conn.poll():
+                        msg = proc.conn.recv()
                         if msg[0] in ("act", "sim"):
                             running.last_beat, running.sim_time, running.rc = time.monotonic(), msg[1], msg[2]
                             running.in_agent = msg[0] == "act"
