@@ -196,7 +196,7 @@ def test_a_parent_made_record_keeps_the_reported_infractions(short_suite):  # no
     from drivebench.runner.evaluate import RunningJob, failed_record
     from drivebench.runner.jobs import make_jobs
     job = make_jobs(load_suite(str(short_suite)), 1, 0)[0]
-    running = RunningJob(job, process=None, conn=None, last_beat=0.0, sim_time=12.3, rc=40.0)
+    running = RunningJob(job, process=None, last_beat=0.0, sim_time=12.3, rc=40.0)
     running.infractions.append({"key": "collisions_vehicle", "message": "Agent collided ...", "position": [1.0, 2.0],
                                 "time": 11.0})
     rec = failed_record(running, "Failed - Agent crashed", "watchdog", "longest6")
