@@ -68,6 +68,28 @@ def test_a_checkpoint_of_another_model_is_refused_by_name(tmp_path):
         LightFuserAgent().setup({"checkpoint": str(tmp_path / "none.safetensors")})
 
 
+def test_run_json_names_the_weights_that_drove(tmp_path):
+    """Results say which weights drove, and a resume after the file at the same path changed is refused,
+    so that records of two networks never mix and a stale baseline is never taken for the shipped agent."""
+    import json
+    from drivebench.runner.evaluate import RunConfig, RunError, describe_run, prepare_out
+    from drivebench.runner.jobs import file_digest, make_jobs
+    from drivebench.routing.suites import load_suite
+    path = random_checkpoint(tmp_path, "lightfuser")
+    cfg = RunConfig(agent="lightfuser", suite="mini", checkpoint=str(path), out=str(tmp_path / "out"), resume=True)
+    jobs = make_jobs(load_suite("mini")[:1], 1, 0)
+    first = describe_run(cfg, jobs, LightFuserAgent, 1)
+    assert first["agent_provenance"] == {"weights": str(path), "weights_sha256": file_digest(path)}
+    prepare_out(cfg, first)
+    (tmp_path / "out" / "run.json").write_text(json.dumps(first))
+    torch.manual_seed(1)
+    random_checkpoint(tmp_path, "lightfuser")                  # other weights at the same path
+    second = describe_run(cfg, jobs, LightFuserAgent, 1)
+    assert second["agent_provenance"]["weights_sha256"] != first["agent_provenance"]["weights_sha256"]
+    with pytest.raises(RunError, match="agent_provenance"):
+        prepare_out(cfg, second)
+
+
 @pytest.mark.parametrize("cls", [TransFuserAgent, LightFuserAgent, LateFusionAgent, GeometricFusionAgent])
 def test_each_learned_agent_drives_a_mini_route_with_random_weights(tmp_path, cls):
     from drivebench.env import DriveEnv, EnvOptions

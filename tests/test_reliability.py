@@ -204,6 +204,18 @@ def test_a_parent_made_record_keeps_the_reported_infractions(short_suite):  # no
     assert rec.score_penalty == pytest.approx(0.6)      # the vehicle-collision coefficient
 
 
+def test_regress_says_whether_the_same_weights_drove(base_and_partial, tmp_path):
+    base, _ = base_and_partial
+    for name, digest in (("old", "aaaa"), ("new", "bbbb")):
+        shutil.copytree(base, tmp_path / name)
+        run_info = json.loads((tmp_path / name / "run.json").read_text())
+        run_info["agent_provenance"] = {"weights": "w.safetensors", "weights_sha256": digest}
+        (tmp_path / name / "run.json").write_text(json.dumps(run_info))
+    assert "weights: baseline aaaa, results bbbb (different)" in regress(str(tmp_path / "old"), str(tmp_path / "new"),
+                                                                         max_ds_drop=0.0).report
+    assert "weights:" not in regress(str(base), str(base), max_ds_drop=0.0).report
+
+
 def test_a_baseline_from_before_the_penalties_rename_still_gates(base_and_partial, tmp_path):
     base, _ = base_and_partial
     old = tmp_path / "old"

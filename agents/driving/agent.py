@@ -18,6 +18,7 @@ from agents.driving.inputs import network_inputs, sensor_specs
 from agents.models.builders import build_model
 from agents.training.checkpoints import CheckpointError, load_weights, read_meta
 from drivebench.agent import Agent, RoutePlan, SensorSpec
+from drivebench.runner.jobs import file_digest
 from drivebench.world.ego import Control
 
 WEIGHTS_DIR = Path(__file__).resolve().parents[1] / "weights"
@@ -52,6 +53,10 @@ class LearnedAgent(Agent):
         load_weights(path, self.model)
         self.model.eval()
         self.checkpoint, self.meta = str(path), meta
+
+    def provenance(self) -> dict:
+        self._ready()
+        return {"weights": self.checkpoint, "weights_sha256": file_digest(Path(self.checkpoint))}
 
     def _ready(self) -> None:
         if self.model is None:

@@ -69,11 +69,16 @@ class ExpertAgent(Agent):
     def run_step(self, obs: dict) -> Control:
         pos = np.asarray(obs["position"], dtype=float)
         heading, speed = float(obs["heading"][0]), float(obs["speed"][0])
-        self.time += 0.1
-        self.localize(pos)
-        accel = self.plan_accel(obs, speed)           # decides too whether to hold our lane for now
+        accel = self.decide(obs)
         steer = pure_pursuit_steer(to_local(self.lookahead_point(speed, pos), pos, heading), self.vehicle)
         return control_from(accel, steer, speed, self.vehicle)
+
+    def decide(self, obs: dict) -> float:
+        """One step of the plan: where we are on the route and the acceleration [m/s^2] we want (which
+        decides too whether to hold our lane for now)."""
+        self.time += 0.1
+        self.localize(np.asarray(obs["position"], dtype=float))
+        return self.plan_accel(obs, float(obs["speed"][0]))
 
     def localize(self, pos: np.ndarray) -> None:
         lo, hi = max(self.progress - 2, 0), min(self.progress + 30, len(self.route.points))

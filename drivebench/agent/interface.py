@@ -59,6 +59,11 @@ class Agent(abc.ABC):
     def run_step(self, obs: dict) -> Control:
         """One control decision at 10 Hz."""
 
+    def provenance(self) -> dict:
+        """What identifies this driver beyond its name (e.g. the digest of the weights it loaded);
+        written into run.json after `setup`, so that results say which weights drove."""
+        return {}
+
     def act(self, obs: dict) -> Control:
         start = time.perf_counter()
         try:

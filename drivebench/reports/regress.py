@@ -24,6 +24,18 @@ def _check_drop(name: str, value: float | None) -> None:
         raise ValueError(f"--{name} {value}: an allowed drop is a number >= 0")
 
 
+def _weights_line(base_run: dict, new_run: dict) -> list[str]:
+    """Which weights drove each run, when the agent named them (a change of weights is what the gate
+    is for, so it is reported, not refused)."""
+    old = base_run.get("agent_provenance", {}).get("weights_sha256")
+    new = new_run.get("agent_provenance", {}).get("weights_sha256")
+    if old is None and new is None:
+        return []
+    if old is None or new is None:
+        return [f"weights: baseline {old or 'not recorded'}, results {new or 'not recorded'}"]
+    return [f"weights: baseline {old}, results {new}" + (" (same)" if old == new else " (different)")]
+
+
 def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: float | None = None,
             allow_missing: bool = False) -> RegressResult:
     _check_drop("max-ds-drop", max_ds_drop)
@@ -65,6 +77,6 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
     worst = table.sort_values("drop", ascending=False).reset_index()
     lines = [f"baseline {baseline}: DS {ds_base:.3f} ({len(base_rec)} routes)",
              f"results  {results}: DS {ds_new:.3f} ({ds_new - ds_base:+.3f}, {len(new_rec)} routes)",
-             "", "largest per-route drops:", worst.head(10).to_string(index=False), ""]
+             *_weights_line(base_run, new_run), "", "largest per-route drops:", worst.head(10).to_string(index=False), ""]
     lines += [f"FAIL: {f}" for f in failures] or ["PASS: no regression beyond the allowed drops"]
     return RegressResult(not failures, "\n".join(lines))

@@ -97,6 +97,7 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
         agent = agent_cls()
         agent.setup({"checkpoint": cfg.checkpoint} if cfg.checkpoint else {})
         declared = agent.sensors()
+        provenance = agent.provenance()
     except Exception as err:  # noqa: BLE001 - whatever the agent raises is the agent's
         raise RunError(f"agent {cfg.agent!r} could not be set up: {type(err).__name__}: {err}") from err
     try:  # fail before any route runs if the agent's sensor ids or options are bad
@@ -108,13 +109,13 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
             "suite_digest": file_digest(path), "routes": cfg.routes, "repetitions": cfg.repetitions,
             "seed": cfg.seed, "penalties": cfg.penalties, "scenarios": cfg.scenarios,
             "traffic": cfg.traffic, "scenario_digest": _scenario_digest(cfg),
-            "checkpoint": cfg.checkpoint, "shard": cfg.shard,
+            "checkpoint": cfg.checkpoint, "agent_provenance": provenance, "shard": cfg.shard,
             "jobs": [{"index": j.index, "route": j.route.id, "repetition": j.repetition, "seed": j.seed}
                      for j in jobs], "all_jobs": all_jobs, "drivebench_version": __version__}
 
 
 SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "penalties", "scenarios",
-                 "scenario_digest", "traffic", "checkpoint", "shard")
+                 "scenario_digest", "traffic", "checkpoint", "agent_provenance", "shard")
 
 
 def read_run(path: str | Path) -> dict:
@@ -126,6 +127,7 @@ def read_run(path: str | Path) -> dict:
     run.setdefault("scenarios", "none")         # runs from before scenarios existed drove without them
     run.setdefault("scenario_digest", None)
     run.setdefault("traffic", "orderly")        # ... and before the traffic modes, in today's `orderly` traffic
+    run.setdefault("agent_provenance", {})      # ... and before agents named their weights
     return run
 
 

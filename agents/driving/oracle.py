@@ -1,0 +1,61 @@
+"""TransFuser's controller on the expert's own plan: the closed-loop score of a network whose waypoints
+were exactly the expert's, so that a learned agent's failures can be split into the network's and the
+controller's (`drivebench evaluate --agent expert-waypoints`).
+
+Each step the expert decides its acceleration from the privileged view; its plan becomes four
+waypoints 0.5 s apart on the route (constant acceleration, never reversing), in the ego frame, as the
+network predicts them; the same WaypointController as the learned agents turns them into control.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from agents.driving.controller import ControllerConfig, WaypointController
+from agents.expert import ExpertAgent
+from agents.training.frames import WAYPOINT_DT, WAYPOINTS
+from drivebench.agent import Agent, RoutePlan, SensorSpec
+from drivebench.world.ego import Control
+from drivebench.world.geometry import to_local
+
+
+def planned_distances(speed: float, accel: float, count: int = WAYPOINTS, dt: float = WAYPOINT_DT) -> np.ndarray:
+    """Distances [m] travelled after dt, 2 dt, ... at constant acceleration, standing once stopped."""
+    t = dt * np.arange(1, count + 1)
+    if accel < 0:
+        t = np.minimum(t, speed / -accel)
+    return np.maximum(speed * t + 0.5 * accel * t ** 2, 0.0)
+
+
+def route_points_at(points: np.ndarray, start: int, distances: np.ndarray) -> np.ndarray:
+    """Points of a route sampled every metre (`points`), `distances` metres on from index `start`,
+    interpolated between samples (the controller reads speed from the gap between waypoints)."""
+    at = np.minimum(start + distances, len(points) - 1.0)
+    lo = np.floor(at).astype(int)
+    hi = np.minimum(lo + 1, len(points) - 1)
+    frac = (at - lo)[:, None]
+    return points[lo] * (1 - frac) + points[hi] * frac
+
+
+class ExpertWaypointsAgent(Agent):
+    """Privileged: the expert's plan as waypoints, driven by TransFuser's controller."""
+
+    privileged = True
+
+    def __init__(self, controller: ControllerConfig = ControllerConfig()) -> None:
+        super().__init__()
+        self.expert, self.controller_cfg = ExpertAgent(), controller
+        self.predicted: np.ndarray | None = None
+
+    def sensors(self) -> list[SensorSpec]:
+        return self.expert.sensors()
+
+    def reset(self, route: RoutePlan) -> None:
+        self.expert.reset(route)
+        self.controller = WaypointController(self.controller_cfg)
+
+    def run_step(self, obs: dict) -> Control:
+        pos, heading, speed = np.asarray(obs["position"], float), float(obs["heading"][0]), float(obs["speed"][0])
+        accel = self.expert.decide(obs)
+        world = route_points_at(self.expert.route.points, self.expert.progress, planned_distances(speed, accel))
+        self.predicted = world
+        return self.controller.control(to_local(world, pos, heading), speed)

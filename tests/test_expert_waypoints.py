@@ -1,0 +1,30 @@
+"""The diagnostic agent that drives the expert's plan through TransFuser's controller."""
+import numpy as np
+
+from agents.driving.oracle import ExpertWaypointsAgent, planned_distances, route_points_at
+from drivebench.agent import RoutePlan
+
+
+def test_planned_distances_hold_speed_and_stop_without_reversing():
+    assert np.allclose(planned_distances(10.0, 0.0), [5, 10, 15, 20])
+    braking = planned_distances(4.0, -4.0)                 # stands after 1 s, 2 m on
+    assert np.allclose(braking, [1.5, 2.0, 2.0, 2.0])
+    assert np.allclose(planned_distances(0.0, -3.0), 0.0)
+
+
+def test_route_points_are_interpolated_and_end_at_the_route_end():
+    points = np.stack([np.arange(10.0), np.zeros(10)], 1)
+    assert np.allclose(route_points_at(points, 2, np.array([0.5, 1.25, 30.0])), [[2.5, 0], [3.25, 0], [9, 0]])
+
+
+def test_it_drives_a_mini_route_at_the_expert_speed():
+    from drivebench.env import DriveEnv, EnvOptions
+    from drivebench.routing.suites import load_suite
+    route = load_suite("mini")[5]
+    env = DriveEnv(route, 0, EnvOptions(privileged=True))
+    obs, _ = env.reset(seed=0)
+    agent = ExpertWaypointsAgent()
+    agent.reset(RoutePlan(route.id, route.town, env.route.waypoints, env.dense))
+    for _ in range(100):
+        obs, *_ = env.step(agent.act(obs))
+    assert float(obs["speed"][0]) > 3.0 and agent.predicted.shape == (4, 2)
