@@ -1,6 +1,8 @@
 """Write the measured part of docs/results.md from committed result folders; the hand-written
 analysis below the marker line is kept as it is.
 
+    python benchmarks/write_results_doc.py --spec docs/results/groups.json   # how docs/results.md is made
+
     python benchmarks/write_results_doc.py \
         --group "expert, scenarios + CARLA-like traffic=docs/results/expert_carla_s0,docs/results/expert_carla_s1,..." \
         --group "expert, --traffic orderly --scenarios none=docs/results/expert_orderly_s0,..." \
@@ -15,6 +17,7 @@ every route per seed; with `--pair A|B`, a paired bootstrap interval on DS(A) - 
 from __future__ import annotations
 
 import argparse
+import json
 from pathlib import Path
 
 import pandas as pd
@@ -86,9 +89,23 @@ def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
             f"| DS({b}) / DS({a}) | {res.ratio:.3f} | [{res.ratio_interval[0]:.3f}, {res.ratio_interval[1]:.3f}] |", ""]
 
 
+def read_spec(path: str) -> dict:
+    """The groups and pairs of a results document, checked so that a typo names the file and the entry."""
+    spec = json.loads(Path(path).read_text())
+    for k, g in enumerate(spec.get("groups", [])):
+        missing = [key for key in ("title", "folders") if key not in g]
+        if missing:
+            raise SystemExit(f"{path}: groups[{k}] lacks {', '.join(missing)}")
+        for folder in g["folders"]:
+            if not (Path(folder) / "results.json").exists():
+                raise SystemExit(f"{path}: groups[{k}] ({g['title']}): {folder} holds no results.json")
+    return spec
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--group", action="append", required=True, help="TITLE=folder,folder,...")
+    p.add_argument("--spec", default=None, help="a JSON file: {groups: [{title, folders, command}], pairs: [[A, B]]}")
+    p.add_argument("--group", action="append", default=[], help="TITLE=folder,folder,...")
     p.add_argument("--command", action="append", default=[], help="TITLE=the command that made the group")
     p.add_argument("--pair", action="append", default=[],
                    help="A|B: a paired bootstrap interval on DS(A) - DS(B) and DS(B) / DS(A), A and B group titles")
@@ -96,6 +113,18 @@ def main() -> None:
     args = p.parse_args()
     commands = dict(c.split("=", 1) for c in args.command)
     groups = {spec.split("=", 1)[0]: spec.split("=", 1)[1].split(",") for spec in args.group}
+    pairs = [tuple(spec.split("|", 1)) for spec in args.pair]
+    if args.spec:
+        spec = read_spec(args.spec)
+        groups.update({g["title"]: g["folders"] for g in spec["groups"]})
+        commands.update({g["title"]: g["command"] for g in spec["groups"] if g.get("command")})
+        pairs += [tuple(pair) for pair in spec.get("pairs", [])]
+    if not groups:
+        p.error("give --spec FILE or at least one --group")
+    for a, b in pairs:
+        for t in (a, b):
+            if t not in groups:
+                p.error(f"pair {a!r} | {b!r}: no group titled {t!r}")
     lines = ["# Results", "",
              "Machine: the project's 2-core x86-64 machine, no GPU. Each seed's figures are its leaderboard "
              "global record (DS, RC, IS; infractions per km; off-road as % of the distance); mean and "
@@ -114,8 +143,8 @@ def main() -> None:
             lines += ["Scenarios met (summed over seeds) and the infractions within 15 s of their trigger:", "",
                       markdown_table(scen), ""]
         lines += ["DS per route and seed (`min`: the route's worst seed):", "", markdown_table(per_route), ""]
-    for spec in args.pair:
-        lines += pair_section(*spec.split("|", 1), groups)
+    for a, b in pairs:
+        lines += pair_section(a, b, groups)
     path = Path(args.out)
     kept = path.read_text().split(MARKER, 1)[1] if path.exists() and MARKER in path.read_text() else "\n"
     path.write_text("\n".join(lines) + "\n" + MARKER + kept)
