@@ -37,3 +37,24 @@ def test_runs_that_do_not_pair_are_refused():
     assert routes == ["0", "1", "2"] and m.tolist() == [[10, 20, 30], [1, 2, 3]]
     with pytest.raises(ValueError, match="different routes"):
         ds_matrix([one, one.iloc[:2]])
+
+
+def test_the_results_document_is_made_from_its_committed_spec(tmp_path):
+    """docs/results.md regenerates from docs/results/groups.json (the measured part, byte for byte),
+    and a spec naming a folder without results is refused by file and entry."""
+    import json
+    import subprocess
+    import sys
+    from pathlib import Path
+    root = Path(__file__).resolve().parents[1]
+    out = tmp_path / "results.md"
+    out.write_text((root / "docs" / "results.md").read_text())
+    script = [sys.executable, "benchmarks/write_results_doc.py"]
+    done = subprocess.run([*script, "--spec", "docs/results/groups.json", "--out", str(out)], cwd=root,
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert out.read_text() == (root / "docs" / "results.md").read_text()
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps({"groups": [{"title": "x", "folders": [str(tmp_path / "none")]}]}))
+    done = subprocess.run([*script, "--spec", str(bad), "--out", str(out)], cwd=root, capture_output=True, text=True)
+    assert done.returncode != 0 and f"{bad}: groups[0] (x)" in done.stderr and "no results.json" in done.stderr
