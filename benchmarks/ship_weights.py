@@ -57,7 +57,7 @@ def ship(run: Path, out: Path) -> Path:
     card = {"model": meta["model"], "preset": meta["preset"], "epoch": meta.get("epoch"), "val": meta.get("val"),
             "size_mb": round(size_mb, 2), "run": str(run),
             "commands": [collect_command(meta["data"]), training_command(meta["train_config"])],
-            "data": meta["data"], "train_config": meta["train_config"], "model_config": meta["model_config"]}
+            "code": meta.get("code"), "data": meta["data"], "train_config": meta["train_config"], "model_config": meta["model_config"]}
     (out / f"{name}.json").write_text(json.dumps(card, indent=1) + "\n")
     return out / f"{name}.safetensors"
 

@@ -80,6 +80,8 @@ def test_run_json_names_the_weights_that_drove(tmp_path):
     jobs = make_jobs(load_suite("mini")[:1], 1, 0)
     first = describe_run(cfg, jobs, LightFuserAgent, 1)
     assert first["agent_provenance"] == {"weights": str(path), "weights_sha256": file_digest(path)}
+    from drivebench.code_version import code_commit
+    assert first["code"] == code_commit() and code_commit()    # the commit (or version) that drove
     prepare_out(cfg, first)
     (tmp_path / "out" / "run.json").write_text(json.dumps(first))
     torch.manual_seed(1)

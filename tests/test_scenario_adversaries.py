@@ -243,3 +243,14 @@ def test_same_seed_same_junction_scenario_run():
         return out
 
     assert trace() == trace()
+
+
+def test_a_crossing_car_that_pulls_away_is_predicted_to_arrive_sooner():
+    """The expert's crossing watch: a red-light runner creeping at 1.2 m/s and accelerating reaches a
+    conflict 11 m away within the expert's window (route 17 seed 1 collided with one that it had
+    predicted at 1.2 m/s, 9 s away)."""
+    from agents.expert.crossing_traffic import arrival_time
+    assert arrival_time(11.0, 1.2, 0.0, 12.0) == pytest.approx(11.0 / 1.2)
+    assert arrival_time(11.0, 1.2, 3.0, 12.0) < 3.0
+    assert arrival_time(11.0, 1.2, 0.1, 12.0) == pytest.approx(11.0 / 1.2)    # noise is not acceleration
+    assert arrival_time(-2.0, 5.0, 3.0, 12.0) == pytest.approx(-0.4)          # already past that point

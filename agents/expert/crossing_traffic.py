@@ -1,7 +1,8 @@
 """The expert's watch on crossing traffic at signalised and stop-controlled junctions.
 
 A car whose lane leads into a connector that meets ours (crossing or merging, `lane_paths`) is a
-threat when, at its current speed, it would be at the conflict point while we are (a time window
+threat when, at its current speed (speeding up to its lane's limit if it accelerates), it would be
+at the conflict point while we are (a time window
 with a margin), unless it is stopping on schedule for its own red light or stop sign (its
 deceleration, estimated from its speed over the last step, is what stopping at its line takes).
 Once a car has been a threat it stays one until it stands still or has passed: a car that ran a
@@ -27,6 +28,7 @@ LOOK_AHEAD = 50           # [m] of route searched for junction connectors
 TIME_MARGIN = 1.5         # [s] on either side of our window at the conflict point
 ON_SCHEDULE = 1.0         # [m/s^2] slack when judging whether a car is stopping at its line
 MAX_STOP_DECEL = 6.0      # [m/s^2] beyond this we cannot stop before the conflict: go on
+MIN_ACCEL = 0.3           # [m/s^2] a crossing car accelerating harder than this is predicted speeding up
 OVERSHOOT = 2.0           # [m] past our stop point we still wait for a car we were stopping for
 
 
@@ -121,8 +123,9 @@ class CrossingWatch:
             ours_at, theirs_at, entry = hit
             clear = ego_length / 2 + row[V.WIDTH] / 2 + 1.0
             t_in, t_out = travel_time(ours_at - clear, speed), travel_time(ours_at + clear, speed)
-            a_in = (theirs_at - row[V.LENGTH] / 2 - 2.0) / v
-            a_out = (theirs_at + row[V.LENGTH] / 2 + 2.0) / v
+            a, top = accel.get(ident, 0.0), max(float(lanes[uid].speed_limit), v)
+            a_in = arrival_time(theirs_at - row[V.LENGTH] / 2 - 2.0, v, a, top)
+            a_out = arrival_time(theirs_at + row[V.LENGTH] / 2 + 2.0, v, a, top)
             meets = a_in < t_out + TIME_MARGIN and a_out > t_in - TIME_MARGIN
             if ident not in self.threats and meets and \
                     not self.stopping_on_schedule(uid, s, v, accel.get(ident, 0.0), lights):
@@ -139,6 +142,15 @@ class CrossingWatch:
         self.threats &= set(speeds)
         self.yielding_to &= self.threats
         return out
+
+
+def arrival_time(distance: float, speed: float, accel: float, top: float) -> float:
+    """[s] until a crossing car covers `distance` (negative: it is past that point already): at its
+    speed, or speeding up to `top` when it accelerates (a car that pulls away from its red line
+    arrives much sooner than its speed says)."""
+    if distance <= 0 or accel < MIN_ACCEL:
+        return distance / speed
+    return travel_time(distance, speed, accel, top)
 
 
 def travel_time(distance: float, speed: float, accel: float = 2.0, top: float = 12.0) -> float:

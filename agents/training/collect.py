@@ -30,6 +30,7 @@ from agents.driving.inputs import sensor_specs
 from agents.training.frames import (COMMANDS, MEASUREMENTS, WAYPOINT_DT, WAYPOINTS, Frame, future_waypoints,
                                     stack_frames, write_archive)
 from drivebench.agent import RoutePlan
+from drivebench.code_version import code_commit
 from drivebench.env import DriveEnv, EnvOptions, scenario_triggers
 from drivebench.routing.route_file import RouteSpec
 from drivebench.routing.scenario_match import next_manoeuvre
@@ -173,7 +174,8 @@ def describe(cfg: CollectConfig) -> dict:
     return {**asdict(cfg), "suite_file": str(path), "suite_digest": file_digest(path),
             "image_size": list(model.image_size), "bev_size": model.bev_size, "sensors": list(SENSORS),
             "measurements": list(MEASUREMENTS), "waypoints": WAYPOINTS, "waypoint_dt": WAYPOINT_DT,
-            "lidar": "BEV histogram at the preset's bev_size (points not kept)"}
+            "lidar": "BEV histogram at the preset's bev_size (points not kept)",
+            "code": [code_commit()]}   # every commit that wrote to the folder (a resume may add one)
 
 
 def prepare(cfg: CollectConfig, run: dict) -> Path:
@@ -190,6 +192,7 @@ def prepare(cfg: CollectConfig, run: dict) -> Path:
         if diff:
             raise CollectError(f"{out}: --resume with other settings than the collection there: " +
                                ", ".join(f"{k} {old.get(k)!r} -> {run.get(k)!r}" for k in diff))
+        run = {**run, "code": old.get("code", []) + [c for c in run["code"] if c not in old.get("code", [])]}
     out.mkdir(parents=True, exist_ok=True)
     tmp = existing.with_name(CONFIG_FILE + ".tmp")
     tmp.write_text(json.dumps(run, indent=1))

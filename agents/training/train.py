@@ -26,6 +26,7 @@ from agents.models.builders import build_model
 from agents.training.checkpoints import (config_dict, load_state, load_weights, save_state, save_weights)
 from agents.training.dataset import DrivingDataset
 from agents.training.losses import LossWeights, task_losses, weighted_total
+from drivebench.code_version import code_commit
 from drivebench.runner.jobs import file_digest
 
 EPOCH_LOG, STEP_LOG, LAST, BEST = "epochs.csv", "steps.csv", "last.json", "best.safetensors"
@@ -93,7 +94,7 @@ def data_meta(root: Path) -> dict:
     collect = json.loads((root / "collect.json").read_text())
     return {"folder": str(root), "index_digest": file_digest(root / "index.parquet"),
             "suite": collect.get("suite"), "seed": collect.get("seed"), "recovery": collect.get("recovery"),
-            "preset": collect.get("preset")}
+            "preset": collect.get("preset"), "code": collect.get("code")}
 
 
 class Trainer:
@@ -136,7 +137,7 @@ class Trainer:
         self.scaler = torch.amp.GradScaler("cuda", enabled=self.dtype == torch.float16)
         self.epoch, self.step, self.best = 0, 0, math.inf
         self.meta = {"model": cfg.model, "preset": cfg.preset, "model_config": config_dict(self.model_cfg),
-                     "train_config": config_dict(cfg), "data": data_meta(root)}
+                     "train_config": config_dict(cfg), "data": data_meta(root), "code": code_commit()}
         self._prepare()
 
     def setup(self) -> None:

@@ -14,6 +14,7 @@ from multiprocessing.process import BaseProcess
 from pathlib import Path
 
 from drivebench import __version__
+from drivebench.code_version import code_commit
 from drivebench.agent import resolve
 from drivebench.env import scenario_triggers
 from drivebench.routing.planner import RoutePlanningError, plan_route
@@ -111,7 +112,8 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
             "traffic": cfg.traffic, "scenario_digest": _scenario_digest(cfg),
             "checkpoint": cfg.checkpoint, "agent_provenance": provenance, "shard": cfg.shard,
             "jobs": [{"index": j.index, "route": j.route.id, "repetition": j.repetition, "seed": j.seed}
-                     for j in jobs], "all_jobs": all_jobs, "drivebench_version": __version__}
+                     for j in jobs], "all_jobs": all_jobs, "drivebench_version": __version__,
+            "code": code_commit()}
 
 
 SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "penalties", "scenarios",

@@ -1,0 +1,72 @@
+"""Replay the expert on one route of a recorded run and print what it saw and did around given
+times: its pose and speed, the obstacles it planned against, and the NPCs near it. For tracing a
+low route of a results folder (an evaluation is deterministic per route seed).
+
+    python benchmarks/replay_expert.py docs/results/expert_longest6-like_defaults_v2_seed1 --route 17 \
+        --at 245 250 260 300
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from agents.expert import ExpertAgent  # noqa: E402
+from drivebench.agent import RoutePlan  # noqa: E402
+from drivebench.env import make_env  # noqa: E402
+from drivebench.runner.evaluate import read_run  # noqa: E402
+from drivebench.world.world import WorldConfig  # noqa: E402
+from drivebench.world.geometry import to_local  # noqa: E402
+
+
+def describe(env, agent: ExpertAgent, obs: dict, radius: float) -> list[str]:
+    ego = env.world.ego
+    speed = float(obs["speed"][0])
+    lines = [f"t={env.world.time:.1f} ego ({ego.position[0]:.1f}, {ego.position[1]:.1f}) heading "
+             f"{np.degrees(ego.heading):.0f} deg speed {speed:.2f} m/s progress {agent.progress}/"
+             f"{len(agent.route.points)} hold_lane {agent.hold_lane}"]
+    for ob in agent.obstacles(obs, speed):
+        lines.append(f"  obstacle {ob.reason}: {ob.distance:.1f} m ahead, {ob.speed:.1f} m/s")
+    xy, heading = env.world.traffic.poses()
+    for npc, p, h in zip(env.world.traffic.npcs, xy, heading):
+        local = to_local(p, ego.position, ego.heading)
+        if np.hypot(*local) < radius:
+            lines.append(f"  npc {npc.id}: ego frame ({local[0]:+.1f}, {local[1]:+.1f}) m, heading "
+                         f"{np.degrees(h - ego.heading):+.0f} deg, speed {npc.speed:.1f} m/s")
+    return lines
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("results", help="a results folder of the expert")
+    ap.add_argument("--route", required=True)
+    ap.add_argument("--repetition", type=int, default=0)
+    ap.add_argument("--at", type=float, nargs="+", required=True, help="simulated times [s] to describe")
+    ap.add_argument("--radius", type=float, default=25.0, help="[m] NPCs listed within this distance")
+    args = ap.parse_args()
+    folder = Path(args.results)
+    run = read_run(folder / "run.json")
+    record = json.loads((folder / "records" / f"route_{args.route}_rep{args.repetition}.json").read_text())
+    scenarios = run["scenarios"] if run["scenarios"] in ("suite", "none") else run["scenarios"]
+    env = make_env(run["suite"], args.route, record["seed"], scenarios=scenarios, privileged=True,
+                   world=WorldConfig(traffic_mode=run["traffic"]))
+    obs, _ = env.reset(seed=record["seed"])
+    agent = ExpertAgent()
+    agent.reset(RoutePlan(env.route.id, env.route.town, env.route.waypoints, env.dense))
+    times, done = sorted(args.at), False
+    while times and not done:
+        obs, _, term, trunc, _ = env.step(agent.act(obs))
+        done = term or trunc
+        if env.world.time >= times[0] - 1e-6:
+            print("\n".join(describe(env, agent, obs, args.radius)))
+            times.pop(0)
+    print(f"status at the end: {'ended' if done else 'running'}; record says {record['status']}")
+
+
+if __name__ == "__main__":
+    main()
