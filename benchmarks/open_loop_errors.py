@@ -1,6 +1,7 @@
 """Open-loop waypoint errors of trained checkpoints on the validation routes, split the ways that
 explain closed-loop failures: along the path (speed: stopping or going too early) against across it
-(steering: cutting a turn into the kerb), per route command and per expert state.
+(steering: cutting a turn into the kerb), per route command, target point (ahead, or beside: the
+turn entry point was skipped and the target is the turn's exit), expert state and speed.
 
     python benchmarks/open_loop_errors.py checkpoints/teacher_s0/best.safetensors \
         checkpoints/student_curriculum_s0/best.safetensors --data data/train_s0 --samples 1500
@@ -29,6 +30,7 @@ from agents.training.frames import COMMANDS, WAYPOINT_DT  # noqa: E402
 from agents.training.train import evenly_spaced  # noqa: E402
 
 COMMAND_NAMES = {v: k for k, v in COMMANDS.items()}
+TARGET_BESIDE = 4.0   # [m] a target point this far to the side: a turn (or lane change) is coming
 
 
 def along_and_across(pred: np.ndarray, truth: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -65,7 +67,9 @@ def frame_table(loader: DataLoader) -> tuple[pd.DataFrame, np.ndarray]:
     rows, truth = [], []
     for batch in loader:
         truth.append(batch["waypoints"].numpy())
+        target_y = batch["target_point"].numpy()[:, 1]
         rows.append(pd.DataFrame({"command": [COMMAND_NAMES[int(c)] for c in batch["command"]],
+                                  "target": np.where(np.abs(target_y) > TARGET_BESIDE, "beside (turn ahead)", "ahead"),
                                   "speed": batch["speed"].numpy().reshape(-1),
                                   "brake_flag": batch["brake_flag"].numpy() > 0.5}))
     frames = pd.concat(rows, ignore_index=True)
@@ -84,7 +88,7 @@ def error_table(frames: pd.DataFrame, truth: np.ndarray, pred: np.ndarray) -> pd
                       overshoot=along > 1.0, speed_err=np.abs(controller_speed(pred) - controller_speed(truth)),
                       l1=np.abs(pred - truth).mean((1, 2)))
     groups = []
-    for key in ("command", "expert", "speed_bin"):
+    for key in ("command", "target", "expert", "speed_bin"):
         g = f.groupby(key).agg(frames=("l1", "size"), l1=("l1", "mean"), along=("along", "mean"),
                                across=("across", "mean"), speed_err=("speed_err", "mean"),
                                too_far=("overshoot", "mean"))
