@@ -39,7 +39,8 @@ MAX_VEHICLES = 64      # rows of the privileged vehicle table
 MAX_WALKERS = 64
 MAX_LIGHTS = 128
 VIEW_RADIUS = 80.0     # [m] of the privileged view
-TARGET_MIN_DISTANCE = 7.5  # [m] a target closer than this is skipped (as CARLA's route planner)
+TARGET_MIN_DISTANCE = 4.0  # [m] a target closer than this is skipped (TransFuser's RoutePlanner(4.0, 50.0))
+LEGACY_TARGET_MIN_DISTANCE = 7.5  # [m] what datasets collected before the option existed used
 
 
 
@@ -53,6 +54,7 @@ class EnvOptions:
     lidar: LidarSpec = LidarSpec()     # channels, columns, range, mounting
     bev: BevSpec = BevSpec()           # the histogram's grid (and the BEV labels')
     scenarios: tuple[ScenarioTrigger, ...] = ()  # a scenario file's triggers; the route's are matched per seed
+    target_min_distance: float = TARGET_MIN_DISTANCE  # [m] the `measurements` option: route points closer are skipped
 
     def __post_init__(self) -> None:
         unknown = set(self.sensors) - set(SENSORS)
@@ -217,12 +219,8 @@ class DriveEnv(gym.Env):
     def target_point(self) -> np.ndarray:
         """Next sparse waypoint ahead (ego frame, metres), skipping those closer than 7.5 m."""
         ego = self.world.ego
-        ahead = [i for i in self.sparse_index if i > self.progress]
-        for i in ahead:
-            p = self.dense.points[i]
-            if np.linalg.norm(p - ego.position) >= TARGET_MIN_DISTANCE or i == ahead[-1]:
-                return to_local(p, ego.position, ego.heading)
-        return to_local(self.dense.points[-1], ego.position, ego.heading)
+        return target_point_at(self.dense.points, self.sparse_index, self.progress, ego.position, ego.heading,
+                               self.options.target_min_distance)
 
     def _observe(self) -> dict:
         ego = self.world.ego
@@ -241,6 +239,19 @@ class DriveEnv(gym.Env):
             obs["privileged"] = {"vehicles": veh, "vehicle_count": nv, "walkers": wal, "walker_count": nw,
                                  "lights": lights}
         return obs
+
+
+def target_point_at(points: np.ndarray, sparse_index: np.ndarray, progress: int, position: np.ndarray,
+                    heading: float, min_distance: float = TARGET_MIN_DISTANCE) -> np.ndarray:
+    """The agents' target point (ego frame): the first sparse route point past `progress` at least
+    `min_distance` away, the last one otherwise (the route planner of TransFuser's agent). A turn's
+    entry point is dropped once the car is within `min_distance` of it, and the target jumps to the
+    turn's exit: the larger the distance, the earlier that happens."""
+    ahead = [i for i in sparse_index if i > progress]
+    for i in ahead:
+        if np.linalg.norm(points[i] - position) >= min_distance or i == ahead[-1]:
+            return to_local(points[i], position, heading)
+    return to_local(points[-1], position, heading)
 
 
 def as_control(action) -> Control:

@@ -75,3 +75,10 @@ class HazardBlindAgent(ExpertAgent):
 
     def obstacles(self, obs, speed):
         return [o for o in super().obstacles(obs, speed) if o.reason == "route end"]
+
+
+class SlowSetupAgent(ExpertAgent):
+    """The expert after a 4 s setup (a big checkpoint on a loaded machine)."""
+
+    def setup(self, config=None):
+        time.sleep(4.0)

@@ -76,3 +76,19 @@ def test_an_existing_collection_is_not_overwritten_nor_resumed_with_other_settin
         collect(CollectConfig(out=str(out), resume=True, hz=1.0, **SHORT), progress=False)
     with pytest.raises(CollectError, match="--recovery"):
         CollectConfig(recovery="shift")
+
+
+def test_a_folder_from_before_the_target_rule_option_is_not_resumed_with_the_new_rule(dataset, tmp_path):
+    """Its frames were made with 7.5 m (the field is absent): resuming it with today's 4 m would mix two
+    target-point rules in one dataset."""
+    import json
+    import shutil
+    out, _ = dataset
+    old = tmp_path / "old"
+    shutil.copytree(out, old)
+    meta = json.loads((old / "collect.json").read_text())
+    assert meta["target_min_distance"] == 4.0
+    del meta["target_min_distance"]
+    (old / "collect.json").write_text(json.dumps(meta))
+    with pytest.raises(CollectError, match="target_min_distance 7.5 -> 4.0"):
+        collect(CollectConfig(out=str(old), resume=True, **SHORT), progress=False)

@@ -68,6 +68,16 @@ def test_a_checkpoint_of_another_model_is_refused_by_name(tmp_path):
         LightFuserAgent().setup({"checkpoint": str(tmp_path / "none.safetensors")})
 
 
+def test_the_agent_asks_for_the_target_point_rule_of_its_training_data(tmp_path):
+    net = build_model("lightfuser", "compact")
+    for data, expected in (({}, 7.5), ({"target_min_distance": 4.0}, 4.0)):
+        path = tmp_path / f"s{expected}.safetensors"
+        save_weights(path, net, {"model": "lightfuser", "preset": "compact", "data": data})
+        agent = LightFuserAgent()
+        agent.setup({"checkpoint": str(path)})
+        assert sensor_options((s.id, s.options) for s in agent.sensors())["target_min_distance"] == expected
+
+
 def test_run_json_names_the_weights_that_drove(tmp_path):
     """Results say which weights drove, and a resume after the file at the same path changed is refused,
     so that records of two networks never mix and a stale baseline is never taken for the shipped agent."""

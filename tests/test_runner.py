@@ -81,6 +81,17 @@ def test_hung_agent_is_caught_by_the_watchdog(short_suite, tmp_path):
     assert rec["duration_game"] == pytest.approx(0.9)  # the 9 steps driven before the hang are kept
 
 
+def test_a_slow_starting_worker_is_not_taken_for_a_hung_agent(short_suite, tmp_path):
+    """The step watchdog starts with the worker's first message; before it, the startup limit applies."""
+    res = run(short_suite, tmp_path / "s", agent="tests.fake_agents:SlowSetupAgent", routes="0", step_timeout=2.0)
+    assert res["_checkpoint"]["records"][0]["status"] == "Completed"
+    res = run(short_suite, tmp_path / "t", agent="tests.fake_agents:SlowSetupAgent", routes="0", step_timeout=2.0,
+              startup_timeout=1.0)
+    assert res["_checkpoint"]["records"][0]["status"] == "Failed - Agent crashed"
+    rec = json.loads((tmp_path / "t" / "records" / "route_0_rep0.json").read_text())
+    assert "starting worker" in rec["message"]
+
+
 def test_video_has_camera_and_bev_panels(short_suite, tmp_path):
     import cv2
     run(short_suite, tmp_path / "v", routes="0", video=True)

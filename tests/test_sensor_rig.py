@@ -41,3 +41,21 @@ def test_unknown_sensor_ids_are_refused_naming_the_known_ones():
         sensor_options([("measurements", {}), ("rgbb", {})])
     with pytest.raises(ValueError, match="'privileged' takes no options"):
         sensor_options([("privileged", {"radius": 10})])
+
+
+def test_the_target_point_rule_is_a_measurements_option():
+    """Route points closer than `target_min_distance` are skipped: 4 m by default (TransFuser's agent),
+    7.5 m for agents whose data was collected that way; a turn's entry point stays the target longer
+    with 4 m (the target jumps to the turn's exit later)."""
+    from drivebench.env import TARGET_MIN_DISTANCE, target_point_at
+    assert TARGET_MIN_DISTANCE == 4.0 and "target_min_distance" not in sensor_options([("measurements", {})])
+    assert sensor_options([("measurements", {"target_min_distance": 7.5})])["target_min_distance"] == 7.5
+    with pytest.raises(ValueError, match=r"sensor 'measurements': unknown option\(s\) \['gps'\]"):
+        sensor_options([("measurements", {"gps": True})])
+    points = np.array([[float(x), 0.0] for x in range(20)] + [[19.0, -float(y)] for y in range(1, 20)])
+    sparse = np.array([0, 19, 38])                       # start, the turn's entry, the turn's exit
+    here = np.array([13.0, 0.0])                        # 6 m before the entry
+    assert target_point_at(points, sparse, 13, here, 0.0, 4.0).tolist() == [6.0, 0.0]
+    assert target_point_at(points, sparse, 13, here, 0.0, 7.5).tolist() == [6.0, -19.0]
+    env = drivebench.make_env("mini", 0, seed=0, target_min_distance=7.5)
+    assert env.options.target_min_distance == 7.5

@@ -31,7 +31,8 @@ from agents.training.frames import (COMMANDS, MEASUREMENTS, WAYPOINT_DT, WAYPOIN
                                     stack_frames, write_archive)
 from drivebench.agent import RoutePlan
 from drivebench.code_version import code_commit
-from drivebench.env import DriveEnv, EnvOptions, scenario_triggers
+from drivebench.env import (LEGACY_TARGET_MIN_DISTANCE, TARGET_MIN_DISTANCE, DriveEnv, EnvOptions,
+                            scenario_triggers)
 from drivebench.routing.route_file import RouteSpec
 from drivebench.routing.scenario_match import next_manoeuvre
 from drivebench.routing.suites import load_suite, select_routes, suite_path
@@ -42,7 +43,7 @@ from drivebench.world.world import WorldConfig
 
 SENSORS = ("rgb", "depth", "semantics", "bev", "bev_semantics", "objects")
 CONFIG_FILE, INDEX_FILE = "collect.json", "index.parquet"
-SAME_DATASET_KEYS = ("suite_digest", "preset", "hz", "seed", "recovery", "scenarios", "traffic")
+SAME_DATASET_KEYS = ("suite_digest", "preset", "hz", "seed", "recovery", "scenarios", "traffic", "target_min_distance")
 COMMAND_LOOKAHEAD = 30      # [m] a junction this close ahead sets the route command
 
 
@@ -175,6 +176,7 @@ def describe(cfg: CollectConfig) -> dict:
             "image_size": list(model.image_size), "bev_size": model.bev_size, "sensors": list(SENSORS),
             "measurements": list(MEASUREMENTS), "waypoints": WAYPOINTS, "waypoint_dt": WAYPOINT_DT,
             "lidar": "BEV histogram at the preset's bev_size (points not kept)",
+            "target_min_distance": TARGET_MIN_DISTANCE,   # the target point rule the frames were made with
             "code": [code_commit()]}   # every commit that wrote to the folder (a resume may add one)
 
 
@@ -185,6 +187,7 @@ def prepare(cfg: CollectConfig, run: dict) -> Path:
     existing = out / CONFIG_FILE
     if existing.exists():
         old = json.loads(existing.read_text())
+        old.setdefault("target_min_distance", LEGACY_TARGET_MIN_DISTANCE)   # folders from before the option
         if not cfg.resume:
             raise CollectError(f"{out} already holds a collection ({old.get('suite')}, preset {old.get('preset')}); "
                                "pass --resume to continue it or choose another --out")

@@ -27,6 +27,7 @@ from agents.training.checkpoints import (config_dict, load_state, load_weights, 
 from agents.training.dataset import DrivingDataset
 from agents.training.losses import LossWeights, task_losses, weighted_total
 from drivebench.code_version import code_commit
+from drivebench.env import LEGACY_TARGET_MIN_DISTANCE
 from drivebench.runner.jobs import file_digest
 
 EPOCH_LOG, STEP_LOG, LAST, BEST = "epochs.csv", "steps.csv", "last.json", "best.safetensors"
@@ -94,7 +95,8 @@ def data_meta(root: Path) -> dict:
     collect = json.loads((root / "collect.json").read_text())
     return {"folder": str(root), "index_digest": file_digest(root / "index.parquet"),
             "suite": collect.get("suite"), "seed": collect.get("seed"), "recovery": collect.get("recovery"),
-            "preset": collect.get("preset"), "code": collect.get("code")}
+            "preset": collect.get("preset"), "code": collect.get("code"),
+            "target_min_distance": collect.get("target_min_distance", LEGACY_TARGET_MIN_DISTANCE)}
 
 
 class Trainer:

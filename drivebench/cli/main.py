@@ -42,7 +42,8 @@ def _evaluate(args: argparse.Namespace) -> int:
     cfg = RunConfig(agent=args.agent, suite=args.suite, routes=args.routes, repetitions=args.repetitions,
                     seed=args.seed, workers=args.workers, shard=args.shard, out=args.out, resume=args.resume,
                     video=args.video, checkpoint=args.checkpoint, penalties=args.penalties, scenarios=args.scenarios,
-                    traffic=args.traffic, step_timeout=args.step_timeout, retries=args.retries,
+                    traffic=args.traffic, step_timeout=args.step_timeout,
+                    startup_timeout=args.startup_timeout, retries=args.retries,
                     executor=args.executor, address=args.address)
     try:
         evaluate(cfg, progress=not args.quiet)
@@ -285,6 +286,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--traffic", default="carla", choices=("carla", "orderly"),
                    help="NPC behaviour: carla (default: finite reaction, cut-ins, denser) | orderly (docs/world.md)")
     p.add_argument("--step-timeout", type=float, default=120.0, help="[s] watchdog for a hung agent")
+    p.add_argument("--startup-timeout", type=float, default=600.0,
+                   help="[s] watchdog before a worker's first message (imports and weights on a loaded machine)")
     p.add_argument("--retries", type=int, default=2, help="re-runs of a route whose worker died")
     _add_executor(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar")

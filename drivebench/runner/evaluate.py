@@ -16,7 +16,7 @@ from pathlib import Path
 from drivebench import __version__
 from drivebench.code_version import code_commit
 from drivebench.agent import resolve
-from drivebench.env import scenario_triggers
+from drivebench.env import TARGET_MIN_DISTANCE, scenario_triggers
 from drivebench.routing.planner import RoutePlanningError, plan_route
 from drivebench.routing.route_file import RouteSpec
 from drivebench.routing.suites import load_suite, scenario_file, select_routes, suite_path
@@ -58,6 +58,7 @@ class RunConfig:
     scenarios: str = "suite"      # suite (the suite's scenario file) | none | PATH.json
     traffic: str = "carla"        # NPC behaviour (world/traffic_modes.py)
     step_timeout: float = 120.0   # [s] wall without progress before a worker counts as hung
+    startup_timeout: float = 600.0  # [s] before a worker's first message (imports, weights; a loaded machine)
     retries: int = 2              # re-runs of a route whose worker process died
     executor: str = "local"       # local (one process per job) | ray (one Ray task per job)
     address: str | None = None    # the Ray cluster to join (--executor ray); None: a local Ray
@@ -71,8 +72,9 @@ class RunConfig:
             raise RunError(f"--executor {self.executor!r}: choose one of {', '.join(EXECUTORS)}")
         if self.traffic not in TRAFFIC_MODES:
             raise RunError(f"--traffic {self.traffic!r}: choose one of {', '.join(TRAFFIC_MODES)}")
-        if not self.step_timeout > 0:
-            raise RunError(f"--step-timeout {self.step_timeout!r}: expected a number of seconds > 0")
+        for flag, value in (("--step-timeout", self.step_timeout), ("--startup-timeout", self.startup_timeout)):
+            if not value > 0:
+                raise RunError(f"{flag} {value!r}: expected a number of seconds > 0")
 
 
 def _scenario_digest(cfg: RunConfig) -> str | None:
@@ -102,11 +104,13 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
     except Exception as err:  # noqa: BLE001 - whatever the agent raises is the agent's
         raise RunError(f"agent {cfg.agent!r} could not be set up: {type(err).__name__}: {err}") from err
     try:  # fail before any route runs if the agent's sensor ids or options are bad
-        sensor_options((s.id, s.options) for s in declared)
+        rig = sensor_options((s.id, s.options) for s in declared)
     except ValueError as err:
         raise RunError(f"agent {cfg.agent!r}: {err}") from err
     return {"agent": cfg.agent, "privileged": bool(agent_cls.privileged),
-            "sensors": [s.type for s in declared], "suite": cfg.suite, "suite_file": str(path),
+            "sensors": [s.type for s in declared],
+            "target_min_distance": rig.get("target_min_distance", TARGET_MIN_DISTANCE),  # the agent's target rule
+            "suite": cfg.suite, "suite_file": str(path),
             "suite_digest": file_digest(path), "routes": cfg.routes, "repetitions": cfg.repetitions,
             "seed": cfg.seed, "penalties": cfg.penalties, "scenarios": cfg.scenarios,
             "traffic": cfg.traffic, "scenario_digest": _scenario_digest(cfg),
@@ -179,6 +183,7 @@ class RunningJob:
     sim_time: float = 0.0  # [s] simulated time reached
     rc: float = 0.0       # route completion reached [%]
     in_agent: bool = False  # the agent, not the simulator, was running at the last heartbeat
+    heard: bool = False     # any message yet (before it, the worker is starting: startup_timeout applies)
     infractions: list[dict] = field(default_factory=list)  # reported so far, as records store them
 
 
@@ -287,6 +292,7 @@ def drive_jobs(cfg: RunConfig, out: Path, run: dict, jobs: list[Job], progress: 
                 try:
                     while proc.conn.poll():
                         msg = proc.conn.recv()
+                        running.heard = True
                         if msg[0] in ("act", "sim"):
                             running.last_beat, running.sim_time, running.rc = time.monotonic(), msg[1], msg[2]
                             running.in_agent = msg[0] == "act"
@@ -315,12 +321,14 @@ def drive_jobs(cfg: RunConfig, out: Path, run: dict, jobs: list[Job], progress: 
                         finish(failed_record(running, STATUS_SIM_CRASHED, f"worker exited with code "
                                              f"{proc.exitcode} {attempts[index]} times", cfg.penalties))
                     continue
-                if time.monotonic() - running.last_beat > cfg.step_timeout:
+                limit = cfg.step_timeout if running.heard else cfg.startup_timeout
+                if time.monotonic() - running.last_beat > limit:
                     proc.kill()
                     proc.join()
                     del active[index]
-                    finish(failed_record(running, STATUS_AGENT_CRASHED, f"watchdog: no progress for "
-                                         f"{cfg.step_timeout:.0f} s (agent hung?)", cfg.penalties))
+                    what = "progress" if running.heard else "message from the starting worker"
+                    finish(failed_record(running, STATUS_AGENT_CRASHED, f"watchdog: no {what} for "
+                                         f"{limit:.0f} s (agent hung?)", cfg.penalties))
             ds = [r.score_composed for r in done.values()]
             bar.status(f"DS {sum(ds) / max(len(ds), 1):.1f} | " +
                        " ".join(f"{a.job.route.id}:{a.rc:.0f}%" for a in active.values()))

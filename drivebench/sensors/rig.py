@@ -3,7 +3,9 @@
 Each entry is (id, options). Camera ids (rgb, depth, semantics) share one camera rig; their options
 are CameraSpec fields (width, height, fov, crop, mount_x, mount_z, ...). `lidar` takes LidarSpec
 fields (channels, columns, range, ...) and `bev` BevSpec fields. `measurements` and `privileged` are
-always in the observation (the latter for privileged agents) and take no options. An unknown id,
+always in the observation (the latter for privileged agents); `measurements` takes
+`target_min_distance` [m] (route points closer than this are skipped for the target point; a learned
+agent declares what its training data used), `privileged` no options. An unknown id,
 an unknown option or conflicting camera options are errors that name the sensor, the option and
 what is allowed, raised before any route runs.
 """
@@ -19,6 +21,7 @@ from drivebench.sensors.lidar import LidarSpec
 CAMERA_IDS = ("rgb", "depth", "semantics")
 SENSORS = CAMERA_IDS + ("lidar", "bev", "bev_semantics", "objects")  # what the env can compute
 ALWAYS_OBSERVED = ("measurements", "privileged")  # in every observation, nothing to compute
+MEASUREMENT_OPTIONS = ("target_min_distance",)
 SENSOR_IDS = SENSORS + ALWAYS_OBSERVED
 
 
@@ -33,14 +36,23 @@ def _apply(spec, sensor_id: str, options: dict):
 
 
 def sensor_options(declared: Iterable[tuple[str, dict]]) -> dict:
-    """EnvOptions fields (sensors, camera, lidar, bev) for the sensors an agent declares."""
+    """EnvOptions fields (sensors, camera, lidar, bev; target_min_distance when declared) for the
+    sensors an agent declares."""
     ids: list[str] = []
     camera, lidar, bev = CameraSpec(), LidarSpec(), BevSpec()
     camera_from: tuple[str, dict] | None = None
+    measured: dict = {}
     for sensor_id, options in declared:
         if sensor_id not in SENSOR_IDS:
             raise ValueError(f"unknown sensor id {sensor_id!r}; known ids: {', '.join(SENSOR_IDS)}")
         options = dict(options or {})
+        if sensor_id == "measurements" and options:
+            unknown = set(options) - set(MEASUREMENT_OPTIONS)
+            if unknown:
+                raise ValueError(f"sensor 'measurements': unknown option(s) {sorted(unknown)}; it takes "
+                                 f"{list(MEASUREMENT_OPTIONS)}")
+            measured = {k: float(v) for k, v in options.items()}
+            continue
         if sensor_id in ALWAYS_OBSERVED:
             if options:
                 raise ValueError(f"sensor {sensor_id!r} takes no options, got {sorted(options)}")
@@ -55,4 +67,4 @@ def sensor_options(declared: Iterable[tuple[str, dict]]) -> dict:
             lidar = _apply(LidarSpec(), sensor_id, options)
         elif sensor_id in ("bev", "bev_semantics") and options:
             bev = _apply(BevSpec(), sensor_id, options)
-    return {"sensors": tuple(dict.fromkeys(ids)), "camera": camera, "lidar": lidar, "bev": bev}
+    return {"sensors": tuple(dict.fromkeys(ids)), "camera": camera, "lidar": lidar, "bev": bev, **measured}

@@ -1,0 +1,88 @@
+"""What a learned agent was given just before each of its collisions: the target point it steered by
+(ego frame), whether it lay beside the car (the turn's entry point skipped: the target is the turn's
+exit), the next manoeuvre of the route and the distance to its junction, and the speed.
+
+    python benchmarks/failure_context.py docs/results/transfuser_compact_mini_seed0 --traces runs/tf_mini
+
+Reads the run's records and its traces (git-ignored `traces/`, so the folder of the run itself), and
+rebuilds each route's plan (no simulation). A summary line counts the collisions whose target point
+was beside the car a second before contact.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from drivebench.env import LEGACY_TARGET_MIN_DISTANCE, DriveEnv, EnvOptions, target_point_at  # noqa: E402
+from drivebench.reports.tables import load_run  # noqa: E402
+from drivebench.routing.scenario_match import next_manoeuvre  # noqa: E402
+from drivebench.routing.suites import load_suite, select_routes  # noqa: E402
+from drivebench.runner.trace import load_trace  # noqa: E402
+
+COLLISIONS = ("collisions_layout", "collisions_vehicle", "collisions_pedestrian")
+BESIDE = 4.0   # [m] lateral offset of a target point that lies past a turn
+
+
+def distance_to_junction(env: DriveEnv, progress: int) -> float:
+    """[m] along the route to the next junction connector (0 inside one; inf if none)."""
+    lanes = env.dense.lane_of_point[progress:]
+    for k, uid in enumerate(lanes):
+        lane = env.town.lanes[int(uid)]
+        if lane.kind == "connector" and lane.junction is not None:
+            return float(k)
+    return float("inf")
+
+
+def contexts(folder: str, traces: Path, before: float) -> pd.DataFrame:
+    _, run, records = load_run(folder)
+    rule = run.get("target_min_distance", LEGACY_TARGET_MIN_DISTANCE)   # what the agent was given
+    routes = {r.id: r for r in select_routes(load_suite(run["suite_file"]), run.get("routes"), source=run["suite"])}
+    rows = []
+    for rec in records:
+        path = traces / "traces" / f"route_{rec.route_id}_rep{rec.repetition}.npz"
+        hits = [i for i in rec.infractions if i["key"] in COLLISIONS]
+        if not hits or not path.exists():
+            continue
+        trace = load_trace(path)
+        env = DriveEnv(routes[rec.route_id], rec.seed, EnvOptions())
+        points = env.dense.points
+        xy = np.stack([trace["x"], trace["y"]], 1)
+        nearest = np.array([int(np.argmin(np.linalg.norm(points - p, axis=1))) for p in xy])
+        progress = np.maximum.accumulate(nearest)
+        for hit in hits:
+            k = int(np.clip(np.searchsorted(trace["time"], hit["time"] - before), 0, len(xy) - 1))
+            tp = target_point_at(points, env.sparse_index, int(progress[k]), xy[k], float(trace["heading"][k]),
+                                 rule)
+            rows.append({"route": rec.route_id, "time": hit["time"], "kind": hit["key"].replace("collisions_", ""),
+                         "speed": round(float(trace["speed"][k]), 1), "target_x": round(float(tp[0]), 1),
+                         "target_y": round(float(tp[1]), 1), "beside": bool(abs(tp[1]) > BESIDE),
+                         "next_turn": next_manoeuvre(env.dense, env.town, int(progress[k])),
+                         "to_junction_m": distance_to_junction(env, int(progress[k]))})
+    return pd.DataFrame(rows)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("results", help="a results folder (records)")
+    ap.add_argument("--traces", default=None, help="the run's own folder with traces/ (default: results)")
+    ap.add_argument("--before", type=float, default=1.0, help="[s] before contact to read the context")
+    args = ap.parse_args()
+    table = contexts(args.results, Path(args.traces or args.results), args.before)
+    if table.empty:
+        print("no collisions with a trace")
+        return
+    print(table.to_string(index=False))
+    for kind, group in table.groupby("kind"):
+        print(f"{kind}: {len(group)} collisions, {int(group.beside.sum())} with the target point beside the car "
+              f"(|y| > {BESIDE} m) {args.before} s before, {int((group.to_junction_m < 20).sum())} within 20 m "
+              "before or inside a junction")
+
+
+if __name__ == "__main__":
+    main()
