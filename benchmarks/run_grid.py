@@ -20,6 +20,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+from drivebench.env import LEGACY_TARGET_MIN_DISTANCE, TARGET_MIN_DISTANCE  # noqa: E402
 BUDGET = ["--epochs", "30", "--samples-per-epoch", "6500", "--val-samples", "1500"]
 EVAL_SEEDS = (0, 1, 2)
 ARMS = ("none", "full", "step", "ramp", "task", "feature")
@@ -51,7 +54,16 @@ def jobs(root: Path) -> list[Job]:
 
     def collect(name: str, recovery: str) -> Job:
         return Job(name, ["collect", "--suite", "training", "--out", str(data / name), "--workers", "2",
-                          "--seed", "0", "--recovery", recovery, "--resume", "--quiet"], f"data/{name}", "collect")
+                          "--seed", "0", "--recovery", recovery, "--target-min-distance", str(target_rule()),
+                          "--resume", "--quiet"], f"data/{name}", "collect")
+
+    def target_rule() -> float:
+        """The recovery ablation's data differs from train_s0 only in recovery: the same target rule
+        (train_s0 of an earlier commit used 7.5 m; note that its world and expert are that commit's)."""
+        made = data / "train_s0" / "collect.json"
+        if made.exists():
+            return float(json.loads(made.read_text()).get("target_min_distance", LEGACY_TARGET_MIN_DISTANCE))
+        return TARGET_MIN_DISTANCE
 
     def train(name: str, model: str, seed: int, dataset: str = "train_s0") -> Job:
         return Job(name, ["train", "--model", model, "--preset", "compact", "--data", str(data / dataset),

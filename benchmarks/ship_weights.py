@@ -17,6 +17,7 @@ import shutil
 from pathlib import Path
 
 from agents.training.checkpoints import read_meta
+from drivebench.env import LEGACY_TARGET_MIN_DISTANCE
 
 MAX_MB = 25.0
 TRAIN_FLAGS = ("model", "preset", "data", "out", "epochs", "batch_size", "lr", "seed", "samples_per_epoch",
@@ -40,7 +41,8 @@ def training_command(train_config: dict) -> str:
 
 def collect_command(data: dict) -> str:
     return (f"drivebench collect --suite {data.get('suite')} --out {data.get('folder')} --preset {data.get('preset')} "
-            f"--seed {data.get('seed')} --recovery {data.get('recovery')} --workers 2")
+            f"--seed {data.get('seed')} --recovery {data.get('recovery')} --workers 2 "
+            f"--target-min-distance {data.get('target_min_distance', LEGACY_TARGET_MIN_DISTANCE)}")
 
 
 def ship(run: Path, out: Path) -> Path:
@@ -57,7 +59,8 @@ def ship(run: Path, out: Path) -> Path:
     card = {"model": meta["model"], "preset": meta["preset"], "epoch": meta.get("epoch"), "val": meta.get("val"),
             "size_mb": round(size_mb, 2), "run": str(run),
             "commands": [collect_command(meta["data"]), training_command(meta["train_config"])],
-            "code": meta.get("code"), "data": meta["data"], "train_config": meta["train_config"], "model_config": meta["model_config"]}
+            "code": meta.get("code"), "data": meta["data"], "train_config": meta["train_config"],
+            "model_config": meta["model_config"]}
     (out / f"{name}.json").write_text(json.dumps(card, indent=1) + "\n")
     return out / f"{name}.safetensors"
 

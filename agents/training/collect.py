@@ -65,6 +65,7 @@ class CollectConfig:
     scenarios: str = "suite"
     traffic: str = "carla"
     max_steps: int | None = None      # cap on agent steps per route (tests, smoke runs)
+    target_min_distance: float = TARGET_MIN_DISTANCE  # [m] the target point rule of the frames (7.5: older data)
     executor: str = "local"           # local (a process pool) | ray (a Ray task per route)
     address: str | None = None        # the Ray cluster to join; None: a local Ray with `workers` CPUs
 
@@ -75,6 +76,8 @@ class CollectConfig:
             raise CollectError(f"--hz {self.hz!r}: expected a rate in (0, 10] (the agent runs at 10 Hz)")
         if not isinstance(self.workers, int) or self.workers < 1:
             raise CollectError(f"--workers {self.workers!r}: expected an integer >= 1")
+        if not self.target_min_distance > 0:
+            raise CollectError(f"--target-min-distance {self.target_min_distance!r}: expected metres > 0")
         if self.executor not in ("local", "ray"):
             raise CollectError(f"--executor {self.executor!r}: choose local or ray")
 
@@ -119,6 +122,7 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
     wall0 = time.perf_counter()
     env = DriveEnv(job.route, job.seed, EnvOptions(privileged=True, scenarios=scenario_triggers(cfg.scenarios, cfg.suite),
                                                    world=WorldConfig(traffic_mode=cfg.traffic),
+                                                   target_min_distance=cfg.target_min_distance,
                                                    **preset_sensors(cfg.preset)))
     agent = ExpertAgent()
     obs, _ = env.reset(seed=job.seed)
@@ -176,7 +180,6 @@ def describe(cfg: CollectConfig) -> dict:
             "image_size": list(model.image_size), "bev_size": model.bev_size, "sensors": list(SENSORS),
             "measurements": list(MEASUREMENTS), "waypoints": WAYPOINTS, "waypoint_dt": WAYPOINT_DT,
             "lidar": "BEV histogram at the preset's bev_size (points not kept)",
-            "target_min_distance": TARGET_MIN_DISTANCE,   # the target point rule the frames were made with
             "code": [code_commit()]}   # every commit that wrote to the folder (a resume may add one)
 
 

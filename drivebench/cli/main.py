@@ -69,7 +69,7 @@ def _collect(args: argparse.Namespace) -> int:
     cfg = CollectConfig(suite=args.suite, out=args.out, preset=args.preset, workers=args.workers, hz=args.hz,
                         resume=args.resume, routes=args.routes, seed=args.seed, recovery=args.recovery,
                         scenarios=args.scenarios, traffic=args.traffic, executor=args.executor,
-                        address=args.address)
+                        address=args.address, target_min_distance=args.target_min_distance)
     try:
         totals = collect(cfg, progress=not args.quiet)
     except KeyboardInterrupt:
@@ -306,6 +306,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="perturb (default): steering-noise bursts, frames after them show the expert recovering")
     p.add_argument("--scenarios", default="suite", help="suite (default) | none | PATH.json")
     p.add_argument("--traffic", default="carla", choices=("carla", "orderly"))
+    p.add_argument("--target-min-distance", type=float, default=4.0,
+                   help="[m] route points closer are skipped for the target point (7.5: data before the option)")
     _add_executor(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(run=_collect)
