@@ -75,3 +75,18 @@ def test_an_epoch_of_drawn_samples_runs_that_many_steps(data, tmp_path):
     train(cfg)
     steps = int(json.loads((tmp_path / "run" / "last.json").read_text())["step"])
     assert steps == 2
+
+
+def test_a_log_row_with_new_columns_keeps_the_csv_rectangular(tmp_path):
+    """Distillation terms start in a later epoch: the log's header grows (rewritten atomically) and
+    every row still parses by name (the first distillation logs were ragged before this)."""
+    import pandas as pd
+    from agents.training.train import append_csv_row
+    path = tmp_path / "epochs.csv"
+    append_csv_row(path, {"epoch": 1, "waypoints": 1.5})
+    append_csv_row(path, {"epoch": 2, "waypoints": 1.2, "kd_waypoints": 0.8})
+    append_csv_row(path, {"epoch": 3, "kd_waypoints": 0.6, "waypoints": 1.1})
+    log = pd.read_csv(path)
+    assert list(log.columns) == ["epoch", "waypoints", "kd_waypoints"]
+    assert log.waypoints.tolist() == [1.5, 1.2, 1.1] and log.kd_waypoints.isna().tolist() == [True, False, False]
+    assert not path.with_name("epochs.csv.tmp").exists()

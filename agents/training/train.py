@@ -261,13 +261,7 @@ class Trainer:
     def _log(self, name: str, row: dict) -> None:
         if self.rank:
             return
-        path = self.out / name
-        new = not path.exists()
-        with path.open("a", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(row))
-            if new:
-                w.writeheader()
-            w.writerow(row)
+        append_csv_row(self.out / name, row)
 
     def _checkpoint(self, val: dict[str, float]) -> None:
         if self.rank:
@@ -326,6 +320,25 @@ def epoch_draw(dataset, samples: int | None, seed: int, epoch: int):
         return dataset
     generator = torch.Generator().manual_seed(seed * 100_003 + epoch)
     return Subset(dataset, torch.randperm(len(dataset), generator=generator)[:samples].tolist())
+
+
+def append_csv_row(path: Path, row: dict) -> None:
+    """Append a row to a CSV log whose header stays the union of every row's columns: a row with new
+    ones (distillation terms that start in a later epoch) rewrites the file, atomically, with them
+    added at the end and empty in the rows before."""
+    header = next(csv.reader(path.open(newline="")), []) if path.exists() else []
+    if header and all(k in header for k in row):
+        with path.open("a", newline="") as f:
+            csv.DictWriter(f, fieldnames=header).writerow(row)
+        return
+    columns = header + [k for k in row if k not in header]
+    old = list(csv.DictReader(path.open(newline=""))) if header else []
+    tmp = path.with_name(path.name + ".tmp")
+    with tmp.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=columns)
+        w.writeheader()
+        w.writerows(old + [row])
+    tmp.replace(path)
 
 
 def evenly_spaced(dataset, samples: int | None):
