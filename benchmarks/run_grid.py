@@ -87,6 +87,7 @@ def jobs(root: Path) -> list[Job]:
     grid += [distill("student_curriculum_s0", "curriculum", "teacher_s0", 0)]
     grid += [evaluate(f"{agent}_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS
              for agent, ckpt in (("transfuser", "teacher_s0"), ("lightfuser", "student_curriculum_s0"))]
+    grid += [evaluate(f"expert_l6_v3_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # after session 6's fix
     for regime in ARMS[:2]:                                  # Table 5: the paper's other two regimes
         grid += [distill(f"student_{regime}_s0", regime, "teacher_s0", 0),
                  evaluate(f"lightfuser_{regime}_l6_s0", "lightfuser", f"student_{regime}_s0", 0)]
