@@ -181,7 +181,10 @@ def test_ctrl_c_says_what_was_saved_and_how_to_resume(short_suite, tmp_path):  #
     out = tmp_path / "int"
     proc = subprocess.Popen([sys.executable, "-m", "drivebench.cli", "evaluate", "--agent", "expert", "--suite",
                              str(short_suite), "--out", str(out), "--quiet"], cwd=ROOT, stderr=subprocess.PIPE,
-                            stdout=subprocess.PIPE, text=True, start_new_session=True)
+                            stdout=subprocess.PIPE, text=True, start_new_session=True,
+                            # a shell's background job (`cmd &`) inherits SIGINT ignored: restore the default
+                            # so that the child's Python turns Ctrl-C into KeyboardInterrupt as in a terminal
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 120
     while not list((out / "records").glob("*.json")) and time.monotonic() < deadline:
         time.sleep(0.05)
