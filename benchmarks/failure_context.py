@@ -42,7 +42,7 @@ def distance_to_junction(env: DriveEnv, progress: int) -> float:
 def contexts(folder: str, traces: Path, before: float) -> pd.DataFrame:
     _, run, records = load_run(folder)
     rule = run.get("target_min_distance", LEGACY_TARGET_MIN_DISTANCE)   # what the agent was given
-    routes = {r.id: r for r in select_routes(load_suite(run["suite_file"]), run.get("routes"), source=run["suite"])}
+    routes = {r.id: r for r in select_routes(load_suite(run["suite"]), run.get("routes"), source=run["suite"])}
     rows = []
     for rec in records:
         path = traces / "traces" / f"route_{rec.route_id}_rep{rec.repetition}.npz"
