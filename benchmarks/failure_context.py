@@ -19,7 +19,7 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from drivebench.env import LEGACY_TARGET_MIN_DISTANCE, DriveEnv, EnvOptions, target_point_at  # noqa: E402
+from drivebench.env import DriveEnv, EnvOptions, recorded_target_rule, target_point_at  # noqa: E402
 from drivebench.reports.tables import load_run  # noqa: E402
 from drivebench.routing.scenario_match import next_manoeuvre  # noqa: E402
 from drivebench.routing.suites import load_suite, select_routes  # noqa: E402
@@ -41,7 +41,7 @@ def distance_to_junction(env: DriveEnv, progress: int) -> float:
 
 def contexts(folder: str, traces: Path, before: float) -> pd.DataFrame:
     _, run, records = load_run(folder)
-    rule = run.get("target_min_distance", LEGACY_TARGET_MIN_DISTANCE)   # what the agent was given
+    rule = recorded_target_rule(run)   # what the agent was given
     routes = {r.id: r for r in select_routes(load_suite(run["suite"]), run.get("routes"), source=run["suite"])}
     rows = []
     for rec in records:

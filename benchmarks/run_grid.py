@@ -22,7 +22,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from drivebench.env import LEGACY_TARGET_MIN_DISTANCE, TARGET_MIN_DISTANCE  # noqa: E402
+from drivebench.env import TARGET_MIN_DISTANCE, recorded_target_rule  # noqa: E402
 BUDGET = ["--epochs", "30", "--samples-per-epoch", "6500", "--val-samples", "1500"]
 EVAL_SEEDS = (0, 1, 2)
 ARMS = ("none", "full", "step", "ramp", "task", "feature")
@@ -62,7 +62,7 @@ def jobs(root: Path) -> list[Job]:
         (train_s0 of an earlier commit used 7.5 m; note that its world and expert are that commit's)."""
         made = data / "train_s0" / "collect.json"
         if made.exists():
-            return float(json.loads(made.read_text()).get("target_min_distance", LEGACY_TARGET_MIN_DISTANCE))
+            return recorded_target_rule(json.loads(made.read_text()))
         return TARGET_MIN_DISTANCE
 
     def train(name: str, model: str, seed: int, dataset: str = "train_s0") -> Job:

@@ -43,6 +43,12 @@ TARGET_MIN_DISTANCE = 4.0  # [m] a target closer than this is skipped (TransFuse
 LEGACY_TARGET_MIN_DISTANCE = 7.5  # [m] what datasets collected before the option existed used
 
 
+def recorded_target_rule(meta: dict) -> float:
+    """The target_min_distance a dataset's collect.json, a checkpoint's data or a run.json records;
+    one from before the option existed used 7.5 m."""
+    return float(meta.get("target_min_distance", LEGACY_TARGET_MIN_DISTANCE))
+
+
 
 
 @dataclass(frozen=True)

@@ -18,7 +18,7 @@ from agents.driving.inputs import network_inputs, sensor_specs
 from agents.models.builders import build_model
 from agents.training.checkpoints import CheckpointError, load_weights, read_meta
 from drivebench.agent import Agent, RoutePlan, SensorSpec
-from drivebench.env import LEGACY_TARGET_MIN_DISTANCE
+from drivebench.env import recorded_target_rule
 from drivebench.runner.jobs import file_digest
 from drivebench.world.ego import Control
 
@@ -68,8 +68,7 @@ class LearnedAgent(Agent):
         camera, bev = sensor_specs(self.model.cfg)
         cam = {"width": camera.width, "height": camera.height, "crop": camera.crop}
         grid = {"pixels_per_meter": bev.pixels_per_meter}
-        target = {"target_min_distance": self.meta.get("data", {}).get("target_min_distance",
-                                                                       LEGACY_TARGET_MIN_DISTANCE)}
+        target = {"target_min_distance": recorded_target_rule(self.meta.get("data", {}))}
         return [SensorSpec("rgb", "sensor.camera.rgb", cam), SensorSpec("bev", "sensor.lidar.bev_histogram", grid),
                 SensorSpec("lidar", "sensor.lidar.ray_cast"),
                 SensorSpec("measurements", "sensor.other.measurements", target)]  # the target rule of its data

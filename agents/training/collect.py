@@ -31,8 +31,7 @@ from agents.training.frames import (COMMANDS, MEASUREMENTS, WAYPOINT_DT, WAYPOIN
                                     stack_frames, write_archive)
 from drivebench.agent import RoutePlan
 from drivebench.code_version import code_commit
-from drivebench.env import (LEGACY_TARGET_MIN_DISTANCE, TARGET_MIN_DISTANCE, DriveEnv, EnvOptions,
-                            scenario_triggers)
+from drivebench.env import TARGET_MIN_DISTANCE, DriveEnv, EnvOptions, recorded_target_rule, scenario_triggers
 from drivebench.routing.route_file import RouteSpec
 from drivebench.routing.scenario_match import next_manoeuvre
 from drivebench.routing.suites import load_suite, select_routes, suite_path
@@ -190,7 +189,7 @@ def prepare(cfg: CollectConfig, run: dict) -> Path:
     existing = out / CONFIG_FILE
     if existing.exists():
         old = json.loads(existing.read_text())
-        old.setdefault("target_min_distance", LEGACY_TARGET_MIN_DISTANCE)   # folders from before the option
+        old["target_min_distance"] = recorded_target_rule(old)
         if not cfg.resume:
             raise CollectError(f"{out} already holds a collection ({old.get('suite')}, preset {old.get('preset')}); "
                                "pass --resume to continue it or choose another --out")

@@ -27,7 +27,7 @@ from agents.training.checkpoints import (config_dict, load_state, load_weights, 
 from agents.training.dataset import DrivingDataset
 from agents.training.losses import LossWeights, task_losses, weighted_total
 from drivebench.code_version import code_commit
-from drivebench.env import LEGACY_TARGET_MIN_DISTANCE
+from drivebench.env import recorded_target_rule
 from drivebench.runner.jobs import file_digest
 
 EPOCH_LOG, STEP_LOG, LAST, BEST = "epochs.csv", "steps.csv", "last.json", "best.safetensors"
@@ -96,7 +96,7 @@ def data_meta(root: Path) -> dict:
     return {"folder": str(root), "index_digest": file_digest(root / "index.parquet"),
             "suite": collect.get("suite"), "seed": collect.get("seed"), "recovery": collect.get("recovery"),
             "preset": collect.get("preset"), "code": collect.get("code"),
-            "target_min_distance": collect.get("target_min_distance", LEGACY_TARGET_MIN_DISTANCE)}
+            "target_min_distance": recorded_target_rule(collect)}
 
 
 class Trainer:
@@ -326,13 +326,19 @@ def append_csv_row(path: Path, row: dict) -> None:
     """Append a row to a CSV log whose header stays the union of every row's columns: a row with new
     ones (distillation terms that start in a later epoch) rewrites the file, atomically, with them
     added at the end and empty in the rows before."""
-    header = next(csv.reader(path.open(newline="")), []) if path.exists() else []
+    header = []
+    if path.exists():
+        with path.open(newline="") as f:
+            header = next(csv.reader(f), [])
     if header and all(k in header for k in row):
         with path.open("a", newline="") as f:
             csv.DictWriter(f, fieldnames=header).writerow(row)
         return
     columns = header + [k for k in row if k not in header]
-    old = list(csv.DictReader(path.open(newline=""))) if header else []
+    old = []
+    if header:
+        with path.open(newline="") as f:
+            old = list(csv.DictReader(f))
     tmp = path.with_name(path.name + ".tmp")
     with tmp.open("w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=columns)

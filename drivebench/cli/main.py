@@ -306,7 +306,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="perturb (default): steering-noise bursts, frames after them show the expert recovering")
     p.add_argument("--scenarios", default="suite", help="suite (default) | none | PATH.json")
     p.add_argument("--traffic", default="carla", choices=("carla", "orderly"))
-    p.add_argument("--target-min-distance", type=float, default=4.0,
+    p.add_argument("--target-min-distance", type=float, default=4.0,  # env.TARGET_MIN_DISTANCE (lazy imports)
                    help="[m] route points closer are skipped for the target point (7.5: data before the option)")
     _add_executor(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar")
