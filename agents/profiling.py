@@ -12,8 +12,10 @@ as the paper and TransFuser's agent do); heads="all" adds the auxiliary training
 Latency, MACs and memory follow the heads profiled; parameters are always the whole model's."""
 from __future__ import annotations
 
+import json
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
+from pathlib import Path
 
 import numpy as np
 import torch
@@ -185,6 +187,15 @@ def profile_models(models: list[tuple[str, nn.Module]], preset: str, device: str
         prof.peak_memory_mb = peak_memory(model, inputs, device, heads)
         out.append(prof)
     return out
+
+
+def read_profiles(path: str | Path) -> list[Profile]:
+    """The profiles a `drivebench profile --json` run wrote (its extra fields, e.g. onnx_ms, dropped)."""
+    names = {f.name for f in fields(Profile)}
+    data = json.loads(Path(path).read_text())
+    if "profiles" not in data:
+        raise ValueError(f"{path}: not a `drivebench profile --json` file (no 'profiles' list)")
+    return [Profile(**{k: v for k, v in entry.items() if k in names}) for entry in data["profiles"]]
 
 
 def format_table(profiles: list[Profile]) -> str:

@@ -29,7 +29,7 @@ def describe(env, agent: ExpertAgent, obs: dict, radius: float) -> list[str]:
     speed = float(obs["speed"][0])
     lines = [f"t={env.world.time:.1f} ego ({ego.position[0]:.1f}, {ego.position[1]:.1f}) heading "
              f"{np.degrees(ego.heading):.0f} deg speed {speed:.2f} m/s progress {agent.progress}/"
-             f"{len(agent.route.points)} hold_lane {agent.hold_lane}"]
+             f"{len(agent.route.points)} lane change {agent.change} holding {agent.holding}"]
     for ob in agent.obstacles(obs, speed):
         lines.append(f"  obstacle {ob.reason}: {ob.distance:.1f} m ahead, {ob.speed:.1f} m/s")
     xy, heading = env.world.traffic.poses()
@@ -52,7 +52,7 @@ def main() -> None:
     folder = Path(args.results)
     run = read_run(folder / "run.json")
     record = json.loads((folder / "records" / f"route_{args.route}_rep{args.repetition}.json").read_text())
-    scenarios = run["scenarios"] if run["scenarios"] in ("suite", "none") else run["scenarios"]
+    scenarios = run["scenarios"]
     env = make_env(run["suite"], args.route, record["seed"], scenarios=scenarios, privileged=True,
                    world=WorldConfig(traffic_mode=run["traffic"]))
     obs, _ = env.reset(seed=record["seed"])

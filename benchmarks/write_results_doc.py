@@ -22,6 +22,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from agents.profiling import format_table, read_profiles
 from drivebench.reports.bootstrap import ds_matrix, paired_bootstrap
 from drivebench.reports.scenario_table import scenario_table
 from drivebench.reports.tables import load_run, markdown_table
@@ -89,6 +90,19 @@ def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
             f"| DS({b}) / DS({a}) | {res.ratio:.3f} | [{res.ratio_interval[0]:.3f}, {res.ratio_interval[1]:.3f}] |", ""]
 
 
+def latency_section(entries: list[dict]) -> list[str]:
+    """Table 6 analogue: per-component latency of teacher and student, side by side, from the
+    committed `drivebench profile --json` files."""
+    lines = ["## Per-component latency, teacher and student side by side (Table 6 analogue)", "",
+             "Architecture latency (weights do not change it): each table is one `drivebench profile "
+             "--compare` run, the two models alternating in one process (docs/performance.md says how "
+             "it is measured).", ""]
+    for e in entries:
+        lines += [f"### {e['title']}", "", f"Command: `{e['command']}` (file `{e['profile']}`)", "",
+                  format_table(read_profiles(e["profile"])), ""]
+    return lines
+
+
 def read_spec(path: str) -> dict:
     """The groups and pairs of a results document, checked so that a typo names the file and the entry."""
     spec = json.loads(Path(path).read_text())
@@ -99,12 +113,18 @@ def read_spec(path: str) -> dict:
         for folder in g["folders"]:
             if not (Path(folder) / "results.json").exists():
                 raise SystemExit(f"{path}: groups[{k}] ({g['title']}): {folder} holds no results.json")
+    for k, e in enumerate(spec.get("latency", [])):
+        missing = [key for key in ("title", "command", "profile") if key not in e]
+        if missing:
+            raise SystemExit(f"{path}: latency[{k}] lacks {', '.join(missing)}")
+        if not Path(e["profile"]).exists():
+            raise SystemExit(f"{path}: latency[{k}] ({e['title']}): no file {e['profile']}")
     return spec
 
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--spec", default=None, help="a JSON file: {groups: [{title, folders, command}], pairs: [[A, B]]}")
+    p.add_argument("--spec", default=None, help="a JSON file: {groups: [{title, folders, command}], pairs: [[A, B]], latency: [{title, command, profile}]}")
     p.add_argument("--group", action="append", default=[], help="TITLE=folder,folder,...")
     p.add_argument("--command", action="append", default=[], help="TITLE=the command that made the group")
     p.add_argument("--pair", action="append", default=[],
@@ -145,6 +165,8 @@ def main() -> None:
         lines += ["DS per route and seed (`min`: the route's worst seed):", "", markdown_table(per_route), ""]
     for a, b in pairs:
         lines += pair_section(a, b, groups)
+    if args.spec and spec.get("latency"):
+        lines += latency_section(spec["latency"])
     path = Path(args.out)
     kept = path.read_text().split(MARKER, 1)[1] if path.exists() and MARKER in path.read_text() else "\n"
     path.write_text("\n".join(lines) + "\n" + MARKER + kept)

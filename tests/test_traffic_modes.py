@@ -65,3 +65,23 @@ def test_npcs_change_lanes_next_to_the_ego_only_in_carla_traffic(mode, cuts_in):
 def test_unknown_traffic_mode_is_refused_with_the_choices():
     with pytest.raises(ValueError, match="carla, orderly"):
         world("calm")
+
+
+@pytest.mark.parametrize("mode", ["carla", "orderly"])
+def test_an_npc_changing_lanes_away_from_behind_a_stopped_ego_waits_behind_it(mode):
+    """Half of it is still in the lane it leaves: what stands there is in its way (route 25 seed 0:
+    a van gliding out of the ego's lane at 1 m/s sideways hit the ego standing in a queue)."""
+    w = world(mode)
+    place_ego(w, MIDDLE, 150.0, 0.0)
+    npc = npc_behind(w, MIDDLE, 150.0 - 14.0, 8.0)               # 14 m behind us, closing at 8 m/s ...
+    npc.next_decision = np.inf
+    npc.lane, npc.r = LEFT, -w.town.lanes[LEFT].width            # ... as it starts to glide into the median lane
+    npc.plan = []
+    w.traffic.extend_plan(npc)
+    hits = []
+    for _ in range(80):                                          # we stand still: it stops behind us
+        hits += [c for c in w.step(Control(brake=1.0)).contacts if c.other_id == npc.id]
+    assert hits == [] and npc.speed == pytest.approx(0.0, abs=0.1)
+    for _ in range(150):                                         # we drive off: it finishes its change
+        hits += [c for c in w.step(Control(throttle=0.5)).contacts if c.other_id == npc.id]
+    assert hits == [] and npc.r == 0.0 and npc.lane == LEFT

@@ -56,6 +56,6 @@ class ExpertWaypointsAgent(Agent):
     def run_step(self, obs: dict) -> Control:
         pos, heading, speed = np.asarray(obs["position"], float), float(obs["heading"][0]), float(obs["speed"][0])
         accel = self.expert.decide(obs)
-        world = route_points_at(self.expert.route.points, self.expert.progress, planned_distances(speed, accel))
+        world = route_points_at(self.expert.path.points, self.expert.progress, planned_distances(speed, accel))
         self.predicted = world
         return self.controller.control(to_local(world, pos, heading), speed)

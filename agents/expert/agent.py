@@ -8,8 +8,10 @@ import numpy as np
 from drivebench.agent import Agent, RoutePlan, SensorSpec
 from agents.expert.crossing_traffic import CrossingWatch
 from agents.expert.controller import ControllerParams, control_from, pure_pursuit_steer
-from agents.expert.hazards import (Obstacle, actors_in_corridor, rear_gap_conflict, swept_conflict,
-                                   yield_conflict)
+from agents.expert.hazards import Obstacle, actors_in_corridor, swept_conflict, yield_conflict
+from agents.expert.lane_change import (COMMITTED, LaneChange, cars_in_lane, find_lane_change, lane_offsets,
+                                       MERGE_LENGTH, MERGE_TIME, merge, merge_accel, merge_offsets, shifted_route,
+                                       sideways_towards)
 from drivebench.world.actor_tables import VehicleColumn as V
 from drivebench.world.actor_tables import WalkerColumn as W
 from drivebench.world.ego import Control, VehicleParams
@@ -19,7 +21,8 @@ from drivebench.world.towns import load_town
 from drivebench.world.traffic import DriverParams, idm_accel
 
 WALKER_TIMES = (0.0, 1.0, 2.0, 3.0)  # [s] walkers are checked where they will be
-LANE_CHANGE_MAX_DECEL = 4.0          # [m/s^2] we wait before a lane change only if this stops us in time
+MERGE_HORIZON = 3.0                  # [s] of our speed (at least 25 m): lane changes this close are merged into
+MERGE_LOOK_BACK = 60                 # [m] cars this far behind us in the target lane are watched
 
 
 @dataclass(frozen=True)
@@ -62,8 +65,13 @@ class ExpertAgent(Agent):
         self.levels = np.array([self.town.lanes[u].level for u in self.route.lane_of_point])
         self.route_index = {uid: k for k, uid in enumerate(self.route.lanes)}
         self.crossing = CrossingWatch(self.town, self.route)
-        self.hold_lane: int | None = None     # our lane while we wait for a gap to change lanes
-        self.hold_change: tuple[int, int] = (0, 0)  # (route index of the change, target lane) meanwhile
+        self.path = self.route                # what we steer along: the route, or beside it while we merge
+        self.change: LaneChange | None = None  # the lane change we are merging into
+        self.holding = False                  # keeping our lane beside the route until the target lane has a gap
+        self.merge_stop: float | None = None  # [m] ahead: where we stop if that gap has not come
+        self.next_change_from = 0             # route index from which the next lane change is looked for
+        self.merge_span: tuple[int, int] | None = None  # route indices over which we move into the target lane after waiting
+        self._offsets: dict[tuple[int, int], np.ndarray] = {}
 
     # -- per step ------------------------------------------------------------------------
     def run_step(self, obs: dict) -> Control:
@@ -74,11 +82,14 @@ class ExpertAgent(Agent):
         return control_from(accel, steer, speed, self.vehicle)
 
     def decide(self, obs: dict) -> float:
-        """One step of the plan: where we are on the route and the acceleration [m/s^2] we want (which
-        decides too whether to hold our lane for now)."""
+        """One step of the plan: where we are on the route, which path we keep to (the route, or our
+        lane beside it while we wait for a gap to change lanes) and the acceleration [m/s^2] we want."""
         self.time += 0.1
-        self.localize(np.asarray(obs["position"], dtype=float))
-        return self.plan_accel(obs, float(obs["speed"][0]))
+        pos, speed = np.asarray(obs["position"], dtype=float), float(obs["speed"][0])
+        self.localize(pos)
+        cap = self.plan_lane_change(obs, pos, speed)
+        acc = self.plan_accel(obs, speed)
+        return acc if cap is None else min(acc, cap)
 
     def localize(self, pos: np.ndarray) -> None:
         lo, hi = max(self.progress - 2, 0), min(self.progress + 30, len(self.route.points))
@@ -86,18 +97,53 @@ class ExpertAgent(Agent):
         self.progress = max(self.progress, k)
 
     def lookahead_point(self, speed: float, pos: np.ndarray | None = None) -> np.ndarray:
-        """The pure-pursuit target on the route; on our own lane's centre while we wait for a gap to
-        change lanes (`hold_lane`)."""
+        """The pure-pursuit target on our path."""
         c = self.ctl
         dist = min(c.lookahead_base + c.lookahead_gain * speed, c.lookahead_max)
-        k = min(self.progress + int(round(dist)), len(self.route.points) - 1)
-        self.predicted = self.route.points[self.progress:k + 1:max(1, int(dist) // 4)]
-        if self.hold_lane is not None and pos is not None:
-            lane = self.town.lanes[self.hold_lane]
-            here = self.town.table.project(pos, None, radius=5.0, candidates=np.array([self.hold_lane]))
-            if here:
-                return lane.geom.position(min(here[0][1] + dist, lane.length), 0.0)
-        return self.route.points[k]
+        k = min(self.progress + int(round(dist)), len(self.path.points) - 1)
+        self.predicted = self.path.points[self.progress:k + 1:max(1, int(dist) // 4)]
+        return self.path.points[k]
+
+    # -- lane changes --------------------------------------------------------------------
+    def plan_lane_change(self, obs: dict, pos: np.ndarray, speed: float) -> float | None:
+        """Merge into the next lane change of the route (`lane_change.merge`): choose the path (the
+        route, or our lane beside it) and return the acceleration cap [m/s^2] that lets the car in the
+        target lane pass, if any."""
+        change = self.change
+        merged = self.merge_span is None or self.progress >= self.merge_span[1]
+        if change is not None and not self.holding and self.progress >= change.index and merged:
+            self.next_change_from, change = change.index + 1, None     # done: we are on the route again
+        if change is None:
+            change = find_lane_change(self.route, self.town, max(self.progress, self.next_change_from),
+                                      int(max(25.0, MERGE_HORIZON * speed)))
+        was_holding = self.holding and change is self.change
+        self.change, self.holding, self.merge_stop, self.path = change, False, None, self.route
+        if change is None:
+            self.merge_span = None
+            return None
+        stay, into = self.offsets(change, change.from_lane), self.offsets(change, change.target)
+        priv = obs["privileged"]
+        rows = priv["vehicles"][:int(priv["vehicle_count"][0])].astype(float)
+        rows = rows[rows[:, V.LEVEL] == self.levels[self.progress]]
+        cars = cars_in_lane(self.route, into, self.progress - MERGE_LOOK_BACK, change.last + 1, rows[:, V.X:V.Y + 1],
+                            rows[:, V.HEADING], rows[:, V.SPEED], rows[:, V.LENGTH])
+        plan = merge(change, cars, self.progress, speed, self.speed_limit(speed), self.vehicle.length)
+        begun = self.merge_span is not None or sideways_towards(self.route, stay, into, self.progress, pos) > COMMITTED
+        if plan.go or begun:   # once begun, the change is finished: turning back midway is worse
+            if was_holding:
+                self.merge_span = (self.progress, self.progress + int(max(MERGE_LENGTH, MERGE_TIME * speed)))
+            if self.merge_span is not None:  # we waited: from our lane into the target lane, not further
+                self.path = shifted_route(self.route, merge_offsets(self.route, change, stay, into, *self.merge_span))
+            return None
+        self.holding, self.merge_stop, self.merge_span = True, plan.stop_at, None
+        self.path = shifted_route(self.route, stay)
+        return None if plan.target_speed is None else merge_accel(plan.target_speed, speed)
+
+    def offsets(self, change: LaneChange, lane: int) -> np.ndarray:
+        key = (change.index, lane)
+        if key not in self._offsets:
+            self._offsets[key] = lane_offsets(self.route, self.town, change, lane)
+        return self._offsets[key]
 
     # -- speed ---------------------------------------------------------------------------
     def speed_limit(self, speed: float) -> float:
@@ -128,65 +174,34 @@ class ExpertAgent(Agent):
         veh_rows = veh_rows[veh_rows[:, V.LEVEL] == level]  # flyovers: what passes under (or over) us is not in our way
         xy, heading, v, length, width = (veh_rows[:, V.X:V.Y + 1], veh_rows[:, V.HEADING], veh_rows[:, V.SPEED],
                                          veh_rows[:, V.LENGTH], veh_rows[:, V.WIDTH])
-        for k, v_along, i in actors_in_corridor(self.route, self.progress, xy, heading, v, width / 2,
+        for k, v_along, i in actors_in_corridor(self.path, self.progress, xy, heading, v, width / 2,
                                                 veh.width / 2, p.horizon):
-            rel = heading[i] - self.route.headings[min(self.progress + int(k), len(self.route.headings) - 1)]
+            rel = heading[i] - self.path.headings[min(self.progress + int(k), len(self.path.headings) - 1)]
             extent = abs(np.cos(rel)) * length[i] / 2 + abs(np.sin(rel)) * width[i] / 2  # along our route
             gap = k - extent - veh.length / 2
             if gap < self.idm.distance_wanted and v_along > speed + 1.0:
                 continue  # just ahead or beside us and pulling away (it passes, or we merge behind it)
             out.append(Obstacle(gap, max(v_along, 0.0), "vehicle"))
-        for k, _, i in actors_in_corridor(self.route, self.progress, walker_rows[:, W.X:W.Y + 1],
+        for k, _, i in actors_in_corridor(self.path, self.progress, walker_rows[:, W.X:W.Y + 1],
                                           walker_rows[:, W.HEADING], walker_rows[:, W.SPEED],
                                           np.full(len(walker_rows), 0.3), veh.width / 2, 40, WALKER_TIMES):
             out.append(Obstacle(k - veh.length / 2 - p.walker_gap, 0.0, "walker"))
         changing = self.lane_change_ahead()
-        if swept_conflict(self.route, self.progress, speed, veh.length, veh.width, xy, heading, v, length, width,
+        if swept_conflict(self.path, self.progress, speed, veh.length, veh.width, xy, heading, v, length, width,
                           np.asarray(obs["position"], float), float(obs["heading"][0]),
                           times=(0.5, 1.0, 1.5, 2.0) if changing else (0.5, 1.0), margin=1.0 if changing else 0.4):
             out.append(Obstacle(0.0, 0.0, "vehicle"))  # something is about to be where we will be
         out += self.gate_obstacles(obs, speed, veh_rows, out)
-        out += self.lane_change_obstacles(speed, veh_rows)
+        if self.merge_stop is not None:
+            out.append(Obstacle(max(self.merge_stop, 0.0), 0.0, "lane change gap"))  # end of the road: wait there
         out += [Obstacle(c.distance, 0.0, "crossing traffic")
                 for c in self.crossing.conflicts(self.progress, speed, veh.length, veh_rows, priv["lights"])]
         out.append(Obstacle(len(self.route.points) - 1 - self.progress + 1.5, 0.0, "route end"))  # pass the last point
         return out
 
-    def lane_change_point(self, horizon: int = 25) -> tuple[int, int] | None:
-        """(route offset [m], target lane) of the next change to a neighbour lane within `horizon`."""
-        lanes = self.route.lane_of_point[self.progress:self.progress + horizon]
-        if not len(lanes):
-            return None
-        first = self.town.lanes[int(lanes[0])]
-        for k, uid in enumerate(lanes):
-            if int(uid) in (first.left, first.right):
-                return k, int(uid)
-        return None
-
-    def lane_change_obstacles(self, speed: float, vehicles: np.ndarray) -> list[Obstacle]:
-        """Wait before a lane change, in our own lane, while a car in the target lane closes in from
-        behind (CARLA-like traffic does not make room); stop at the change point if it takes that."""
-        if self.hold_lane is None:
-            found = self.lane_change_point(40)
-            if found is None:
-                return []
-            change, target = self.progress + found[0], found[1]
-        else:
-            change, target = self.hold_change
-        here = self.town.table.project(self.route.points[self.progress], None, radius=5.0,
-                                       candidates=np.array([target]))
-        stop_at = change - self.progress - 2.0
-        can_wait = self.hold_lane is not None or (stop_at > 0 and speed ** 2 / (2 * stop_at) < LANE_CHANGE_MAX_DECEL)
-        if here and can_wait and rear_gap_conflict(self.town, target, here[0][1], speed, vehicles):
-            if self.hold_lane is None:
-                self.hold_lane, self.hold_change = int(self.route.lane_of_point[self.progress]), (change, target)
-            return [Obstacle(max(stop_at, 0.0), 0.0, "lane change gap")]
-        self.hold_lane = None
-        return []  # no car closing in, or too late to wait without braking hard (our own follower): go
-
     def lane_change_ahead(self, horizon: int = 25) -> bool:
-        """The route moves to a neighbour lane within `horizon` metres."""
-        return self.lane_change_point(horizon) is not None
+        """We are about to follow the route into a neighbour lane within `horizon` metres."""
+        return self.change is not None and not self.holding and self.change.index - self.progress < horizon
 
     def gate_obstacles(self, obs: dict, speed: float, vehicles: np.ndarray, ahead: list[Obstacle]) -> list[Obstacle]:
         p, town = self.params, self.town

@@ -106,20 +106,3 @@ def swept_conflict(route: DenseRoute, progress: int, speed: float, ego_length: f
         if boxes_overlap(ego, box_corners(pos, heading, length, width)).any():
             return True
     return False
-
-
-def rear_gap_conflict(town: Town, target_lane: int, ego_s: float, speed: float, vehicles: np.ndarray,
-                      closing_time: float = 3.5, headway: float = 1.0, look_back: float = 90.0) -> bool:
-    """Whether a car in the lane we are about to change into, behind or beside us, would reach us within
-    `closing_time` seconds or be closer than `headway` seconds behind us once we are in (CARLA-like
-    traffic reacts late and does not make room)."""
-    for row in vehicles:
-        for uid, s, lat, _ in town.table.project(row[V.X:V.Y + 1], row[V.HEADING], radius=2.5,
-                                                 max_angle=np.radians(30)):
-            if uid != target_lane or not (ego_s - look_back < s < ego_s + 2.0):
-                continue
-            gap = ego_s - s - row[V.LENGTH] / 2 - 2.5            # [m] from its front to our rear, roughly
-            closing = row[V.SPEED] - speed
-            if gap < 5.0 or gap < headway * row[V.SPEED] or (closing > 0 and gap < closing_time * closing):
-                return True
-    return False

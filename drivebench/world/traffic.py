@@ -44,6 +44,9 @@ class DriverParams:
     shield_ego: bool = True          # the hard no-overlap clamp protects the ego too (False: not while it brakes hard)
 
 
+CROSSING_OVERLAP = 0.8  # [m] an NPC further than this from its new lane's centre is on the old lane too
+
+
 @dataclass(frozen=True)
 class TrafficConfig:
     spawn_radius: float = 90.0      # [m] NPCs are kept within this radius of the ego
@@ -240,14 +243,19 @@ class Traffic:
             self._pose_cache = (key, (xy, heading))
         return self._pose_cache[1]
 
+    def leaving(self, npc: NPC) -> int | None:
+        """The lane an NPC changing lanes is still partly on (it occupies both), or None."""
+        if abs(npc.r) <= CROSSING_OVERLAP:
+            return None
+        lane = self.town.lanes[npc.lane]
+        return lane.left if npc.r > 0 else lane.right
+
     def fill_occupancy(self, occ: Occupancy) -> None:
         for n in self.npcs:
             occ.add(n.lane, n.s, n.length / 2, n.speed, n.id)
-            if abs(n.r) > 0.8:  # still crossing from a neighbour lane: occupies both
-                lane = self.town.lanes[n.lane]
-                side = lane.left if n.r > 0 else lane.right
-                if side is not None:
-                    occ.add(side, n.s, n.length / 2, n.speed, n.id)
+            side = self.leaving(n)
+            if side is not None:
+                occ.add(side, n.s, n.length / 2, n.speed, n.id)
 
     def gate_gap(self, npc: NPC, ctx: TrafficContext, occ: Occupancy) -> float:
         """Distance to the stop line the NPC must stop at (inf when it may go)."""
@@ -340,6 +348,11 @@ class Traffic:
             path = [npc.lane] + npc.plan
             lead_d, lead_v, leader_id[i] = occ.leader(path, npc.s, npc.id, p.look_ahead,
                                                       ctx.ego_id if npc.scripted else None)
+            side = self.leaving(npc)
+            if side is not None:  # half still in the lane it leaves: what stands there is in its way too
+                old = occ.leader([side], npc.s, npc.id, p.look_ahead, ctx.ego_id if npc.scripted else None)
+                if old[0] < lead_d:
+                    lead_d, lead_v, leader_id[i] = old
             g = lead_d - half[i]
             room[i], lead_speed[i] = g, lead_v
             dvi = npc.speed - lead_v
