@@ -52,9 +52,10 @@ class Job:
 def jobs(root: Path) -> list[Job]:
     data, ck, runs = root / "data", root / "checkpoints", root / "runs"
 
-    def collect(name: str, recovery: str) -> Job:
+    def collect(name: str, recovery: str, target: float | None = None) -> Job:
+        target = target_rule() if target is None else target
         return Job(name, ["collect", "--suite", "training", "--out", str(data / name), "--workers", "2",
-                          "--seed", "0", "--recovery", recovery, "--target-min-distance", str(target_rule()),
+                          "--seed", "0", "--recovery", recovery, "--target-min-distance", str(target),
                           "--resume", "--quiet"], f"data/{name}", "collect")
 
     def target_rule() -> float:
@@ -85,9 +86,17 @@ def jobs(root: Path) -> list[Job]:
             train("teacher_s0", "transfuser", 0)]
     grid += [evaluate(f"expert_l6_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # the world the others meet
     grid += [distill("student_curriculum_s0", "curriculum", "teacher_s0", 0)]
-    grid += [evaluate(f"{agent}_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS
-             for agent, ckpt in (("transfuser", "teacher_s0"), ("lightfuser", "student_curriculum_s0"))]
-    grid += [evaluate(f"expert_l6_v3_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # after session 6's fix
+    grid += [evaluate(f"expert_l6_v3_s{s}", "expert", None, s) for s in EVAL_SEEDS[:2]]  # session 6's crossing fix
+    grid += [evaluate(f"expert_l6_v4_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # session 7's merge + NPC fix
+    pair = (("transfuser", "teacher_s0"), ("lightfuser", "student_curriculum_s0"))
+    grid += [evaluate(f"{agent}_l6_s0", agent, ckpt, 0) for agent, ckpt in pair]
+    # the target point rule (docs/sensors.md): the shipped networks' data skipped route points closer
+    # than 7.5 m, TransFuser's agent 4 m; the same recipe on data collected with 4 m
+    grid += [collect("train4_s0", "perturb", TARGET_MIN_DISTANCE),
+             train("teacher4_s0", "transfuser", 0, "train4_s0"),
+             evaluate("transfuser4_mini_s0", "transfuser", "teacher4_s0", 0, "mini"),
+             evaluate("transfuser4_l6_s0", "transfuser", "teacher4_s0", 0)]
+    grid += [evaluate(f"{agent}_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS[1:] for agent, ckpt in pair]
     for regime in ARMS[:2]:                                  # Table 5: the paper's other two regimes
         grid += [distill(f"student_{regime}_s0", regime, "teacher_s0", 0),
                  evaluate(f"lightfuser_{regime}_l6_s0", "lightfuser", f"student_{regime}_s0", 0)]
