@@ -75,7 +75,7 @@ def test_merge_goes_into_a_gap_and_otherwise_matches_speed(car, go, target):
     plan = merge(change, [] if car is None else [car], progress=100, speed=15.0, cruise=15.0, ego_length=4.9)
     assert plan.go == go
     assert plan.target_speed == (None if target is None else pytest.approx(target))
-    assert plan.stop_at == (None if go else pytest.approx(400 - LATE_MARGIN - 100))
+    assert plan.stop_at == pytest.approx(400 - LATE_MARGIN - 100)
 
 
 class RouteFollower(ExpertAgent):
@@ -85,13 +85,17 @@ class RouteFollower(ExpertAgent):
         return None
 
 
-def drive(highway, agent_cls, npc_speed: float):
+def highway_env(wps):
     from drivebench.env import DriveEnv, EnvOptions
     from drivebench.routing.route_file import RouteSpec
     from drivebench.routing.weather import Weather
     from tests.conftest import EMPTY
+    return DriveEnv(RouteSpec("merge", "Town06", wps, Weather("Cloudy", "Noon")), 0, EnvOptions(world=EMPTY))
+
+
+def drive(highway, agent_cls, npc_speed: float):
     town, _, wps = highway
-    env = DriveEnv(RouteSpec("merge", "Town06", wps, Weather("Cloudy", "Noon")), 0, EnvOptions(world=EMPTY))
+    env = highway_env(wps)
     obs, _ = env.reset(seed=0)
     npc = env.world.traffic.add_scripted(KERB, 0.0, npc_speed, [])  # in the target lane, 20 m behind us
     agent = agent_cls()
@@ -115,3 +119,25 @@ def test_the_expert_lets_the_car_in_the_target_lane_pass_and_changes_behind_it(h
 def test_a_driver_that_follows_the_route_into_the_target_lane_hits_that_car(highway):
     contacts, lateral, _ = drive(highway, RouteFollower, npc_speed=8.0)
     assert contacts
+
+
+def test_two_lane_changes_in_a_row_each_wait_for_their_own_gap():
+    """Median to kerb: two changes 25 m apart. A car in the middle lane makes the expert wait past the
+    second change point; the second change is then merged into too (it used to jump straight onto the
+    route's kerb-lane points, into the car there)."""
+    town = load_town("Town06")
+    a, b = town.lanes[MEDIAN], town.lanes[KERB]
+    wps = np.array([[*a.geom.position(20, 0), 0.0], [*b.geom.position(300, 0), 0.0]])
+    env = highway_env(wps)
+    obs, _ = env.reset(seed=0)
+    npcs = [env.world.traffic.add_scripted(MIDDLE, 0.0, 8.0, []), env.world.traffic.add_scripted(KERB, 0.0, 11.0, [])]
+    agent = ExpertAgent()
+    agent.reset(RoutePlan("merge", "Town06", wps, env.dense))
+    contacts, waited_for, done, truncated = [], set(), False, False
+    while not (done or truncated):
+        obs, _, done, truncated, info = env.step(agent.act(obs))
+        contacts += [c for c in info["events"].contacts if c.other_id in {n.id for n in npcs}]
+        if agent.holding:
+            waited_for.add(agent.change.target)
+    assert contacts == [] and env.criteria.completion.completed
+    assert waited_for == {MIDDLE, KERB}

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drivebench.agent import Agent, RoutePlan, SensorSpec
+from drivebench.routing.planner import LANE_CHANGE_LENGTH
 from agents.expert.crossing_traffic import CrossingWatch
 from agents.expert.controller import ControllerParams, control_from, pure_pursuit_steer
 from agents.expert.hazards import Obstacle, actors_in_corridor, swept_conflict, yield_conflict
@@ -23,6 +24,8 @@ from drivebench.world.traffic import DriverParams, idm_accel
 WALKER_TIMES = (0.0, 1.0, 2.0, 3.0)  # [s] walkers are checked where they will be
 MERGE_HORIZON = 3.0                  # [s] of our speed (at least 25 m): lane changes this close are merged into
 MERGE_LOOK_BACK = 60                 # [m] cars this far behind us in the target lane are watched
+GAP_CONFIRM_STEPS = 5                # a gap must stay free this many steps (0.5 s) before we leave our lane for it
+NPC_REACTION = 1.0                   # [s] CARLA-like traffic's reaction time: the car behind closes on us meanwhile
 
 
 @dataclass(frozen=True)
@@ -72,6 +75,8 @@ class ExpertAgent(Agent):
         self.next_change_from = 0             # route index from which the next lane change is looked for
         self.merge_span: tuple[int, int] | None = None  # route indices over which we move into the target lane after waiting
         self._offsets: dict[tuple[int, int], np.ndarray] = {}
+        self.gap_seen = 0                     # steps the target lane's gap beside us has been free while we wait
+        self.last_accel = 0.0                 # [m/s^2] planned last step
 
     # -- per step ------------------------------------------------------------------------
     def run_step(self, obs: dict) -> Control:
@@ -89,7 +94,8 @@ class ExpertAgent(Agent):
         self.localize(pos)
         cap = self.plan_lane_change(obs, pos, speed)
         acc = self.plan_accel(obs, speed)
-        return acc if cap is None else min(acc, cap)
+        self.last_accel = acc if cap is None else min(acc, cap)
+        return self.last_accel
 
     def localize(self, pos: np.ndarray) -> None:
         lo, hi = max(self.progress - 2, 0), min(self.progress + 30, len(self.route.points))
@@ -113,13 +119,15 @@ class ExpertAgent(Agent):
         merged = self.merge_span is None or self.progress >= self.merge_span[1]
         if change is not None and not self.holding and self.progress >= change.index and merged:
             self.next_change_from, change = change.index + 1, None     # done: we are on the route again
-        if change is None:
-            change = find_lane_change(self.route, self.town, max(self.progress, self.next_change_from),
-                                      int(max(25.0, MERGE_HORIZON * speed)))
+            self.merge_span, self.gap_seen = None, 0
+        if change is None:   # the next change after the last one done (a late merge may have passed it)
+            end = self.progress + int(max(25.0, MERGE_HORIZON * speed))
+            change = find_lane_change(self.route, self.town, self.next_change_from, end - self.next_change_from)
+            if change is None:
+                self.next_change_from = max(self.next_change_from, end)   # none up to there
         was_holding = self.holding and change is self.change
         self.change, self.holding, self.merge_stop, self.path = change, False, None, self.route
         if change is None:
-            self.merge_span = None
             return None
         stay, into = self.offsets(change, change.from_lane), self.offsets(change, change.target)
         priv = obs["privileged"]
@@ -127,15 +135,20 @@ class ExpertAgent(Agent):
         rows = rows[rows[:, V.LEVEL] == self.levels[self.progress]]
         cars = cars_in_lane(self.route, into, self.progress - MERGE_LOOK_BACK, change.last + 1, rows[:, V.X:V.Y + 1],
                             rows[:, V.HEADING], rows[:, V.SPEED], rows[:, V.LENGTH])
-        plan = merge(change, cars, self.progress, speed, self.speed_limit(speed), self.vehicle.length)
-        begun = self.merge_span is not None or sideways_towards(self.route, stay, into, self.progress, pos) > COMMITTED
-        if plan.go or begun:   # once begun, the change is finished: turning back midway is worse
-            if was_holding:
-                self.merge_span = (self.progress, self.progress + int(max(MERGE_LENGTH, MERGE_TIME * speed)))
-            if self.merge_span is not None:  # we waited: from our lane into the target lane, not further
+        soon = max(speed + min(self.last_accel, 0.0) * NPC_REACTION, 0.0)   # if we keep braking as now
+        plan = merge(change, cars, self.progress, speed, self.speed_limit(speed), self.vehicle.length, soon)
+        if self.merge_span is not None or sideways_towards(self.route, stay, into, self.progress, pos) > COMMITTED:
+            if self.merge_span is not None:   # begun: finished, turning back midway is worse
                 self.path = shifted_route(self.route, merge_offsets(self.route, change, stay, into, *self.merge_span))
             return None
-        self.holding, self.merge_stop, self.merge_span = True, plan.stop_at, None
+        if plan.go and not was_holding and self.progress < change.index - LANE_CHANGE_LENGTH / 2:
+            return None   # a free gap before the route's own blend begins: follow the route into it
+        self.gap_seen = self.gap_seen + 1 if plan.go else 0
+        if self.gap_seen >= GAP_CONFIRM_STEPS:  # the gap beside us has stayed free: from our lane into it
+            self.merge_span = (self.progress, self.progress + int(max(MERGE_LENGTH, MERGE_TIME * speed)))
+            self.path = shifted_route(self.route, merge_offsets(self.route, change, stay, into, *self.merge_span))
+            return None
+        self.holding, self.merge_stop = True, plan.stop_at
         self.path = shifted_route(self.route, stay)
         return None if plan.target_speed is None else merge_accel(plan.target_speed, speed)
 

@@ -58,7 +58,7 @@ class Merge:
 
     go: bool                    # the gap beside us is free: follow the route into the target lane
     target_speed: float | None  # [m/s] while we wait: let the car beside or behind pass, or drop behind one
-    stop_at: float | None       # [m] along the route from us: where we stop if no gap has come by then
+    stop_at: float              # [m] along the route from us: where we stop if no gap has come by then
 
 
 def find_lane_change(route: DenseRoute, town: Town, start: int, horizon: int) -> LaneChange | None:
@@ -136,19 +136,22 @@ def rear_gap_ok(gap: float, rear_speed: float, speed: float) -> bool:
 
 
 def merge(change: LaneChange, cars: list[LaneCar], progress: int, speed: float, cruise: float,
-          ego_length: float) -> Merge:
+          ego_length: float, speed_soon: float | None = None) -> Merge:
     """Go when the target lane is free beside us (room to the car ahead, the car behind far enough);
     otherwise keep our lane, let the car beside or behind pass, drop behind one ahead (or pass it if it is
-    much slower than our `cruise` speed, the lane's), and stop before the road's end."""
+    much slower than our `cruise` speed, the lane's), and stop before the road's end. The car behind
+    is judged against `speed_soon` (our speed after the NPCs' reaction time, if we are braking)."""
     front_edge, rear_edge = progress + ego_length / 2, progress - ego_length / 2
     ahead = [c for c in cars if c.along > progress]
     behind = [c for c in cars if c.along <= progress]
     front = min(ahead, key=lambda c: c.along) if ahead else None
     rear = max(behind, key=lambda c: c.along) if behind else None
     front_ok = front is None or front.along - front.length / 2 - front_edge >= MERGE_FRONT_GAP + 0.2 * speed
-    rear_ok = rear is None or rear_gap_ok(rear_edge - rear.along - rear.length / 2, rear.speed, speed)
+    rear_ok = rear is None or rear_gap_ok(rear_edge - rear.along - rear.length / 2, rear.speed,
+                                          speed if speed_soon is None else min(speed, speed_soon))
+    stop_at = float(change.last - LATE_MARGIN - progress)
     if front_ok and rear_ok:
-        return Merge(True, None, None)
+        return Merge(True, None, stop_at)
     targets = []   # a gap that opens by PASS_MARGIN a second already opens by itself
     if not rear_ok and rear.speed > speed - PASS_MARGIN:    # behind or beside, not falling back: let it pass
         targets.append(rear.speed - PASS_MARGIN)
@@ -156,7 +159,7 @@ def merge(change: LaneChange, cars: list[LaneCar], progress: int, speed: float, 
         targets.append(front.speed - PASS_MARGIN)   # ahead or beside, neither pulling away nor much slower
         #                                             than we would drive (that one we pass): drop behind it
     target = max(min(targets), 0.0) if targets else None
-    return Merge(False, target, float(change.last - LATE_MARGIN - progress))
+    return Merge(False, target, stop_at)
 
 
 def merge_accel(target_speed: float, speed: float) -> float:
