@@ -83,7 +83,7 @@ class ExpertAgent(Agent):
         pos = np.asarray(obs["position"], dtype=float)
         heading, speed = float(obs["heading"][0]), float(obs["speed"][0])
         accel = self.decide(obs)
-        steer = pure_pursuit_steer(to_local(self.lookahead_point(speed, pos), pos, heading), self.vehicle)
+        steer = pure_pursuit_steer(to_local(self.lookahead_point(speed), pos, heading), self.vehicle)
         return control_from(accel, steer, speed, self.vehicle)
 
     def decide(self, obs: dict) -> float:
@@ -102,7 +102,7 @@ class ExpertAgent(Agent):
         k = lo + int(np.argmin(np.linalg.norm(self.route.points[lo:hi] - pos, axis=1)))
         self.progress = max(self.progress, k)
 
-    def lookahead_point(self, speed: float, pos: np.ndarray | None = None) -> np.ndarray:
+    def lookahead_point(self, speed: float) -> np.ndarray:
         """The pure-pursuit target on our path."""
         c = self.ctl
         dist = min(c.lookahead_base + c.lookahead_gain * speed, c.lookahead_max)

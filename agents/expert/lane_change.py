@@ -163,7 +163,8 @@ def merge(change: LaneChange, cars: list[LaneCar], progress: int, speed: float, 
 
 
 def merge_accel(target_speed: float, speed: float) -> float:
-    """[m/s^2] towards a merge's target speed, never harder than MERGE_DEC."""
+    """[m/s^2] the cap while we wait for a gap: slow towards the target speed, never harder than
+    MERGE_DEC, and never speed up (a car we let pass is faster than that target already)."""
     return float(np.clip(target_speed - speed, -MERGE_DEC, 0.0))
 
 
