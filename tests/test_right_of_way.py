@@ -1,5 +1,6 @@
 """One yield rule for NPCs and the expert, on hand-made gaps."""
 import numpy as np
+import pytest
 
 from drivebench.world.right_of_way import YieldRule
 from drivebench.world.traffic import DriverParams
@@ -39,3 +40,41 @@ def test_a_faster_car_behind_us_in_our_lane_is_not_predicted_through_us():
     found = {i for _, _, i in actors_in_corridor(route, 0, xy, heading, np.array([19.0, 5.0, 12.0]),
                                                   np.full(3, 1.0), 1.0)}
     assert found == {1, 2}
+
+
+RAMP_CASES = [(100.0, 20.0), (150.0, 20.0), (200.0, 15.0)]   # (s on the highway lane, speed) of the priority car
+
+
+def drive_ramp(blind: bool, s0: float, v: float):
+    """Town06 interchange Y2: up the ramp (lane 70), through its yield gate and the 5.6 m/s right
+    connector 173 onto the highway lane 44, which connector 171 from highway lane 38 also feeds."""
+    from agents.expert import ExpertAgent
+    from drivebench.agent import RoutePlan
+    from drivebench.env import DriveEnv, EnvOptions
+    from drivebench.routing.route_file import RouteSpec
+    from drivebench.routing.weather import Weather
+    from drivebench.world.towns import load_town
+    from tests.conftest import EMPTY
+    town = load_town("Town06")
+    ramp, out = town.lanes[70], town.lanes[44]
+    wps = np.array([[*ramp.geom.position(120, 0), 90.0], [*out.geom.position(120, 0), 0.0]])
+    env = DriveEnv(RouteSpec("ramp", "Town06", wps, Weather("Cloudy", "Noon")), 0, EnvOptions(world=EMPTY))
+    obs, _ = env.reset(seed=0)
+    npc = env.world.traffic.add_scripted(38, s0, v, [171])
+    agent = ExpertAgent()
+    agent.reset(RoutePlan("ramp", "Town06", wps, env.dense))
+    if blind:   # the gate's yield rule only: no watch on the merge behind it
+        agent.crossing.conflicts = lambda *args, **kwargs: []
+    hits, done, truncated = 0, False, False
+    while not (done or truncated):
+        obs, _, done, truncated, info = env.step(agent.act(obs))
+        hits += sum(c.other_id == npc.id for c in info["events"].contacts)
+    return hits, env.criteria.completion.completed
+
+
+@pytest.mark.parametrize("s0,v", RAMP_CASES)
+def test_the_expert_watches_the_merge_behind_a_ramps_yield_gate(s0, v):
+    """The gate's 4 s gap is what NPCs use; the connector behind it is driven at 5.6 m/s, so a car
+    that was 4+ s away at the gate can still meet us where the lanes join (route 31 seed 0)."""
+    assert drive_ramp(False, s0, v) == (0, True)
+    assert drive_ramp(True, s0, v)[0] > 0      # the gate's rule alone: hit where the lanes join

@@ -1,4 +1,6 @@
-"""The expert's watch on crossing traffic at signalised and stop-controlled junctions.
+"""The expert's watch on crossing traffic at signalised and stop-controlled junctions, and on the
+priority traffic a ramp merges into at an interchange (the yield gate's 4 s gap does not cover a
+ramp connector driven at its 5.6 m/s limit).
 
 A car whose lane leads into a connector that meets ours (crossing or merging, `lane_paths`) is a
 threat when, at its current speed (speeding up to its lane's limit if it accelerates), it would be
@@ -22,7 +24,7 @@ from drivebench.world.lane_paths import meeting_point
 from drivebench.world.signals import LightCode
 from drivebench.world.town_model import Town
 
-WATCHED_CONTROLS = ("signal", "stop")
+WATCHED_CONTROLS = ("signal", "stop", "interchange")   # interchange: after the ramp's yield gate, the merge
 CONFLICT_DISTANCE = 3.0   # [m] between centre lines: the cars' bodies meet (parallel lanes are 3.5 m apart)
 LOOK_AHEAD = 50           # [m] of route searched for junction connectors
 TIME_MARGIN = 1.5         # [s] on either side of our window at the conflict point
@@ -30,6 +32,7 @@ ON_SCHEDULE = 1.0         # [m/s^2] slack when judging whether a car is stopping
 MAX_STOP_DECEL = 6.0      # [m/s^2] beyond this we cannot stop before the conflict: go on
 MIN_ACCEL = 0.3           # [m/s^2] a crossing car accelerating harder than this is predicted speeding up
 OVERSHOOT = 2.0           # [m] past our stop point we still wait for a car we were stopping for
+TOP_SPEED = 12.0          # [m/s] we are predicted to speed up to this through a junction (or its connector's limit)
 
 
 @dataclass(frozen=True)
@@ -116,13 +119,14 @@ class CrossingWatch:
                         s_c, s_e = theirs[0], ours_first[0]
                         ours_at = start - progress + s_e
                         if hit is None or ours_at < hit[0]:
-                            hit = (ours_at, offset + s_c, start - progress)
+                            hit = (ours_at, offset + s_c, start - progress, float(lanes[mine].speed_limit))
             if hit is None:
                 self.threats.discard(ident)
                 continue
-            ours_at, theirs_at, entry = hit
+            ours_at, theirs_at, entry, our_limit = hit
             clear = ego_length / 2 + row[V.WIDTH] / 2 + 1.0
-            t_in, t_out = travel_time(ours_at - clear, speed), travel_time(ours_at + clear, speed)
+            top = min(TOP_SPEED, our_limit)   # a tight ramp connector holds us to its limit
+            t_in, t_out = travel_time(ours_at - clear, speed, top=top), travel_time(ours_at + clear, speed, top=top)
             a, top = accel.get(ident, 0.0), max(float(lanes[uid].speed_limit), v)
             a_in = arrival_time(theirs_at - row[V.LENGTH] / 2 - 2.0, v, a, top)
             a_out = arrival_time(theirs_at + row[V.LENGTH] / 2 + 2.0, v, a, top)
