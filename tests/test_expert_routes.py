@@ -53,3 +53,27 @@ def test_the_expert_stops_at_a_red_light_it_reaches_slowly_and_goes_on_green():
         obs, _, done, truncated, info = env.step(agent.act(obs))
         keys += [i.key for i in info["infractions"]]
     assert keys == [] and env.criteria.completion.completed and env.world.time > 25.0
+
+
+def test_a_car_near_either_end_of_a_flyover_lane_is_in_our_way_one_on_its_deck_is_not():
+    """A flyover connector leaves the ground beside the road it branches off: a car slowing on its
+    first metres is still at grade (route 34 seed 1 hit one the level filter had dropped)."""
+    import numpy as np
+
+    from drivebench.routing.planner import plan_route
+    from drivebench.world.actor_tables import VEHICLE_COLUMNS
+    from drivebench.world.actor_tables import VehicleColumn as V
+    from drivebench.world.towns import load_town
+    town = load_town("Town06")
+    flyover = town.lanes[103]                        # a left turn at X0 up onto the deck (level 1)
+    road = town.lanes[flyover.predecessors[0]]       # the ground-level road it branches off
+    assert flyover.level == 1 and road.level == 0
+    wps = np.array([[*road.geom.position(100, 0), np.degrees(road.geom.heading_at(100))],
+                    [*road.geom.position(300, 0), np.degrees(road.geom.heading_at(300))]])
+    agent = ExpertAgent()
+    agent.reset(RoutePlan("r", "Town06", wps, plan_route(town, wps)))
+    rows = np.zeros((3, len(VEHICLE_COLUMNS)))
+    for row, s in zip(rows, (5.0, flyover.length / 2, flyover.length - 5.0)):
+        row[V.X:V.Y + 1] = flyover.geom.position(s, 0)
+        row[V.HEADING], row[V.LEVEL] = flyover.geom.heading_at(s), flyover.level
+    assert agent.on_our_level(rows).tolist() == [True, False, True]

@@ -25,6 +25,7 @@ WALKER_TIMES = (0.0, 1.0, 2.0, 3.0)  # [s] walkers are checked where they will b
 MERGE_HORIZON = 3.0                  # [s] of our speed (at least 25 m): lane changes this close are merged into
 MERGE_LOOK_BACK = 60                 # [m] cars this far behind us in the target lane are watched
 GAP_CONFIRM_STEPS = 5                # a gap must stay free this many steps (0.5 s) before we leave our lane for it
+AT_GRADE = 20.0                      # [m] of a flyover lane from either end still at ground level
 NPC_REACTION = 1.0                   # [s] CARLA-like traffic's reaction time: the car behind closes on us meanwhile
 
 
@@ -132,7 +133,7 @@ class ExpertAgent(Agent):
         stay, into = self.offsets(change, change.from_lane), self.offsets(change, change.target)
         priv = obs["privileged"]
         rows = priv["vehicles"][:int(priv["vehicle_count"][0])].astype(float)
-        rows = rows[rows[:, V.LEVEL] == self.levels[self.progress]]
+        rows = rows[self.on_our_level(rows)]
         cars = cars_in_lane(self.route, into, self.progress - MERGE_LOOK_BACK, change.last + 1, rows[:, V.X:V.Y + 1],
                             rows[:, V.HEADING], rows[:, V.SPEED], rows[:, V.LENGTH])
         soon = max(speed + min(self.last_accel, 0.0) * NPC_REACTION, 0.0)   # if we keep braking as now
@@ -183,8 +184,7 @@ class ExpertAgent(Agent):
         priv = obs["privileged"]
         nv, nw = int(priv["vehicle_count"][0]), int(priv["walker_count"][0])
         veh_rows, walker_rows = priv["vehicles"][:nv].astype(float), priv["walkers"][:nw].astype(float)
-        level = self.levels[self.progress]
-        veh_rows = veh_rows[veh_rows[:, V.LEVEL] == level]  # flyovers: what passes under (or over) us is not in our way
+        veh_rows = veh_rows[self.on_our_level(veh_rows)]  # flyovers: what passes under (or over) us is not in our way
         xy, heading, v, length, width = (veh_rows[:, V.X:V.Y + 1], veh_rows[:, V.HEADING], veh_rows[:, V.SPEED],
                                          veh_rows[:, V.LENGTH], veh_rows[:, V.WIDTH])
         for k, v_along, i in actors_in_corridor(self.path, self.progress, xy, heading, v, width / 2,
@@ -211,6 +211,21 @@ class ExpertAgent(Agent):
                 for c in self.crossing.conflicts(self.progress, speed, veh.length, veh_rows, priv["lights"])]
         out.append(Obstacle(len(self.route.points) - 1 - self.progress + 1.5, 0.0, "route end"))  # pass the last point
         return out
+
+    def on_our_level(self, vehicles: np.ndarray) -> np.ndarray:
+        """(N,) bool: the vehicle can be in our way. One on another deck level is, too, while it is
+        near an end of its flyover lane, where that lane leaves (or rejoins) the ground beside ours
+        (route 34 seed 1: a car turning onto a flyover connector, slowing on its first metres)."""
+        level = self.levels[self.progress]
+        keep = vehicles[:, V.LEVEL] == level
+        for i in np.flatnonzero(~keep):
+            for uid, s, _, _ in self.town.table.project(vehicles[i, V.X:V.Y + 1], vehicles[i, V.HEADING], radius=2.5,
+                                                        max_angle=np.radians(30)):
+                lane = self.town.lanes[uid]
+                if lane.level == vehicles[i, V.LEVEL] and min(s, lane.length - s) < AT_GRADE:
+                    keep[i] = True
+                    break
+        return keep
 
     def lane_change_ahead(self, horizon: int = 25) -> bool:
         """We are about to follow the route into a neighbour lane within `horizon` metres."""
