@@ -78,3 +78,16 @@ def test_the_expert_watches_the_merge_behind_a_ramps_yield_gate(s0, v):
     that was 4+ s away at the gate can still meet us where the lanes join (route 31 seed 0)."""
     assert drive_ramp(False, s0, v) == (0, True)
     assert drive_ramp(True, s0, v)[0] > 0      # the gate's rule alone: hit where the lanes join
+
+
+def test_at_an_interchange_only_the_merging_connector_is_watched():
+    """On the priority side the ramp's cars give way to us (waiting for them blocked route 26 seed 2)."""
+    from agents.expert.crossing_traffic import CrossingWatch
+    from drivebench.routing.planner import plan_route
+    from drivebench.world.towns import load_town
+    town = load_town("Town06")
+    ramp, out = town.lanes[70], town.lanes[44]
+    wps = np.array([[*ramp.geom.position(120, 0), 90.0], [*out.geom.position(120, 0), 0.0]])
+    watch = CrossingWatch(town, plan_route(town, wps))
+    assert watch.watched(town.lanes[173])        # the ramp's right turn, yielding to 171
+    assert not watch.watched(town.lanes[171])    # the highway's straight connector: priority

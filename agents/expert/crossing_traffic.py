@@ -24,7 +24,7 @@ from drivebench.world.lane_paths import meeting_point
 from drivebench.world.signals import LightCode
 from drivebench.world.town_model import Town
 
-WATCHED_CONTROLS = ("signal", "stop", "interchange")   # interchange: after the ramp's yield gate, the merge
+WATCHED_CONTROLS = ("signal", "stop")   # and, at interchanges, the merge behind a ramp's yield gate
 CONFLICT_DISTANCE = 3.0   # [m] between centre lines: the cars' bodies meet (parallel lanes are 3.5 m apart)
 LOOK_AHEAD = 50           # [m] of route searched for junction connectors
 TIME_MARGIN = 1.5         # [s] on either side of our window at the conflict point
@@ -60,10 +60,16 @@ class CrossingWatch:
             uid = int(self.route.lane_of_point[k])
             lane = lanes[uid]
             if uid not in seen and lane.kind == "connector" and lane.junction is not None \
-                    and self.town.junctions[lane.junction].control in WATCHED_CONTROLS:
+                    and self.watched(lane):
                 seen.add(uid)
                 out.append((k, uid))
         return out
+
+    def watched(self, connector) -> bool:
+        """Signalised and stop-controlled junctions; at an interchange, only a connector that yields
+        (the ramp's merge): on the priority side the merging cars give way to us."""
+        control = self.town.junctions[connector.junction].control
+        return control in WATCHED_CONTROLS or (control == "interchange" and bool(connector.yield_to))
 
     def pair(self, a: int, b: int) -> tuple[float, float] | None:
         """Where lane a starts to come within CONFLICT_DISTANCE of lane b (cached)."""
