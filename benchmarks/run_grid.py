@@ -89,7 +89,8 @@ def jobs(root: Path) -> list[Job]:
     grid += [evaluate(f"expert_l6_v3_s{s}", "expert", None, s) for s in EVAL_SEEDS[:2]]  # session 6's crossing fix
     grid += [evaluate("expert_l6_v4_s0", "expert", None, 0)]                          # session 7's merge + NPC fix
     grid += [evaluate(f"expert_l6_v5_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # ... + the ramp-merge watch
-    grid += [evaluate(f"expert_l6_v6_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # ... + cars at a flyover's foot
+    grid += [evaluate("expert_l6_v6_s0", "expert", None, 0)]                          # ... + cars at a flyover's foot
+    grid += [evaluate(f"expert_l6_v7_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # ... + merging before a standing car
     pair = (("transfuser", "teacher_s0"), ("lightfuser", "student_curriculum_s0"))
     grid += [evaluate(f"{agent}_l6_s0", agent, ckpt, 0) for agent, ckpt in pair]
     # the target point rule (docs/sensors.md): the shipped networks' data skipped route points closer

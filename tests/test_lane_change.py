@@ -68,6 +68,8 @@ def test_cars_in_the_target_lane_are_placed_along_the_route_and_no_others(highwa
     (LaneCar(130.0, 15.0, 4.5), True, None),              # far enough ahead
     (LaneCar(60.0, 15.0, 4.5), True, None),               # far enough behind, not closing
     (LaneCar(60.0, 30.0, 4.5), False, 30.0 - PASS_MARGIN),   # ... closing at 15 m/s
+    (LaneCar(92.8, 0.0, 4.5), True, None),                # 2.5 m behind, standing: in front of it
+    (LaneCar(92.8, 3.0, 4.5), False, None),               # 2.5 m behind, moving: not (the gap opens)
 ])
 def test_merge_goes_into_a_gap_and_otherwise_matches_speed(car, go, target):
     from agents.expert.lane_change import LaneChange

@@ -23,6 +23,8 @@ from drivebench.world.town_model import Town
 
 MERGE_FRONT_GAP = 2.0       # [m] bumper to bumper to the car ahead in the target lane, plus 0.2 s of our speed
 MERGE_REAR_GAP = 5.0        # [m] to the car behind in the target lane, at least ...
+STANDING_REAR_GAP = 2.0     # [m] ... or this to one standing still (a queue: route 28 seed 0 waited for ever) ...
+STANDING = 0.5              # [m/s] ... below this speed
 MERGE_REAR_HEADWAY = 0.5    # [s] ... and this headway (it then brakes to its own 0.8 s: CARLA-like traffic), and ...
 MERGE_CLOSING_TIME = 3.5    # [s] ... it must not close that gap within this
 PASS_MARGIN = 2.0           # [m/s] below the speed of a car we let pass (or drop behind)
@@ -131,7 +133,8 @@ def rear_gap_ok(gap: float, rear_speed: float, speed: float) -> bool:
     """Whether a car `gap` metres behind us in the target lane lets us in: far enough for its headway,
     and not closing it within MERGE_CLOSING_TIME."""
     closing = rear_speed - speed
-    return gap >= max(MERGE_REAR_GAP, MERGE_REAR_HEADWAY * rear_speed) and not (
+    least = MERGE_REAR_GAP if rear_speed > STANDING else STANDING_REAR_GAP   # in front of a standing car
+    return gap >= max(least, MERGE_REAR_HEADWAY * rear_speed) and not (
         closing > 0 and gap < MERGE_CLOSING_TIME * closing)
 
 
