@@ -76,9 +76,10 @@ def jobs(root: Path) -> list[Job]:
                           "--data", str(data / "train_s0"), "--out", str(ck / name), "--regime", regime, *BUDGET,
                           "--seed", str(seed), "--resume"], f"checkpoints/{name}", "train")
 
-    def evaluate(name: str, agent: str, checkpoint: str | None, seed: int, suite: str = "longest6-like") -> Job:
+    def evaluate(name: str, agent: str, checkpoint: str | None, seed: int, suite: str = "longest6-like",
+                 extra: tuple[str, ...] = ()) -> Job:
         weights = ["--checkpoint", str(ck / checkpoint / "best.safetensors")] if checkpoint else []
-        return Job(name, ["evaluate", "--agent", agent, *weights, "--suite", suite, "--seed", str(seed),
+        return Job(name, ["evaluate", "--agent", agent, *weights, "--suite", suite, "--seed", str(seed), *extra,
                           "--workers", "2", "--out", str(runs / name), "--resume", "--quiet"], f"runs/{name}",
                    "evaluate")
 
@@ -93,6 +94,8 @@ def jobs(root: Path) -> list[Job]:
     grid += [evaluate(f"expert_l6_v7_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # ... + merging before a standing car
     pair = (("transfuser", "teacher_s0"), ("lightfuser", "student_curriculum_s0"))
     grid += [evaluate(f"{agent}_l6_s0", agent, ckpt, 0) for agent, ckpt in pair]
+    grid += [evaluate(f"expert_orderly_v7_s{s}", "expert", None, s, extra=("--traffic", "orderly", "--scenarios",
+                                                                          "none")) for s in EVAL_SEEDS]   # reference
     # the target point rule (docs/sensors.md): the shipped networks' data skipped route points closer
     # than 7.5 m, TransFuser's agent 4 m; the same recipe on data collected with 4 m
     grid += [collect("train4_s0", "perturb", TARGET_MIN_DISTANCE),
