@@ -78,6 +78,7 @@ class ExpertAgent(Agent):
         self._offsets: dict[tuple[int, int], np.ndarray] = {}
         self.gap_seen = 0                     # steps the target lane's gap beside us has been free while we wait
         self.last_accel = 0.0                 # [m/s^2] planned last step
+        self._reach_cache: tuple[float, np.ndarray] = (-1.0, np.zeros((0, 10)))
 
     # -- per step ------------------------------------------------------------------------
     def run_step(self, obs: dict) -> Control:
@@ -132,8 +133,7 @@ class ExpertAgent(Agent):
             return None
         stay, into = self.offsets(change, change.from_lane), self.offsets(change, change.target)
         priv = obs["privileged"]
-        rows = priv["vehicles"][:int(priv["vehicle_count"][0])].astype(float)
-        rows = rows[self.on_our_level(rows)]
+        rows = self.vehicles_in_reach(priv)
         cars = cars_in_lane(self.route, into, self.progress - MERGE_LOOK_BACK, change.last + 1, rows[:, V.X:V.Y + 1],
                             rows[:, V.HEADING], rows[:, V.SPEED], rows[:, V.LENGTH])
         soon = max(speed + min(self.last_accel, 0.0) * NPC_REACTION, 0.0)   # if we keep braking as now
@@ -182,9 +182,8 @@ class ExpertAgent(Agent):
         p, veh = self.params, self.vehicle
         out: list[Obstacle] = []
         priv = obs["privileged"]
-        nv, nw = int(priv["vehicle_count"][0]), int(priv["walker_count"][0])
-        veh_rows, walker_rows = priv["vehicles"][:nv].astype(float), priv["walkers"][:nw].astype(float)
-        veh_rows = veh_rows[self.on_our_level(veh_rows)]  # flyovers: what passes under (or over) us is not in our way
+        nw = int(priv["walker_count"][0])
+        veh_rows, walker_rows = self.vehicles_in_reach(priv), priv["walkers"][:nw].astype(float)
         xy, heading, v, length, width = (veh_rows[:, V.X:V.Y + 1], veh_rows[:, V.HEADING], veh_rows[:, V.SPEED],
                                          veh_rows[:, V.LENGTH], veh_rows[:, V.WIDTH])
         for k, v_along, i in actors_in_corridor(self.path, self.progress, xy, heading, v, width / 2,
@@ -211,6 +210,14 @@ class ExpertAgent(Agent):
                 for c in self.crossing.conflicts(self.progress, speed, veh.length, veh_rows, priv["lights"])]
         out.append(Obstacle(len(self.route.points) - 1 - self.progress + 1.5, 0.0, "route end"))  # pass the last point
         return out
+
+    def vehicles_in_reach(self, priv: dict) -> np.ndarray:
+        """The privileged vehicle rows on our level (flyovers: what passes under or over us is not in our
+        way), worked out once a step for the merge and the obstacles."""
+        if self._reach_cache[0] != self.time:
+            rows = priv["vehicles"][:int(priv["vehicle_count"][0])].astype(float)
+            self._reach_cache = (self.time, rows[self.on_our_level(rows)])
+        return self._reach_cache[1]
 
     def on_our_level(self, vehicles: np.ndarray) -> np.ndarray:
         """(N,) bool: the vehicle can be in our way. One on another deck level is, too, while it is
