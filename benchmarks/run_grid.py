@@ -92,9 +92,10 @@ def jobs(root: Path) -> list[Job]:
     grid += [evaluate(f"expert_l6_v5_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # ... + the ramp-merge watch
     grid += [evaluate("expert_l6_v6_s0", "expert", None, 0)]                          # ... + cars at a flyover's foot
     grid += [evaluate(f"expert_l6_v7_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # ... + merging before a standing car
+    grid += [evaluate(f"expert_l6_v8_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # world: NPCs brake for an ego across their path
     pair = (("transfuser", "teacher_s0"), ("lightfuser", "student_curriculum_s0"))
     grid += [evaluate(f"{agent}_l6_s0", agent, ckpt, 0) for agent, ckpt in pair]
-    grid += [evaluate(f"expert_orderly_v7_s{s}", "expert", None, s, extra=("--traffic", "orderly", "--scenarios",
+    grid += [evaluate(f"expert_orderly_v8_s{s}", "expert", None, s, extra=("--traffic", "orderly", "--scenarios",
                                                                           "none")) for s in EVAL_SEEDS]   # reference
     # the target point rule (docs/sensors.md): the shipped networks' data skipped route points closer
     # than 7.5 m, TransFuser's agent 4 m; the same recipe on data collected with 4 m

@@ -85,3 +85,46 @@ def test_an_npc_changing_lanes_away_from_behind_a_stopped_ego_waits_behind_it(mo
     for _ in range(150):                                         # we drive off: it finishes its change
         hits += [c for c in w.step(Control(throttle=0.5)).contacts if c.other_id == npc.id]
     assert hits == [] and npc.r == 0.0 and npc.lane == LEFT
+
+
+def stand_across(w: World, connector: int, s: float) -> None:
+    """The ego standing square across a junction connector at arc length s (as after an emergency stop)."""
+    lane = w.town.lanes[connector]
+    p = lane.geom.position(s, 0.0)
+    w.reset(float(p[0]), float(p[1]), float(lane.geom.heading_at(s)) + np.pi / 2, 0.0)
+
+
+@pytest.mark.parametrize("mode", ["carla", "orderly"])
+def test_an_npc_brakes_for_an_ego_standing_across_its_junction_connector_and_goes_once_it_drives_off(mode):
+    """Route 14 seed 1: the expert stopped inside a junction for a crossing car and a turning NPC drove
+    into its side: NPCs saw the ego as a leader only on lanes within 60 degrees of its heading."""
+    w = World(load_town("Town01"), 0, replace(EMPTY, traffic_mode=mode))
+    straight = 33                                                # Town01 junction A01, 25 m straight across
+    stand_across(w, straight, 15.0)
+    npc = w.traffic.new_npc(straight, 0.5, 6.0)                  # entering the junction at 6 m/s, 14.5 m away
+    npc.kind, npc.length, npc.width = "car", 4.5, 1.9
+    npc.plan = [w.town.lanes[straight].successors[0]]
+    w.traffic.extend_plan(npc)
+    w.traffic.npcs.append(npc)
+    hits = []
+    for _ in range(60):                                          # we stand: it stops short of our side
+        hits += [c for c in w.step(Control(brake=1.0)).contacts if c.other_id == npc.id]
+    assert hits == [] and npc.lane == straight and npc.speed == pytest.approx(0.0, abs=0.1)
+    assert npc.s + npc.length / 2 < 15.0 - 1.9 / 2
+    for _ in range(80):                                          # we drive off sideways: it goes on
+        hits += [c for c in w.step(Control(throttle=0.6)).contacts if c.other_id == npc.id]
+    assert hits == [] and (npc.lane != straight or npc.s > 15.0)
+
+
+def test_an_ego_across_a_lane_marks_it_and_a_parallel_neighbour_lane_stays_free():
+    """The marks cover lanes whose centre runs through the ego's footprint, at any angle, and not the
+    lane beside the ego's own (a car there passes beside it)."""
+    w = World(load_town("Town06"), 0, EMPTY)
+    place_ego(w, MIDDLE, 150.0, 0.0)
+    assert {m.lane for m in w.ego_marks()} == {MIDDLE}
+    mark = w.ego_marks()[0]
+    assert mark.centre == pytest.approx(150.0, abs=0.2) and mark.rear == pytest.approx(150.0 - w.config.ego.length / 2, abs=0.2)
+    w2 = World(load_town("Town01"), 0, EMPTY)
+    stand_across(w2, 33, 15.0)
+    marks = {m.lane: m for m in w2.ego_marks()}
+    assert 33 in marks and marks[33].rear == pytest.approx(15.0 - w2.config.ego.width / 2, abs=0.3)

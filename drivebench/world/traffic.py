@@ -9,13 +9,12 @@ NPCs are spawned and retired in a radius around the ego, so cost stays bounded.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import Callable, NamedTuple
 
 import numpy as np
 from highway_env.vehicle.behavior import IDMVehicle
 from highway_env.vehicle.controller import ControlledVehicle
 
-from drivebench.world.lane_paths import arc_between, locate
 from drivebench.world.right_of_way import YieldRule
 from drivebench.world.town_model import Town
 from drivebench.world.signals import RED, YELLOW
@@ -45,6 +44,15 @@ class DriverParams:
 
 
 CROSSING_OVERLAP = 0.8  # [m] an NPC further than this from its new lane's centre is on the old lane too
+EGO_STOPPED = 0.5       # [m/s] a scenario's adversary brakes for an ego slower than this in its path
+
+
+class EgoMark(NamedTuple):
+    """Where the ego's footprint lies across one lane (any angle): NPCs on that lane brake for it."""
+    lane: int
+    centre: float   # [m] arc length of the ego's centre, projected on the lane
+    rear: float     # [m] arc length of the footprint's near edge (for a car coming along the lane)
+    speed: float    # [m/s] the ego's speed along the lane (>= 0)
 
 
 @dataclass(frozen=True)
@@ -147,7 +155,8 @@ class TrafficContext:
     junction_busy: Callable[[str, int], bool]  # any other actor inside junction (name, asking actor)
     junction_conflict: Callable[[str, tuple, int], bool]  # an actor from another approach inside
     ego_xy: np.ndarray | None = None   # NPCs make no lane change close to the ego
-    ego_stopped_at: np.ndarray | None = None  # the ego's position while it stands still (adversaries brake for it)
+    ego_marks: tuple[EgoMark, ...] = ()  # lanes the ego stands or drives across (NPCs brake for it)
+    ego_speed: float = 0.0             # [m/s]
     ego_id: int | None = None          # the ego's id in the occupancy (adversaries do not follow it)
     ego_braking_hard: bool = False     # the ego braked harder than HARD_BRAKE within the last HARD_BRAKE_MEMORY s
 
@@ -257,6 +266,19 @@ class Traffic:
             if side is not None:
                 occ.add(side, n.s, n.length / 2, n.speed, n.id)
 
+    def ego_ahead(self, path: list[int], s: float, marks: dict[int, EgoMark]) -> tuple[float, float]:
+        """(distance to the ego's near edge, its speed along the path) where the ego lies across the
+        NPC's path ahead, or (inf, 0): the occupancy holds the ego only on lanes near its own heading."""
+        base = -s
+        for k, lane in enumerate(path[:3]):
+            m = marks.get(lane)
+            if m is not None and (k > 0 or m.centre > s):
+                return base + m.rear, m.speed
+            base += self.lane_length[lane]
+            if base > self.driver.look_ahead:
+                break
+        return np.inf, 0.0
+
     def gate_gap(self, npc: NPC, ctx: TrafficContext, occ: Occupancy) -> float:
         """Distance to the stop line the NPC must stop at (inf when it may go)."""
         if npc.scripted:
@@ -344,6 +366,7 @@ class Traffic:
         v = np.array([x.speed for x in self.npcs])
         half = np.array([x.length / 2 for x in self.npcs])
         wgap = self.walker_gap(xy, heading, np.array([x.width for x in self.npcs]), ctx.walkers_xy)
+        marks = {m.lane: m for m in ctx.ego_marks}
         for i, npc in enumerate(self.npcs):
             path = [npc.lane] + npc.plan
             lead_d, lead_v, leader_id[i] = occ.leader(path, npc.s, npc.id, p.look_ahead,
@@ -371,12 +394,12 @@ class Traffic:
             v0[i] = min(self.limits[npc.lane] * npc.speed_factor, np.sqrt(vn ** 2 + 2 * p.comfort_dec * max(rem, 0)))
             if npc.target_speed is not None:
                 v0[i] = npc.target_speed
-            if npc.scripted and ctx.ego_stopped_at is not None:
-                at = locate(self.town.table, path[:3], ctx.ego_stopped_at, reach=2.5)
-                d = arc_between(self.town.table, path, (0, npc.s), at) if at is not None else np.inf
-                d = d if d > 0 else np.inf
-                if d - half[i] - 2.5 < gap[i]:  # it brakes for a stopped car in its way, not for a moving one
-                    gap[i], dv[i] = d - half[i] - 2.5 + p.distance_wanted, npc.speed
+            if marks and (not npc.scripted or ctx.ego_speed < EGO_STOPPED):
+                d, ve = self.ego_ahead(path, npc.s, marks)
+                if d - half[i] < gap[i]:  # the ego across its path: a leader (an adversary: only if stopped)
+                    gap[i], dv[i] = d - half[i], npc.speed - ve
+                if d - half[i] < room[i]:
+                    room[i], lead_speed[i], leader_id[i] = d - half[i], ve, ctx.ego_id
         acc = idm_accel(v, v0, gap, dv, p)
         for i, npc in enumerate(self.npcs):
             if npc.scripted or ctx.time >= npc.next_reaction:  # finite reaction: decide, then hold

@@ -16,13 +16,14 @@ from drivebench.world.geometry import box_corners, boxes_overlap, to_local
 from drivebench.world.scenario_director import ScenarioConfig, ScenarioDirector, ScenarioEvent
 from drivebench.world.signals import RED, SignalTiming, light_state
 from drivebench.world.town_model import Town
-from drivebench.world.traffic import Occupancy, Traffic, TrafficConfig, TrafficContext
+from drivebench.world.traffic import EgoMark, Occupancy, Traffic, TrafficConfig, TrafficContext
 from drivebench.world.traffic_modes import traffic_mode
 from drivebench.world.walkers import HIDDEN, WAITING, WALKER_SIZE, WalkerConfig, Walkers
 
 EGO_ID = 1
 HARD_BRAKE = 4.0          # [m/s^2] an ego decelerating harder than this is braking hard ...
 HARD_BRAKE_MEMORY = 1.5   # [s] ... for this long after: CARLA-like NPCs may then rear-end it
+NPC_HALF_WIDTH = 1.2      # [m] a lane's centre line this close to the ego's footprint: a car on it would touch
 
 
 @dataclass(frozen=True)
@@ -127,6 +128,7 @@ class World:
         self._next_populate = 0.0
         self._hard_brake_at = -np.inf   # [s] when the ego last braked harder than HARD_BRAKE
         self._touching: set[int] = set()  # NPCs overlapping the ego at the last physics tick
+        self._ego_lanes_cache: tuple[tuple | None, list[tuple[int, float]]] = (None, [])
 
     # -- static tables -----------------------------------------------------------------
     def _stop_lines(self):
@@ -172,11 +174,29 @@ class World:
     def ego_lanes(self, margin: float = 1.2) -> list[tuple[int, float]]:
         """Lanes the ego's centre overlaps (uid, s): how NPCs see the ego as a leader."""
         e = self.ego
-        out = []
-        for uid, s, lat, ang in self.town.table.project(e.position, e.heading, radius=4.0, max_angle=np.radians(60)):
-            if abs(lat) < self.town.lanes[uid].width / 2 + margin:
-                out.append((uid, s))
-        return out
+        key = (e.x, e.y, e.heading, margin)
+        if self._ego_lanes_cache[0] != key:  # read several times a tick (occupancy, deck level, contacts)
+            found = self.town.table.project(e.position, e.heading, radius=4.0, max_angle=np.radians(60))
+            self._ego_lanes_cache = (key, [(uid, s) for uid, s, lat, ang in found
+                                           if abs(lat) < self.town.lanes[uid].width / 2 + margin])
+        return self._ego_lanes_cache[1]
+
+    def ego_marks(self) -> tuple[EgoMark, ...]:
+        """Lanes of the ego's deck, at any angle, whose centre line runs through its footprint (widened
+        by a car's half width), with where the footprint lies along each: NPCs brake for an ego standing
+        or crossing in their path, as CARLA's traffic manager does (`ego_lanes` sees only lanes near
+        the ego's heading, so a car could drive into an ego standing across its junction connector)."""
+        e, p = self.ego, self.config.ego
+        lanes = self.town.lanes
+        level = self.ego_level()
+        marks = []
+        for uid, s, lat, ang in self.town.table.project(e.position, e.heading, radius=p.length / 2 + NPC_HALF_WIDTH + 1.0):
+            c, si = abs(np.cos(ang)), abs(np.sin(ang))
+            # the lane's line meets the footprint where |lat| is within the footprint's half extent across the lane
+            if abs(lat) < p.length / 2 * si + p.width / 2 * c + NPC_HALF_WIDTH and lanes[uid].level == level:
+                extent = p.length / 2 * c + p.width / 2 * si   # ... and along it
+                marks.append(EgoMark(uid, float(s), float(s - extent), float(max(e.speed * np.cos(ang), 0.0))))
+        return tuple(marks)
 
     def ego_level(self) -> int:
         return max((self.town.lanes[uid].level for uid, _ in self.ego_lanes()), default=0)
@@ -236,7 +256,7 @@ class World:
                                  lambda j, actor: any(a != actor for a in busy.get(j, {})),
                                  lambda j, road, actor: any(a != actor and r != road
                                                             for a, r in busy.get(j, {}).items()),
-                                 self.ego.position, self.ego.position if self.ego.speed < 0.5 else None, EGO_ID,
+                                 self.ego.position, self.ego_marks(), self.ego.speed, EGO_ID,
                                  self.time - self._hard_brake_at <= HARD_BRAKE_MEMORY)
             self.traffic.step(dt, ctx, occ)
             self.walkers.step(dt, self._crossing_allowed, self._road_clear, self._walkers_paused())
