@@ -94,15 +94,16 @@ def jobs(root: Path) -> list[Job]:
     grid += [evaluate(f"expert_l6_v7_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # ... + merging before a standing car
     grid += [evaluate(f"expert_l6_v8_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # world: NPCs brake for an ego across their path
     pair = (("transfuser", "teacher_s0"), ("lightfuser", "student_curriculum_s0"))
-    grid += [evaluate(f"{agent}_l6_s0", agent, ckpt, 0) for agent, ckpt in pair]
     grid += [evaluate(f"expert_orderly_v8_s{s}", "expert", None, s, extra=("--traffic", "orderly", "--scenarios",
                                                                           "none")) for s in EVAL_SEEDS]   # reference
     # the target point rule (docs/sensors.md): the shipped networks' data skipped route points closer
-    # than 7.5 m, TransFuser's agent 4 m; the same recipe on data collected with 4 m
+    # than 7.5 m, TransFuser's agent 4 m; the same recipe on data collected with 4 m. First, since its
+    # answer decides which weights the 36-route evaluations (2 h each here) are spent on
     grid += [collect("train4_s0", "perturb", TARGET_MIN_DISTANCE),
              train("teacher4_s0", "transfuser", 0, "train4_s0"),
-             evaluate("transfuser4_mini_s0", "transfuser", "teacher4_s0", 0, "mini"),
-             evaluate("transfuser4_l6_s0", "transfuser", "teacher4_s0", 0)]
+             evaluate("transfuser4_mini_s0", "transfuser", "teacher4_s0", 0, "mini")]
+    grid += [evaluate(f"{agent}_l6_s0", agent, ckpt, 0) for agent, ckpt in pair]
+    grid += [evaluate("transfuser4_l6_s0", "transfuser", "teacher4_s0", 0)]
     grid += [evaluate(f"{agent}_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS[1:] for agent, ckpt in pair]
     for regime in ARMS[:2]:                                  # Table 5: the paper's other two regimes
         grid += [distill(f"student_{regime}_s0", regime, "teacher_s0", 0),
