@@ -58,6 +58,19 @@ def test_cars_in_the_target_lane_are_placed_along_the_route_and_no_others(highwa
     assert cars[0].along == pytest.approx(30 - 20, abs=1.0)   # the route starts at s = 20 (and blends sideways)
 
 
+def test_a_car_changing_into_the_target_lane_counts_as_in_it_and_one_changing_elsewhere_does_not(highway):
+    town, route, _ = highway
+    change = find_lane_change(route, town, 0, 50)
+    into = lane_offsets(route, town, change, KERB)
+    lanes = town.lanes
+    xy = np.array([lanes[MIDDLE].geom.position(60, 0), lanes[MEDIAN].geom.position(60, 0),
+                   lanes[MIDDLE].geom.position(80, 0)])
+    drift = -np.arctan2(1.0, 14.0)                       # an NPC's lane change at 14 m/s: 1 m/s to the right
+    heading = np.array([drift, drift, 0.0])              # into the kerb lane; into the middle one; straight on
+    cars = cars_in_lane(route, into, 0, len(route.points), xy, heading, np.full(3, 14.0), np.full(3, 4.5))
+    assert [round(c.along) for c in cars] == [60 - 20]
+
+
 @pytest.mark.parametrize("car,go,target", [
     (None, True, None),                                   # empty lane
     (LaneCar(100.0, 15.0, 4.5), False, 15.0 - PASS_MARGIN),   # beside us at our pace: drop behind it

@@ -128,3 +128,23 @@ def test_an_ego_across_a_lane_marks_it_and_a_parallel_neighbour_lane_stays_free(
     stand_across(w2, 33, 15.0)
     marks = {m.lane: m for m in w2.ego_marks()}
     assert 33 in marks and marks[33].rear == pytest.approx(15.0 - w2.config.ego.width / 2, abs=0.3)
+
+
+@pytest.mark.parametrize("angle,offset,seen_as", [(70, 1.0, "mark"), (10, 2.0, "leader")])
+def test_an_npc_whose_nose_is_already_past_the_ego_drives_on_instead_of_freezing(angle, offset, seen_as):
+    """An ego angled into the next lane beside an NPC's nose is not ahead of it: the NPC drives on (a
+    learned agent pressing into a car's side held it still for 30 s, colliding again and again; after
+    a side-swipe the expert waited for a car that waited for it: route 28 seed 1, blocked). At 70
+    degrees the NPC sees the ego through its mark, at 10 degrees as a leader in its lane."""
+    w = World(load_town("Town06"), 0, EMPTY)
+    lane = w.town.lanes[LANE]
+    h = float(lane.geom.heading_at(150.0))
+    p = lane.geom.position(150.0, 0.0) + offset * np.array([-np.sin(h), np.cos(h)])  # towards MIDDLE
+    w.reset(float(p[0]), float(p[1]), h + np.radians(angle), 0.0)
+    assert (MIDDLE in {u for u, _ in w.ego_lanes()}) == (seen_as == "leader")
+    assert seen_as == "leader" or MIDDLE in {m.lane for m in w.ego_marks()}
+    npc = npc_behind(w, MIDDLE, 148.0, 5.0)                      # beside us, its nose past our near edge
+    npc.next_decision = np.inf
+    for _ in range(40):                                          # a touch stops it once; it re-decides in 1 s
+        w.step(Control(brake=1.0))
+    assert npc.s > 148.0 + 5.0

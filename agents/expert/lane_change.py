@@ -35,6 +35,8 @@ LATE_MARGIN = 10.0          # [m] before the road's end we stop and wait for a g
 COMMITTED = 1.0             # [m] sideways towards the target lane: the change has begun, no turning back
 LANE_MATCH = 1.3            # [m] a car is in a lane when its centre is this close to the lane's centre line
 MAX_ANGLE = np.radians(30)  # ... and it drives that lane's way
+CUT_IN_SPEED = 0.5          # [m/s] sideways: a car this fast towards the target lane that will be in it within
+                            # MERGE_TIME counts as in it (route 28 seed 1: a car from the lane beyond moved in with us)
 
 
 @dataclass(frozen=True)
@@ -113,7 +115,8 @@ def merge_offsets(route: DenseRoute, change: LaneChange, stay: np.ndarray, into:
 def cars_in_lane(route: DenseRoute, offsets: np.ndarray, lo: int, hi: int, xy: np.ndarray, heading: np.ndarray,
                  speed: np.ndarray, length: np.ndarray) -> list[LaneCar]:
     """Vehicles whose centre lies `offsets` beside the route (within LANE_MATCH) between route points
-    lo and hi, driving its way; placed along the route."""
+    lo and hi, driving its way, or that are changing into that lane and will be in it within
+    MERGE_TIME; placed along the route."""
     lo, hi = max(lo, 0), min(hi, len(route.points))
     if len(xy) == 0 or hi - lo < 2:
         return []
@@ -125,7 +128,9 @@ def cars_in_lane(route: DenseRoute, offsets: np.ndarray, lo: int, hi: int, xy: n
     normal = np.stack([-tangent[:, 1], tangent[:, 0]], 1)
     lateral, ahead = (rel * normal).sum(1), (rel * tangent).sum(1)
     aligned = np.cos(heading - hds[k]) > np.cos(MAX_ANGLE)
-    inside = aligned & (np.abs(lateral - off[k]) < LANE_MATCH) & (np.abs(ahead) < 2.0)
+    sideways = speed * np.sin(heading - hds[k])          # [m/s], left +: a lane change under way
+    moving_in = (np.abs(sideways) > CUT_IN_SPEED) & (np.abs(lateral + sideways * MERGE_TIME - off[k]) < LANE_MATCH)
+    inside = aligned & ((np.abs(lateral - off[k]) < LANE_MATCH) | moving_in) & (np.abs(ahead) < 2.0)
     return [LaneCar(float(lo + k[i] + ahead[i]), float(speed[i]), float(length[i])) for i in np.flatnonzero(inside)]
 
 

@@ -266,6 +266,17 @@ class Traffic:
             if side is not None:
                 occ.add(side, n.s, n.length / 2, n.speed, n.id)
 
+    def leader(self, occ: Occupancy, path: list[int], npc: NPC, ctx: TrafficContext) -> tuple[float, float, int | None]:
+        """The NPC's leader along `path`: (distance to its rear, speed, id). An adversary does not
+        follow the ego; nor does an NPC already overlapping it (a touch: stopped once by the impact, it
+        drives on, as CARLA's traffic does once the cars are pushed apart; held, it deadlocked with an
+        ego waiting for it to move)."""
+        p = self.driver
+        found = occ.leader(path, npc.s, npc.id, p.look_ahead, ctx.ego_id if npc.scripted else None)
+        if found[2] is not None and found[2] == ctx.ego_id and found[0] < npc.length / 2:
+            found = occ.leader(path, npc.s, npc.id, p.look_ahead, ctx.ego_id)
+        return found
+
     def ego_ahead(self, path: list[int], s: float, marks: dict[int, EgoMark]) -> tuple[float, float]:
         """(distance to the ego's near edge, its speed along the path) where the ego lies across the
         NPC's path ahead, or (inf, 0): the occupancy holds the ego only on lanes near its own heading."""
@@ -369,11 +380,10 @@ class Traffic:
         marks = {m.lane: m for m in ctx.ego_marks}
         for i, npc in enumerate(self.npcs):
             path = [npc.lane] + npc.plan
-            lead_d, lead_v, leader_id[i] = occ.leader(path, npc.s, npc.id, p.look_ahead,
-                                                      ctx.ego_id if npc.scripted else None)
+            lead_d, lead_v, leader_id[i] = self.leader(occ, path, npc, ctx)
             side = self.leaving(npc)
             if side is not None:  # half still in the lane it leaves: what stands there is in its way too
-                old = occ.leader([side], npc.s, npc.id, p.look_ahead, ctx.ego_id if npc.scripted else None)
+                old = self.leader(occ, [side], npc, ctx)
                 if old[0] < lead_d:
                     lead_d, lead_v, leader_id[i] = old
             g = lead_d - half[i]
@@ -396,10 +406,11 @@ class Traffic:
                 v0[i] = npc.target_speed
             if marks and (not npc.scripted or ctx.ego_speed < EGO_STOPPED):
                 d, ve = self.ego_ahead(path, npc.s, marks)
-                if d - half[i] < gap[i]:  # the ego across its path: a leader (an adversary: only if stopped)
-                    gap[i], dv[i] = d - half[i], npc.speed - ve
-                if d - half[i] < room[i]:
-                    room[i], lead_speed[i], leader_id[i] = d - half[i], ve, ctx.ego_id
+                ahead = d - half[i]  # < 0: the ego is already beside its nose (a touch): it drives on, as before
+                if 0.0 <= ahead < gap[i]:  # the ego across its path: a leader (an adversary: only if stopped)
+                    gap[i], dv[i] = ahead, npc.speed - ve
+                if 0.0 <= ahead < room[i]:
+                    room[i], lead_speed[i], leader_id[i] = ahead, ve, ctx.ego_id
         acc = idm_accel(v, v0, gap, dv, p)
         for i, npc in enumerate(self.npcs):
             if npc.scripted or ctx.time >= npc.next_reaction:  # finite reaction: decide, then hold
