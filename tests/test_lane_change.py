@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from agents.expert import ExpertAgent
-from agents.expert.lane_change import (LATE_MARGIN, PASS_MARGIN, LaneCar, cars_in_lane, find_lane_change,
+from agents.expert.lane_change import (LATE_MARGIN, LATER_CHANGE_ROOM, PASS_MARGIN, LaneCar, cars_in_lane, find_lane_change,
                                        lane_offsets, merge)
 from drivebench.agent import RoutePlan
 from drivebench.routing.planner import plan_route
@@ -93,6 +93,19 @@ def test_merge_goes_into_a_gap_and_otherwise_matches_speed(car, go, target):
     assert plan.stop_at == pytest.approx(400 - LATE_MARGIN - 100)
 
 
+@pytest.mark.parametrize("progress,speed,stop_at", [
+    (300, 15.0, 400 - LATE_MARGIN - 300),        # far from the road's end: LATE_MARGIN before it
+    (380, 10.0, 10.0 ** 2 / (2 * 3.0)),          # 10 m before that point at 10 m/s: a comfortable stop past it
+    (396, 12.0, 400 - 396 - 4.9 / 2),            # ... but no further than the road goes
+])
+def test_the_wait_for_a_gap_stops_before_the_roads_end_without_a_full_brake(progress, speed, stop_at):
+    from agents.expert.lane_change import LaneChange
+    change = LaneChange(index=50, from_lane=MIDDLE, target=KERB, last=400)
+    plan = merge(change, [LaneCar(progress, speed, 4.5)], progress=progress, speed=speed, cruise=15.0,
+                 ego_length=4.9)
+    assert not plan.go and plan.stop_at == pytest.approx(stop_at)
+
+
 class RouteFollower(ExpertAgent):
     """The expert without its merge: it follows the route into the target lane at the change point."""
 
@@ -134,6 +147,19 @@ def test_the_expert_lets_the_car_in_the_target_lane_pass_and_changes_behind_it(h
 def test_a_driver_that_follows_the_route_into_the_target_lane_hits_that_car(highway):
     contacts, lateral, _ = drive(highway, RouteFollower, npc_speed=8.0)
     assert contacts
+
+
+def test_the_first_of_two_changes_on_a_road_stops_early_enough_to_leave_room_for_the_second():
+    town = load_town("Town06")
+    a, b = town.lanes[MEDIAN], town.lanes[KERB]
+    route = plan_route(town, np.array([[*a.geom.position(20, 0), 0.0], [*b.geom.position(300, 0), 0.0]]))
+    first = find_lane_change(route, town, 0, 200)
+    second = find_lane_change(route, town, first.index + 1, 200)
+    assert (first.target, first.later, second.target, second.later) == (MIDDLE, 1, KERB, 0)
+    assert first.last == second.last
+    early = merge(first, [LaneCar(100.0, 15.0, 4.5)], progress=100, speed=15.0, cruise=15.0, ego_length=4.9)
+    late = merge(second, [LaneCar(100.0, 15.0, 4.5)], progress=100, speed=15.0, cruise=15.0, ego_length=4.9)
+    assert late.stop_at - early.stop_at == pytest.approx(LATER_CHANGE_ROOM)
 
 
 def test_two_lane_changes_in_a_row_each_wait_for_their_own_gap():

@@ -31,7 +31,9 @@ PASS_MARGIN = 2.0           # [m/s] below the speed of a car we let pass (or dro
 MERGE_DEC = 3.0             # [m/s^2] at most while merging: below the 4 m/s^2 at which CARLA-like traffic rear-ends us
 MERGE_TIME = 2.5            # [s] of our speed (at least MERGE_LENGTH) to move into the target lane after waiting
 MERGE_LENGTH = 15.0         # [m]
-LATE_MARGIN = 10.0          # [m] before the road's end we stop and wait for a gap
+LATE_MARGIN = 10.0          # [m] before the road's end we stop and wait for a gap ...
+LATER_CHANGE_ROOM = 30.0    # [m] ... and this much earlier per further change on the road (its gap and merge):
+                            # a late first change of two left no room for the second (route 28 seed 1)
 COMMITTED = 1.0             # [m] sideways towards the target lane: the change has begun, no turning back
 LANE_MATCH = 1.3            # [m] a car is in a lane when its centre is this close to the lane's centre line
 MAX_ANGLE = np.radians(30)  # ... and it drives that lane's way
@@ -47,6 +49,7 @@ class LaneChange:
     from_lane: int
     target: int
     last: int         # last route point on the same road: the lanes run side by side up to here
+    later: int = 0    # further changes the route makes on this road after this one (each needs room)
 
 
 @dataclass(frozen=True)
@@ -74,7 +77,8 @@ def find_lane_change(route: DenseRoute, town: Town, start: int, horizon: int) ->
             last = k
             while last + 1 < len(lanes) and town.lanes[int(lanes[last + 1])].road == before.road:
                 last += 1
-            return LaneChange(k, before.uid, uid, last)
+            later = int(np.count_nonzero(lanes[k + 1:last + 1] != lanes[k:last]))
+            return LaneChange(k, before.uid, uid, last, later)
     return None
 
 
@@ -157,7 +161,11 @@ def merge(change: LaneChange, cars: list[LaneCar], progress: int, speed: float, 
     front_ok = front is None or front.along - front.length / 2 - front_edge >= MERGE_FRONT_GAP + 0.2 * speed
     rear_ok = rear is None or rear_gap_ok(rear_edge - rear.along - rear.length / 2, rear.speed,
                                           speed if speed_soon is None else min(speed, speed_soon))
-    stop_at = float(change.last - LATE_MARGIN - progress)
+    # LATE_MARGIN before the road's end (with room for the later changes); when that point is already too close to stop at comfortably (a
+    # second change right after a late first one), as far as the road allows: a full brake at
+    # highway speed gets us rear-ended (route 28 seed 1)
+    comfortable = min(speed ** 2 / (2 * MERGE_DEC), change.last - progress - ego_length / 2)
+    stop_at = float(max(change.last - LATE_MARGIN - change.later * LATER_CHANGE_ROOM - progress, comfortable))
     if front_ok and rear_ok:
         return Merge(True, None, stop_at)
     targets = []   # a gap that opens by PASS_MARGIN a second already opens by itself
