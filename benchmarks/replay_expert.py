@@ -30,6 +30,9 @@ def describe(env, agent: ExpertAgent, obs: dict, radius: float) -> list[str]:
     lines = [f"t={env.world.time:.1f} ego ({ego.position[0]:.1f}, {ego.position[1]:.1f}) heading "
              f"{np.degrees(ego.heading):.0f} deg speed {speed:.2f} m/s progress {agent.progress}/"
              f"{len(agent.route.points)} lane change {agent.change} holding {agent.holding}"]
+    marks = env.world.ego_marks()
+    if marks:  # the lanes NPCs see us across (world.ego_marks)
+        lines.append("  ego across lanes: " + ", ".join(f"{m.lane} (near edge s={m.rear:.1f})" for m in marks))
     for ob in agent.obstacles(obs, speed):
         lines.append(f"  obstacle {ob.reason}: {ob.distance:.1f} m ahead, {ob.speed:.1f} m/s")
     xy, heading = env.world.traffic.poses()
@@ -37,7 +40,8 @@ def describe(env, agent: ExpertAgent, obs: dict, radius: float) -> list[str]:
         local = to_local(p, ego.position, ego.heading)
         if np.hypot(*local) < radius:
             lines.append(f"  npc {npc.id}: ego frame ({local[0]:+.1f}, {local[1]:+.1f}) m, heading "
-                         f"{np.degrees(h - ego.heading):+.0f} deg, speed {npc.speed:.1f} m/s")
+                         f"{np.degrees(h - ego.heading):+.0f} deg, speed {npc.speed:.1f} m/s, lane {npc.lane} "
+                         f"s={npc.s:.1f}, next {npc.plan[:2]}")
     return lines
 
 
