@@ -161,9 +161,9 @@ def merge(change: LaneChange, cars: list[LaneCar], progress: int, speed: float, 
     front_ok = front is None or front.along - front.length / 2 - front_edge >= MERGE_FRONT_GAP + 0.2 * speed
     rear_ok = rear is None or rear_gap_ok(rear_edge - rear.along - rear.length / 2, rear.speed,
                                           speed if speed_soon is None else min(speed, speed_soon))
-    # LATE_MARGIN before the road's end (with room for the later changes); when that point is already too close to stop at comfortably (a
-    # second change right after a late first one), as far as the road allows: a full brake at
-    # highway speed gets us rear-ended (route 28 seed 1)
+    # LATE_MARGIN before the road's end (and room for the later changes); when that point is already
+    # too close to stop at comfortably (a second change right after a late first one), as far as the
+    # road allows: a full brake at highway speed gets us rear-ended (route 28 seed 1)
     comfortable = min(speed ** 2 / (2 * MERGE_DEC), change.last - progress - ego_length / 2)
     stop_at = float(max(change.last - LATE_MARGIN - change.later * LATER_CHANGE_ROOM - progress, comfortable))
     if front_ok and rear_ok:

@@ -190,7 +190,8 @@ class World:
         lanes = self.town.lanes
         level = self.ego_level()
         marks = []
-        for uid, s, lat, ang in self.town.table.project(e.position, e.heading, radius=p.length / 2 + NPC_HALF_WIDTH + 1.0):
+        reach = p.length / 2 + NPC_HALF_WIDTH + 1.0
+        for uid, s, lat, ang in self.town.table.project(e.position, e.heading, radius=reach):
             c, si = abs(np.cos(ang)), abs(np.sin(ang))
             # the lane's line meets the footprint where |lat| is within the footprint's half extent across the lane
             if abs(lat) < p.length / 2 * si + p.width / 2 * c + NPC_HALF_WIDTH and lanes[uid].level == level:
