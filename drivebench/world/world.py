@@ -24,6 +24,7 @@ EGO_ID = 1
 HARD_BRAKE = 4.0          # [m/s^2] an ego decelerating harder than this is braking hard ...
 HARD_BRAKE_MEMORY = 1.5   # [s] ... for this long after: CARLA-like NPCs may then rear-end it
 NPC_HALF_WIDTH = 1.2      # [m] a lane's centre line this close to the ego's footprint: a car on it would touch
+CONTACT_RADIUS = 8.0      # [m] centres further apart cannot touch (half diagonals: truck 4.2, ego 2.7, props less)
 
 
 @dataclass(frozen=True)
@@ -296,7 +297,7 @@ class World:
         if npcs:
             xy, hd = self.traffic.poses()
             level = self.ego_level()  # flyovers pass over level-0 traffic without contact
-            near = np.flatnonzero((np.linalg.norm(xy - e.position, axis=1) < 12.0) &
+            near = np.flatnonzero((np.linalg.norm(xy - e.position, axis=1) < CONTACT_RADIUS) &
                                   (np.array([lanes[n.lane].level for n in npcs]) == level))
             if len(near):
                 boxes = box_corners(xy[near], hd[near], [npcs[i].length for i in near], [npcs[i].width for i in near])
@@ -316,7 +317,9 @@ class World:
                     w.hit[i] = True
         props = self.scenarios.props
         if props:
-            for k in np.flatnonzero(boxes_overlap(box, self.scenarios.prop_boxes)):
+            boxes = self.scenarios.prop_boxes
+            near = np.flatnonzero(np.linalg.norm(boxes.mean(1) - e.position, axis=1) < CONTACT_RADIUS)
+            for k in near[boxes_overlap(box, boxes[near])]:
                 out.append(Contact("layout", 10_000 + props[k].id, props[k].kind, pos))
         cand = self.layout.near(e.position, 4.0)
         if len(cand):
