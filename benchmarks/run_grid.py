@@ -100,6 +100,8 @@ def jobs(root: Path) -> list[Job]:
     # than 7.5 m, TransFuser's agent 4 m; the same recipe on data collected with 4 m. First, since its
     # answer decides which weights the 36-route evaluations (2 h each here) are spent on
     grid += [collect("train4_s0", "perturb", TARGET_MIN_DISTANCE),
+             # how far below the expert a driver that ignores every hazard falls on this world (issue 12)
+             evaluate("hazard_blind_l6_v8_s0", "tests.fake_agents:HazardBlindAgent", None, 0),
              train("teacher4_s0", "transfuser", 0, "train4_s0"),
              evaluate("transfuser4_mini_s0", "transfuser", "teacher4_s0", 0, "mini")]
     grid += [evaluate(f"{agent}_l6_s0", agent, ckpt, 0) for agent, ckpt in pair]
