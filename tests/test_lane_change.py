@@ -44,30 +44,27 @@ def test_lane_offsets_follow_the_routes_blend_from_one_lane_into_the_other(highw
     assert np.all(np.diff(stay) >= -1e-6)                 # the route drifts right monotonically
 
 
-def test_cars_in_the_target_lane_are_placed_along_the_route_and_no_others(highway):
+def kerb_lane_cars(highway, places: list[tuple[int, float]], heading: np.ndarray, speed: np.ndarray):
+    """`cars_in_lane` for the fixture's change into the kerb lane, cars at (lane, s) of 4.5 m."""
     town, route, _ = highway
     change = find_lane_change(route, town, 0, 50)
     into = lane_offsets(route, town, change, KERB)
-    lanes = town.lanes
-    xy = np.array([lanes[KERB].geom.position(30, 0), lanes[MIDDLE].geom.position(40, 0),
-                   lanes[MEDIAN].geom.position(30, 0), lanes[KERB].geom.position(200, 0)])
+    xy = np.array([town.lanes[uid].geom.position(s, 0) for uid, s in places])
+    return cars_in_lane(route, into, 0, len(route.points), xy, heading, speed, np.full(len(places), 4.5))
+
+
+def test_cars_in_the_target_lane_are_placed_along_the_route_and_no_others(highway):
     heading = np.array([0.0, 0.0, 0.0, np.pi])           # the last drives against the lane
-    cars = cars_in_lane(route, into, 0, len(route.points), xy, heading, np.array([5.0, 6.0, 7.0, 8.0]),
-                        np.full(4, 4.5))
+    cars = kerb_lane_cars(highway, [(KERB, 30), (MIDDLE, 40), (MEDIAN, 30), (KERB, 200)], heading,
+                          np.array([5.0, 6.0, 7.0, 8.0]))
     assert [c.speed for c in cars] == [5.0]
     assert cars[0].along == pytest.approx(30 - 20, abs=1.0)   # the route starts at s = 20 (and blends sideways)
 
 
 def test_a_car_changing_into_the_target_lane_counts_as_in_it_and_one_changing_elsewhere_does_not(highway):
-    town, route, _ = highway
-    change = find_lane_change(route, town, 0, 50)
-    into = lane_offsets(route, town, change, KERB)
-    lanes = town.lanes
-    xy = np.array([lanes[MIDDLE].geom.position(60, 0), lanes[MEDIAN].geom.position(60, 0),
-                   lanes[MIDDLE].geom.position(80, 0)])
     drift = -np.arctan2(1.0, 14.0)                       # an NPC's lane change at 14 m/s: 1 m/s to the right
     heading = np.array([drift, drift, 0.0])              # into the kerb lane; into the middle one; straight on
-    cars = cars_in_lane(route, into, 0, len(route.points), xy, heading, np.full(3, 14.0), np.full(3, 4.5))
+    cars = kerb_lane_cars(highway, [(MIDDLE, 60), (MEDIAN, 60), (MIDDLE, 80)], heading, np.full(3, 14.0))
     assert [round(c.along) for c in cars] == [60 - 20]
 
 

@@ -273,7 +273,7 @@ class Traffic:
         ego waiting for it to move)."""
         p = self.driver
         found = occ.leader(path, npc.s, npc.id, p.look_ahead, ctx.ego_id if npc.scripted else None)
-        if found[2] is not None and found[2] == ctx.ego_id and found[0] < npc.length / 2:
+        if ctx.ego_id is not None and found[2] == ctx.ego_id and found[0] < npc.length / 2:
             found = occ.leader(path, npc.s, npc.id, p.look_ahead, ctx.ego_id)
         return found
 
