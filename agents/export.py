@@ -42,10 +42,13 @@ def export(model: nn.Module, path: str | Path, heads: str = "driving") -> Path:
     return path
 
 
-def session(path: str | Path):
+def session(path: str | Path, threads: int | None = None):
+    """An onnxruntime CPU session; `threads` caps its intra- and inter-op threads (None: its default)."""
     import onnxruntime as ort
     opts = ort.SessionOptions()
     opts.log_severity_level = 3
+    if threads is not None:
+        opts.intra_op_num_threads = opts.inter_op_num_threads = threads
     return ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
 
 
@@ -80,20 +83,25 @@ def export_onnx(name: str, preset: str, path: str | Path, tolerance: float = 1e-
     return "\n".join(lines)
 
 
-def profile_onnx(name: str, preset: str, runs: int = 20, warmup: int = 3, heads: str = "driving"
-                 ) -> tuple[float, float]:
-    """(median, IQR) [ms] of the exported model in onnxruntime on the CPU."""
-    torch.manual_seed(0)
-    model = build_model(name, preset).eval()
+def profile_onnx(names: list[str], preset: str, runs: int = 20, warmup: int = 3, heads: str = "driving",
+                 threads: int | None = None) -> dict[str, tuple[float, float]]:
+    """(median, IQR) [ms] per model of its export in onnxruntime on the CPU, the models run in turn
+    within each iteration (as `profile_models` does), so that their ratio is measured side by side."""
+    entries = []
     with tempfile.TemporaryDirectory() as tmp:
-        path = export(model, Path(tmp) / f"{name}.onnx", heads)
-        sess = session(path)
-        data = feed(sess, example_inputs(model.cfg))
-        times = []
-        for i in range(warmup + runs):
+        for name in names:
+            torch.manual_seed(0)
+            model = build_model(name, preset).eval()
+            sess = session(export(model, Path(tmp) / f"{name}.onnx", heads), threads)
+            entries.append((name, sess, feed(sess, example_inputs(model.cfg)), []))
+    for i in range(warmup + runs):
+        for _, sess, data, times in entries:
             t0 = time.perf_counter()
             sess.run(None, data)
             if i >= warmup:
                 times.append((time.perf_counter() - t0) * 1000)
-    q1, med, q3 = np.percentile(times, [25, 50, 75])
-    return float(med), float(q3 - q1)
+    out = {}
+    for name, _, _, times in entries:
+        q1, med, q3 = np.percentile(times, [25, 50, 75])
+        out[name] = (float(med), float(q3 - q1))
+    return out

@@ -38,6 +38,10 @@ def test_the_baseline_was_made_with_the_shipped_weights():
         f"{BASELINE}/run.json: the baseline was driven by weights {made_with}, the shipped "
         f"{shipped_weights(AGENT).name} is {shipped}; after shipping new weights, remake the baseline "
         f"(rm -r {BASELINE.relative_to(ROOT)} && {REMAKE}) and commit it")
+    runtime = run["agent_provenance"].get("runtime", "torch")
+    assert runtime == "onnxruntime", (
+        f"{BASELINE}/run.json: the baseline ran its network in {runtime}, the agent's default is onnxruntime; "
+        f"remake it (rm -r {BASELINE.relative_to(ROOT)} && {REMAKE}) and commit it")
 
 
 def test_the_shipped_lightfuser_drives_mini_no_worse_than_its_baseline(tmp_path):

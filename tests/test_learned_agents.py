@@ -89,7 +89,8 @@ def test_run_json_names_the_weights_that_drove(tmp_path):
     cfg = RunConfig(agent="lightfuser", suite="mini", checkpoint=str(path), out=str(tmp_path / "out"), resume=True)
     jobs = make_jobs(load_suite("mini")[:1], 1, 0)
     first = describe_run(cfg, jobs, LightFuserAgent, 1)
-    assert first["agent_provenance"] == {"weights": str(path), "weights_sha256": file_digest(path)}
+    assert first["agent_provenance"] == {"weights": str(path), "weights_sha256": file_digest(path),
+                                         "runtime": "onnxruntime"}
     from drivebench.code_version import code_commit
     assert first["code"] == code_commit() and code_commit()    # the commit (or version) that drove
     prepare_out(cfg, first)
@@ -119,6 +120,44 @@ def test_each_learned_agent_drives_a_mini_route_with_random_weights(tmp_path, cl
         assert np.isfinite([control.steer, control.throttle, control.brake]).all()
         obs, *_ = env.step(control)
     assert agent.predicted.shape == (4, 2)
+
+
+@pytest.mark.parametrize("cls", [TransFuserAgent, LightFuserAgent, LateFusionAgent, GeometricFusionAgent])
+def test_onnxruntime_and_pytorch_drive_with_the_same_waypoints(tmp_path, cls):
+    """The default runtime is an export of the loaded weights: on a real observation it predicts what
+    PyTorch's eager mode predicts, and the runtime is part of the run's provenance."""
+    import drivebench
+    path = str(random_checkpoint(tmp_path, cls.model_name))
+    onnx, eager = cls(), cls()
+    onnx.setup({"checkpoint": path})
+    eager.setup({"checkpoint": path, "runtime": "torch"})
+    assert (onnx.provenance()["runtime"], eager.provenance()["runtime"]) == ("onnxruntime", "torch")
+    rig = sensor_options((s.id, s.options) for s in onnx.sensors())
+    env = drivebench.make_env("mini", 0, seed=0, privileged=False, **rig)
+    obs, _ = env.reset(seed=0)
+    for _ in range(20):
+        obs, *_ = env.step(np.array([0.0, 0.6, 0.0]))
+    a, b = onnx.predict(obs), eager.predict(obs)
+    assert a.shape == (4, 2) and np.abs(a - b).max() < 1e-4
+
+
+def test_an_unknown_runtime_or_option_is_refused_with_the_fix(tmp_path):
+    import argparse
+    from drivebench.cli.main import agent_option
+    with pytest.raises(ValueError, match="runtime 'tensorrt' is not one of onnxruntime, torch"):
+        LightFuserAgent().setup({"checkpoint": str(random_checkpoint(tmp_path, "lightfuser")), "runtime": "tensorrt"})
+    assert agent_option("runtime=torch") == ("runtime", "torch")
+    with pytest.raises(argparse.ArgumentTypeError, match="KEY=VALUE"):
+        agent_option("torch")
+
+
+def test_a_run_from_before_runtimes_resumes_as_the_pytorch_runtime(tmp_path):
+    import json
+    from drivebench.runner.evaluate import read_run
+    old = {"agent": "lightfuser", "agent_provenance": {"weights": "w.safetensors", "weights_sha256": "ab"}}
+    (tmp_path / "run.json").write_text(json.dumps(old))
+    run = read_run(tmp_path / "run.json")
+    assert run["agent_provenance"]["runtime"] == "torch" and run["agent_options"] == {}
 
 
 def test_the_trace_keeps_the_predicted_waypoints_nan_padded(tmp_path):

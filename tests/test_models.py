@@ -204,3 +204,14 @@ def test_exact_and_favor_attention_each_drop_once_inside_attention():
         with Masks() as seen:
             attn.eval()(x)
         assert seen.masks == []
+
+
+def test_anchor_pooling_is_adaptive_average_pooling_at_sizes_that_do_not_divide():
+    """TransFuser's anchor pooling is written as two matrix products so that it exports to ONNX; its
+    bins are adaptive_avg_pool2d's, also when the map is smaller than the anchors (upsampling)."""
+    import torch.nn.functional as F
+    from agents.models.fusion import anchor_pool
+    g = torch.Generator().manual_seed(0)
+    for shape, size in (((2, 8, 3, 12), (2, 6)), ((1, 4, 64, 64), (8, 8)), ((1, 3, 7, 13), (5, 22))):
+        x = torch.randn(*shape, generator=g)
+        assert torch.allclose(anchor_pool(x, size), F.adaptive_avg_pool2d(x, size), atol=1e-6)

@@ -20,11 +20,11 @@ def test_profile_compare_table_has_every_component_and_the_reduction_column():
     assert "reduction (student/teacher)" in table and "MACs fusion [G]" in table
 
 
-def test_student_exports_to_onnx_and_matches_pytorch(tmp_path):
+def test_student_exports_to_onnx_and_matches_pytorch_and_both_time_in_onnxruntime(tmp_path):
     report = export_onnx("lightfuser", "tiny", tmp_path / "lf.onnx")
     assert "PASS" in report and (tmp_path / "lf.onnx").stat().st_size > 0
-    med, iqr = profile_onnx("lightfuser", "tiny", runs=3)
-    assert med > 0
+    timed = profile_onnx(["transfuser", "lightfuser"], "tiny", runs=3, threads=1)
+    assert set(timed) == {"transfuser", "lightfuser"} and all(med > 0 for med, _ in timed.values())
 
 
 def test_latefusion_exports_too_with_every_head(tmp_path):

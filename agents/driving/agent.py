@@ -4,7 +4,8 @@ detector, as TransFuser's agent at test time) and TransFuser's controller on the
 `drivebench evaluate --agent lightfuser [--checkpoint PATH]`: without --checkpoint the agent loads
 its shipped weights (`agents/weights/<name>_compact.safetensors`); the preset and model come from the
 checkpoint's metadata, so the sensors match what the network was trained on. A checkpoint of
-another model, or one that does not fit, is an error naming the file and the tensors.
+another model, or one that does not fit, is an error naming the file and the tensors. The network
+runs in onnxruntime (`--agent-option runtime=torch`: PyTorch's eager mode; agents/driving/runtime.py).
 """
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ import torch
 
 from agents.driving.controller import WaypointController
 from agents.driving.inputs import network_inputs, sensor_specs
+from agents.driving.runtime import network_runtime
 from agents.models.builders import build_model
 from agents.training.checkpoints import CheckpointError, load_weights, read_meta
 from drivebench.agent import Agent, RoutePlan, SensorSpec
@@ -53,11 +55,13 @@ class LearnedAgent(Agent):
         self.model = build_model(meta["model"], meta["preset"])
         load_weights(path, self.model)
         self.model.eval()
+        self.network = network_runtime((config or {}).get("runtime", "onnxruntime"), self.model, str(path))
         self.checkpoint, self.meta = str(path), meta
 
     def provenance(self) -> dict:
         self._ready()
-        return {"weights": self.checkpoint, "weights_sha256": file_digest(Path(self.checkpoint))}
+        return {"weights": self.checkpoint, "weights_sha256": file_digest(Path(self.checkpoint)),
+                "runtime": self.network.name}
 
     def _ready(self) -> None:
         if self.model is None:
@@ -77,13 +81,11 @@ class LearnedAgent(Agent):
         self._ready()
         self.controller = WaypointController()
 
-    @torch.no_grad()
     def predict(self, obs: dict) -> np.ndarray:
         """The network's waypoints (4, 2) in the ego frame for one observation."""
         x = network_inputs(obs["rgb"], obs["bev"], obs["target_point"], float(obs["speed"][0]),
                            self.model.cfg.bev_channels)
-        out = self.model(*(x[k][None] for k in ("rgb", "bev", "target_point", "speed")), heads="driving")
-        return out["waypoints"][0].numpy().astype(float)
+        return self.network.waypoints(x)
 
     def run_step(self, obs: dict) -> Control:
         wps = self.predict(obs)

@@ -1,11 +1,31 @@
 """Fusion blocks. TransFuser: GPT on anchor-pooled tokens; LightFuser: attention on native tokens."""
 from __future__ import annotations
 
+from functools import lru_cache
+
 import torch
 import torch.nn.functional as F
 from torch import nn
 
 from agents.models.transformer import Transformer, gpt_init
+
+
+@lru_cache(maxsize=64)
+def pool_matrix(n_in: int, n_out: int) -> torch.Tensor:
+    """(n_out, n_in) averaging weights over adaptive pooling's bins, [floor(i n/m), ceil((i+1) n/m))."""
+    m = torch.zeros(n_out, n_in)
+    for i in range(n_out):
+        start, end = (i * n_in) // n_out, -(-((i + 1) * n_in) // n_out)
+        m[i, start:end] = 1.0 / (end - start)
+    return m
+
+
+def anchor_pool(x: torch.Tensor, size: tuple[int, int]) -> torch.Tensor:
+    """F.adaptive_avg_pool2d(x, size) as two matrix products: the same bins and values, in a form
+    that ONNX export and tracing accept when the map's size is not a multiple of the anchors'."""
+    ph = pool_matrix(int(x.shape[-2]), size[0]).to(x)
+    pw = pool_matrix(int(x.shape[-1]), size[1]).to(x)
+    return ph @ x @ pw.T
 
 
 class AnchorFusion(nn.Module):
@@ -26,8 +46,8 @@ class AnchorFusion(nn.Module):
 
     def forward(self, image: torch.Tensor, lidar: torch.Tensor, speed: torch.Tensor):
         b, c = image.shape[:2]
-        ti = F.adaptive_avg_pool2d(image, self.image_anchors).flatten(2)
-        tl = F.adaptive_avg_pool2d(lidar, self.lidar_anchors).flatten(2)
+        ti = anchor_pool(image, self.image_anchors).flatten(2)
+        tl = anchor_pool(lidar, self.lidar_anchors).flatten(2)
         tokens = torch.cat([ti, tl], 2).transpose(1, 2)
         tokens = tokens + self.pos
         if self.velocity is not None:

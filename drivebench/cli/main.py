@@ -41,7 +41,8 @@ def _evaluate(args: argparse.Namespace) -> int:
     from drivebench.runner.evaluate import RunConfig, evaluate
     cfg = RunConfig(agent=args.agent, suite=args.suite, routes=args.routes, repetitions=args.repetitions,
                     seed=args.seed, workers=args.workers, shard=args.shard, out=args.out, resume=args.resume,
-                    video=args.video, checkpoint=args.checkpoint, penalties=args.penalties, scenarios=args.scenarios,
+                    video=args.video, checkpoint=args.checkpoint, agent_options=tuple(args.agent_option),
+                    penalties=args.penalties, scenarios=args.scenarios,
                     traffic=args.traffic, step_timeout=args.step_timeout,
                     startup_timeout=args.startup_timeout, retries=args.retries,
                     executor=args.executor, address=args.address)
@@ -180,22 +181,21 @@ def _profile(args: argparse.Namespace) -> int:
         torch.manual_seed(0)
         models.append((name, build_model(name, args.preset)))
     profiles = profile_models(models, args.preset, args.device, args.runs, heads=args.heads)
-    if args.onnx:  # the deployment question is the student's; the teacher is not exported
+    onnx = {}
+    if args.onnx:  # the runtime the learned agents drive with (agents/driving/runtime.py), same threads
         from agents.export import profile_onnx
-        for p in profiles:
-            if p.model != "transfuser":
-                p.onnx_ms = profile_onnx(p.model, args.preset, args.runs, heads=args.heads)
+        onnx = profile_onnx(names, args.preset, args.runs, heads=args.heads, threads=torch.get_num_threads())
     print(f"preset {args.preset}, device {args.device}, heads {args.heads}, {args.runs} runs after warm-up, batch 1, "
           f"torch {torch.__version__}, {torch.get_num_threads()} threads")
     print(format_table(profiles))
-    for p in profiles:
-        if getattr(p, "onnx_ms", None) is not None:
-            print(f"{p.model}: onnxruntime (CPU) median {p.onnx_ms[0]:.2f} ms (IQR {p.onnx_ms[1]:.2f})")
+    for name, (med, iqr) in onnx.items():
+        print(f"{name}: onnxruntime (CPU) median {med:.2f} ms (IQR {iqr:.2f})")
+    if {"transfuser", "lightfuser"} <= set(onnx):
+        print(f"onnxruntime lightfuser / transfuser: {onnx['lightfuser'][0] / onnx['transfuser'][0]:.3f}x")
     if args.json:
         from dataclasses import asdict
         from drivebench.scoring.records import write_json_atomic
-        write_json_atomic(args.json, {"profiles": [dict(asdict(p), onnx_ms=getattr(p, "onnx_ms", None))
-                                                   for p in profiles]})
+        write_json_atomic(args.json, {"profiles": [dict(asdict(p), onnx_ms=onnx.get(p.model)) for p in profiles]})
     return 0
 
 
@@ -211,6 +211,14 @@ def _render(args: argparse.Namespace) -> int:
     for path in render_route(args.suite, args.route, args.step, args.out, args.seed):
         print(f"wrote {path}")
     return 0
+
+
+def agent_option(text: str) -> tuple[str, str]:
+    """--agent-option KEY=VALUE -> (KEY, VALUE)."""
+    key, sep, value = text.partition("=")
+    if not sep or not key:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected KEY=VALUE, e.g. runtime=torch")
+    return key, value
 
 
 def _add_heads(p: argparse.ArgumentParser) -> None:
@@ -280,6 +288,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--resume", action="store_true", help="skip finished routes of the run in --out")
     p.add_argument("--video", action="store_true", help="write an MP4 per route")
     p.add_argument("--checkpoint", default=None, help="model weights for learned agents")
+    p.add_argument("--agent-option", type=agent_option, action="append", default=[], metavar="KEY=VALUE",
+                   help="passed to the agent's setup, e.g. runtime=torch for a learned agent (repeatable)")
     p.add_argument("--penalties", default="longest6", help="penalty preset: longest6 | leaderboard-1.0")
     p.add_argument("--scenarios", default="suite",
                    help="suite (default: the suite's scenario file) | none | PATH.json (leaderboard 1.0)")

@@ -54,6 +54,7 @@ class RunConfig:
     resume: bool = False
     video: bool = False
     checkpoint: str | None = None
+    agent_options: tuple[tuple[str, str], ...] = ()   # --agent-option KEY=VALUE, passed to Agent.setup
     penalties: str = "longest6"   # penalty preset (scoring.penalties.PRESETS)
     scenarios: str = "suite"      # suite (the suite's scenario file) | none | PATH.json
     traffic: str = "carla"        # NPC behaviour (world/traffic_modes.py)
@@ -77,6 +78,14 @@ class RunConfig:
                 raise RunError(f"{flag} {value!r}: expected a number of seconds > 0")
 
 
+def agent_config(cfg: RunConfig) -> dict:
+    """What Agent.setup receives: the --agent-option pairs and, when given, the checkpoint."""
+    config = dict(cfg.agent_options)
+    if cfg.checkpoint:
+        config["checkpoint"] = cfg.checkpoint
+    return config
+
+
 def _scenario_digest(cfg: RunConfig) -> str | None:
     path = scenario_file(cfg.scenarios, cfg.suite)
     return file_digest(path) if path else None
@@ -98,7 +107,7 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
     path = suite_path(cfg.suite)
     try:  # the leaderboard's "agent could not be set up": the agent's own error, before any route runs
         agent = agent_cls()
-        agent.setup({"checkpoint": cfg.checkpoint} if cfg.checkpoint else {})
+        agent.setup(agent_config(cfg))
         declared = agent.sensors()
         provenance = agent.provenance()
     except Exception as err:  # noqa: BLE001 - whatever the agent raises is the agent's
@@ -114,14 +123,15 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
             "suite_digest": file_digest(path), "routes": cfg.routes, "repetitions": cfg.repetitions,
             "seed": cfg.seed, "penalties": cfg.penalties, "scenarios": cfg.scenarios,
             "traffic": cfg.traffic, "scenario_digest": _scenario_digest(cfg),
-            "checkpoint": cfg.checkpoint, "agent_provenance": provenance, "shard": cfg.shard,
+            "checkpoint": cfg.checkpoint, "agent_options": dict(cfg.agent_options),
+            "agent_provenance": provenance, "shard": cfg.shard,
             "jobs": [{"index": j.index, "route": j.route.id, "repetition": j.repetition, "seed": j.seed}
                      for j in jobs], "all_jobs": all_jobs, "drivebench_version": __version__,
             "code": code_commit()}
 
 
 SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "penalties", "scenarios",
-                 "scenario_digest", "traffic", "checkpoint", "agent_provenance", "shard")
+                 "scenario_digest", "traffic", "checkpoint", "agent_options", "agent_provenance", "shard")
 
 
 def read_run(path: str | Path) -> dict:
@@ -134,6 +144,9 @@ def read_run(path: str | Path) -> dict:
     run.setdefault("scenario_digest", None)
     run.setdefault("traffic", "orderly")        # ... and before the traffic modes, in today's `orderly` traffic
     run.setdefault("agent_provenance", {})      # ... and before agents named their weights
+    run.setdefault("agent_options", {})         # ... or took --agent-option
+    if "weights" in run["agent_provenance"]:    # learned agents ran PyTorch eager before they chose a runtime
+        run["agent_provenance"].setdefault("runtime", "torch")
     return run
 
 
@@ -259,7 +272,7 @@ def worker_starter(cfg: RunConfig):
 def drive_jobs(cfg: RunConfig, out: Path, run: dict, jobs: list[Job], progress: bool = True) -> dict:
     """Run the jobs without a record in `out`, `cfg.workers` processes at a time; returns the results."""
     done = load_records(out, jobs)
-    wcfg = WorkerConfig(cfg.agent, {"checkpoint": cfg.checkpoint} if cfg.checkpoint else {}, cfg.penalties,
+    wcfg = WorkerConfig(cfg.agent, agent_config(cfg), cfg.penalties,
                         str(out), cfg.video, scenario_triggers(cfg.scenarios, cfg.suite), cfg.traffic)
     todo = [j for j in jobs if j.index not in done]
     results = write_results(out, list(done.values()), len(jobs), run)

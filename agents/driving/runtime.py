@@ -1,0 +1,73 @@
+"""How a learned agent runs its network every step: onnxruntime (the default) or PyTorch's eager mode.
+
+At batch 1 and the compact preset's input sizes, eager PyTorch spends most of a forward pass in
+Python dispatch (about 500 module calls for a few tens of MMACs); the same graph exported to ONNX
+runs 3-5x faster in onnxruntime on one core (docs/performance.md), and a learned agent's evaluation
+is bounded by it. The graph is exported when the agent is set up, from the weights it loaded, and
+checked against PyTorch on the profiler's example inputs before it drives: both runtimes run the
+same network, so the choice changes speed, not the driver (outputs agree to about 1e-6).
+"""
+from __future__ import annotations
+
+import tempfile
+import warnings
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import nn
+
+from agents.export import OUTPUTS, export, feed, parity, session
+
+RUNTIMES = ("onnxruntime", "torch")
+PARITY_TOLERANCE = 1e-4       # max |PyTorch - onnxruntime| over the driving outputs on the example inputs
+INPUT_ORDER = ("rgb", "bev", "target_point", "speed")
+
+
+class TorchNetwork:
+    """The network in PyTorch's eager mode, the driving heads only."""
+
+    name = "torch"
+
+    def __init__(self, model: nn.Module) -> None:
+        self.model = model.eval()
+
+    @torch.no_grad()
+    def waypoints(self, inputs: dict[str, torch.Tensor]) -> np.ndarray:
+        out = self.model(*(inputs[k][None] for k in INPUT_ORDER), heads="driving")
+        return out["waypoints"][0].numpy().astype(float)
+
+
+class OnnxNetwork:
+    """The network's driving heads exported to ONNX and run in onnxruntime on one thread (one core per
+    evaluation worker, as the PyTorch runtime). `source` names the weights in error messages."""
+
+    name = "onnxruntime"
+
+    def __init__(self, model: nn.Module, source: str, threads: int = 1) -> None:
+        with tempfile.TemporaryDirectory() as tmp, warnings.catch_warnings():
+            warnings.simplefilter("ignore")             # the tracer's notes on constant shapes
+            path = export(model.eval(), Path(tmp) / "network.onnx")
+            diffs = parity(model, path)
+            self.session = session(path, threads)        # the graph is in memory from here on
+        worst = max(diffs.values())
+        if not worst <= PARITY_TOLERANCE:
+            raise RuntimeError(f"{source}: onnxruntime differs from PyTorch by {worst:.2e} (> {PARITY_TOLERANCE:.0e}) "
+                               f"on the example inputs ({diffs}); drive with --agent-option runtime=torch and report it")
+        self.parity = worst
+        self.index = OUTPUTS["driving"].index("waypoints")
+
+    def waypoints(self, inputs: dict[str, torch.Tensor]) -> np.ndarray:
+        batch = tuple(inputs[k][None] for k in INPUT_ORDER)
+        out = self.session.run(None, feed(self.session, batch))
+        return out[self.index][0].astype(float)
+
+
+def network_runtime(name: str, model: nn.Module, source: str):
+    """The runtime called `name` (RUNTIMES) around a loaded model."""
+    if name == "torch":
+        return TorchNetwork(model)
+    if name == "onnxruntime":
+        return OnnxNetwork(model, source)
+    raise ValueError(f"{source}: runtime {name!r} is not one of {', '.join(RUNTIMES)} "
+                     "(--agent-option runtime=onnxruntime|torch)")
