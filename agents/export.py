@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import tempfile
 import time
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -37,8 +38,10 @@ def export(model: nn.Module, path: str | Path, heads: str = "driving") -> Path:
     """The deployed pipeline (heads="driving") or every head ("all") as one ONNX graph."""
     path = Path(path)
     wrapper = ExportWrapper(model.eval(), heads)
-    torch.onnx.export(wrapper, example_inputs(model.cfg), str(path), input_names=list(INPUTS),
-                      output_names=list(OUTPUTS[heads]), opset_version=17, dynamo=False)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")   # the tracer's notes on shapes taken as constants: the graph is per preset
+        torch.onnx.export(wrapper, example_inputs(model.cfg), str(path), input_names=list(INPUTS),
+                          output_names=list(OUTPUTS[heads]), opset_version=17, dynamo=False)
     return path
 
 

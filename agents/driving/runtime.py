@@ -10,7 +10,6 @@ same network, so the choice changes speed, not the driver (outputs agree to abou
 from __future__ import annotations
 
 import tempfile
-import warnings
 from pathlib import Path
 
 import numpy as np
@@ -45,8 +44,7 @@ class OnnxNetwork:
     name = "onnxruntime"
 
     def __init__(self, model: nn.Module, source: str, threads: int = 1) -> None:
-        with tempfile.TemporaryDirectory() as tmp, warnings.catch_warnings():
-            warnings.simplefilter("ignore")             # the tracer's notes on constant shapes
+        with tempfile.TemporaryDirectory() as tmp:
             path = export(model.eval(), Path(tmp) / "network.onnx")
             diffs = parity(model, path)
             self.session = session(path, threads)        # the graph is in memory from here on
