@@ -198,6 +198,20 @@ def read_profiles(path: str | Path) -> list[Profile]:
     return [Profile(**{k: v for k, v in entry.items() if k in names}) for entry in data["profiles"]]
 
 
+def read_onnx_ms(path: str | Path) -> dict[str, tuple[float, float]]:
+    """(median, IQR) [ms] in onnxruntime per model of a `drivebench profile --onnx --json` file."""
+    data = json.loads(Path(path).read_text())
+    return {e["model"]: tuple(e["onnx_ms"]) for e in data.get("profiles", []) if e.get("onnx_ms")}
+
+
+def format_onnx(onnx_ms: dict[str, tuple[float, float]]) -> str:
+    """One line per model in onnxruntime, and the student/teacher ratio when both were timed."""
+    lines = [f"{name}: onnxruntime (CPU) median {med:.2f} ms (IQR {iqr:.2f})" for name, (med, iqr) in onnx_ms.items()]
+    if {"transfuser", "lightfuser"} <= set(onnx_ms):
+        lines.append(f"onnxruntime lightfuser / transfuser: {onnx_ms['lightfuser'][0] / onnx_ms['transfuser'][0]:.3f}x")
+    return "\n".join(lines)
+
+
 def format_table(profiles: list[Profile]) -> str:
     rows = [("component", *[f"{p.model} ms (IQR)" for p in profiles])]
     for c in COMPONENTS + ("total",):

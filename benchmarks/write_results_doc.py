@@ -22,7 +22,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from agents.profiling import format_table, read_profiles
+from agents.profiling import format_onnx, format_table, read_onnx_ms, read_profiles
 from drivebench.reports.bootstrap import ds_matrix, paired_bootstrap
 from drivebench.reports.scenario_table import scenario_table
 from drivebench.reports.tables import load_run, markdown_table
@@ -100,6 +100,9 @@ def latency_section(entries: list[dict]) -> list[str]:
     for e in entries:
         lines += [f"### {e['title']}", "", f"Command: `{e['command']}` (file `{e['profile']}`)", "",
                   format_table(read_profiles(e["profile"])), ""]
+        onnx = read_onnx_ms(e["profile"])
+        if onnx:  # the runtime the learned agents drive with
+            lines += ["```", format_onnx(onnx), "```", ""]
     return lines
 
 

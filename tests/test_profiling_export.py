@@ -25,6 +25,9 @@ def test_student_exports_to_onnx_and_matches_pytorch_and_both_time_in_onnxruntim
     assert "PASS" in report and (tmp_path / "lf.onnx").stat().st_size > 0
     timed = profile_onnx(["transfuser", "lightfuser"], "tiny", runs=3, threads=1)
     assert set(timed) == {"transfuser", "lightfuser"} and all(med > 0 for med, _ in timed.values())
+    from agents.profiling import format_onnx
+    ratio = timed["lightfuser"][0] / timed["transfuser"][0]
+    assert format_onnx(timed).splitlines()[-1] == f"onnxruntime lightfuser / transfuser: {ratio:.3f}x"
 
 
 def test_latefusion_exports_too_with_every_head(tmp_path):

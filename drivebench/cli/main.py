@@ -169,7 +169,7 @@ def _profile(args: argparse.Namespace) -> int:
     os.environ.setdefault("KINETO_LOG_LEVEL", "5")  # keep the CPU memory profiler quiet
     import torch
     from agents.models.builders import build_model
-    from agents.profiling import format_table, profile_models
+    from agents.profiling import format_onnx, format_table, profile_models
     if args.threads:
         torch.set_num_threads(args.threads)
     elif args.device == "cpu":  # one core: per-core figures, IQRs of ~3 % instead of ~20 % on two threads here
@@ -188,10 +188,8 @@ def _profile(args: argparse.Namespace) -> int:
     print(f"preset {args.preset}, device {args.device}, heads {args.heads}, {args.runs} runs after warm-up, batch 1, "
           f"torch {torch.__version__}, {torch.get_num_threads()} threads")
     print(format_table(profiles))
-    for name, (med, iqr) in onnx.items():
-        print(f"{name}: onnxruntime (CPU) median {med:.2f} ms (IQR {iqr:.2f})")
-    if {"transfuser", "lightfuser"} <= set(onnx):
-        print(f"onnxruntime lightfuser / transfuser: {onnx['lightfuser'][0] / onnx['transfuser'][0]:.3f}x")
+    if onnx:
+        print(format_onnx(onnx))
     if args.json:
         from dataclasses import asdict
         from drivebench.scoring.records import write_json_atomic
