@@ -1,0 +1,190 @@
+"""Why a learned agent stood: re-drive routes of a finished run with the same agent, weights and runtime
+(an evaluation is deterministic per route seed), and at every step ask the privileged expert what it
+would do in the same place: go, or stop, and for what (red light, a vehicle ahead, a walker, a yield).
+
+    python benchmarks/why_stopped.py docs/results/transfuser_compact_mini_seed0 --routes 0,1 [--min-stand 5]
+
+The replay is checked against the run's trace (the ego's position at every step; a deviation is
+reported, since the rest would then describe another drive). Prints every stand of at least
+`--min-stand` seconds with the expert's verdict at its start and after 2 s, and per route the share
+of standing time in which the expert would have driven on.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from agents.expert import ExpertAgent  # noqa: E402
+from drivebench.agent import RoutePlan, resolve  # noqa: E402
+from drivebench.env import make_env  # noqa: E402
+from drivebench.runner.evaluate import read_run  # noqa: E402
+from drivebench.runner.trace import load_trace  # noqa: E402
+from drivebench.sensors.rig import sensor_options  # noqa: E402
+from drivebench.world.signals import LightCode  # noqa: E402
+from drivebench.world.traffic import idm_accel  # noqa: E402
+from drivebench.world.world import WorldConfig  # noqa: E402
+
+STANDING = 0.5        # [m/s] below this the ego stands (the leaderboard's blocked test uses 0.1)
+WOULD_GO = 0.3        # [m/s^2] the expert's planned acceleration above which it would drive on
+CLOSE_AHEAD = 8.0     # [m] a road user this close ahead: the expert's "go" only closes the gap
+
+
+@dataclass
+class Verdict:
+    accel: float       # the expert's planned acceleration [m/s^2]
+    reason: str        # "go", or the obstacle that binds (its reason and distance)
+    nearest: float     # [m] the nearest vehicle or walker ahead in the expert's corridor (inf: none)
+
+
+def expert_verdict(expert: ExpertAgent, obs: dict) -> Verdict:
+    """What the expert plans here: its acceleration, the obstacle that limits it most, and how far
+    ahead the nearest road user in its path is (a "go" with a car 3 m ahead is creeping up to it)."""
+    speed = float(obs["speed"][0])
+    accel = expert.decide(obs)
+    v0 = expert.speed_limit(speed)
+    worst, why, nearest = np.inf, "speed limit", np.inf
+    for ob in expert.obstacles(obs, speed):
+        if ob.reason in ("vehicle", "walker"):
+            nearest = min(nearest, ob.distance)
+        gap = ob.distance if ob.reason == "vehicle" else ob.distance + expert.idm.distance_wanted
+        a = float(idm_accel(speed, v0, max(gap, 0.05), speed - ob.speed, expert.idm))
+        if a < worst:
+            worst, why = a, f"{ob.reason} at {ob.distance:.1f} m"
+    return Verdict(accel, "go" if accel > WOULD_GO else why, nearest)
+
+
+def category(step: dict) -> str:
+    """Why this standing step: the expert stands too (its reason), creeps up to a road user close
+    ahead, or drives on (at a junction's signal, or elsewhere)."""
+    v = step["verdict"]
+    if v.reason != "go":
+        return "expert stands too: " + v.reason.split(" at ")[0]
+    if v.nearest < CLOSE_AHEAD:
+        return f"expert creeps (road user < {CLOSE_AHEAD:.0f} m ahead)"
+    gate = step["gate"]
+    if gate.startswith("signal"):
+        return "expert drives on: " + gate.split(" at ")[0] + (" <= 10 m" if float(gate.split(" at ")[1][:-2]) <= 10 else " > 10 m")
+    if gate.startswith("no junction"):
+        return "expert drives on: no junction within 50 m"
+    return "expert drives on: " + gate.split(" at ")[0] + " ahead"
+
+
+def next_gate(expert: ExpertAgent, obs: dict, reach: float = 50.0) -> str:
+    """The first junction entry ahead on the route within `reach` metres: its kind and, for a signal,
+    the light's state now."""
+    lights = obs["privileged"]["lights"]
+    for dist, gid in expert.route.gates:
+        d = dist - expert.progress
+        if -1.0 <= d <= reach:
+            gate = expert.town.gates[gid]
+            state = f" {LightCode(int(lights[gate.light])).name.lower()}" if gate.kind == "signal" else ""
+            return f"{gate.kind}{state} at {d:.0f} m"
+    return "no junction within 50 m"
+
+
+def snapshot(obs: dict, path: Path, scale: int = 4) -> None:
+    """What the network saw: the camera panorama above the LiDAR BEV histogram, enlarged."""
+    import cv2
+    rgb = np.repeat(np.repeat(np.asarray(obs["rgb"], np.uint8), scale, 0), scale, 1)
+    bev = np.asarray(obs["bev"], np.float32)
+    grid = (np.clip(np.stack([bev[0], bev[1], bev[2] if len(bev) > 2 else bev[0] * 0], -1), 0, 1) * 255).astype(np.uint8)
+    grid = cv2.resize(grid, (rgb.shape[0], rgb.shape[0]), interpolation=cv2.INTER_NEAREST)
+    canvas = np.zeros((rgb.shape[0] * 2, rgb.shape[1], 3), np.uint8)
+    canvas[: rgb.shape[0]] = rgb
+    canvas[rgb.shape[0]:, : grid.shape[1]] = grid
+    path.parent.mkdir(parents=True, exist_ok=True)
+    cv2.imwrite(str(path), canvas[:, :, ::-1])
+
+
+def replay(folder: Path, route: str, images: Path | None = None, min_steps: int = 50
+           ) -> tuple[list[dict], float]:
+    """Per step: time, speed, the expert's verdict; and the largest distance between the replayed
+    ego and the run's trace. With `images`, the network's view 1 s into every stand of at least
+    `min_steps` (written when the stand is that long)."""
+    run = read_run(folder / "run.json")
+    record = json.loads((folder / "records" / f"route_{route}_rep0.json").read_text())
+    trace = load_trace(folder / "traces" / f"route_{route}_rep0.npz")
+    agent_cls = resolve(run["agent"])
+    agent = agent_cls()
+    config = dict(run.get("agent_options", {}))
+    if run.get("checkpoint"):
+        config["checkpoint"] = run["checkpoint"]
+    agent.setup(config)
+    rig = sensor_options((s.id, s.options) for s in agent.sensors())
+    env = make_env(run["suite"], route, record["seed"], scenarios=run["scenarios"], privileged=True,
+                   world=WorldConfig(traffic_mode=run["traffic"]), **rig)
+    obs, _ = env.reset(seed=record["seed"])
+    plan = RoutePlan(env.route.id, env.route.town, env.route.waypoints, env.dense)
+    agent.reset(plan)
+    expert = ExpertAgent()
+    expert.reset(plan)
+    steps, deviation, done, standing_for = [], 0.0, False, 0
+    while not done and len(steps) < len(trace["x"]):
+        standing_for = standing_for + 1 if float(obs["speed"][0]) < STANDING else 0
+        if images is not None and standing_for == 10:
+            held = obs                     # 1 s into a stand: written if the stand lasts min_steps
+        if images is not None and standing_for == min_steps:
+            snapshot(held, images / f"route_{route}_t{env.world.time - min_steps / 10:06.1f}.png")
+        verdict = expert_verdict(expert, obs)
+        steps.append({"time": env.world.time, "speed": float(obs["speed"][0]), "verdict": verdict,
+                      "gate": next_gate(expert, obs), "rc": None})
+        obs, _, term, trunc, info = env.step(agent.act(obs))
+        done = term or trunc
+        k = len(steps) - 1
+        ego = env.world.ego.position
+        deviation = max(deviation, float(np.hypot(ego[0] - trace["x"][k], ego[1] - trace["y"][k])))
+        steps[-1]["rc"] = info["route_completion"]
+    return steps, deviation
+
+
+def stands(steps: list[dict], min_steps: int) -> list[tuple[int, int]]:
+    """(first step, length) of every run of standing steps at least `min_steps` long."""
+    out, k = [], 0
+    while k < len(steps):
+        if steps[k]["speed"] < STANDING:
+            j = k
+            while j < len(steps) and steps[j]["speed"] < STANDING:
+                j += 1
+            if j - k >= min_steps:
+                out.append((k, j - k))
+            k = j
+        else:
+            k += 1
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("results", help="a finished results folder of a learned agent, with traces")
+    ap.add_argument("--routes", required=True, help="route ids, e.g. 0,1,4")
+    ap.add_argument("--min-stand", type=float, default=5.0, help="[s] shortest stand listed")
+    ap.add_argument("--images", type=Path, default=None, help="write the network's view 1 s into each stand here")
+    args = ap.parse_args()
+    folder = Path(args.results)
+    for route in args.routes.split(","):
+        steps, deviation = replay(folder, route, args.images, int(args.min_stand * 10))
+        standing = [s for s in steps if s["speed"] < STANDING]
+        would_go = sum(category(s).startswith("expert drives on") for s in standing)
+        print(f"route {route}: {len(steps)} steps replayed (largest distance to the run's trace {deviation:.3f} m); "
+              f"standing {len(standing) / max(len(steps), 1):.0%} of the time, the expert would have driven on "
+              f"(no road user within {CLOSE_AHEAD:.0f} m) in {would_go / max(len(standing), 1):.0%} of it")
+        totals: dict[str, int] = {}
+        for st in standing:
+            totals[category(st)] = totals.get(category(st), 0) + 1
+        for name, n in sorted(totals.items(), key=lambda kv: -kv[1]):
+            print(f"  {n / 10:6.1f} s ({n / max(len(standing), 1):4.0%} of standing): {name}")
+        for first, length in stands(steps, int(args.min_stand * 10)):
+            s0, s2 = steps[first], steps[min(first + 20, first + length - 1)]
+            print(f"  t {s0['time']:6.1f} s, {length / 10:5.1f} s standing, RC {s0['rc']:5.1f}: expert at start: "
+                  f"{s0['verdict'].reason}; after 2 s: {s2['verdict'].reason} ({s0['gate']}; after 2 s: {s2['gate']})")
+
+
+if __name__ == "__main__":
+    main()
