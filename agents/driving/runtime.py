@@ -4,8 +4,9 @@ At batch 1 and the compact preset's input sizes, eager PyTorch spends most of a 
 Python dispatch (about 500 module calls for a few tens of MMACs); the same graph exported to ONNX
 runs 3-5x faster in onnxruntime on one core (docs/performance.md), and a learned agent's evaluation
 is bounded by it. The graph is exported when the agent is set up, from the weights it loaded, and
-checked against PyTorch on the profiler's example inputs before it drives: both runtimes run the
-same network, so the choice changes speed, not the driver (outputs agree to about 1e-6).
+checked against PyTorch on the profiler's example inputs before it drives: both runtimes compute the
+same network (to about 1e-7), yet a closed loop amplifies that difference into other routes, so runs
+of one runtime are compared with runs of the same runtime (docs/results.md, "Analysis: session 9").
 """
 from __future__ import annotations
 
@@ -16,11 +17,10 @@ import numpy as np
 import torch
 from torch import nn
 
-from agents.export import OUTPUTS, export, feed, parity, session
+from agents.export import INPUTS, OUTPUTS, export, feed, parity, session
 
 RUNTIMES = ("onnxruntime", "torch")
 PARITY_TOLERANCE = 1e-4       # max |PyTorch - onnxruntime| over the driving outputs on the example inputs
-INPUT_ORDER = ("rgb", "bev", "target_point", "speed")
 
 
 class TorchNetwork:
@@ -33,7 +33,7 @@ class TorchNetwork:
 
     @torch.no_grad()
     def waypoints(self, inputs: dict[str, torch.Tensor]) -> np.ndarray:
-        out = self.model(*(inputs[k][None] for k in INPUT_ORDER), heads="driving")
+        out = self.model(*(inputs[k][None] for k in INPUTS), heads="driving")
         return out["waypoints"][0].numpy().astype(float)
 
 
@@ -52,11 +52,10 @@ class OnnxNetwork:
         if not worst <= PARITY_TOLERANCE:
             raise RuntimeError(f"{source}: onnxruntime differs from PyTorch by {worst:.2e} (> {PARITY_TOLERANCE:.0e}) "
                                f"on the example inputs ({diffs}); drive with --agent-option runtime=torch and report it")
-        self.parity = worst
         self.index = OUTPUTS["driving"].index("waypoints")
 
     def waypoints(self, inputs: dict[str, torch.Tensor]) -> np.ndarray:
-        batch = tuple(inputs[k][None] for k in INPUT_ORDER)
+        batch = tuple(inputs[k][None] for k in INPUTS)
         out = self.session.run(None, feed(self.session, batch))
         return out[self.index][0].astype(float)
 
