@@ -15,9 +15,26 @@ def test_profile_compare_table_has_every_component_and_the_reduction_column():
         assert set(p.latency_ms) == set(COMPONENTS) | {"total"}
         assert p.params["total"] == sum(x.numel() for x in build_model(p.model, "tiny").parameters())
         assert p.macs["total"] > 0 and p.macs["image_backbone"] > 0 and p.macs["fusion"] > 0
-        assert sum(p.latency_ms[c][0] for c in COMPONENTS) <= p.latency_ms["total"][0] * 1.05
     table = format_table(profiles)
     assert "reduction (student/teacher)" in table and "MACs fusion [G]" in table
+
+
+def test_component_times_partition_each_forward_pass():
+    """The hooks time disjoint components inside one pass, so in every pass their sum is at most the
+    pass's wall time (checked per pass: medians of separate quantities need not add up on a busy machine)."""
+    import time
+    import torch
+    from agents.profiling import _Timer, example_inputs
+    model = build_model("lightfuser", "tiny").eval()
+    timer, inputs = _Timer(model, lambda: None), example_inputs(model.cfg)
+    with torch.no_grad():
+        for _ in range(3):
+            timer.times.clear()
+            t0 = time.perf_counter()
+            model(*inputs, heads="driving")
+            total = time.perf_counter() - t0
+            assert set(timer.times) == set(COMPONENTS) and 0 < sum(timer.times.values()) <= total
+    timer.remove()
 
 
 def test_student_exports_to_onnx_and_matches_pytorch_and_both_time_in_onnxruntime(tmp_path):
