@@ -61,12 +61,12 @@ def feed(sess, inputs) -> dict:
     return {k: v.numpy() for k, v in zip(INPUTS, inputs) if k in wanted}
 
 
-def parity(model: nn.Module, path: str | Path, heads: str = "driving") -> dict[str, float]:
-    """Max absolute difference per output between PyTorch and onnxruntime on the same inputs."""
+def parity(model: nn.Module, sess, heads: str = "driving") -> dict[str, float]:
+    """Max absolute difference per output between PyTorch and an onnxruntime session of its export
+    on the same inputs."""
     inputs = example_inputs(model.cfg)
     with torch.no_grad():
         ref = ExportWrapper(model.eval(), heads)(*inputs)
-    sess = session(path)
     got = sess.run(list(OUTPUTS[heads]), feed(sess, inputs))
     return {k: float(np.abs(r.numpy() - g).max()) for k, r, g in zip(OUTPUTS[heads], ref, got)}
 
@@ -75,7 +75,7 @@ def export_onnx(name: str, preset: str, path: str | Path, tolerance: float = 1e-
     torch.manual_seed(0)
     model = build_model(name, preset).eval()
     export(model, path, heads)
-    diffs = parity(model, path, heads)
+    diffs = parity(model, session(path), heads)
     worst = max(diffs.values())
     status = "PASS" if worst <= tolerance else "FAIL"
     lines = [f"exported {name} ({preset}, heads {heads}) to {path}", "max |PyTorch - onnxruntime| per output:"]

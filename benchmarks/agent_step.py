@@ -20,16 +20,12 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import drivebench  # noqa: E402
-from agents.driving.agent import GeometricFusionAgent, LateFusionAgent, LightFuserAgent, TransFuserAgent  # noqa: E402
-from drivebench.agent import RoutePlan  # noqa: E402
+from drivebench.agent import RoutePlan, resolve  # noqa: E402
 from drivebench.sensors.rig import sensor_options  # noqa: E402
-
-AGENTS = {"transfuser": TransFuserAgent, "lightfuser": LightFuserAgent, "latefusion": LateFusionAgent,
-          "geometricfusion": GeometricFusionAgent}
 
 
 def measure(name: str, steps: int, route: int, checkpoint: str | None) -> dict[str, float]:
-    cls = AGENTS[name]
+    cls = resolve(name)
     config = {"checkpoint": checkpoint} if checkpoint else {}
     driver, eager = cls(), cls()
     driver.setup(config)

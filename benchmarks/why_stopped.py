@@ -34,13 +34,29 @@ from drivebench.world.world import WorldConfig  # noqa: E402
 STANDING = 0.5        # [m/s] below this the ego stands (the leaderboard's blocked test uses 0.1)
 WOULD_GO = 0.3        # [m/s^2] the expert's planned acceleration above which it would drive on
 CLOSE_AHEAD = 8.0     # [m] a road user this close ahead: the expert's "go" only closes the gap
+GATE_REACH = 50.0     # [m] how far ahead a junction entry is looked for
+SNAPSHOT_AT = 10      # [steps] into a stand at which the network's view is kept
 
 
-@dataclass
+@dataclass(frozen=True)
 class Verdict:
-    accel: float       # the expert's planned acceleration [m/s^2]
-    reason: str        # "go", or the obstacle that binds (its reason and distance)
-    nearest: float     # [m] the nearest vehicle or walker ahead in the expert's corridor (inf: none)
+    accel: float            # the expert's planned acceleration [m/s^2]
+    binding: str | None     # None: it would go; else the reason of the obstacle that limits it most
+    distance: float         # [m] to that obstacle
+    nearest: float          # [m] the nearest vehicle or walker ahead in the expert's corridor (inf: none)
+
+    def __str__(self) -> str:
+        return "go" if self.binding is None else f"{self.binding} at {self.distance:.1f} m"
+
+
+@dataclass(frozen=True)
+class Gate:
+    kind: str               # signal | stop | yield
+    light: str | None       # a signal's state now (green, yellow, red)
+    distance: float         # [m] along the route to its stop line
+
+    def __str__(self) -> str:
+        return f"{self.kind}{' ' + self.light if self.light else ''} at {self.distance:.0f} m"
 
 
 def expert_verdict(expert: ExpertAgent, obs: dict) -> Verdict:
@@ -49,44 +65,41 @@ def expert_verdict(expert: ExpertAgent, obs: dict) -> Verdict:
     speed = float(obs["speed"][0])
     accel = expert.decide(obs)
     v0 = expert.speed_limit(speed)
-    worst, why, nearest = np.inf, "speed limit", np.inf
+    worst, why, dist, nearest = np.inf, "speed limit", np.inf, np.inf
     for ob in expert.obstacles(obs, speed):
         if ob.reason in ("vehicle", "walker"):
             nearest = min(nearest, ob.distance)
         gap = ob.distance if ob.reason == "vehicle" else ob.distance + expert.idm.distance_wanted
         a = float(idm_accel(speed, v0, max(gap, 0.05), speed - ob.speed, expert.idm))
         if a < worst:
-            worst, why = a, f"{ob.reason} at {ob.distance:.1f} m"
-    return Verdict(accel, "go" if accel > WOULD_GO else why, nearest)
+            worst, why, dist = a, ob.reason, ob.distance
+    return Verdict(accel, None if accel > WOULD_GO else why, dist, nearest)
 
 
-def category(step: dict) -> str:
+def category(verdict: Verdict, gate: Gate | None) -> str:
     """Why this standing step: the expert stands too (its reason), creeps up to a road user close
     ahead, or drives on (at a junction's signal, or elsewhere)."""
-    v = step["verdict"]
-    if v.reason != "go":
-        return "expert stands too: " + v.reason.split(" at ")[0]
-    if v.nearest < CLOSE_AHEAD:
+    if verdict.binding is not None:
+        return "expert stands too: " + verdict.binding
+    if verdict.nearest < CLOSE_AHEAD:
         return f"expert creeps (road user < {CLOSE_AHEAD:.0f} m ahead)"
-    gate = step["gate"]
-    if gate.startswith("signal"):
-        return "expert drives on: " + gate.split(" at ")[0] + (" <= 10 m" if float(gate.split(" at ")[1][:-2]) <= 10 else " > 10 m")
-    if gate.startswith("no junction"):
-        return "expert drives on: no junction within 50 m"
-    return "expert drives on: " + gate.split(" at ")[0] + " ahead"
+    if gate is None:
+        return f"expert drives on: no junction within {GATE_REACH:.0f} m"
+    if gate.kind == "signal":
+        return f"expert drives on: signal {gate.light} {'<=' if gate.distance <= 10 else '>'} 10 m"
+    return f"expert drives on: {gate.kind} ahead"
 
 
-def next_gate(expert: ExpertAgent, obs: dict, reach: float = 50.0) -> str:
-    """The first junction entry ahead on the route within `reach` metres: its kind and, for a signal,
-    the light's state now."""
+def next_gate(expert: ExpertAgent, obs: dict) -> Gate | None:
+    """The first junction entry ahead on the route within GATE_REACH, with a signal's state now."""
     lights = obs["privileged"]["lights"]
     for dist, gid in expert.route.gates:
         d = dist - expert.progress
-        if -1.0 <= d <= reach:
+        if -1.0 <= d <= GATE_REACH:
             gate = expert.town.gates[gid]
-            state = f" {LightCode(int(lights[gate.light])).name.lower()}" if gate.kind == "signal" else ""
-            return f"{gate.kind}{state} at {d:.0f} m"
-    return "no junction within 50 m"
+            light = LightCode(int(lights[gate.light])).name.lower() if gate.kind == "signal" else None
+            return Gate(gate.kind, light, d)
+    return None
 
 
 def snapshot(obs: dict, path: Path, scale: int = 4) -> None:
@@ -128,7 +141,7 @@ def replay(folder: Path, route: str, images: Path | None = None, min_steps: int 
     steps, deviation, done, standing_for = [], 0.0, False, 0
     while not done and len(steps) < len(trace["x"]):
         standing_for = standing_for + 1 if float(obs["speed"][0]) < STANDING else 0
-        if images is not None and standing_for == 10:
+        if images is not None and standing_for == min(SNAPSHOT_AT, min_steps):
             held = obs                     # 1 s into a stand: written if the stand lasts min_steps
         if images is not None and standing_for == min_steps:
             snapshot(held, images / f"route_{route}_t{env.world.time - min_steps / 10:06.1f}.png")
@@ -171,19 +184,21 @@ def main() -> None:
     for route in args.routes.split(","):
         steps, deviation = replay(folder, route, args.images, int(args.min_stand * 10))
         standing = [s for s in steps if s["speed"] < STANDING]
-        would_go = sum(category(s).startswith("expert drives on") for s in standing)
+        would_go = sum(category(s["verdict"], s["gate"]).startswith("expert drives on") for s in standing)
         print(f"route {route}: {len(steps)} steps replayed (largest distance to the run's trace {deviation:.3f} m); "
               f"standing {len(standing) / max(len(steps), 1):.0%} of the time, the expert would have driven on "
               f"(no road user within {CLOSE_AHEAD:.0f} m) in {would_go / max(len(standing), 1):.0%} of it")
         totals: dict[str, int] = {}
         for st in standing:
-            totals[category(st)] = totals.get(category(st), 0) + 1
+            name = category(st["verdict"], st["gate"])
+            totals[name] = totals.get(name, 0) + 1
         for name, n in sorted(totals.items(), key=lambda kv: -kv[1]):
             print(f"  {n / 10:6.1f} s ({n / max(len(standing), 1):4.0%} of standing): {name}")
         for first, length in stands(steps, int(args.min_stand * 10)):
             s0, s2 = steps[first], steps[min(first + 20, first + length - 1)]
             print(f"  t {s0['time']:6.1f} s, {length / 10:5.1f} s standing, RC {s0['rc']:5.1f}: expert at start: "
-                  f"{s0['verdict'].reason}; after 2 s: {s2['verdict'].reason} ({s0['gate']}; after 2 s: {s2['gate']})")
+                  f"{s0['verdict']}; after 2 s: {s2['verdict']} ({s0['gate'] or 'no junction'}; "
+                  f"after 2 s: {s2['gate'] or 'no junction'})")
 
 
 if __name__ == "__main__":

@@ -45,9 +45,8 @@ class OnnxNetwork:
 
     def __init__(self, model: nn.Module, source: str, threads: int = 1) -> None:
         with tempfile.TemporaryDirectory() as tmp:
-            path = export(model.eval(), Path(tmp) / "network.onnx")
-            diffs = parity(model, path)
-            self.session = session(path, threads)        # the graph is in memory from here on
+            self.session = session(export(model.eval(), Path(tmp) / "network.onnx"), threads)  # in memory from here on
+        diffs = parity(model, self.session)
         worst = max(diffs.values())
         if not worst <= PARITY_TOLERANCE:
             raise RuntimeError(f"{source}: onnxruntime differs from PyTorch by {worst:.2e} (> {PARITY_TOLERANCE:.0e}) "

@@ -34,8 +34,8 @@ def _weights_line(base_run: dict, new_run: dict) -> list[str]:
     if old is None or new is None:
         return [f"weights: baseline {old or 'not recorded'}, results {new or 'not recorded'}"]
     lines = [f"weights: baseline {old}, results {new}" + (" (same)" if old == new else " (different)")]
-    runtimes = [run.get("agent_provenance", {}).get("runtime", "torch") for run in (base_run, new_run)]
-    if runtimes[0] != runtimes[1]:  # the same weights in another runtime: equal outputs to ~1e-6, not equal routes
+    runtimes = [run.get("agent_provenance", {}).get("runtime") for run in (base_run, new_run)]  # read_run fills old runs
+    if runtimes[0] != runtimes[1]:  # the same weights in another runtime: equal outputs to ~1e-7, not equal routes
         lines.append(f"network runtime: baseline {runtimes[0]}, results {runtimes[1]} (different)")
     return lines
 
