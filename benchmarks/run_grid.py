@@ -8,6 +8,8 @@ end) continues where it stopped when started again; a finished job is skipped. O
 `runs/grid_logs/NAME.log`. The order is what the results need first: the data, the teacher, the
 curriculum student, their evaluations, then the regimes, the second training seed, the ablation
 arms and the other fusion baselines. On this 2-core machine the whole grid is about 30 hours.
+Jobs run with the code of the checkout this script is in; the first jobs (done) made the shipped
+networks on the world before directional lamps, the `*_lamps_*` jobs re-make them on today's.
 """
 from __future__ import annotations
 
@@ -26,6 +28,7 @@ from drivebench.env import TARGET_MIN_DISTANCE, recorded_target_rule  # noqa: E4
 BUDGET = ["--epochs", "30", "--samples-per-epoch", "6500", "--val-samples", "1500"]
 EVAL_SEEDS = (0, 1, 2)
 ARMS = ("none", "full", "step", "ramp", "task", "feature")
+LAMPS_DATA = "train_lamps_s0"   # collected on the world with directional lamps and far signal heads
 
 
 @dataclass(frozen=True)
@@ -71,9 +74,9 @@ def jobs(root: Path) -> list[Job]:
                           "--out", str(ck / name), *BUDGET, "--seed", str(seed), "--resume"],
                    f"checkpoints/{name}", "train")
 
-    def distill(name: str, regime: str, teacher: str, seed: int) -> Job:
+    def distill(name: str, regime: str, teacher: str, seed: int, dataset: str = LAMPS_DATA) -> Job:
         return Job(name, ["distill", "--teacher", str(ck / teacher / "best.safetensors"), "--preset", "compact",
-                          "--data", str(data / "train_s0"), "--out", str(ck / name), "--regime", regime, *BUDGET,
+                          "--data", str(data / dataset), "--out", str(ck / name), "--regime", regime, *BUDGET,
                           "--seed", str(seed), "--resume"], f"checkpoints/{name}", "train")
 
     def evaluate(name: str, agent: str, checkpoint: str | None, seed: int, suite: str = "longest6-like",
@@ -86,7 +89,7 @@ def jobs(root: Path) -> list[Job]:
     grid = [collect("train_s0", "perturb"),
             train("teacher_s0", "transfuser", 0)]
     grid += [evaluate(f"expert_l6_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # the world the others meet
-    grid += [distill("student_curriculum_s0", "curriculum", "teacher_s0", 0)]
+    grid += [distill("student_curriculum_s0", "curriculum", "teacher_s0", 0, "train_s0")]
     grid += [evaluate(f"expert_l6_v3_s{s}", "expert", None, s) for s in EVAL_SEEDS[:2]]  # session 6's crossing fix
     grid += [evaluate("expert_l6_v4_s0", "expert", None, 0)]                          # session 7's merge + NPC fix
     grid += [evaluate(f"expert_l6_v5_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # ... + the ramp-merge watch
@@ -104,25 +107,31 @@ def jobs(root: Path) -> list[Job]:
              evaluate("hazard_blind_l6_v8_s0", "tests.fake_agents:HazardBlindAgent", None, 0),
              train("teacher4_s0", "transfuser", 0, "train4_s0"),
              evaluate("transfuser4_mini_s0", "transfuser", "teacher4_s0", 0, "mini")]
-    grid += [evaluate(f"{agent}_l6_s0", agent, ckpt, 0) for agent, ckpt in pair]
-    grid += [evaluate("transfuser4_l6_s0", "transfuser", "teacher4_s0", 0)]
-    grid += [evaluate(f"{agent}_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS[1:] for agent, ckpt in pair]
+    # directional lamps and far signal heads (docs/world.md): the world the ego's camera sees changed,
+    # so the data, the teacher and everything distilled from it are made again on it (4 m target rule)
+    grid += [collect(LAMPS_DATA, "perturb", TARGET_MIN_DISTANCE),
+             train("teacher_lamps_s0", "transfuser", 0, LAMPS_DATA),
+             evaluate("transfuser_lamps_mini_s0", "transfuser", "teacher_lamps_s0", 0, "mini"),
+             distill("student_lamps_curriculum_s0", "curriculum", "teacher_lamps_s0", 0),
+             evaluate("lightfuser_lamps_mini_s0", "lightfuser", "student_lamps_curriculum_s0", 0, "mini")]
+    pair = (("transfuser", "teacher_lamps_s0"), ("lightfuser", "student_lamps_curriculum_s0"))
+    grid += [evaluate(f"{agent}_lamps_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS for agent, ckpt in pair]
     for regime in ARMS[:2]:                                  # Table 5: the paper's other two regimes
-        grid += [distill(f"student_{regime}_s0", regime, "teacher_s0", 0),
-                 evaluate(f"lightfuser_{regime}_l6_s0", "lightfuser", f"student_{regime}_s0", 0)]
-    grid += [train("teacher_s1", "transfuser", 1),          # the second training seed
-             distill("student_curriculum_s1", "curriculum", "teacher_s1", 1),
-             evaluate("transfuser_t1_l6_s0", "transfuser", "teacher_s1", 0),
-             evaluate("lightfuser_t1_l6_s0", "lightfuser", "student_curriculum_s1", 0)]
+        grid += [distill(f"student_lamps_{regime}_s0", regime, "teacher_lamps_s0", 0),
+                 evaluate(f"lightfuser_lamps_{regime}_l6_s0", "lightfuser", f"student_lamps_{regime}_s0", 0)]
+    grid += [train("teacher_lamps_s1", "transfuser", 1, LAMPS_DATA),   # the second training seed
+             distill("student_lamps_curriculum_s1", "curriculum", "teacher_lamps_s1", 1),
+             evaluate("transfuser_lamps_t1_l6_s0", "transfuser", "teacher_lamps_s1", 0),
+             evaluate("lightfuser_lamps_t1_l6_s0", "lightfuser", "student_lamps_curriculum_s1", 0)]
     for regime in ARMS[2:]:                                  # Section 8's component ablation
-        grid += [distill(f"student_{regime}_s0", regime, "teacher_s0", 0),
-                 evaluate(f"lightfuser_{regime}_l6_s0", "lightfuser", f"student_{regime}_s0", 0)]
+        grid += [distill(f"student_lamps_{regime}_s0", regime, "teacher_lamps_s0", 0),
+                 evaluate(f"lightfuser_lamps_{regime}_l6_s0", "lightfuser", f"student_lamps_{regime}_s0", 0)]
     for model in ("latefusion", "geometricfusion"):          # Table 4's other fusion baselines
-        grid += [train(f"{model}_s0", model, 0)]
-        grid += [evaluate(f"{model}_l6_s{s}", model, f"{model}_s0", s) for s in EVAL_SEEDS]
-    grid += [collect("train_s0_norecovery", "none"),         # recovery data on/off, same budget
-             train("teacher_norecovery_s0", "transfuser", 0, "train_s0_norecovery"),
-             evaluate("transfuser_norecovery_l6_s0", "transfuser", "teacher_norecovery_s0", 0)]
+        grid += [train(f"{model}_lamps_s0", model, 0, LAMPS_DATA)]
+        grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s) for s in EVAL_SEEDS]
+    grid += [collect(f"{LAMPS_DATA}_norecovery", "none", TARGET_MIN_DISTANCE),   # recovery data on/off
+             train("teacher_lamps_norecovery_s0", "transfuser", 0, f"{LAMPS_DATA}_norecovery"),
+             evaluate("transfuser_lamps_norecovery_l6_s0", "transfuser", "teacher_lamps_norecovery_s0", 0)]
     return grid
 
 

@@ -73,6 +73,26 @@ def test_red_light_class_only_when_red_or_yellow_and_weather_leaves_labels():
     assert clear.rgb.shape == (160, 704, 3) and clear.rgb.dtype == np.uint8
 
 
+def test_at_the_stop_line_the_camera_sees_its_own_light_and_no_other_lamp():
+    """The near head leaves the view before the stop line; the far head shows the state, and the
+    crossing arms' heads (red while the ego's is green) show only their housing."""
+    world = empty_world("Town01")
+    lane = world.town.lanes[signal_lane(world.town)]
+    own = world.town.gates[lane.gate].light
+    place_ego(world, lane.uid, lane.length - 3.5)   # the bumper about 1 m before the line
+    for state, others in (("red", "green"), ("green", "red")):
+        world.light_states = lambda: {l.id: state if l.id == own else others for l in world.town.lights}
+        frame = render(SPEC, scene_boxes(world), "Town01", world.ego.position, world.ego.heading)
+        r, g, b = (frame.rgb[..., k].astype(int) for k in range(3))
+        lit_red, lit_green = (r > 150) & (r > 3 * g), (g > 150) & (g > 2 * r)
+        labelled = frame.semantics == RED_LIGHT
+        if state == "red":
+            assert lit_red.sum() >= 6 and not lit_green.any()
+            assert labelled.sum() >= 12 and np.median(frame.depth[labelled]) > 15.0   # the far head
+        else:
+            assert lit_green.sum() >= 6 and not lit_red.any() and not labelled.any()
+
+
 def test_walkers_occlude_the_road_behind_them():
     world, lane = ego_on_road()
     e = world.ego

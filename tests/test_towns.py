@@ -103,3 +103,20 @@ def test_a_bad_node_control_is_named():
     spec = replace(spec, nodes=(replace(spec.nodes[0], control="signall"),) + spec.nodes[1:])
     with pytest.raises(TownSpecError, match=r"node A00: field 'control' is 'signall'; expected one of"):
         build_town(spec)
+
+
+@pytest.mark.parametrize("name", [n for n in TOWN_NAMES if load_town(n).lights])
+def test_every_light_has_a_near_head_and_one_across_the_junction_over_its_lanes(name):
+    town = load_town(name)
+    for light in town.lights:
+        near, far = light.heads
+        lane = town.lanes[light.lanes[0]]
+        end, heading = lane.geom.position(lane.length, 0.0), lane.geom.heading_at(lane.length)
+        towards_traffic = np.array([-np.cos(heading), -np.sin(heading)])
+        for head in (near, far):   # the lamps face the lane the light governs
+            assert np.dot([np.cos(head.facing), np.sin(head.facing)], towards_traffic) > 0.99
+        assert near.position == light.position and near.mount is None
+        ahead = np.array(far.position) - end  # across the junction, over the governed lanes
+        along, beside = ahead @ -towards_traffic, abs(ahead @ [-towards_traffic[1], towards_traffic[0]])
+        assert along > 10.0 and beside < len(light.lanes) * 3.5, (light.id, along, beside)
+        assert any(o.kind == "light_pole" and np.allclose(o.center, far.mount) for o in town.objects)

@@ -1,7 +1,8 @@
 """The world as vertical boxes for sensors: vehicles, walkers and layout, each with a height, a
 semantic class, a paint colour and a material (how the camera shades it). Besides the collidable
-layout, the scene adds what only sensors see: stop-sign plates on their posts and lamp heads on
-the street lights."""
+layout, the scene adds what only sensors see: stop-sign plates on their posts, lamp heads on the
+street lights, the mast arms of far signal heads, and the signal heads themselves, whose lamps face
+the lane they govern (the lit lamp's slot and colour give the state, as in CARLA)."""
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
@@ -9,6 +10,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from drivebench.world.town_model import SIGNAL_HEAD_SIZE
 from drivebench.world.towns import load_town
 from drivebench.world.walkers import WALKER_HEIGHT, WALKER_SIZE
 from drivebench.world.world import World
@@ -17,9 +19,11 @@ from drivebench.world.world import World
 # 5 road line, 6 sidewalk
 UNLABELED, VEHICLE, ROAD, RED_LIGHT, PEDESTRIAN, ROAD_LINE, SIDEWALK = range(7)
 # materials: how the camera shades a box (see shading.py)
-PLAIN, CAR_BODY, PERSON, BUILDING, SIGNAL_HEAD, SIGN_PLATE, STREET_LAMP, PAVEMENT = range(8)
-LAMP_BOTTOM, LAMP_HEIGHT = 4.0, 1.0  # [m] the signal head on top of a light pole
+# a signal head's material says which of its three lamps is lit: red on top, yellow, green at the bottom
+PLAIN, CAR_BODY, PERSON, BUILDING, SIGN_PLATE, STREET_LAMP, PAVEMENT, SIGNAL_RED, SIGNAL_YELLOW, SIGNAL_GREEN = range(10)
+SIGNAL_MATERIAL = {"red": SIGNAL_RED, "yellow": SIGNAL_YELLOW, "green": SIGNAL_GREEN}
 LAMP_RGB = {"red": (230, 40, 40), "yellow": (235, 200, 30), "green": (60, 200, 60)}
+MAST_SIZE = 0.15  # [m] thickness of a far head's mast arm
 LAYOUT_RGB = {"sidewalk": (170, 170, 165), "barrier": (150, 150, 170), "pole": (90, 90, 90),
               "light_pole": (70, 70, 70), "sign_post": (110, 110, 110), "island": (80, 130, 80),
               "parked_vehicle": (160, 90, 60), "building": (150, 135, 120)}
@@ -94,7 +98,31 @@ def town_layout(town_name: str) -> SceneBoxes:
     poles = [o for o in objs if o.kind == "pole"]
     heads = _boxes([o.center for o in poles], [o.heading for o in poles], LAMP_HEAD[0], LAMP_HEAD[1],
                    [o.height - LAMP_HEAD[2] for o in poles], LAMP_HEAD[2], UNLABELED, (200, 200, 190), STREET_LAMP)
-    return concat([layout, plates, heads])
+    return concat([layout, plates, heads, _mast_arms(load_town(town_name).lights)])
+
+
+def _mast_arms(lights) -> SceneBoxes:
+    """The arm from a far head's pole over to the head, at the head's top."""
+    hung = [h for light in lights for h in light.heads if h.mount is not None]
+    a = np.array([h.mount for h in hung], float).reshape(-1, 2)
+    b = np.array([h.position for h in hung], float).reshape(-1, 2)
+    d = b - a
+    return _boxes((a + b) / 2, np.arctan2(d[:, 1], d[:, 0]), np.hypot(d[:, 0], d[:, 1]) + MAST_SIZE, MAST_SIZE,
+                  [h.bottom + SIGNAL_HEAD_SIZE[2] - MAST_SIZE for h in hung], MAST_SIZE, UNLABELED,
+                  LAYOUT_RGB["light_pole"], PLAIN)
+
+
+def signal_heads(lights, states: dict[int, str]) -> SceneBoxes:
+    """Every head of every light in its current state: labelled red light while red or yellow (the
+    camera labels only the lamp face so; seen from elsewhere it is housing, unlabeled)."""
+    heads = [(h, states[light.id]) for light in lights for h in light.heads]
+    if not heads:
+        return concat([])
+    depth, width, height = SIGNAL_HEAD_SIZE
+    return _boxes([h.position for h, _ in heads], [h.facing for h, _ in heads], depth, width,
+                  [h.bottom for h, _ in heads], height,
+                  [RED_LIGHT if state in ("red", "yellow") else UNLABELED for _, state in heads],
+                  [LAMP_RGB[state] for _, state in heads], [SIGNAL_MATERIAL[state] for _, state in heads])
 
 
 def scene_boxes(world: World, radius: float = 90.0) -> SceneBoxes:
@@ -116,11 +144,6 @@ def scene_boxes(world: World, radius: float = 90.0) -> SceneBoxes:
                             _palette([p.id + 10_000 for p in props]), CAR_BODY))
     layout = town_layout(world.town.name)
     parts.append(select(layout, within(layout, world.ego.position, radius)))  # the static part first: most boxes
-    states = world.light_states()
-    lights = world.town.lights
-    if lights:
-        parts.append(_boxes([l.position for l in lights], 0.0, 0.5, 0.5, LAMP_BOTTOM, LAMP_HEIGHT,
-                            [RED_LIGHT if states[l.id] in ("red", "yellow") else UNLABELED for l in lights],
-                            [LAMP_RGB[states[l.id]] for l in lights], SIGNAL_HEAD))
+    parts.append(signal_heads(world.town.lights, world.light_states()))
     out = concat(parts)
     return select(out, within(out, world.ego.position, radius))

@@ -9,7 +9,8 @@ ground / box / sky, writes planar depth and the semantic class, and colours the 
   wet roads are darker and mirror the sky towards the horizon;
 - boxes: their paint lit by the face they show (Lambert against the sun, ambient from the sky), with
   per-material detail: car glass, head and tail lamps (lit at night), walkers' heads, building windows (some lit at night), the stop
-  sign's red octagon with its white rim, paving joints and kerbs, glowing signal heads and lamps;
+  sign's red octagon with its white rim, paving joints and kerbs, street lamps, and signal heads
+  whose one lit lamp (red on top, yellow, green at the bottom) shows on the face towards their lane;
 - sky: a vertical gradient by daylight and cloud;
 then daylight level and tint, distance haze and rain streaks. Depth and semantics never depend on
 the weather; rain streaks depend only on the seed.
@@ -32,12 +33,14 @@ from drivebench.sensors.scene import (
     ROAD,
     ROAD_LINE,
     SIGN_PLATE,
-    SIGNAL_HEAD,
+    SIGNAL_GREEN,
+    SIGNAL_RED,
     STREET_LAMP,
     UNLABELED,
 )
 
 SKY_DEPTH = 1000.0   # [m]
+VISOR_COS = float(np.cos(np.radians(35.0)))  # a signal lamp shows within 35 degrees of its axis
 TABLE_STEP = 0.5     # [m] of the distance tables
 HEADLIGHT_REACH = 18.0  # [m] e-folding distance of the ego's headlights
 SHEEN_REACH = 40.0   # [m] of the wet-road mirror
@@ -157,6 +160,7 @@ def shade(dist, index, sorted_col, cos_az, sin_az, cos_w, sin_w, scale, rise, mo
                 lx, ly = dx * bcos[b] + dy * bsin[b], -dx * bsin[b] + dy * bcos[b]
                 tol = 1e-6 * (1.0 + t)
                 nx, ny, nz, u = 0.0, 0.0, 0.0, 0.0
+                front = False
                 if sl < 0.0 and abs(z - bz1[b]) < tol:    # roof
                     nz = 1.0
                 elif sl > 0.0 and abs(z - bz0[b]) < tol:  # underside
@@ -211,13 +215,21 @@ def shade(dist, index, sorted_col, cos_az, sin_az, cos_w, sin_w, scale, rise, mo
                         cr, cg, cb = cr * 0.8, cg * 0.8, cb * 0.8
                 elif mat == PAVEMENT:                      # the kerb
                     cr, cg, cb = 195.0, 195.0, 190.0
-                elif mat == SIGNAL_HEAD:
-                    er, eg, eb = cr * 0.9, cg * 0.9, cb * 0.9
-                    cr, cg, cb = 0.1 * cr, 0.1 * cg, 0.1 * cb
+                elif SIGNAL_RED <= mat <= SIGNAL_GREEN:   # housing; lamps on the face towards its lane
+                    front = nz == 0.0 and abs(lx) * bhw[b] > abs(ly) * bhl[b] and lx > 0 \
+                        and cos_az[c] * nx + sin_az[c] * ny < -VISOR_COS   # its visors hide it beyond
+                    slot = min(int(3.0 * (tall - height) / tall), 2)  # 0 top .. 2 bottom
+                    if front and slot == mat - SIGNAL_RED:
+                        er, eg, eb = cr * 0.9, cg * 0.9, cb * 0.9
+                        cr, cg, cb = 0.1 * cr, 0.1 * cg, 0.1 * cb
+                    else:                                  # unlit lamp or housing
+                        cr, cg, cb = 40.0, 42.0, 40.0
                 elif mat == STREET_LAMP and night > 0.0:
                     er, eg, eb = 255.0 * night, 240.0 * night, 200.0 * night
                 cr, cg, cb = cr * k, cg * k, cb * k
                 label = blabel[b]
+                if SIGNAL_RED <= mat <= SIGNAL_GREEN and not front:
+                    label = UNLABELED                      # a head's state is labelled only where it shows
             else:                                          # ---- the sky
                 t = np.inf
                 f = min(max(rise[r] / rise[0], 0.0), 1.0)

@@ -15,7 +15,8 @@ from drivebench.world.geometry import box_corners, boxes_overlap, cubic_bezier, 
 from drivebench.world.lanes import Lane, LaneTable, PolylineLane
 from drivebench.world.town_model import (CONTROLS, CROSSWALK_WIDTH, ROAD_KINDS, SHOULDER_WIDTH, SIDEWALK_WIDTH,
                                          SPEED_LIMITS, URBAN_LANE_WIDTH, Arm, Crosswalk, Gate, Junction, RoadSpec,
-                                         Sidewalk, StaticObject, StopSign, Town, TownSpec, TrafficLight, lane_width)
+                                         FAR_HEAD_BOTTOM, NEAR_HEAD_BOTTOM, SIGNAL_HEAD_SIZE, SignalHead, Sidewalk, StaticObject,
+                                         StopSign, Town, TownSpec, TrafficLight, lane_width)
 
 MAX_LATERAL_ACC = 2.0      # [m/s^2] sets the speed limit of curved lanes
 ROUNDABOUT_RADIUS = 16.0   # [m] to the centre of the ring lane
@@ -24,6 +25,8 @@ BUILDING_DEPTH = (8.0, 16.0)    # [m]
 BUILDING_FRONT = (10.0, 30.0)   # [m] along the street
 BUILDING_GAP = (2.0, 8.0)       # [m] between neighbours
 BUILDING_CLEARANCE = SIDEWALK_WIDTH + 0.5  # [m] from any lane's edge
+FAR_HEAD_SETBACK = 1.0     # [m] beyond the far stop-line distance, across the junction
+POLE_CLEARANCE = 0.75      # [m] from any lane's edge to a far head's pole
 
 
 def _curve_speed(points: np.ndarray, limit: float) -> float:
@@ -82,6 +85,7 @@ class _Builder:
         self.lanes: list[Lane] = []
         self.gates: list[Gate] = []
         self.lights: list[TrafficLight] = []
+        self.signal_arms: list[tuple[Junction, Arm]] = []  # per light: where its far head goes
         self.stop_signs: list[StopSign] = []
         self.crosswalks: list[Crosswalk] = []
         self.sidewalks: list[Sidewalk] = []
@@ -382,8 +386,10 @@ class _Builder:
                 w = lane_width(arm.road.kind)
                 pole = j.center + arm.axis * (j.stop_distance - 0.5) + arm.normal * (len(arm.lanes_in) * w + 1.0)
                 if j.control == "signal":
-                    light = TrafficLight(len(self.lights), j.name, k, tuple(pole), line, tuple(arm.lanes_in))
+                    near = SignalHead(tuple(pole), arm.angle, NEAR_HEAD_BOTTOM)
+                    light = TrafficLight(len(self.lights), j.name, k, tuple(pole), line, tuple(arm.lanes_in), (near,))
                     self.lights.append(light)
+                    self.signal_arms.append((j, arm))
                     j.lights.append(light.id)
                     self.add_object("light_pole", pole, arm.angle, 0.3, 0.3, 5.0)
                     self.make_gate(j, arm, "signal", light=light.id)
@@ -449,13 +455,35 @@ class _Builder:
                     placed = np.concatenate([placed, box[None]])
                 t += front + rng.uniform(*BUILDING_GAP)
 
-    def clear_of_lanes(self, table: LaneTable, centre, heading: float, length: float, width: float) -> bool:
-        idx = table.samples_near(centre, np.hypot(length, width) / 2 + BUILDING_CLEARANCE + 6.0)
+    def mount_far_heads(self, table: LaneTable) -> None:
+        """A second head for every light, across the junction over the lanes it governs, facing them
+        (as US towns and CARLA's hang them), on a mast arm from a pole beyond that side's kerb. The
+        near-kerb head leaves a camera's view before the stop line (16 degrees above the horizon, 70
+        to the side); this one stays in view at the stop line, 2 x stop distance ahead."""
+        for i, (j, arm) in enumerate(self.signal_arms):
+            w = lane_width(arm.road.kind)
+            across = j.center - arm.axis * (j.stop_distance + FAR_HEAD_SETBACK)
+            head = across + arm.normal * len(arm.lanes_in) * w / 2
+            for offset in len(arm.lanes_in) * w + 1.0 + 0.5 * np.arange(13):
+                pole = across + arm.normal * offset
+                if self.clear_of_lanes(table, pole, arm.angle, 0.3, 0.3, POLE_CLEARANCE):
+                    break
+            else:
+                raise ValueError(f"town {self.spec.name}: no room for the far signal pole of junction {j.name}")
+            self.add_object("light_pole", pole, arm.angle, 0.3, 0.3, FAR_HEAD_BOTTOM + SIGNAL_HEAD_SIZE[2] + 0.3)
+            far = SignalHead(tuple(head), arm.angle, FAR_HEAD_BOTTOM, mount=tuple(pole))
+            light = self.lights[i]
+            self.lights[i] = TrafficLight(light.id, light.junction, light.phase, light.position, light.stop_line,
+                                          light.lanes, light.heads + (far,))
+
+    def clear_of_lanes(self, table: LaneTable, centre, heading: float, length: float, width: float,
+                       clearance: float = BUILDING_CLEARANCE) -> bool:
+        idx = table.samples_near(centre, np.hypot(length, width) / 2 + clearance + 6.0)
         if len(idx) == 0:
             return True
         local = to_local(table.xy[idx], centre, heading)
         gap = np.hypot(np.maximum(np.abs(local[:, 0]) - length / 2, 0), np.maximum(np.abs(local[:, 1]) - width / 2, 0))
-        return bool((gap >= table.width[table.owner[idx]] / 2 + BUILDING_CLEARANCE).all())
+        return bool((gap >= table.width[table.owner[idx]] / 2 + clearance).all())
 
     def object_boxes(self) -> np.ndarray:
         if not self.objects:
@@ -474,6 +502,7 @@ class _Builder:
                 raise ValueError(f"town {self.spec.name}: lane {lane.index} has no successor")
         table = LaneTable(self.lanes)
         self.make_buildings(table)
+        self.mount_far_heads(table)  # last: every object placed before keeps its place
         boxes = self.object_boxes()
         lo, hi = table.xy.min(0) - 30, table.xy.max(0) + 30
         return Town(self.spec.name, self.spec, self.network, self.lanes, table, self.junctions, self.gates,

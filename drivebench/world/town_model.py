@@ -64,6 +64,21 @@ class StaticObject:
     height: float
 
 
+SIGNAL_HEAD_SIZE = (0.3, 0.45, 1.2)  # [m] depth (along its facing), width, height: three lamps stacked
+NEAR_HEAD_BOTTOM = 3.8   # [m] the head on top of the light's own pole (5 m) at the near kerb
+FAR_HEAD_BOTTOM = 5.0    # [m] the head on a mast arm across the junction
+
+
+@dataclass(frozen=True)
+class SignalHead:
+    """One head of a traffic light. Its lamps face the lane it governs (CARLA's do): from any other
+    side a camera sees the dark housing."""
+    position: tuple[float, float]
+    facing: float                 # [rad] the direction its lamps face: towards the traffic it governs
+    bottom: float                 # [m] above the road
+    mount: tuple[float, float] | None = None  # the pole a mast arm reaches over from (None: on its own pole)
+
+
 @dataclass(frozen=True)
 class TrafficLight:
     id: int
@@ -72,6 +87,7 @@ class TrafficLight:
     position: tuple[float, float]  # pole, kerb side of the stop line
     stop_line: tuple[tuple[float, float], tuple[float, float]]
     lanes: tuple[int, ...]        # incoming lanes it controls
+    heads: tuple[SignalHead, ...] = ()  # on its pole, and across the junction over its lanes
 
 
 @dataclass(frozen=True)
