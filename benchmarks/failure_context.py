@@ -19,7 +19,7 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from drivebench.env import DriveEnv, EnvOptions, recorded_target_rule, target_point_at  # noqa: E402
+from drivebench.env import DriveEnv, EnvOptions, recorded_target_plan, recorded_target_rule, target_point_at  # noqa: E402
 from drivebench.reports.tables import load_run  # noqa: E402
 from drivebench.routing.scenario_match import next_manoeuvre  # noqa: E402
 from drivebench.routing.suites import load_suite, select_routes  # noqa: E402
@@ -50,14 +50,14 @@ def contexts(folder: str, traces: Path, before: float) -> pd.DataFrame:
         if not hits or not path.exists():
             continue
         trace = load_trace(path)
-        env = DriveEnv(routes[rec.route_id], rec.seed, EnvOptions())
+        env = DriveEnv(routes[rec.route_id], rec.seed, EnvOptions(target_plan=recorded_target_plan(run)))
         points = env.dense.points
         xy = np.stack([trace["x"], trace["y"]], 1)
         nearest = np.array([int(np.argmin(np.linalg.norm(points - p, axis=1))) for p in xy])
         progress = np.maximum.accumulate(nearest)
         for hit in hits:
             k = int(np.clip(np.searchsorted(trace["time"], hit["time"] - before), 0, len(xy) - 1))
-            tp = target_point_at(points, env.sparse_index, int(progress[k]), xy[k], float(trace["heading"][k]),
+            tp = target_point_at(points, env.plan_index, int(progress[k]), xy[k], float(trace["heading"][k]),
                                  rule)
             rows.append({"route": rec.route_id, "time": hit["time"], "kind": hit["key"].replace("collisions_", ""),
                          "speed": round(float(trace["speed"][k]), 1), "target_x": round(float(tp[0]), 1),

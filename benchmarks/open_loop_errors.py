@@ -23,7 +23,7 @@ from torch.utils.data import DataLoader
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from agents.models.builders import build_model  # noqa: E402
+from agents.models.builders import build_from_checkpoint  # noqa: E402
 from agents.training.checkpoints import load_weights, read_meta  # noqa: E402
 from agents.training.dataset import DrivingDataset  # noqa: E402
 from agents.training.frames import COMMANDS, WAYPOINT_DT  # noqa: E402
@@ -52,7 +52,7 @@ def controller_speed(wps: np.ndarray) -> np.ndarray:
 
 def predict(path: str, loader: DataLoader) -> np.ndarray:
     meta = read_meta(path)
-    model = build_model(meta["model"], meta["preset"])
+    model = build_from_checkpoint(meta, path)
     load_weights(path, model)
     model.eval()
     out = []
@@ -108,7 +108,7 @@ def main() -> None:
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     meta = read_meta(args.checkpoints[0])
-    bev_channels = build_model(meta["model"], meta["preset"]).cfg.bev_channels
+    bev_channels = build_from_checkpoint(meta, args.checkpoints[0]).cfg.bev_channels
     data = DrivingDataset(args.data, "val", bev_channels=bev_channels, augment=None)
     loader = DataLoader(evenly_spaced(data, args.samples), batch_size=32, shuffle=False)
     frames, truth = frame_table(loader)

@@ -17,7 +17,7 @@ import shutil
 from pathlib import Path
 
 from agents.training.checkpoints import read_meta
-from drivebench.env import recorded_target_rule
+from drivebench.env import recorded_target_plan, recorded_target_rule
 
 MAX_MB = 25.0
 TRAIN_FLAGS = ("model", "preset", "data", "out", "epochs", "batch_size", "lr", "seed", "samples_per_epoch",
@@ -42,7 +42,7 @@ def training_command(train_config: dict) -> str:
 def collect_command(data: dict) -> str:
     return (f"drivebench collect --suite {data.get('suite')} --out {data.get('folder')} --preset {data.get('preset')} "
             f"--seed {data.get('seed')} --recovery {data.get('recovery')} --workers 2 "
-            f"--target-min-distance {recorded_target_rule(data)}")
+            f"--target-min-distance {recorded_target_rule(data)} --target-plan {recorded_target_plan(data)}")
 
 
 def ship(run: Path, out: Path) -> Path:

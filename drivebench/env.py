@@ -15,6 +15,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from drivebench.routing.global_plan import PLANS, plan_indices
 from drivebench.routing.planner import DenseRoute, plan_route
 from drivebench.routing.route_file import RouteSpec
 from drivebench.routing.suites import load_suite, scenario_file, select_routes
@@ -41,12 +42,20 @@ MAX_LIGHTS = 128
 VIEW_RADIUS = 80.0     # [m] of the privileged view
 TARGET_MIN_DISTANCE = 4.0  # [m] a target closer than this is skipped (TransFuser's RoutePlanner(4.0, 50.0))
 LEGACY_TARGET_MIN_DISTANCE = 7.5  # [m] what datasets collected before the option existed used
+TARGET_PLAN = "leaderboard"   # the points the target is taken from (routing/global_plan.py)
+LEGACY_TARGET_PLAN = "route"  # the route file's waypoints: data and networks made before the option
 
 
 def recorded_target_rule(meta: dict) -> float:
     """The target_min_distance a dataset's collect.json, a checkpoint's data or a run.json records;
     one from before the option existed used 7.5 m."""
     return float(meta.get("target_min_distance", LEGACY_TARGET_MIN_DISTANCE))
+
+
+def recorded_target_plan(meta: dict) -> str:
+    """The target_plan a dataset's collect.json, a checkpoint's data or a run.json records; one from
+    before the option existed took its targets from the route file's waypoints."""
+    return str(meta.get("target_plan", LEGACY_TARGET_PLAN))
 
 
 
@@ -61,11 +70,14 @@ class EnvOptions:
     bev: BevSpec = BevSpec()           # the histogram's grid (and the BEV labels')
     scenarios: tuple[ScenarioTrigger, ...] = ()  # a scenario file's triggers; the route's are matched per seed
     target_min_distance: float = TARGET_MIN_DISTANCE  # [m] the `measurements` option: route points closer are skipped
+    target_plan: str = TARGET_PLAN   # the `measurements` option: leaderboard | route (routing/global_plan.py)
 
     def __post_init__(self) -> None:
         unknown = set(self.sensors) - set(SENSORS)
         if unknown:
             raise ValueError(f"unknown sensor(s) {sorted(unknown)}; expected some of {SENSORS}")
+        if self.target_plan not in PLANS:
+            raise ValueError(f"target_plan {self.target_plan!r}: expected one of {', '.join(PLANS)}")
 
 
 def _box(shape, low=-1e6, high=1e6) -> spaces.Box:
@@ -81,8 +93,7 @@ class DriveEnv(gym.Env):
         self.route, self.options, self.base_seed = route, options, seed
         self.town = load_town(route.town)
         self.dense: DenseRoute = plan_route(self.town, route.waypoints, name=f"route {route.id}")
-        self.sparse_index = np.array([int(np.argmin(np.linalg.norm(self.dense.points - wp[:2], axis=1)))
-                                      for wp in route.waypoints])
+        self.plan_index = plan_indices(self.dense, self.town, options.target_plan, np.asarray(route.waypoints))
         self.action_space = spaces.Box(np.array([-1, 0, 0], np.float32), np.array([1, 1, 1], np.float32))
         obs = {"speed": _box((1,), 0.0, 100.0), "position": _box((2,)),
                "heading": _box((1,), -np.pi, np.pi), "target_point": _box((2,))}
@@ -223,9 +234,10 @@ class DriveEnv(gym.Env):
         return out
 
     def target_point(self) -> np.ndarray:
-        """Next sparse waypoint ahead (ego frame, metres), skipping those closer than 7.5 m."""
+        """The next point of the agent's global plan ahead (ego frame, metres), skipping those closer
+        than the target rule's distance."""
         ego = self.world.ego
-        return target_point_at(self.dense.points, self.sparse_index, self.progress, ego.position, ego.heading,
+        return target_point_at(self.dense.points, self.plan_index, self.progress, ego.position, ego.heading,
                                self.options.target_min_distance)
 
     def _observe(self) -> dict:
@@ -247,13 +259,13 @@ class DriveEnv(gym.Env):
         return obs
 
 
-def target_point_at(points: np.ndarray, sparse_index: np.ndarray, progress: int, position: np.ndarray,
+def target_point_at(points: np.ndarray, plan_index: np.ndarray, progress: int, position: np.ndarray,
                     heading: float, min_distance: float = TARGET_MIN_DISTANCE) -> np.ndarray:
-    """The agents' target point (ego frame): the first sparse route point past `progress` at least
+    """The agents' target point (ego frame): the first plan point past `progress` at least
     `min_distance` away, the last one otherwise (the route planner of TransFuser's agent). A turn's
     entry point is dropped once the car is within `min_distance` of it, and the target jumps to the
     turn's exit: the larger the distance, the earlier that happens."""
-    ahead = [i for i in sparse_index if i > progress]
+    ahead = [i for i in plan_index if i > progress]
     for i in ahead:
         if np.linalg.norm(points[i] - position) >= min_distance or i == ahead[-1]:
             return to_local(points[i], position, heading)

@@ -92,3 +92,10 @@ def test_a_folder_from_before_the_target_rule_option_is_not_resumed_with_the_new
     (old / "collect.json").write_text(json.dumps(meta))
     with pytest.raises(CollectError, match="target_min_distance 7.5 -> 4.0"):
         collect(CollectConfig(out=str(old), resume=True, **SHORT), progress=False)
+    meta["target_min_distance"] = 4.0        # and one from before the target plan option: the route file's points
+    assert meta.pop("target_plan") == "leaderboard"
+    (old / "collect.json").write_text(json.dumps(meta))
+    with pytest.raises(CollectError, match="target_plan 'route' -> 'leaderboard'"):
+        collect(CollectConfig(out=str(old), resume=True, **SHORT), progress=False)
+    with pytest.raises(CollectError, match="--target-plan 'gps'"):
+        CollectConfig(target_plan="gps")

@@ -70,12 +70,27 @@ def test_a_checkpoint_of_another_model_is_refused_by_name(tmp_path):
 
 def test_the_agent_asks_for_the_target_point_rule_of_its_training_data(tmp_path):
     net = build_model("lightfuser", "compact")
-    for data, expected in (({}, 7.5), ({"target_min_distance": 4.0}, 4.0)):
-        path = tmp_path / f"s{expected}.safetensors"
+    for data, rule, plan in (({}, 7.5, "route"), ({"target_min_distance": 4.0, "target_plan": "leaderboard"}, 4.0,
+                                                   "leaderboard")):
+        path = tmp_path / f"s{rule}.safetensors"
         save_weights(path, net, {"model": "lightfuser", "preset": "compact", "data": data})
         agent = LightFuserAgent()
         agent.setup({"checkpoint": str(path)})
-        assert sensor_options((s.id, s.options) for s in agent.sensors())["target_min_distance"] == expected
+        rig = sensor_options((s.id, s.options) for s in agent.sensors())
+        assert (rig["target_min_distance"], rig["target_plan"]) == (rule, plan)
+
+
+def test_a_checkpoint_is_built_from_the_config_it_carries_not_todays_preset(tmp_path):
+    """A preset re-sized after a network was trained must not break its weights (the shipped ones)."""
+    from dataclasses import asdict
+    net = build_model("lightfuser", "compact", fusion={"layers": [3, 1, 1]})   # unlike the preset
+    path = tmp_path / "resized.safetensors"
+    config = __import__("json").loads(__import__("json").dumps(asdict(net.cfg), default=list))
+    save_weights(path, net, {"model": "lightfuser", "preset": "compact", "model_config": config})
+    agent = LightFuserAgent()
+    agent.setup({"checkpoint": str(path), "runtime": "torch"})
+    assert agent.model.cfg.fusion.layers == (3, 1, 1)
+    assert all(torch.equal(a, b) for a, b in zip(agent.model.state_dict().values(), net.state_dict().values()))
 
 
 def test_run_json_names_the_weights_that_drove(tmp_path):

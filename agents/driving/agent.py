@@ -17,10 +17,10 @@ import torch
 from agents.driving.controller import WaypointController
 from agents.driving.inputs import network_inputs, sensor_specs
 from agents.driving.runtime import network_runtime
-from agents.models.builders import build_model
+from agents.models.builders import build_from_checkpoint
 from agents.training.checkpoints import CheckpointError, load_weights, read_meta
 from drivebench.agent import Agent, RoutePlan, SensorSpec
-from drivebench.env import recorded_target_rule
+from drivebench.env import recorded_target_plan, recorded_target_rule
 from drivebench.runner.jobs import file_digest
 from drivebench.world.ego import Control
 
@@ -52,7 +52,7 @@ class LearnedAgent(Agent):
             raise CheckpointError(f"{path} holds a {meta.get('model')!r} network, not {self.model_name!r}; "
                                   f"use --agent {meta.get('model')} or another --checkpoint")
         torch.set_num_threads(1)                    # one core per worker process
-        self.model = build_model(meta["model"], meta["preset"])
+        self.model = build_from_checkpoint(meta, str(path))
         load_weights(path, self.model)
         self.model.eval()
         self.network = network_runtime((config or {}).get("runtime", "onnxruntime"), self.model, str(path))
@@ -72,7 +72,8 @@ class LearnedAgent(Agent):
         camera, bev = sensor_specs(self.model.cfg)
         cam = {"width": camera.width, "height": camera.height, "crop": camera.crop}
         grid = {"pixels_per_meter": bev.pixels_per_meter}
-        target = {"target_min_distance": recorded_target_rule(self.meta.get("data", {}))}
+        data = self.meta.get("data", {})
+        target = {"target_min_distance": recorded_target_rule(data), "target_plan": recorded_target_plan(data)}
         return [SensorSpec("rgb", "sensor.camera.rgb", cam), SensorSpec("bev", "sensor.lidar.bev_histogram", grid),
                 SensorSpec("lidar", "sensor.lidar.ray_cast"),
                 SensorSpec("measurements", "sensor.other.measurements", target)]  # the target rule of its data

@@ -4,7 +4,7 @@ from __future__ import annotations
 from typing import Callable
 
 from agents.models.backbone import load_backbone_weights
-from agents.models.config import ModelConfig, load_preset
+from agents.models.config import ModelConfig, config_from_dict, load_preset
 from agents.models.fusion import AnchorFusion, HybridFusion
 from agents.models.geometric_fusion import GeometricFusion, bev_for_grid, camera_for_image
 from agents.models.network import DrivingNetwork
@@ -84,3 +84,15 @@ def build_model(name: str, preset: str = "paper", backbone_weights: str | None =
     if backbone_weights is not None:
         load_backbone_weights(model.image_backbone, backbone_weights)
     return model
+
+
+def build_from_checkpoint(meta: dict, where: str) -> DrivingNetwork:
+    """The network a checkpoint was trained as: from the full config its metadata carries, so that
+    it stays loadable when its preset is re-sized later; checkpoints without one (none shipped) take
+    their preset's current entry. `where` names the file in errors."""
+    if "model_config" not in meta:
+        return build_model(meta["model"], meta["preset"])
+    cfg = config_from_dict(meta["model_config"], f"{where}: model_config")
+    if cfg.name not in BUILDERS:
+        raise ValueError(f"{where}: model {cfg.name!r} unknown; expected one of {', '.join(sorted(BUILDERS))}")
+    return BUILDERS[cfg.name](cfg)

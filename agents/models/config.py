@@ -78,6 +78,11 @@ def _merge(base: dict, overrides: dict) -> dict:
     return out
 
 
+def config_from_dict(data: dict, where: str) -> ModelConfig:
+    """A ModelConfig from its plain-data form (a checkpoint's `model_config`), validated as a preset is."""
+    return _build(ModelConfig, data, where)
+
+
 def load_preset(preset: str, model: str, overrides: dict | None = None) -> ModelConfig:
     """The config of `model` (transfuser | lightfuser | latefusion | geometricfusion) in a preset
     (paper | compact | tiny or a YAML path), with `overrides` of any field, validated as the YAML is

@@ -31,7 +31,9 @@ from agents.training.frames import (COMMANDS, MEASUREMENTS, WAYPOINT_DT, WAYPOIN
                                     stack_frames, write_archive)
 from drivebench.agent import RoutePlan
 from drivebench.code_version import code_commit
-from drivebench.env import TARGET_MIN_DISTANCE, DriveEnv, EnvOptions, recorded_target_rule, scenario_triggers
+from drivebench.env import (TARGET_MIN_DISTANCE, TARGET_PLAN, DriveEnv, EnvOptions, recorded_target_plan,
+                            recorded_target_rule, scenario_triggers)
+from drivebench.routing.global_plan import PLANS
 from drivebench.routing.route_file import RouteSpec
 from drivebench.routing.scenario_match import next_manoeuvre
 from drivebench.routing.suites import load_suite, select_routes, suite_path
@@ -42,7 +44,8 @@ from drivebench.world.world import WorldConfig
 
 SENSORS = ("rgb", "depth", "semantics", "bev", "bev_semantics", "objects")
 CONFIG_FILE, INDEX_FILE = "collect.json", "index.parquet"
-SAME_DATASET_KEYS = ("suite_digest", "preset", "hz", "seed", "recovery", "scenarios", "traffic", "target_min_distance")
+SAME_DATASET_KEYS = ("suite_digest", "preset", "hz", "seed", "recovery", "scenarios", "traffic", "target_min_distance",
+                     "target_plan")
 COMMAND_LOOKAHEAD = 30      # [m] a junction this close ahead sets the route command
 
 
@@ -65,6 +68,7 @@ class CollectConfig:
     traffic: str = "carla"
     max_steps: int | None = None      # cap on agent steps per route (tests, smoke runs)
     target_min_distance: float = TARGET_MIN_DISTANCE  # [m] the target point rule of the frames (7.5: older data)
+    target_plan: str = TARGET_PLAN    # leaderboard | route (older data): the points targets are taken from
     executor: str = "local"           # local (a process pool) | ray (a Ray task per route)
     address: str | None = None        # the Ray cluster to join; None: a local Ray with `workers` CPUs
 
@@ -77,6 +81,8 @@ class CollectConfig:
             raise CollectError(f"--workers {self.workers!r}: expected an integer >= 1")
         if not self.target_min_distance > 0:
             raise CollectError(f"--target-min-distance {self.target_min_distance!r}: expected metres > 0")
+        if self.target_plan not in PLANS:
+            raise CollectError(f"--target-plan {self.target_plan!r}: choose one of {', '.join(PLANS)}")
         if self.executor not in ("local", "ray"):
             raise CollectError(f"--executor {self.executor!r}: choose local or ray")
 
@@ -122,6 +128,7 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
     env = DriveEnv(job.route, job.seed, EnvOptions(privileged=True, scenarios=scenario_triggers(cfg.scenarios, cfg.suite),
                                                    world=WorldConfig(traffic_mode=cfg.traffic),
                                                    target_min_distance=cfg.target_min_distance,
+                                                   target_plan=cfg.target_plan,
                                                    **preset_sensors(cfg.preset)))
     agent = ExpertAgent()
     obs, _ = env.reset(seed=job.seed)
@@ -190,6 +197,7 @@ def prepare(cfg: CollectConfig, run: dict) -> Path:
     if existing.exists():
         old = json.loads(existing.read_text())
         old["target_min_distance"] = recorded_target_rule(old)
+        old["target_plan"] = recorded_target_plan(old)
         if not cfg.resume:
             raise CollectError(f"{out} already holds a collection ({old.get('suite')}, preset {old.get('preset')}); "
                                "pass --resume to continue it or choose another --out")

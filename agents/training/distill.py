@@ -26,7 +26,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from agents.models.builders import build_model
+from agents.models.builders import build_from_checkpoint
 from agents.training.checkpoints import load_weights, read_meta
 from agents.training.losses import task_losses, weighted_total
 from agents.training.train import Trainer, TrainConfig, TrainError
@@ -106,7 +106,7 @@ class Distiller(Trainer):
         if meta.get("preset") != cfg.preset:
             raise TrainError(f"{cfg.teacher}: the teacher was trained in preset {meta.get('preset')!r}, "
                              f"the student is {cfg.preset!r}; distil within one preset")
-        self.teacher = build_model(meta["model"], meta["preset"]).to(self.device)
+        self.teacher = build_from_checkpoint(meta, cfg.teacher).to(self.device)
         load_weights(cfg.teacher, self.teacher)
         self.teacher.eval()
         for p in self.teacher.parameters():

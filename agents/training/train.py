@@ -27,7 +27,7 @@ from agents.training.checkpoints import (config_dict, load_state, load_weights, 
 from agents.training.dataset import DrivingDataset
 from agents.training.losses import LossWeights, task_losses, weighted_total
 from drivebench.code_version import code_commit
-from drivebench.env import recorded_target_rule
+from drivebench.env import recorded_target_plan, recorded_target_rule
 from drivebench.runner.jobs import file_digest
 
 EPOCH_LOG, STEP_LOG, LAST, BEST = "epochs.csv", "steps.csv", "last.json", "best.safetensors"
@@ -96,7 +96,7 @@ def data_meta(root: Path) -> dict:
     return {"folder": str(root), "index_digest": file_digest(root / "index.parquet"),
             "suite": collect.get("suite"), "seed": collect.get("seed"), "recovery": collect.get("recovery"),
             "preset": collect.get("preset"), "code": collect.get("code"),
-            "target_min_distance": recorded_target_rule(collect)}
+            "target_min_distance": recorded_target_rule(collect), "target_plan": recorded_target_plan(collect)}
 
 
 class Trainer:

@@ -70,7 +70,8 @@ def _collect(args: argparse.Namespace) -> int:
     cfg = CollectConfig(suite=args.suite, out=args.out, preset=args.preset, workers=args.workers, hz=args.hz,
                         resume=args.resume, routes=args.routes, seed=args.seed, recovery=args.recovery,
                         scenarios=args.scenarios, traffic=args.traffic, executor=args.executor,
-                        address=args.address, target_min_distance=args.target_min_distance)
+                        address=args.address, target_min_distance=args.target_min_distance,
+                        target_plan=args.target_plan)
     try:
         totals = collect(cfg, progress=not args.quiet)
     except KeyboardInterrupt:
@@ -316,6 +317,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--traffic", default="carla", choices=("carla", "orderly"))
     p.add_argument("--target-min-distance", type=float, default=4.0,  # env.TARGET_MIN_DISTANCE (lazy imports)
                    help="[m] route points closer are skipped for the target point (7.5: data before the option)")
+    p.add_argument("--target-plan", default="leaderboard", choices=("leaderboard", "route"),
+                   help="the points targets are taken from: the leaderboard's global plan (default) or the route "
+                        "file's waypoints (data before the option)")
     _add_executor(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(run=_collect)

@@ -16,7 +16,7 @@ from pathlib import Path
 from drivebench import __version__
 from drivebench.code_version import code_commit
 from drivebench.agent import resolve
-from drivebench.env import TARGET_MIN_DISTANCE, scenario_triggers
+from drivebench.env import TARGET_MIN_DISTANCE, TARGET_PLAN, scenario_triggers
 from drivebench.routing.planner import RoutePlanningError, plan_route
 from drivebench.routing.route_file import RouteSpec
 from drivebench.routing.suites import load_suite, scenario_file, select_routes, suite_path
@@ -119,6 +119,7 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
     return {"agent": cfg.agent, "privileged": bool(agent_cls.privileged),
             "sensors": [s.type for s in declared],
             "target_min_distance": rig.get("target_min_distance", TARGET_MIN_DISTANCE),  # the agent's target rule
+            "target_plan": rig.get("target_plan", TARGET_PLAN),
             "suite": cfg.suite, "suite_file": str(path),
             "suite_digest": file_digest(path), "routes": cfg.routes, "repetitions": cfg.repetitions,
             "seed": cfg.seed, "penalties": cfg.penalties, "scenarios": cfg.scenarios,

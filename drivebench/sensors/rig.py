@@ -4,8 +4,9 @@ Each entry is (id, options). Camera ids (rgb, depth, semantics) share one camera
 are CameraSpec fields (width, height, fov, crop, mount_x, mount_z, ...). `lidar` takes LidarSpec
 fields (channels, columns, range, ...) and `bev` BevSpec fields. `measurements` and `privileged` are
 always in the observation (the latter for privileged agents); `measurements` takes
-`target_min_distance` [m] (route points closer than this are skipped for the target point; a learned
-agent declares what its training data used), `privileged` no options. An unknown id,
+`target_min_distance` [m] (plan points closer than this are skipped for the target point) and
+`target_plan` (leaderboard | route: which points; routing/global_plan.py); a learned agent declares
+what its training data used. `privileged` takes no options. An unknown id,
 an unknown option or conflicting camera options are errors that name the sensor, the option and
 what is allowed, raised before any route runs.
 """
@@ -21,7 +22,7 @@ from drivebench.sensors.lidar import LidarSpec
 CAMERA_IDS = ("rgb", "depth", "semantics")
 SENSORS = CAMERA_IDS + ("lidar", "bev", "bev_semantics", "objects")  # what the env can compute
 ALWAYS_OBSERVED = ("measurements", "privileged")  # in every observation, nothing to compute
-MEASUREMENT_OPTIONS = ("target_min_distance",)
+MEASUREMENT_OPTIONS = ("target_min_distance", "target_plan")
 SENSOR_IDS = SENSORS + ALWAYS_OBSERVED
 
 
@@ -36,7 +37,7 @@ def _apply(spec, sensor_id: str, options: dict):
 
 
 def sensor_options(declared: Iterable[tuple[str, dict]]) -> dict:
-    """EnvOptions fields (sensors, camera, lidar, bev; target_min_distance when declared) for the
+    """EnvOptions fields (sensors, camera, lidar, bev; target_min_distance and target_plan when declared) for the
     sensors an agent declares."""
     ids: list[str] = []
     camera, lidar, bev = CameraSpec(), LidarSpec(), BevSpec()
@@ -51,7 +52,7 @@ def sensor_options(declared: Iterable[tuple[str, dict]]) -> dict:
             if unknown:
                 raise ValueError(f"sensor 'measurements': unknown option(s) {sorted(unknown)}; it takes "
                                  f"{list(MEASUREMENT_OPTIONS)}")
-            measured = {k: float(v) for k, v in options.items()}
+            measured = {k: str(v) if k == "target_plan" else float(v) for k, v in options.items()}
             continue
         if sensor_id in ALWAYS_OBSERVED:
             if options:
