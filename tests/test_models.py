@@ -130,7 +130,8 @@ def test_favor_features_change_only_when_redrawn():
 
 
 def test_every_favor_layer_has_its_own_features_and_the_same_seed_repeats_them():
-    a, b = build_model("lightfuser", "compact"), build_model("lightfuser", "compact")   # two FAVOR+ layers
+    two = {"fusion": {"layers": [2, 1, 1]}}                    # two FAVOR+ layers at the first fused stage
+    a, b = build_model("lightfuser", "compact", **two), build_model("lightfuser", "compact", **two)
     layers = [m for m in a.modules() if isinstance(m, FavorAttention)]
     assert len(layers) >= 2
     assert not torch.equal(layers[0].projection, layers[1].projection)
