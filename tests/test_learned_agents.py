@@ -108,6 +108,7 @@ def test_run_json_names_the_weights_that_drove(tmp_path):
                                          "runtime": "onnxruntime"}
     from drivebench.code_version import code_commit
     assert first["code"] == code_commit() and code_commit()    # the commit (or version) that drove
+    assert (first["target_min_distance"], first["target_plan"]) == (7.5, "route")  # what its data (none: old) used
     prepare_out(cfg, first)
     (tmp_path / "out" / "run.json").write_text(json.dumps(first))
     torch.manual_seed(1)
