@@ -44,6 +44,8 @@ def test_the_plan_is_a_measurements_option_and_old_data_keeps_the_route_files_po
     from drivebench.env import recorded_target_plan
     from drivebench.sensors.rig import sensor_options
     assert sensor_options([("measurements", {"target_plan": "route"})])["target_plan"] == "route"
+    with pytest.raises(ValueError, match="sensor 'measurements': target_plan 'dense'"):   # before any route runs
+        sensor_options([("measurements", {"target_plan": "dense"})])
     assert recorded_target_plan({}) == "route" and recorded_target_plan({"target_plan": "leaderboard"}) == "leaderboard"
     env = drivebench.make_env("mini", 0, seed=0)
     legacy = drivebench.make_env("mini", 0, seed=0, target_plan="route")

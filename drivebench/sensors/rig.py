@@ -15,6 +15,7 @@ from __future__ import annotations
 from dataclasses import fields, replace
 from typing import Iterable
 
+from drivebench.routing.global_plan import PLANS
 from drivebench.sensors.bev import BevSpec
 from drivebench.sensors.camera import CameraSpec
 from drivebench.sensors.lidar import LidarSpec
@@ -53,6 +54,9 @@ def sensor_options(declared: Iterable[tuple[str, dict]]) -> dict:
                 raise ValueError(f"sensor 'measurements': unknown option(s) {sorted(unknown)}; it takes "
                                  f"{list(MEASUREMENT_OPTIONS)}")
             measured = {k: str(v) if k == "target_plan" else float(v) for k, v in options.items()}
+            if measured.get("target_plan", PLANS[0]) not in PLANS:
+                raise ValueError(f"sensor 'measurements': target_plan {measured['target_plan']!r}; expected one of "
+                                 f"{', '.join(PLANS)}")
             continue
         if sensor_id in ALWAYS_OBSERVED:
             if options:
