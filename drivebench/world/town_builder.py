@@ -7,6 +7,8 @@ is built, so a typo names the town, the road or node, and the field.
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 from highway_env.road.lane import CircularLane, LineType, StraightLane
 from highway_env.road.road import RoadNetwork
@@ -472,9 +474,7 @@ class _Builder:
                 raise ValueError(f"town {self.spec.name}: no room for the far signal pole of junction {j.name}")
             self.add_object("light_pole", pole, arm.angle, 0.3, 0.3, FAR_HEAD_BOTTOM + SIGNAL_HEAD_SIZE[2] + 0.3)
             far = SignalHead(tuple(head), arm.angle, FAR_HEAD_BOTTOM, mount=tuple(pole))
-            light = self.lights[i]
-            self.lights[i] = TrafficLight(light.id, light.junction, light.phase, light.position, light.stop_line,
-                                          light.lanes, light.heads + (far,))
+            self.lights[i] = replace(self.lights[i], heads=self.lights[i].heads + (far,))
 
     def clear_of_lanes(self, table: LaneTable, centre, heading: float, length: float, width: float,
                        clearance: float = BUILDING_CLEARANCE) -> bool:
