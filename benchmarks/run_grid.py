@@ -8,8 +8,16 @@ end) continues where it stopped when started again; a finished job is skipped. O
 `runs/grid_logs/NAME.log`. The order is what the results need first: the data, the teacher, the
 curriculum student, their evaluations, then the regimes, the second training seed, the ablation
 arms and the other fusion baselines. On this 2-core machine the whole grid is about 30 hours.
-Jobs run with the code of the checkout this script is in; the first jobs (done) made the shipped
-networks on the world before directional lamps, the `*_lamps_*` jobs re-make them on today's.
+
+Only git survives from one session's machine to the next, so a training run also counts as done
+when its best checkpoint is committed: shipped in `agents/weights` (`benchmarks/ship_weights.py`
+records the run's name in the card), and the jobs that need it (a distillation's teacher, an
+evaluation) read the committed file. The data is re-collected (deterministic: same seed, same
+frames) when a training job needs it again.
+
+Jobs run with the code of the checkout this script is in. The grid of the world before the
+directional lamps (sessions 4-10) made the figures quoted with `before_lamps` in docs/results.md;
+its commands are in those result folders' run.json and in this file's history.
 """
 from __future__ import annotations
 
@@ -24,11 +32,30 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from drivebench.env import TARGET_MIN_DISTANCE, recorded_target_rule  # noqa: E402
+from drivebench.env import TARGET_MIN_DISTANCE  # noqa: E402
+
 BUDGET = ["--epochs", "30", "--samples-per-epoch", "6500", "--val-samples", "1500"]
 EVAL_SEEDS = (0, 1, 2)
 ARMS = ("none", "full", "step", "ramp", "task", "feature")
 LAMPS_DATA = "train_lamps_s0"   # collected on the world with directional lamps and far signal heads
+SHIPPED = REPO / "agents" / "weights"
+COMMITTED_RESULTS = REPO / "docs" / "results"   # an evaluation committed as docs/results/JOB is done
+
+
+def finished_results(results: Path) -> bool:
+    if not results.exists():
+        return False
+    done, total = json.loads(results.read_text())["_checkpoint"]["progress"]
+    return done >= total
+
+
+def committed_weights(run: str, shipped: Path = SHIPPED) -> Path | None:
+    """The committed best checkpoint of training run `run`, if a shipped card names that run."""
+    for card in sorted(shipped.glob("*.json")):
+        if Path(json.loads(card.read_text()).get("run", "")).name == run:
+            weights = card.with_suffix(".safetensors")
+            return weights if weights.exists() else None
+    return None
 
 
 @dataclass(frozen=True)
@@ -42,78 +69,51 @@ class Job:
         out = root / self.output
         if self.kind == "train":
             last = out / "last.json"
-            return last.exists() and json.loads(last.read_text())["epoch"] >= int(BUDGET[1])
+            finished = last.exists() and json.loads(last.read_text())["epoch"] >= int(BUDGET[1])
+            return finished or committed_weights(self.name) is not None
         if self.kind == "evaluate":
-            res = out / "results.json"
-            if not res.exists():
-                return False
-            done, total = json.loads(res.read_text())["_checkpoint"]["progress"]
-            return done >= total
+            return any(finished_results(folder / "results.json") for folder in (out, COMMITTED_RESULTS / self.name))
         return (out / "index.parquet").exists() and (out / "collect.json").exists()
 
 
 def jobs(root: Path) -> list[Job]:
     data, ck, runs = root / "data", root / "checkpoints", root / "runs"
 
-    def collect(name: str, recovery: str, target: float | None = None) -> Job:
-        target = target_rule() if target is None else target
+    def weights(run: str) -> Path:
+        """A run's best checkpoint: the local one once it exists, else the committed copy, else
+        where the run will write it (the job before makes it)."""
+        local = ck / run / "best.safetensors"
+        return local if local.exists() else (committed_weights(run) or local)
+
+    def collect(name: str, recovery: str, target: float = TARGET_MIN_DISTANCE) -> Job:
         return Job(name, ["collect", "--suite", "training", "--out", str(data / name), "--workers", "2",
                           "--seed", "0", "--recovery", recovery, "--target-min-distance", str(target),
                           "--resume", "--quiet"], f"data/{name}", "collect")
 
-    def target_rule() -> float:
-        """The recovery ablation's data differs from train_s0 only in recovery: the same target rule
-        (train_s0 of an earlier commit used 7.5 m; note that its world and expert are that commit's)."""
-        made = data / "train_s0" / "collect.json"
-        if made.exists():
-            return recorded_target_rule(json.loads(made.read_text()))
-        return TARGET_MIN_DISTANCE
-
-    def train(name: str, model: str, seed: int, dataset: str = "train_s0") -> Job:
+    def train(name: str, model: str, seed: int, dataset: str = LAMPS_DATA) -> Job:
         return Job(name, ["train", "--model", model, "--preset", "compact", "--data", str(data / dataset),
                           "--out", str(ck / name), *BUDGET, "--seed", str(seed), "--resume"],
                    f"checkpoints/{name}", "train")
 
     def distill(name: str, regime: str, teacher: str, seed: int, dataset: str = LAMPS_DATA) -> Job:
-        return Job(name, ["distill", "--teacher", str(ck / teacher / "best.safetensors"), "--preset", "compact",
+        return Job(name, ["distill", "--teacher", str(weights(teacher)), "--preset", "compact",
                           "--data", str(data / dataset), "--out", str(ck / name), "--regime", regime, *BUDGET,
                           "--seed", str(seed), "--resume"], f"checkpoints/{name}", "train")
 
     def evaluate(name: str, agent: str, checkpoint: str | None, seed: int, suite: str = "longest6-like",
                  extra: tuple[str, ...] = ()) -> Job:
-        weights = ["--checkpoint", str(ck / checkpoint / "best.safetensors")] if checkpoint else []
-        return Job(name, ["evaluate", "--agent", agent, *weights, "--suite", suite, "--seed", str(seed), *extra,
+        ckpt = ["--checkpoint", str(weights(checkpoint))] if checkpoint else []
+        return Job(name, ["evaluate", "--agent", agent, *ckpt, "--suite", suite, "--seed", str(seed), *extra,
                           "--workers", "2", "--out", str(runs / name), "--resume", "--quiet"], f"runs/{name}",
                    "evaluate")
 
-    grid = [collect("train_s0", "perturb"),
-            train("teacher_s0", "transfuser", 0)]
-    grid += [evaluate(f"expert_l6_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # the world the others meet
-    grid += [distill("student_curriculum_s0", "curriculum", "teacher_s0", 0, "train_s0")]
-    grid += [evaluate(f"expert_l6_v3_s{s}", "expert", None, s) for s in EVAL_SEEDS[:2]]  # session 6's crossing fix
-    grid += [evaluate("expert_l6_v4_s0", "expert", None, 0)]                          # session 7's merge + NPC fix
-    grid += [evaluate(f"expert_l6_v5_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # ... + the ramp-merge watch
-    grid += [evaluate("expert_l6_v6_s0", "expert", None, 0)]                          # ... + cars at a flyover's foot
-    grid += [evaluate(f"expert_l6_v7_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # ... + merging before a standing car
-    grid += [evaluate(f"expert_l6_v8_s{s}", "expert", None, s) for s in EVAL_SEEDS]   # world: NPCs brake for an ego across their path
-    pair = (("transfuser", "teacher_s0"), ("lightfuser", "student_curriculum_s0"))
-    grid += [evaluate(f"expert_orderly_v8_s{s}", "expert", None, s, extra=("--traffic", "orderly", "--scenarios",
-                                                                          "none")) for s in EVAL_SEEDS]   # reference
-    # the target point rule (docs/sensors.md): the shipped networks' data skipped route points closer
-    # than 7.5 m, TransFuser's agent 4 m; the same recipe on data collected with 4 m. First, since its
-    # answer decides which weights the 36-route evaluations (2 h each here) are spent on
-    grid += [collect("train4_s0", "perturb", TARGET_MIN_DISTANCE),
-             # how far below the expert a driver that ignores every hazard falls on this world (issue 12)
-             evaluate("hazard_blind_l6_v8_s0", "tests.fake_agents:HazardBlindAgent", None, 0),
-             train("teacher4_s0", "transfuser", 0, "train4_s0"),
-             evaluate("transfuser4_mini_s0", "transfuser", "teacher4_s0", 0, "mini")]
     # directional lamps and far signal heads (docs/world.md): the world the ego's camera sees changed,
     # so the data, the teacher and everything distilled from it are made again on it (4 m target rule)
-    grid += [collect(LAMPS_DATA, "perturb", TARGET_MIN_DISTANCE),
-             train("teacher_lamps_s0", "transfuser", 0, LAMPS_DATA),
-             evaluate("transfuser_lamps_mini_s0", "transfuser", "teacher_lamps_s0", 0, "mini"),
-             distill("student_lamps_curriculum_s0", "curriculum", "teacher_lamps_s0", 0),
-             evaluate("lightfuser_lamps_mini_s0", "lightfuser", "student_lamps_curriculum_s0", 0, "mini")]
+    grid = [collect(LAMPS_DATA, "perturb", TARGET_MIN_DISTANCE),
+            train("teacher_lamps_s0", "transfuser", 0, LAMPS_DATA),
+            evaluate("transfuser_lamps_mini_s0", "transfuser", "teacher_lamps_s0", 0, "mini"),
+            distill("student_lamps_curriculum_s0", "curriculum", "teacher_lamps_s0", 0),
+            evaluate("lightfuser_lamps_mini_s0", "lightfuser", "student_lamps_curriculum_s0", 0, "mini")]
     pair = (("transfuser", "teacher_lamps_s0"), ("lightfuser", "student_lamps_curriculum_s0"))
     grid += [evaluate(f"{agent}_lamps_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS for agent, ckpt in pair]
     for regime in ARMS[:2]:                                  # Table 5: the paper's other two regimes
@@ -135,6 +135,13 @@ def jobs(root: Path) -> list[Job]:
     return grid
 
 
+def needed_later(collect: Job, later: list[Job], root: Path) -> bool:
+    """Whether an unfinished job reads this data (on a new machine the data of finished runs is gone,
+    and collecting it again only for them would cost the grid its longest step for nothing)."""
+    folder = str(root / collect.output)
+    return any(folder in job.argv and not job.done(root) for job in later)
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--root", type=Path, default=REPO, help="where data/, checkpoints/ and runs/ live")
@@ -152,8 +159,10 @@ def main() -> None:
         return
     logs = root / "runs" / "grid_logs"
     logs.mkdir(parents=True, exist_ok=True)
-    for j in todo:
+    for i, j in enumerate(todo):
         if j.done(root):
+            continue
+        if j.kind == "collect" and not needed_later(j, todo[i + 1:], root):
             continue
         start = time.time()
         print(f"{time.strftime('%H:%M:%S')} start {j.name}", flush=True)

@@ -1,0 +1,48 @@
+"""The grid resumes across machines: committed weights count as a finished run, data is collected
+again only for a job that still needs it."""
+import importlib.util
+import json
+import sys
+from pathlib import Path
+
+SPEC = importlib.util.spec_from_file_location(
+    "run_grid", Path(__file__).resolve().parents[1] / "benchmarks" / "run_grid.py")
+run_grid = importlib.util.module_from_spec(SPEC)
+sys.modules.setdefault("run_grid", run_grid)   # its dataclasses look their module up
+SPEC.loader.exec_module(run_grid)
+
+
+def ship(folder: Path, name: str, run: str) -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / f"{name}.json").write_text(json.dumps({"run": run}))
+    weights = folder / f"{name}.safetensors"
+    weights.write_bytes(b"weights")
+    return weights
+
+
+def test_committed_weights_are_found_by_the_run_they_came_from(tmp_path):
+    weights = ship(tmp_path, "transfuser_compact", "/elsewhere/checkpoints/teacher_lamps_s0")
+    (tmp_path / "lightfuser_compact.json").write_text(json.dumps({"run": "checkpoints/student_s0"}))
+    assert run_grid.committed_weights("teacher_lamps_s0", tmp_path) == weights
+    assert run_grid.committed_weights("teacher_lamps_s1", tmp_path) is None
+    assert run_grid.committed_weights("student_s0", tmp_path) is None      # card without its weights
+
+
+def test_data_is_collected_again_only_for_an_unfinished_job(tmp_path):
+    collect = run_grid.Job("d", ["collect", "--out", str(tmp_path / "data" / "d")], "data/d", "collect")
+    train = run_grid.Job("t", ["train", "--data", str(tmp_path / "data" / "d")], "checkpoints/t", "train")
+    other = run_grid.Job("u", ["train", "--data", str(tmp_path / "data" / "e")], "checkpoints/u", "train")
+    assert run_grid.needed_later(collect, [train, other], tmp_path)
+    (tmp_path / "checkpoints" / "t").mkdir(parents=True)
+    (tmp_path / "checkpoints" / "t" / "last.json").write_text(json.dumps({"epoch": 30}))
+    assert not run_grid.needed_later(collect, [train, other], tmp_path)
+    assert not run_grid.needed_later(collect, [], tmp_path)
+
+
+def test_the_grid_starts_with_the_data_and_the_teacher_on_todays_world(tmp_path):
+    names = [job.name for job in run_grid.jobs(tmp_path)]
+    assert names[:2] == [run_grid.LAMPS_DATA, "teacher_lamps_s0"]
+    assert len(names) == len(set(names))
+    student = next(job for job in run_grid.jobs(tmp_path) if job.name == "student_lamps_curriculum_s0")
+    teacher = student.argv[student.argv.index("--teacher") + 1]
+    assert teacher.endswith("best.safetensors") or teacher.endswith("transfuser_compact.safetensors")
