@@ -3,8 +3,12 @@ it with the committed baseline run, so that a change that makes the shipped agen
 with a per-route report.
 
 The baseline is the committed result folder of the same command (docs/results/, see docs/results.md),
-made with the shipped weights; shipping new weights means committing a new baseline with them, which
-the first test checks so that a stale baseline fails loudly instead of gating the wrong thing.
+made with the shipped weights, with its jittered re-runs (`..._jitterK`, the network's waypoints moved
+by a float rounding): the same weights and code on another CPU drive other routes (mini DS 14.03 on the
+machine that made the baseline, 10.81 on an AMD EPYC with AVX2 only), so the allowed drops are at least
+three standard deviations of the scores over those runs. Shipping new weights means committing a new
+baseline and noise runs with them, which the first test checks so that a stale baseline fails loudly
+instead of gating the wrong thing.
 """
 from __future__ import annotations
 
@@ -21,27 +25,32 @@ from drivebench.runner.jobs import file_digest
 ROOT = Path(__file__).resolve().parents[1]
 AGENT = "lightfuser"
 BASELINE = ROOT / "docs" / "results" / f"{AGENT}_compact_mini_seed0"
-MAX_DS_DROP = 2.0       # [DS points] on the suite's driving score
-MAX_ROUTE_DROP = 20.0   # [DS points] on any one route
-REMAKE = (f"python -m drivebench.cli evaluate --agent {AGENT} --suite mini --workers 2 --seed 0 "
-          f"--out {BASELINE.relative_to(ROOT)}")
+NOISE = sorted(BASELINE.parent.glob(f"{BASELINE.name}_jitter*"))
+MIN_NOISE_RUNS = 4
+MAX_DS_DROP = 2.0       # [DS points] on the suite's driving score, at least
+MAX_ROUTE_DROP = 20.0   # [DS points] on any one route, at least
+NOISE_Z = 3.0           # standard deviations of the jittered runs' scores that a drop may reach
+REMAKE = (f"rm -r {BASELINE.relative_to(ROOT)} {BASELINE.relative_to(ROOT)}_jitter* && "
+          f"python benchmarks/make_ds_gate_baseline.py --agent {AGENT}")
 
 pytestmark = pytest.mark.skipif(not shipped_weights(AGENT).exists(),
                                 reason=f"no shipped {AGENT} weights (agents/weights/README.md)")
 
 
 def test_the_baseline_was_made_with_the_shipped_weights():
-    run = json.loads((BASELINE / "run.json").read_text())
-    made_with = run.get("agent_provenance", {}).get("weights_sha256")
+    assert len(NOISE) >= MIN_NOISE_RUNS, (f"{BASELINE}_jitter*: {len(NOISE)} noise runs, the gate needs "
+                                          f"{MIN_NOISE_RUNS}; make them: {REMAKE}")
     shipped = file_digest(shipped_weights(AGENT))
-    assert made_with == shipped, (
-        f"{BASELINE}/run.json: the baseline was driven by weights {made_with}, the shipped "
-        f"{shipped_weights(AGENT).name} is {shipped}; after shipping new weights, remake the baseline "
-        f"(rm -r {BASELINE.relative_to(ROOT)} && {REMAKE}) and commit it")
-    runtime = run["agent_provenance"].get("runtime", "torch")
-    assert runtime == "onnxruntime", (
-        f"{BASELINE}/run.json: the baseline ran its network in {runtime}, the agent's default is onnxruntime; "
-        f"remake it (rm -r {BASELINE.relative_to(ROOT)} && {REMAKE}) and commit it")
+    for folder in (BASELINE, *NOISE):
+        run = json.loads((folder / "run.json").read_text())
+        made_with = run.get("agent_provenance", {}).get("weights_sha256")
+        assert made_with == shipped, (
+            f"{folder}/run.json: driven by weights {made_with}, the shipped {shipped_weights(AGENT).name} is "
+            f"{shipped}; after shipping new weights, remake the baseline ({REMAKE}) and commit it")
+        runtime = run["agent_provenance"].get("runtime", "torch")
+        assert runtime == "onnxruntime", (
+            f"{folder}/run.json: the network ran in {runtime}, the agent's default is onnxruntime; "
+            f"remake the baseline ({REMAKE}) and commit it")
 
 
 def test_the_shipped_lightfuser_drives_mini_no_worse_than_its_baseline(tmp_path):
@@ -52,6 +61,7 @@ def test_the_shipped_lightfuser_drives_mini_no_worse_than_its_baseline(tmp_path)
     assert done.returncode == 0, done.stderr[-3000:]
     gate = subprocess.run([sys.executable, "-m", "drivebench.cli", "regress", "--baseline", str(BASELINE),
                            "--results", str(out),
-                           "--max-ds-drop", str(MAX_DS_DROP), "--max-route-drop", str(MAX_ROUTE_DROP)],
+                           "--max-ds-drop", str(MAX_DS_DROP), "--max-route-drop", str(MAX_ROUTE_DROP),
+                           "--noise", *map(str, NOISE), "--noise-z", str(NOISE_Z)],
                           cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert gate.returncode == 0, f"the DS gate failed:\n{gate.stdout}{gate.stderr}"

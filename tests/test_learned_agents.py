@@ -203,3 +203,27 @@ def test_shipped_weights_load_into_their_agent_with_their_provenance(model):
     card = json.loads(path.with_suffix(".json").read_text())
     assert card["model"] == model and any(c.startswith("drivebench collect") for c in card["commands"])
     assert path.with_name(f"{model}_compact.epochs.csv").exists()
+
+
+def test_jitter_moves_the_waypoints_by_a_float_rounding_the_same_on_every_run(tmp_path):
+    """--agent-option jitter_seed=K: the CI gate's noise runs (drivebench regress --noise)."""
+    import drivebench
+    from agents.driving.agent import JITTER_M
+    path = str(random_checkpoint(tmp_path, "lightfuser"))
+    plain, jittered = LightFuserAgent(), LightFuserAgent()
+    plain.setup({"checkpoint": path, "runtime": "torch"})
+    jittered.setup({"checkpoint": path, "runtime": "torch", "jitter_seed": "3"})
+    rig = sensor_options((s.id, s.options) for s in plain.sensors())
+    env = drivebench.make_env("mini", 0, seed=0, privileged=False, **rig)
+    obs, _ = env.reset(seed=0)
+    route = RoutePlan("0", "Town01", np.zeros((2, 3)), None)
+    runs = []
+    for _ in range(2):
+        plain.reset(route)
+        jittered.reset(route)
+        runs.append([jittered.predict(obs) - plain.predict(obs) for _ in range(3)])
+    diff = np.array(runs)
+    assert 0 < np.abs(diff).max() < 10 * JITTER_M
+    assert np.array_equal(diff[0], diff[1]) and not np.array_equal(diff[0][0], diff[0][1])
+    with pytest.raises(ValueError, match="jitter_seed='x': expected an integer"):
+        LightFuserAgent().setup({"checkpoint": path, "jitter_seed": "x"})

@@ -228,3 +228,55 @@ def test_a_baseline_from_before_the_penalties_rename_still_gates(base_and_partia
     (old / "run.json").write_text(json.dumps(run_info))
     assert load_run(old)[1]["penalties"] == "longest6"
     assert regress(str(old), str(base), max_ds_drop=0.0).ok
+
+
+def planted(base: Path, out: Path, penalties: list[float], weights: str = "aaaa") -> Path:
+    """A copy of `base` whose routes score RC x the given infraction scores, driven by `weights`."""
+    shutil.copytree(base, out)
+    scores = []
+    for path, penalty in zip(sorted((out / "records").glob("*.json")), penalties, strict=True):
+        rec = json.loads(path.read_text())
+        rec["score_penalty"] = penalty
+        path.write_text(json.dumps(rec))
+        scores.append(rec["score_route"] * penalty)
+    res = json.loads((out / "results.json").read_text())
+    res["_checkpoint"]["global_record"]["scores"]["score_composed"] = float(np.mean(scores))
+    (out / "results.json").write_text(json.dumps(res))
+    run_info = json.loads((out / "run.json").read_text())
+    run_info["agent_provenance"] = {"weights": "w.safetensors", "weights_sha256": weights}
+    (out / "run.json").write_text(json.dumps(run_info))
+    return out
+
+
+def test_noise_runs_widen_the_gate_only_where_the_noise_moves_the_score(base_and_partial, tmp_path):
+    """A route that jitter moves (route 0 here) may move as much in the results; a route that no
+    jitter moves is gated as tightly as without noise runs, and so is the suite when the noise is small."""
+    base, _ = base_and_partial
+    ref = planted(base, tmp_path / "ref", [0.5, 0.5, 0.5])
+    noise = [str(planted(base, tmp_path / f"jitter{k}", [p, 0.5, 0.5])) for k, p in enumerate((0.1, 0.9, 0.3))]
+    chaotic = planted(base, tmp_path / "chaotic", [0.2, 0.5, 0.5])       # route 0 -30 DS: within its noise
+    assert not regress(str(ref), str(chaotic), max_ds_drop=2.0, max_route_drop=20.0).ok
+    gated = regress(str(ref), str(chaotic), max_ds_drop=2.0, max_route_drop=20.0, noise=noise)
+    assert gated.ok, gated.report
+    assert "jittered re-run(s)" in gated.report
+    stable = planted(base, tmp_path / "stable", [0.5, 0.25, 0.5])        # route 1 -25 DS: no jitter moved it
+    result = regress(str(ref), str(stable), max_ds_drop=20.0, max_route_drop=20.0, noise=noise)
+    assert not result.ok and "route 1 " in result.report
+    tight = [str(planted(base, tmp_path / f"tight{k}", [p, 0.5, 0.5])) for k, p in enumerate((0.49, 0.51))]
+    small = regress(str(ref), str(chaotic), max_ds_drop=2.0, noise=tight)  # suite -10 DS, noise std < 1
+    assert not small.ok and "more than 2.000" in small.report
+
+
+def test_noise_runs_must_repeat_the_baseline(base_and_partial, tmp_path):
+    base, partial = base_and_partial
+    ref = planted(base, tmp_path / "ref", [0.5, 0.5, 0.5])
+    other = planted(base, tmp_path / "other", [0.5, 0.5, 0.5], weights="bbbb")
+    with pytest.raises(ValueError, match="other/run.json: driven by weights bbbb"):
+        regress(str(ref), str(ref), max_ds_drop=2.0, noise=[str(other)])
+    short = tmp_path / "short"
+    shutil.copytree(partial, short)
+    run_info = json.loads((short / "run.json").read_text())
+    run_info["agent_provenance"] = {"weights": "w.safetensors", "weights_sha256": "aaaa"}
+    (short / "run.json").write_text(json.dumps(run_info))
+    with pytest.raises(ValueError, match="short: a noise run must hold every route"):
+        regress(str(ref), str(ref), max_ds_drop=2.0, noise=[str(short)])

@@ -6,9 +6,15 @@ its shipped weights (`agents/weights/<name>_compact.safetensors`); the preset an
 checkpoint's metadata, so the sensors match what the network was trained on. A checkpoint of
 another model, or one that does not fit, is an error naming the file and the tensors. The network
 runs in onnxruntime (`--agent-option runtime=torch`: PyTorch's eager mode; agents/driving/runtime.py).
+
+`--agent-option jitter_seed=K` adds Gaussian noise of JITTER_M to the predicted waypoints, seeded by K
+and the route: a difference of the size another CPU's float rounding makes. A closed loop amplifies
+such a difference into other routes, so runs jittered with a few seeds measure how far a driving
+score moves when nothing that matters changed: the CI gate's tolerance (drivebench regress --noise).
 """
 from __future__ import annotations
 
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -25,6 +31,18 @@ from drivebench.runner.jobs import file_digest
 from drivebench.world.ego import Control
 
 WEIGHTS_DIR = Path(__file__).resolve().parents[1] / "weights"
+JITTER_M = 1e-6   # [m] float32 rounding of a 10 m waypoint: the size of a platform's difference
+
+
+def jitter_seed(config: dict) -> int | None:
+    """The `jitter_seed` agent option as an integer (None: no jitter)."""
+    value = config.get("jitter_seed")
+    if value is None:
+        return None
+    try:
+        return int(value)
+    except ValueError:
+        raise ValueError(f"--agent-option jitter_seed={value!r}: expected an integer seed (e.g. jitter_seed=1)") from None
 
 
 def shipped_weights(model: str) -> Path:
@@ -40,9 +58,13 @@ class LearnedAgent(Agent):
         super().__init__()
         self.model = None
         self.predicted: np.ndarray | None = None   # world-frame waypoints of the last step (trace, video)
+        self.jitter_seed: int | None = None
+        self.jitter: np.random.Generator | None = None
 
     def setup(self, config: dict | None = None) -> None:
-        path = Path((config or {}).get("checkpoint") or shipped_weights(self.model_name))
+        config = config or {}
+        self.jitter_seed = jitter_seed(config)
+        path = Path(config.get("checkpoint") or shipped_weights(self.model_name))
         if not path.exists():
             raise FileNotFoundError(f"{path}: no weights for agent {self.model_name!r} (none shipped yet, see "
                                     "agents/weights/README.md); pass --checkpoint PATH (a .safetensors from "
@@ -55,7 +77,7 @@ class LearnedAgent(Agent):
         self.model = build_from_checkpoint(meta, str(path))
         load_weights(path, self.model)
         self.model.eval()
-        self.network = network_runtime((config or {}).get("runtime", "onnxruntime"), self.model, str(path))
+        self.network = network_runtime(config.get("runtime", "onnxruntime"), self.model, str(path))
         self.checkpoint, self.meta = str(path), meta
 
     def provenance(self) -> dict:
@@ -81,12 +103,15 @@ class LearnedAgent(Agent):
     def reset(self, route: RoutePlan) -> None:
         self._ready()
         self.controller = WaypointController()
+        if self.jitter_seed is not None:     # per route, so a route's jitter does not depend on the worker
+            self.jitter = np.random.default_rng([self.jitter_seed, zlib.crc32(route.route_id.encode())])
 
     def predict(self, obs: dict) -> np.ndarray:
         """The network's waypoints (4, 2) in the ego frame for one observation."""
         x = network_inputs(obs["rgb"], obs["bev"], obs["target_point"], float(obs["speed"][0]),
                            self.model.cfg.bev_channels)
-        return self.network.waypoints(x)
+        wps = self.network.waypoints(x)
+        return wps if self.jitter is None else wps + self.jitter.normal(0.0, JITTER_M, wps.shape)
 
     def run_step(self, obs: dict) -> Control:
         wps = self.predict(obs)

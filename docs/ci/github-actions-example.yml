@@ -22,7 +22,10 @@ jobs:
         # `drivebench.agents` entry-point group); --checkpoint if it loads weights
         run: drivebench evaluate --agent my_agent.agent:MyAgent --suite mini --workers 2 --out runs/ci --quiet
       - name: compare with the baseline (fails on a drop of more than 5 DS, or 20 on any route)
-        # EDIT: a results folder of your agent on `mini`, committed to your repository
+        # EDIT: a results folder of your agent on `mini`, committed to your repository. A learned
+        # agent's routes move with the runner's CPU; commit a few re-runs of the baseline's command
+        # with `--agent-option jitter_seed=K` (if your agent has such an option) and add
+        # `--noise baselines/mini_jitter*` so the allowed drops cover that noise
         run: drivebench regress --baseline baselines/mini --results runs/ci --max-ds-drop 5 --max-route-drop 20
       - uses: actions/upload-artifact@v4
         if: always()

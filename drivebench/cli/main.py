@@ -152,7 +152,8 @@ def _compare(args: argparse.Namespace) -> int:
 
 def _regress(args: argparse.Namespace) -> int:
     from drivebench.reports.regress import regress
-    result = regress(args.baseline, args.results, args.max_ds_drop, args.max_route_drop, args.allow_missing)
+    result = regress(args.baseline, args.results, args.max_ds_drop, args.max_route_drop, args.allow_missing,
+                     args.noise, args.noise_z)
     print(result.report)
     return 0 if result.ok else 1
 
@@ -357,6 +358,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--max-route-drop", type=float, default=None, help="allowed DS drop of any one route")
     p.add_argument("--allow-missing", action="store_true",
                    help="gate even when routes are missing or extra (a missing route scores 0)")
+    p.add_argument("--noise", nargs="+", default=[], metavar="RUN",
+                   help="the baseline's command re-run with --agent-option jitter_seed=K: the allowed drops "
+                        "become at least --noise-z standard deviations of the scores over them")
+    p.add_argument("--noise-z", type=float, default=3.0, help="standard deviations of the noise a drop may reach")
     p.set_defaults(run=_regress)
 
     p = sub.add_parser("merge", help="merge shard folders into one suite result")

@@ -1,9 +1,20 @@
 """`drivebench regress`: the CI gate. Fails when the driving score drops by more than allowed, and
 whenever the two runs cannot be compared (another agent, suite, seed or penalties; missing or
-extra routes), so that it never passes by mistake."""
+extra routes), so that it never passes by mistake.
+
+A learned agent's closed loop turns a float rounding of another CPU into other routes (a mini DS
+moved 14.0 -> 10.8 with the same weights and code on another machine), so a fixed tolerance either
+fails on noise or is too loose everywhere. With `--noise RUN...` (the baseline's command with the
+network's output jittered by a float rounding, `--agent-option jitter_seed=K`) the allowed drops are
+at least `--noise-z` standard deviations of the scores over the baseline and those runs, for the
+suite and for each route: a route that no jitter moves stays gated tightly, a chaotic one loosely.
+"""
 from __future__ import annotations
 
 from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
 
 from drivebench.reports.tables import load_run
 from drivebench.scoring.statistics import route_frame
@@ -40,10 +51,50 @@ def _weights_line(base_run: dict, new_run: dict) -> list[str]:
     return lines
 
 
+def _global_ds(res: dict) -> float:
+    return res["_checkpoint"]["global_record"]["scores"]["score_composed"]
+
+
+@dataclass(frozen=True)
+class Noise:
+    """The spread of scores over the baseline and its jittered re-runs."""
+    runs: int                      # the baseline and the jittered runs
+    scores: list[float]            # their global DS
+    route_std: pd.Series           # std of each (route, repetition)'s DS over them
+
+    @property
+    def std(self) -> float:
+        return float(np.std(self.scores, ddof=1))
+
+
+def read_noise(baseline: str, base_run: dict, base_ds: float, base_frame: pd.DataFrame, folders: list[str]) -> Noise:
+    """The noise runs, each checked to be the baseline's command and weights on the same routes."""
+    scores, frames = [base_ds], [base_frame["DS"]]
+    digest = base_run.get("agent_provenance", {}).get("weights_sha256")
+    for folder in folders:
+        res, run, rec = load_run(folder)
+        for key in COMPARABLE_KEYS:
+            if run.get(key) != base_run.get(key):
+                raise ValueError(f"{folder}/run.json: a noise run must repeat the baseline's command, but {key} is "
+                                 f"{run.get(key)!r} against the baseline's {base_run.get(key)!r} ({baseline})")
+        if run.get("agent_provenance", {}).get("weights_sha256") != digest:
+            raise ValueError(f"{folder}/run.json: driven by weights "
+                             f"{run.get('agent_provenance', {}).get('weights_sha256')}, the baseline by {digest}; "
+                             "re-make the noise runs with the baseline's weights")
+        frame = route_frame(rec).set_index(["route", "repetition"])["DS"] if rec else pd.Series(dtype=float)
+        if set(frame.index) != set(base_frame.index) or res["_checkpoint"]["progress"][0] < len(base_frame):
+            raise ValueError(f"{folder}: a noise run must hold every route of the baseline ({len(base_frame)}), "
+                             f"it holds {len(frame)}; finish it with --resume")
+        scores.append(_global_ds(res))
+        frames.append(frame)
+    return Noise(len(scores), scores, pd.concat(frames, axis=1).std(axis=1, ddof=1))
+
+
 def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: float | None = None,
-            allow_missing: bool = False) -> RegressResult:
+            allow_missing: bool = False, noise: list[str] | tuple[str, ...] = (), noise_z: float = 3.0) -> RegressResult:
     _check_drop("max-ds-drop", max_ds_drop)
     _check_drop("max-route-drop", max_route_drop)
+    _check_drop("noise-z", noise_z)
     base_res, base_run, base_rec = load_run(baseline)
     new_res, new_run, new_rec = load_run(results)
     if not base_rec:
@@ -69,18 +120,26 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
     table["DS_new"] = table["DS_new"].fillna(0.0)  # a route missing from the new run scores 0
     table["status_new"] = table["status_new"].fillna("missing")
     table["drop"] = table["DS_base"] - table["DS_new"]
-    ds_base = base_res["_checkpoint"]["global_record"]["scores"]["score_composed"]
-    ds_new = new_res["_checkpoint"]["global_record"]["scores"]["score_composed"]
-    if ds_base - ds_new > max_ds_drop:
+    ds_base, ds_new = _global_ds(base_res), _global_ds(new_res)
+    spread = read_noise(baseline, base_run, ds_base, b, list(noise)) if noise else None
+    allowed = max(max_ds_drop, noise_z * spread.std) if spread else max_ds_drop
+    why = f"--max-ds-drop {max_ds_drop}" + (f" or {noise_z:g} x the noise's std {spread.std:.2f}" if spread else "")
+    if ds_base - ds_new > allowed:
         failures.append(f"driving score fell {ds_base - ds_new:.3f} (from {ds_base:.3f} to {ds_new:.3f}), "
-                        f"more than --max-ds-drop {max_ds_drop}")
+                        f"more than {allowed:.3f} ({why})")
     if max_route_drop is not None:
-        for (route, rep), row in table[table["drop"] > max_route_drop].iterrows():
+        noisy = noise_z * spread.route_std.reindex(table.index).fillna(0.0) if spread else 0.0
+        table["allowed"] = np.round(np.maximum(max_route_drop, noisy), 1)
+        for (route, rep), row in table[table["drop"] > table["allowed"]].iterrows():
             failures.append(f"route {route} (rep {rep}, {row['town']}): DS {row['DS_base']:.1f} -> {row['DS_new']:.1f} "
-                            f"(-{row['drop']:.1f} > --max-route-drop {max_route_drop}), now {row['status_new']}")
+                            f"(-{row['drop']:.1f} > allowed {row['allowed']:.1f}), now {row['status_new']}")
     worst = table.sort_values("drop", ascending=False).reset_index()
     lines = [f"baseline {baseline}: DS {ds_base:.3f} ({len(base_rec)} routes)",
              f"results  {results}: DS {ds_new:.3f} ({ds_new - ds_base:+.3f}, {len(new_rec)} routes)",
-             *_weights_line(base_run, new_run), "", "largest per-route drops:", worst.head(10).to_string(index=False), ""]
+             *_weights_line(base_run, new_run)]
+    if spread:
+        lines.append(f"noise: DS over the baseline and {spread.runs - 1} jittered re-run(s) {min(spread.scores):.2f}"
+                     f"..{max(spread.scores):.2f}, std {spread.std:.2f}; allowed drop {allowed:.2f} ({why})")
+    lines += ["", "largest per-route drops:", worst.head(10).to_string(index=False), ""]
     lines += [f"FAIL: {f}" for f in failures] or ["PASS: no regression beyond the allowed drops"]
     return RegressResult(not failures, "\n".join(lines))
