@@ -10,7 +10,8 @@ curriculum student, their evaluations, then the regimes, the second training see
 arms and the other fusion baselines. On this 2-core machine the whole grid is about 30 hours.
 
 Only git survives from one session's machine to the next, so a training run also counts as done
-when its best checkpoint is committed: shipped in `agents/weights` (`benchmarks/ship_weights.py`
+when its best checkpoint is committed: shipped in `agents/weights`, or kept for the next jobs in
+`agents/weights/candidates` before it is evaluated (`benchmarks/ship_weights.py RUN [--out ...]`
 records the run's name in the card), and the jobs that need it (a distillation's teacher, an
 evaluation) read the committed file. The data is re-collected (deterministic: same seed, same
 frames) when a training job needs it again.
@@ -50,8 +51,9 @@ def finished_results(results: Path) -> bool:
 
 
 def committed_weights(run: str, shipped: Path = SHIPPED) -> Path | None:
-    """The committed best checkpoint of training run `run`, if a shipped card names that run."""
-    for card in sorted(shipped.glob("*.json")):
+    """The committed best checkpoint of training run `run`, if a card of the shipped weights or of
+    the candidates beside them names that run."""
+    for card in sorted([*shipped.glob("*.json"), *(shipped / "candidates").glob("*.json")]):
         if Path(json.loads(card.read_text()).get("run", "")).name == run:
             weights = card.with_suffix(".safetensors")
             return weights if weights.exists() else None

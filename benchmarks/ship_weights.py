@@ -45,13 +45,15 @@ def collect_command(data: dict) -> str:
             f"--target-min-distance {recorded_target_rule(data)} --target-plan {recorded_target_plan(data)}")
 
 
-def ship(run: Path, out: Path) -> Path:
+def ship(run: Path, out: Path, name: str | None = None) -> Path:
+    """Copy the run's best checkpoint to OUT/NAME.safetensors (NAME: the agent's default file name,
+    MODEL_PRESET) with its card and logs."""
     best = run / "best.safetensors"
     meta = read_meta(best)
     size_mb = best.stat().st_size / 1e6
     if size_mb > MAX_MB:
         raise SystemExit(f"{best}: {size_mb:.1f} MB, over the {MAX_MB:.0f} MB limit for shipped weights")
-    name = f"{meta['model']}_{meta['preset']}"
+    name = name or f"{meta['model']}_{meta['preset']}"
     out.mkdir(parents=True, exist_ok=True)
     shutil.copyfile(best, out / f"{name}.safetensors")
     for log in ("epochs", "steps"):
@@ -69,8 +71,10 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("run", type=Path, help="a `drivebench train` or `distill` output folder")
     p.add_argument("--out", type=Path, default=Path(__file__).resolve().parents[1] / "agents" / "weights")
+    p.add_argument("--name", default=None, help="file name without suffix (default MODEL_PRESET, what an agent "
+                                                "loads; a candidate: the run's name)")
     args = p.parse_args()
-    print(f"shipped {ship(args.run, args.out)}")
+    print(f"shipped {ship(args.run, args.out, args.name)}")
 
 
 if __name__ == "__main__":

@@ -1,16 +1,12 @@
 """The per-route manifest tells which routes of a re-collection drove the same frames."""
-import importlib.util
 import json
-import sys
 from pathlib import Path
 
 import numpy as np
 
-SPEC = importlib.util.spec_from_file_location(
-    "data_manifest", Path(__file__).resolve().parents[1] / "benchmarks" / "data_manifest.py")
-data_manifest = importlib.util.module_from_spec(SPEC)
-sys.modules.setdefault("data_manifest", data_manifest)
-SPEC.loader.exec_module(data_manifest)
+from tests.benchmark_scripts import load_benchmark
+
+data_manifest = load_benchmark("data_manifest")
 
 
 def write_route(data: Path, route: str, speeds: list[float]) -> None:

@@ -172,10 +172,8 @@ def test_unknown_preset_and_keys_are_named(tmp_path):
 
 
 def test_favor_error_falls_like_one_over_sqrt_features():
-    import sys
-    from pathlib import Path
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-    from favor_error import relative_error
+    from tests.benchmark_scripts import load_benchmark
+    relative_error = load_benchmark("favor_error").relative_error
     err = {m: sum(relative_error(512, 16, m, 0.3, s) for s in range(4)) / 4 for m in (16, 256)}
     rate = (err[16] * 16 ** 0.5) / (err[256] * 256 ** 0.5)     # 1 for an exact 1/sqrt(m) law
     assert 0.7 < rate < 1.4 and err[256] < err[16] / 3

@@ -1,15 +1,11 @@
 """The grid resumes across machines: committed weights count as a finished run, data is collected
 again only for a job that still needs it."""
-import importlib.util
 import json
-import sys
 from pathlib import Path
 
-SPEC = importlib.util.spec_from_file_location(
-    "run_grid", Path(__file__).resolve().parents[1] / "benchmarks" / "run_grid.py")
-run_grid = importlib.util.module_from_spec(SPEC)
-sys.modules.setdefault("run_grid", run_grid)   # its dataclasses look their module up
-SPEC.loader.exec_module(run_grid)
+from tests.benchmark_scripts import load_benchmark
+
+run_grid = load_benchmark("run_grid")
 
 
 def ship(folder: Path, name: str, run: str) -> Path:
@@ -26,6 +22,8 @@ def test_committed_weights_are_found_by_the_run_they_came_from(tmp_path):
     assert run_grid.committed_weights("teacher_lamps_s0", tmp_path) == weights
     assert run_grid.committed_weights("teacher_lamps_s1", tmp_path) is None
     assert run_grid.committed_weights("student_s0", tmp_path) is None      # card without its weights
+    candidate = ship(tmp_path / "candidates", "lightfuser_compact", "checkpoints/student_lamps_s0")
+    assert run_grid.committed_weights("student_lamps_s0", tmp_path) == candidate   # committed, not yet shipped
 
 
 def test_data_is_collected_again_only_for_an_unfinished_job(tmp_path):
