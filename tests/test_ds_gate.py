@@ -6,7 +6,7 @@ The baseline is the committed result folder of the same command (docs/results/, 
 made with the shipped weights, with its jittered re-runs (`..._jitterK`, the network's waypoints moved
 by a float rounding): the same weights and code on another CPU drive other routes (mini DS 14.03 on the
 machine that made the baseline, 10.81 on an AMD EPYC with AVX2 only), so the allowed drops are at least
-three standard deviations of the scores over those runs. Shipping new weights means committing a new
+the one-sided prediction bound (alpha 0.001) of a new run from the scores over those runs. Shipping new weights means committing a new
 baseline and noise runs with them, which the first test checks so that a stale baseline fails loudly
 instead of gating the wrong thing.
 """
@@ -29,7 +29,7 @@ NOISE = sorted(BASELINE.parent.glob(f"{BASELINE.name}_jitter*"))
 MIN_NOISE_RUNS = 4
 MAX_DS_DROP = 2.0       # [DS points] on the suite's driving score, at least
 MAX_ROUTE_DROP = 20.0   # [DS points] on any one route, at least
-NOISE_Z = 3.0           # standard deviations of the jittered runs' scores that a drop may reach
+NOISE_ALPHA = 0.001     # probability that a run with nothing changed falls below the allowed drop
 REMAKE = (f"rm -r {BASELINE.relative_to(ROOT)} {BASELINE.relative_to(ROOT)}_jitter* && "
           f"python benchmarks/make_ds_gate_baseline.py --agent {AGENT}")
 
@@ -62,6 +62,6 @@ def test_the_shipped_lightfuser_drives_mini_no_worse_than_its_baseline(tmp_path)
     gate = subprocess.run([sys.executable, "-m", "drivebench.cli", "regress", "--baseline", str(BASELINE),
                            "--results", str(out),
                            "--max-ds-drop", str(MAX_DS_DROP), "--max-route-drop", str(MAX_ROUTE_DROP),
-                           "--noise", *map(str, NOISE), "--noise-z", str(NOISE_Z)],
+                           "--noise", *map(str, NOISE), "--noise-alpha", str(NOISE_ALPHA)],
                           cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert gate.returncode == 0, f"the DS gate failed:\n{gate.stdout}{gate.stderr}"

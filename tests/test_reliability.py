@@ -262,9 +262,17 @@ def test_noise_runs_widen_the_gate_only_where_the_noise_moves_the_score(base_and
     stable = planted(base, tmp_path / "stable", [0.5, 0.25, 0.5])        # route 1 -25 DS: no jitter moved it
     result = regress(str(ref), str(stable), max_ds_drop=20.0, max_route_drop=20.0, noise=noise)
     assert not result.ok and "route 1 " in result.report
-    tight = [str(planted(base, tmp_path / f"tight{k}", [p, 0.5, 0.5])) for k, p in enumerate((0.49, 0.51))]
-    small = regress(str(ref), str(chaotic), max_ds_drop=2.0, noise=tight)  # suite -10 DS, noise std < 1
+    tight = [str(planted(base, tmp_path / f"tight{k}", [p, 0.5, 0.5]))
+             for k, p in enumerate((0.495, 0.505, 0.498, 0.502, 0.5))]
+    small = regress(str(ref), str(chaotic), max_ds_drop=2.0, noise=tight)  # suite -10 DS, noise std 0.1
     assert not small.ok and "more than 2.000" in small.report
+
+
+def test_the_noise_bound_is_students_prediction_bound():
+    from drivebench.reports.regress import t_quantile
+    assert t_quantile(0.999, 4) == pytest.approx(7.173, abs=2e-3)      # tables of Student's t
+    assert t_quantile(0.975, 10) == pytest.approx(2.228, abs=2e-3)
+    assert t_quantile(0.999, 1) == pytest.approx(318.31, rel=1e-3)
 
 
 def test_noise_runs_must_repeat_the_baseline(base_and_partial, tmp_path):

@@ -153,7 +153,7 @@ def _compare(args: argparse.Namespace) -> int:
 def _regress(args: argparse.Namespace) -> int:
     from drivebench.reports.regress import regress
     result = regress(args.baseline, args.results, args.max_ds_drop, args.max_route_drop, args.allow_missing,
-                     args.noise, args.noise_z)
+                     args.noise, args.noise_alpha)
     print(result.report)
     return 0 if result.ok else 1
 
@@ -360,8 +360,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="gate even when routes are missing or extra (a missing route scores 0)")
     p.add_argument("--noise", nargs="+", default=[], metavar="RUN",
                    help="the baseline's command re-run with --agent-option jitter_seed=K: the allowed drops "
-                        "become at least --noise-z standard deviations of the scores over them")
-    p.add_argument("--noise-z", type=float, default=3.0, help="standard deviations of the noise a drop may reach")
+                        "become at least the prediction bound of a new run from the scores over them")
+    p.add_argument("--noise-alpha", type=float, default=0.001,
+                   help="probability that a run with nothing changed falls below the bound (per route and suite)")
     p.set_defaults(run=_regress)
 
     p = sub.add_parser("merge", help="merge shard folders into one suite result")

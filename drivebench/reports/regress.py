@@ -6,11 +6,14 @@ A learned agent's closed loop turns a float rounding of another CPU into other r
 moved 14.0 -> 10.8 with the same weights and code on another machine), so a fixed tolerance either
 fails on noise or is too loose everywhere. With `--noise RUN...` (the baseline's command with the
 network's output jittered by a float rounding, `--agent-option jitter_seed=K`) the allowed drops are
-at least `--noise-z` standard deviations of the scores over the baseline and those runs, for the
-suite and for each route: a route that no jitter moves stays gated tightly, a chaotic one loosely.
+at least the one-sided prediction bound of a new run from the scores of the baseline and those runs
+(Student's t at `--noise-alpha`, times their std and sqrt(1 + 1/n)), for the suite and for each
+route: a route that no jitter moves stays gated tightly, a chaotic one loosely, and few noise runs
+give a wide bound, as they should.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -66,6 +69,30 @@ class Noise:
     def std(self) -> float:
         return float(np.std(self.scores, ddof=1))
 
+    def factor(self, alpha: float) -> float:
+        """Standard deviations a new run may fall below the mean with probability alpha (prediction
+        bound of a normal sample of `runs`, std estimated from them)."""
+        return t_quantile(1 - alpha, self.runs - 1) * math.sqrt(1 + 1 / self.runs)
+
+
+def t_quantile(p: float, df: int) -> float:
+    """x with P(T <= x) = p for Student's t with df degrees of freedom (p > 0.5), by bisection on its
+    CDF integrated numerically (no scipy in the dependencies)."""
+    logc = math.lgamma((df + 1) / 2) - math.lgamma(df / 2) - 0.5 * math.log(df * math.pi)
+
+    def cdf(x: float) -> float:
+        t = np.linspace(0.0, x, 20001)
+        pdf = np.exp(logc - (df + 1) / 2 * np.log1p(t * t / df))
+        return 0.5 + float(np.sum((pdf[1:] + pdf[:-1]) * np.diff(t)) / 2)
+
+    lo, hi = 0.0, 1.0
+    while cdf(hi) < p:
+        hi *= 2
+    for _ in range(60):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if cdf(mid) < p else (lo, mid)
+    return (lo + hi) / 2
+
 
 def read_noise(baseline: str, base_run: dict, base_ds: float, base_frame: pd.DataFrame, folders: list[str]) -> Noise:
     """The noise runs, each checked to be the baseline's command and weights on the same routes."""
@@ -91,10 +118,12 @@ def read_noise(baseline: str, base_run: dict, base_ds: float, base_frame: pd.Dat
 
 
 def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: float | None = None,
-            allow_missing: bool = False, noise: list[str] | tuple[str, ...] = (), noise_z: float = 3.0) -> RegressResult:
+            allow_missing: bool = False, noise: list[str] | tuple[str, ...] = (),
+            noise_alpha: float = 0.001) -> RegressResult:
     _check_drop("max-ds-drop", max_ds_drop)
     _check_drop("max-route-drop", max_route_drop)
-    _check_drop("noise-z", noise_z)
+    if not 0 < noise_alpha < 0.5:
+        raise ValueError(f"--noise-alpha {noise_alpha}: a false-alarm probability between 0 and 0.5 (e.g. 0.001)")
     base_res, base_run, base_rec = load_run(baseline)
     new_res, new_run, new_rec = load_run(results)
     if not base_rec:
@@ -122,13 +151,14 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
     table["drop"] = table["DS_base"] - table["DS_new"]
     ds_base, ds_new = _global_ds(base_res), _global_ds(new_res)
     spread = read_noise(baseline, base_run, ds_base, b, list(noise)) if noise else None
-    allowed = max(max_ds_drop, noise_z * spread.std) if spread else max_ds_drop
-    why = f"--max-ds-drop {max_ds_drop}" + (f" or {noise_z:g} x the noise's std {spread.std:.2f}" if spread else "")
+    k = spread.factor(noise_alpha) if spread else 0.0
+    allowed = max(max_ds_drop, k * spread.std) if spread else max_ds_drop
+    why = f"--max-ds-drop {max_ds_drop}" + (f" or {k:.2f} x the noise's std {spread.std:.2f}" if spread else "")
     if ds_base - ds_new > allowed:
         failures.append(f"driving score fell {ds_base - ds_new:.3f} (from {ds_base:.3f} to {ds_new:.3f}), "
                         f"more than {allowed:.3f} ({why})")
     if max_route_drop is not None:
-        noisy = noise_z * spread.route_std.reindex(table.index).fillna(0.0) if spread else 0.0
+        noisy = k * spread.route_std.reindex(table.index).fillna(0.0) if spread else 0.0
         table["allowed"] = np.round(np.maximum(max_route_drop, noisy), 1)
         for (route, rep), row in table[table["drop"] > table["allowed"]].iterrows():
             failures.append(f"route {route} (rep {rep}, {row['town']}): DS {row['DS_base']:.1f} -> {row['DS_new']:.1f} "
@@ -139,7 +169,8 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
              *_weights_line(base_run, new_run)]
     if spread:
         lines.append(f"noise: DS over the baseline and {spread.runs - 1} jittered re-run(s) {min(spread.scores):.2f}"
-                     f"..{max(spread.scores):.2f}, std {spread.std:.2f}; allowed drop {allowed:.2f} ({why})")
+                     f"..{max(spread.scores):.2f}, std {spread.std:.2f}; allowed drop {allowed:.2f} ({why}: a run with nothing changed falls below "
+                     f"with probability {noise_alpha:g})")
     lines += ["", "largest per-route drops:", worst.head(10).to_string(index=False), ""]
     lines += [f"FAIL: {f}" for f in failures] or ["PASS: no regression beyond the allowed drops"]
     return RegressResult(not failures, "\n".join(lines))
