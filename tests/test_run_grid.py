@@ -43,4 +43,5 @@ def test_the_grid_starts_with_the_data_and_the_teacher_on_todays_world(tmp_path)
     assert len(names) == len(set(names))
     student = next(job for job in run_grid.jobs(tmp_path) if job.name == "student_lamps_curriculum_s0")
     teacher = student.argv[student.argv.index("--teacher") + 1]
-    assert teacher.endswith("best.safetensors") or teacher.endswith("transfuser_compact.safetensors")
+    local = tmp_path / "checkpoints" / "teacher_lamps_s0" / "best.safetensors"
+    assert teacher == str(run_grid.committed_weights("teacher_lamps_s0") or local)   # committed, else trained here
