@@ -36,7 +36,7 @@ def manifest(data: Path) -> pd.DataFrame:
 
 
 def compare(new: pd.DataFrame, old: pd.DataFrame) -> str:
-    both = old.merge(new, on="route", how="outer", suffixes=("_old", "_new"), indicator=True)
+    both = old.merge(new, on="route", how="outer", suffixes=("_old", "_new"))
     same = (both["trajectory_sha256_old"] == both["trajectory_sha256_new"])
     differ = both[~same]
     lines = [f"{int(same.sum())} of {len(both)} routes drove the same frames; "

@@ -61,9 +61,12 @@ def _global_ds(res: dict) -> float:
 @dataclass(frozen=True)
 class Noise:
     """The spread of scores over the baseline and its jittered re-runs."""
-    runs: int                      # the baseline and the jittered runs
-    scores: list[float]            # their global DS
+    scores: list[float]            # their global DS, the baseline's first
     route_std: pd.Series           # std of each (route, repetition)'s DS over them
+
+    @property
+    def runs(self) -> int:
+        return len(self.scores)
 
     @property
     def std(self) -> float:
@@ -94,6 +97,11 @@ def t_quantile(p: float, df: int) -> float:
     return (lo + hi) / 2
 
 
+def _by_route(records: list) -> pd.DataFrame:
+    """The per-route table indexed by (route, repetition)."""
+    return route_frame(records).set_index(["route", "repetition"])
+
+
 def read_noise(baseline: str, base_run: dict, base_ds: float, base_frame: pd.DataFrame, folders: list[str]) -> Noise:
     """The noise runs, each checked to be the baseline's command and weights on the same routes."""
     scores, frames = [base_ds], [base_frame["DS"]]
@@ -108,13 +116,13 @@ def read_noise(baseline: str, base_run: dict, base_ds: float, base_frame: pd.Dat
             raise ValueError(f"{folder}/run.json: driven by weights "
                              f"{run.get('agent_provenance', {}).get('weights_sha256')}, the baseline by {digest}; "
                              "re-make the noise runs with the baseline's weights")
-        frame = route_frame(rec).set_index(["route", "repetition"])["DS"] if rec else pd.Series(dtype=float)
+        frame = _by_route(rec)["DS"] if rec else pd.Series(dtype=float)
         if set(frame.index) != set(base_frame.index) or res["_checkpoint"]["progress"][0] < len(base_frame):
             raise ValueError(f"{folder}: a noise run must hold every route of the baseline ({len(base_frame)}), "
                              f"it holds {len(frame)}; finish it with --resume")
         scores.append(_global_ds(res))
         frames.append(frame)
-    return Noise(len(scores), scores, pd.concat(frames, axis=1).std(axis=1, ddof=1))
+    return Noise(scores, pd.concat(frames, axis=1).std(axis=1, ddof=1))
 
 
 def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: float | None = None,
@@ -132,9 +140,9 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
     for key in COMPARABLE_KEYS:
         if base_run.get(key) != new_run.get(key):
             failures.append(f"the runs differ in {key}: baseline {base_run.get(key)!r}, results {new_run.get(key)!r}")
-    b = route_frame(base_rec).set_index(["route", "repetition"])[["town", "DS", "RC", "IS", "status"]]
+    b = _by_route(base_rec)[["town", "DS", "RC", "IS", "status"]]
     if new_rec:
-        n = route_frame(new_rec).set_index(["route", "repetition"])[["DS", "RC", "IS", "status"]]
+        n = _by_route(new_rec)[["DS", "RC", "IS", "status"]]
     else:
         n = b[["DS", "RC", "IS", "status"]].iloc[0:0]
     missing = sorted(set(b.index) - set(n.index))
