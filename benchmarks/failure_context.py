@@ -1,16 +1,20 @@
 """What a learned agent was given just before each of its collisions: the target point it steered by
 (ego frame), whether it lay beside the car (the turn's entry point skipped: the target is the turn's
-exit), the next manoeuvre of the route and the distance to its junction, and the speed.
+exit), the next manoeuvre of the route and the distance to its junction, the speed, the object hit,
+and for how long the ego had already been touching it: the leaderboard counts a contact that goes on
+again every 3 m (and 5 s), so an ego pressed along a wall adds a collision per 3 m of one event.
 
     python benchmarks/failure_context.py docs/results/transfuser_compact_mini_seed0 --traces runs/tf_mini
 
 Reads the run's records and its traces (git-ignored `traces/`, so the folder of the run itself), and
 rebuilds each route's plan (no simulation). A summary line counts the collisions whose target point
-was beside the car a second before contact.
+was beside the car a second before contact, and how many were re-counts of a contact that had not
+ended (`touching_s` > 0).
 """
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from pathlib import Path
 
@@ -27,6 +31,24 @@ from drivebench.runner.trace import load_trace  # noqa: E402
 
 COLLISIONS = ("collisions_layout", "collisions_vehicle", "collisions_pedestrian")
 BESIDE = 4.0   # [m] lateral offset of a target point that lies past a turn
+STEP = 0.1     # [s] a trace's step
+OBJECT = re.compile(r"type=(?P<type>[\w.]+) and id=(?P<id>-?\d+)")
+
+
+def object_of(message: str) -> tuple[str, int | None]:
+    """The other actor's type (its last dotted part: 'building', 'suv', 'pedestrian') and id, as the
+    leaderboard's collision message names them."""
+    m = OBJECT.search(message)
+    return (m["type"].rsplit(".", 1)[-1], int(m["id"])) if m else ("?", None)
+
+
+def touching_for(events: list[dict], other_id: int, step: int) -> int:
+    """Steps the ego had been touching `other_id` without a break before `step` (0: a new impact)."""
+    touching = {e["step"] for e in events if any(c["other_id"] == other_id for c in e["contacts"])}
+    start = step
+    while start - 1 in touching:
+        start -= 1
+    return step - start
 
 
 def distance_to_junction(env: DriveEnv, progress: int) -> float:
@@ -57,13 +79,17 @@ def contexts(folder: str, traces: Path, before: float) -> pd.DataFrame:
         progress = np.maximum.accumulate(nearest)
         for hit in hits:
             k = int(np.clip(np.searchsorted(trace["time"], hit["time"] - before), 0, len(xy) - 1))
+            at = int(np.clip(np.searchsorted(trace["time"], hit["time"] - STEP / 2), 0, len(xy) - 1))
+            kind, other = object_of(hit.get("message", ""))
+            touching = touching_for(trace["events"], other, at) * STEP if other is not None else float("nan")
             tp = target_point_at(points, env.plan_index, int(progress[k]), xy[k], float(trace["heading"][k]),
                                  rule)
-            rows.append({"route": rec.route_id, "time": hit["time"], "kind": hit["key"].replace("collisions_", ""),
+            rows.append({"route": rec.route_id, "time": round(float(hit["time"]), 1), "kind": hit["key"].replace("collisions_", ""),
                          "speed": round(float(trace["speed"][k]), 1), "target_x": round(float(tp[0]), 1),
                          "target_y": round(float(tp[1]), 1), "beside": bool(abs(tp[1]) > BESIDE),
                          "next_turn": next_manoeuvre(env.dense, env.town, int(progress[k])),
-                         "to_junction_m": distance_to_junction(env, int(progress[k]))})
+                         "to_junction_m": distance_to_junction(env, int(progress[k])),
+                         "object": kind, "touching_s": round(touching, 1)})
     return pd.DataFrame(rows)
 
 
@@ -81,7 +107,8 @@ def main() -> None:
     for kind, group in table.groupby("kind"):
         print(f"{kind}: {len(group)} collisions, {int(group.beside.sum())} with the target point beside the car "
               f"(|y| > {BESIDE} m) {args.before} s before, {int((group.to_junction_m < 20).sum())} within 20 m "
-              "before or inside a junction")
+              f"before or inside a junction, {int((group.touching_s > 0).sum())} re-counts of a contact that "
+              "had not ended")
 
 
 if __name__ == "__main__":

@@ -66,7 +66,8 @@ def overview_table(groups: dict[str, list[str]]) -> pd.DataFrame:
     rows = []
     for title, folders in groups.items():
         values = pd.DataFrame([[float(v) for v in load_run(f)[0]["values"]] for f in folders], columns=SHORT)
-        rows.append({"agent": title, "seeds": len(folders),
+        rules = sorted({load_run(f)[1].get("scoring_rules", 1) for f in folders})
+        rows.append({"agent": title, "seeds": len(folders), "rules": ",".join(map(str, rules)),
                      **{c: f"{values[c].mean():.2f} +- {values[c].std(ddof=0):.2f}" if len(values) > 1
                         else f"{values[c].mean():.2f}" for c in SHORT}})
     return pd.DataFrame(rows)
@@ -74,6 +75,10 @@ def overview_table(groups: dict[str, list[str]]) -> pd.DataFrame:
 
 def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
     """A paired bootstrap (over routes and seeds) of the DS difference of two groups."""
+    rules = {t: {load_run(f)[1].get("scoring_rules", 1) for f in groups[t]} for t in (a, b)}
+    if rules[a] != rules[b] or len(rules[a]) > 1:
+        raise SystemExit(f"--pair {a}|{b}: scored by different rules ({rules[a]} against {rules[b]}; "
+                         "drivebench/scoring/criteria.py SCORING_RULES); pair runs of one version")
     frames = {t: [route_frame(load_run(f)[2]) for f in groups[t]] for t in (a, b)}
     ma, routes = ds_matrix(frames[a])
     mb, routes_b = ds_matrix(frames[b])
@@ -153,7 +158,9 @@ def main() -> None:
              "global record (DS, RC, IS; infractions per km; off-road as % of the distance); mean and "
              "std are across seeds.", "",
              "Overview (DS, RC, IS; then infractions per km: pedestrian, vehicle and layout collisions, red "
-             "lights, stop signs, off-road (% of distance), route deviations, timeouts, blocked):", "",
+             "lights, stop signs, off-road (% of distance), route deviations, timeouts, blocked). `rules`: the "
+             "scoring rules' version the runs were scored by (docs/scoring.md; 1: sidewalk contacts counted as "
+             "layout collisions, 2: as the leaderboard, not):", "",
              markdown_table(overview_table(groups)), ""]
     for title, folders in groups.items():
         summary, scen, per_route = group_tables(folders)

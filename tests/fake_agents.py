@@ -82,3 +82,12 @@ class SlowSetupAgent(ExpertAgent):
 
     def setup(self, config=None):
         time.sleep(4.0)
+
+
+class KerbAgent(ExpertAgent):
+    """The expert for 2 s, then a steady pull to the right: onto the sidewalk and into what stands behind it."""
+
+    def run_step(self, obs):
+        self.steps = getattr(self, "steps", 0) + 1
+        c = super().run_step(obs)
+        return c if self.steps <= 20 else type(c)(0.15, 0.5, 0.0)

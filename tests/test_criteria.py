@@ -41,6 +41,35 @@ def test_collision_dedup_same_actor_and_spots():
     assert n == 3
 
 
+def layout(ident, kind, x, map_geometry=True):
+    return Contact("layout", ident, kind, (x, 0.0), map_geometry=map_geometry)
+
+
+def test_sidewalk_is_no_collision_and_leaves_no_spot():
+    c = Collisions()
+    assert c.update(tick(1.0, 0.0, contacts=[layout(3, "sidewalk", 0.0)])) == []
+    hit = c.update(tick(1.5, 1.0, contacts=[layout(4, "light_pole", 1.0)]))     # 1 m on: not a remembered spot
+    assert [i.key for i in hit] == ["collisions_layout"]
+
+
+def test_town_geometry_counts_again_every_3_m_spawned_props_once_per_5_s():
+    town, prop = Collisions(), Collisions()
+    n_town = n_prop = 0
+    for t, x in [(1.0, 0.0), (2.0, 3.5), (3.0, 7.0)]:   # pressed along one wall, 3.5 m a second
+        n_town += len(town.update(tick(t, x, contacts=[layout(133, "building", x)])))
+        n_prop += len(prop.update(tick(t, x, contacts=[layout(10_003, "van", x, map_geometry=False)])))
+    assert (n_town, n_prop) == (3, 1)
+
+
+def test_last_actor_expires_5_s_after_the_latest_collision_of_anything():
+    c = Collisions()
+    n = len(c.update(tick(0.0, 0.0, contacts=[contact("vehicle", 7, 0.0)])))
+    n += len(c.update(tick(3.0, 10.0, contacts=[layout(5, "light_pole", 10.0)])))   # town geometry: counted
+    n += len(c.update(tick(7.0, 20.0, contacts=[contact("vehicle", 7, 20.0)])))     # 4 s after the pole: still last
+    assert n == 2
+    assert len(c.update(tick(8.5, 30.0, contacts=[contact("vehicle", 7, 30.0)]))) == 1
+
+
 def test_collision_message_names_type_id_and_location():
     inf = Collisions().update(tick(1.0, 2.0, 3.0, contacts=[contact("layout", 12, 2.0, 3.0)]))[0]
     assert inf.key == "collisions_layout"

@@ -4,9 +4,10 @@ with a per-route report.
 
 The baseline is the committed result folder of the same command (docs/results/, see docs/results.md),
 made with the shipped weights, with its jittered re-runs (`..._jitterK`, the network's waypoints moved
-by a float rounding): the same weights and code on another CPU drive other routes (mini DS 14.03 on the
-machine that made the baseline, 10.81 on an AMD EPYC with AVX2 only), so the allowed drops are at least
-the one-sided prediction bound (alpha 0.001) of a new run from the scores over those runs. Shipping new weights means committing a new
+by a float rounding): the same weights and code on another CPU drive other routes (under the old
+collision rule mini DS 14.03 on one machine, 10.81 on an AMD EPYC with AVX2 only), so a new run is gated
+against the mean over those runs with allowed drops at least the one-sided prediction bound (alpha
+0.001) of a new run from their scores. Shipping new weights means committing a new
 baseline and noise runs with them, which the first test checks so that a stale baseline fails loudly
 instead of gating the wrong thing.
 """

@@ -14,6 +14,7 @@ from drivebench.routing.route_file import RouteFileError, RouteSpec, write_route
 from drivebench.routing.weather import Weather
 from drivebench.runner.evaluate import RunConfig, RunError
 from drivebench.runner.merge import merge
+from drivebench.runner.rescore import rescore
 from tests.test_runner import ROOT, run, short_suite  # noqa: F401 - the fixture
 
 
@@ -230,6 +231,19 @@ def test_a_baseline_from_before_the_penalties_rename_still_gates(base_and_partia
     assert regress(str(old), str(base), max_ds_drop=0.0).ok
 
 
+def test_a_baseline_scored_by_older_rules_fails_until_rescored(base_and_partial, tmp_path):
+    base, _ = base_and_partial
+    old = tmp_path / "old"
+    shutil.copytree(base, old)
+    run_info = json.loads((old / "run.json").read_text())
+    del run_info["scoring_rules"]                         # written before the rules had a version
+    (old / "run.json").write_text(json.dumps(run_info))
+    result = regress(str(old), str(base), max_ds_drop=100.0)
+    assert not result.ok and "the runs differ in scoring_rules: baseline 1, results 2" in result.report
+    rescore(old, tmp_path / "rescored")                    # its traces replay today's rules
+    assert regress(str(tmp_path / "rescored"), str(base), max_ds_drop=0.0).ok
+
+
 def planted(base: Path, out: Path, penalties: list[float], weights: str = "aaaa") -> Path:
     """A copy of `base` whose routes score RC x the given infraction scores, driven by `weights`."""
     shutil.copytree(base, out)
@@ -266,6 +280,17 @@ def test_noise_runs_widen_the_gate_only_where_the_noise_moves_the_score(base_and
              for k, p in enumerate((0.495, 0.505, 0.498, 0.502, 0.5))]
     small = regress(str(ref), str(chaotic), max_ds_drop=2.0, noise=tight)  # suite -10 DS, noise std 0.1
     assert not small.ok and "more than 2.000" in small.report
+
+
+def test_a_new_run_is_gated_against_the_noises_mean_not_the_baselines_own_draw(base_and_partial, tmp_path):
+    """The baseline is one draw of the runs with nothing changed: when it happens to be the lowest,
+    gating against it would let a run as low pass however tight the other draws lie."""
+    base, _ = base_and_partial
+    ref = planted(base, tmp_path / "ref", [0.5, 0.5, 0.5])
+    noise = [str(planted(base, tmp_path / f"high{k}", [0.6, 0.5, 0.5])) for k in range(5)]
+    assert regress(str(ref), str(ref), max_ds_drop=2.0).ok                    # no noise runs: the baseline itself
+    result = regress(str(ref), str(ref), max_ds_drop=2.0, noise=noise, noise_alpha=0.4)
+    assert not result.ok and "below the mean of the baseline and its noise runs, 52.778" in result.report
 
 
 def test_the_noise_bound_is_students_prediction_bound():

@@ -66,6 +66,7 @@ def test_contact_with_vehicle_walker_and_layout():
     _ego_on(world, np.array(sidewalk.center), sidewalk.heading)
     ev = world.step(Control(brake=1.0))
     assert ("layout", sidewalk.id, "sidewalk") in {(c.other_type, c.other_id, c.other_kind) for c in ev.contacts}
+    assert all(c.map_geometry for c in ev.contacts)          # the town's own objects: CARLA's map mesh
 
 
 def test_red_light_crossing_event_carries_state():

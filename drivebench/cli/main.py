@@ -158,6 +158,15 @@ def _regress(args: argparse.Namespace) -> int:
     return 0 if result.ok else 1
 
 
+def _rescore(args: argparse.Namespace) -> int:
+    from drivebench.reports.tables import load_run, summary_text
+    from drivebench.runner.rescore import rescore
+    rescore(args.results, args.out, args.penalties)
+    print(summary_text(*load_run(args.out)))
+    print(f"re-scored: {args.out}")
+    return 0
+
+
 def _merge(args: argparse.Namespace) -> int:
     from drivebench.reports.tables import load_run, summary_text
     from drivebench.runner.merge import merge
@@ -364,6 +373,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--noise-alpha", type=float, default=0.001,
                    help="probability that a run with nothing changed falls below the bound (per route and suite)")
     p.set_defaults(run=_regress)
+
+    p = sub.add_parser("rescore", help="score a finished run again by today's rules, from its records and traces")
+    p.add_argument("results", help="results folder of `drivebench evaluate` (with its traces/)")
+    p.add_argument("--out", required=True, help="folder for the re-scored run (the run itself is left as it was)")
+    p.add_argument("--penalties", default=None, help="penalty preset to score by (default: the run's)")
+    p.set_defaults(run=_rescore)
 
     p = sub.add_parser("merge", help="merge shard folders into one suite result")
     p.add_argument("folders", nargs="+", help="folders written by evaluate --shard i/n")

@@ -23,8 +23,8 @@ from drivebench.reports.tables import load_run
 from drivebench.scoring.statistics import route_frame
 
 # run.json fields two runs must share to be compared (the checkpoint may differ: that is what is gated)
-COMPARABLE_KEYS = ("agent", "suite_digest", "seed", "repetitions", "penalties", "scenarios", "scenario_digest",
-                   "traffic")
+COMPARABLE_KEYS = ("agent", "suite_digest", "seed", "repetitions", "penalties", "scoring_rules", "scenarios",
+                   "scenario_digest", "traffic")
 
 
 @dataclass(frozen=True)
@@ -60,9 +60,15 @@ def _global_ds(res: dict) -> float:
 
 @dataclass(frozen=True)
 class Noise:
-    """The spread of scores over the baseline and its jittered re-runs."""
+    """The spread of scores over the baseline and its jittered re-runs: a new run with nothing
+    changed is another draw of them, so it is gated against their mean, not the baseline's draw."""
     scores: list[float]            # their global DS, the baseline's first
+    route_mean: pd.Series          # mean of each (route, repetition)'s DS over them
     route_std: pd.Series           # std of each (route, repetition)'s DS over them
+
+    @property
+    def mean(self) -> float:
+        return float(np.mean(self.scores))
 
     @property
     def runs(self) -> int:
@@ -122,7 +128,8 @@ def read_noise(baseline: str, base_run: dict, base_ds: float, base_frame: pd.Dat
                              f"it holds {len(frame)}; finish it with --resume")
         scores.append(_global_ds(res))
         frames.append(frame)
-    return Noise(scores, pd.concat(frames, axis=1).std(axis=1, ddof=1))
+    table = pd.concat(frames, axis=1)
+    return Noise(scores, table.mean(axis=1), table.std(axis=1, ddof=1))
 
 
 def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: float | None = None,
@@ -139,7 +146,9 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
     failures = []
     for key in COMPARABLE_KEYS:
         if base_run.get(key) != new_run.get(key):
-            failures.append(f"the runs differ in {key}: baseline {base_run.get(key)!r}, results {new_run.get(key)!r}")
+            hint = " (scored by other rules: re-make the baseline with this version)" if key == "scoring_rules" else ""
+            failures.append(f"the runs differ in {key}: baseline {base_run.get(key)!r}, results "
+                            f"{new_run.get(key)!r}{hint}")
     b = _by_route(base_rec)[["town", "DS", "RC", "IS", "status"]]
     if new_rec:
         n = _by_route(new_rec)[["DS", "RC", "IS", "status"]]
@@ -156,29 +165,38 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
     table = b.merge(n, left_index=True, right_index=True, how="left", suffixes=("_base", "_new"))
     table["DS_new"] = table["DS_new"].fillna(0.0)  # a route missing from the new run scores 0
     table["status_new"] = table["status_new"].fillna("missing")
-    table["drop"] = table["DS_base"] - table["DS_new"]
     ds_base, ds_new = _global_ds(base_res), _global_ds(new_res)
     spread = read_noise(baseline, base_run, ds_base, b, list(noise)) if noise else None
+    table["DS_ref"] = spread.route_mean.reindex(table.index).fillna(table["DS_base"]).round(3) if spread \
+        else table["DS_base"]
+    table["drop"] = table["DS_ref"] - table["DS_new"]
+    reference = spread.mean if spread else ds_base
     k = spread.factor(noise_alpha) if spread else 0.0
     allowed = max(max_ds_drop, k * spread.std) if spread else max_ds_drop
     why = f"--max-ds-drop {max_ds_drop}" + (f" or {k:.2f} x the noise's std {spread.std:.2f}" if spread else "")
-    if ds_base - ds_new > allowed:
-        failures.append(f"driving score fell {ds_base - ds_new:.3f} (from {ds_base:.3f} to {ds_new:.3f}), "
-                        f"more than {allowed:.3f} ({why})")
+    against = (f"the mean of the baseline and its noise runs, {reference:.3f}" if spread
+               else f"the baseline's {reference:.3f}")
+    if reference - ds_new > allowed:
+        failures.append(f"driving score {ds_new:.3f} is {reference - ds_new:.3f} below {against}: more than "
+                        f"{allowed:.3f} ({why})")
     if max_route_drop is not None:
         noisy = k * spread.route_std.reindex(table.index).fillna(0.0) if spread else 0.0
         table["allowed"] = np.round(np.maximum(max_route_drop, noisy), 1)
         for (route, rep), row in table[table["drop"] > table["allowed"]].iterrows():
-            failures.append(f"route {route} (rep {rep}, {row['town']}): DS {row['DS_base']:.1f} -> {row['DS_new']:.1f} "
+            failures.append(f"route {route} (rep {rep}, {row['town']}): DS {row['DS_ref']:.1f} -> {row['DS_new']:.1f} "
                             f"(-{row['drop']:.1f} > allowed {row['allowed']:.1f}), now {row['status_new']}")
+    if not spread:
+        table = table.drop(columns="DS_ref")
     worst = table.sort_values("drop", ascending=False).reset_index()
     lines = [f"baseline {baseline}: DS {ds_base:.3f} ({len(base_rec)} routes)",
              f"results  {results}: DS {ds_new:.3f} ({ds_new - ds_base:+.3f}, {len(new_rec)} routes)",
              *_weights_line(base_run, new_run)]
     if spread:
         lines.append(f"noise: DS over the baseline and {spread.runs - 1} jittered re-run(s) {min(spread.scores):.2f}"
-                     f"..{max(spread.scores):.2f}, std {spread.std:.2f}; allowed drop {allowed:.2f} ({why}: a run with nothing changed falls below "
-                     f"with probability {noise_alpha:g})")
+                     f"..{max(spread.scores):.2f}, mean {spread.mean:.2f}, std {spread.std:.2f}; allowed drop "
+                     f"{allowed:.2f} ({why}), so a suite DS below {reference - allowed:.2f} fails: a run with "
+                     f"nothing changed falls there with probability {noise_alpha:g}; per route against its mean "
+                     "(DS_ref)")
     lines += ["", "largest per-route drops:", worst.head(10).to_string(index=False), ""]
     lines += [f"FAIL: {f}" for f in failures] or ["PASS: no regression beyond the allowed drops"]
     return RegressResult(not failures, "\n".join(lines))

@@ -25,7 +25,7 @@ from drivebench.runner.lock import RunLock
 from drivebench.runner.progress import RunProgress
 from drivebench.runner.worker import WorkerConfig, record_path, worker_main
 from drivebench.scoring.penalties import penalties
-from drivebench.scoring.criteria import Infraction
+from drivebench.scoring.criteria import SCORING_RULES, Infraction
 from drivebench.scoring.records import (STATUS_AGENT_CRASHED, STATUS_SIM_CRASHED, RouteRecord, checkpoint,
                                         infraction_score, read_json, write_json_atomic)
 from drivebench.scoring.statistics import route_frame
@@ -122,8 +122,8 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
             "target_plan": rig.get("target_plan", TARGET_PLAN),
             "suite": cfg.suite, "suite_file": str(path),
             "suite_digest": file_digest(path), "routes": cfg.routes, "repetitions": cfg.repetitions,
-            "seed": cfg.seed, "penalties": cfg.penalties, "scenarios": cfg.scenarios,
-            "traffic": cfg.traffic, "scenario_digest": _scenario_digest(cfg),
+            "seed": cfg.seed, "penalties": cfg.penalties, "scoring_rules": SCORING_RULES,
+            "scenarios": cfg.scenarios, "traffic": cfg.traffic, "scenario_digest": _scenario_digest(cfg),
             "checkpoint": cfg.checkpoint, "agent_options": dict(cfg.agent_options),
             "agent_provenance": provenance, "shard": cfg.shard,
             "jobs": [{"index": j.index, "route": j.route.id, "repetition": j.repetition, "seed": j.seed}
@@ -131,16 +131,17 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
             "code": code_commit()}
 
 
-SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "penalties", "scenarios",
-                 "scenario_digest", "traffic", "checkpoint", "agent_options", "agent_provenance", "shard")
+SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "penalties", "scoring_rules",
+                 "scenarios", "scenario_digest", "traffic", "checkpoint", "agent_options", "agent_provenance", "shard")
 
 
 def read_run(path: str | Path) -> dict:
-    """A run.json; one written before the penalty preset was renamed (`preset`), before scenarios or
-    before traffic modes reads the same."""
+    """A run.json; one written before the penalty preset was renamed (`preset`), before the scoring
+    rules' version, before scenarios or before traffic modes reads the same."""
     run = read_json(path)
     if "penalties" not in run and "preset" in run:
         run["penalties"] = run.pop("preset")
+    run.setdefault("scoring_rules", 1)          # runs from before the rules' version: sidewalks were collisions
     run.setdefault("scenarios", "none")         # runs from before scenarios existed drove without them
     run.setdefault("scenario_digest", None)
     run.setdefault("traffic", "orderly")        # ... and before the traffic modes, in today's `orderly` traffic

@@ -16,6 +16,9 @@ from drivebench.routing.progress import advance_progress
 from drivebench.world.geometry import polyline_lengths
 from drivebench.world.world import StepEvents
 
+SCORING_RULES = 2   # the rules' version, in run.json: 2 since sidewalks stopped counting as collisions
+                    # (session 12); 1 before (sidewalk contacts were layout collisions)
+
 INFRACTION_KEYS = ("collisions_layout", "collisions_pedestrian", "collisions_vehicle", "outside_route_lanes",
                    "red_light", "route_dev", "route_timeout", "stop_infraction", "vehicle_blocked")
 
@@ -165,25 +168,36 @@ COLLISION_KEYS = {"vehicle": "collisions_vehicle", "walker": "collisions_pedestr
 
 
 class Collisions(Criterion):
-    """One event per new contact. Not counted again: the same actor as the previous collision
-    within 5 s, or within 3 m of a remembered collision spot (forgotten beyond 5 m)."""
+    """One event per new contact, as the leaderboard 1.0 CollisionTest counts them:
+    - a sidewalk is not a collision (driving on it is an invasion, counted by OutsideRouteLanes);
+    - not counted again: the actor of the last collision, until 5 s after the latest collision
+      (the town's own geometry, CARLA's map mesh with id 0, never becomes that actor); and
+      anything within 3 m of a remembered collision spot (forgotten beyond 5 m)."""
 
     SAME_ACTOR_TIME, SPOT_RADIUS, SPOT_FORGET = 5.0, 3.0, 5.0
+    NOT_COLLISIONS = ("sidewalk",)   # scenario_runner: static types containing "sidewalk" are ignored
 
     def __init__(self) -> None:
-        self.last: tuple[str, int, float] | None = None   # (type, id, time)
+        self.last_actor: tuple[str, int] | None = None   # (type, id) of the last spawned actor hit
+        self.collision_time = 0.0                         # [s] of the latest counted collision
         self.spots: list[np.ndarray] = []
 
     def update(self, ev: StepEvents) -> list[Infraction]:
         self.spots = [s for s in self.spots if np.linalg.norm(ev.ego.position - s) <= self.SPOT_FORGET]
+        if self.last_actor and ev.time - self.collision_time > self.SAME_ACTOR_TIME:
+            self.last_actor = None
         out = []
         for c in ev.contacts:
-            if self.last and self.last[:2] == (c.other_type, c.other_id) and ev.time - self.last[2] < self.SAME_ACTOR_TIME:
+            if c.other_type == "layout" and c.other_kind in self.NOT_COLLISIONS:
                 continue
-            if any(np.linalg.norm(ev.ego.position - s) < self.SPOT_RADIUS for s in self.spots):
+            if self.last_actor == (c.other_type, c.other_id):
                 continue
-            self.last = (c.other_type, c.other_id, ev.time)
+            if any(np.linalg.norm(ev.ego.position - s) <= self.SPOT_RADIUS for s in self.spots):
+                continue
+            self.collision_time = ev.time
             self.spots.append(np.array(ev.ego.position, dtype=float))
+            if not c.map_geometry:
+                self.last_actor = (c.other_type, c.other_id)
             type_id = {"vehicle": f"vehicle.{c.other_kind}", "walker": "walker.pedestrian"}.get(
                 c.other_type, f"static.{c.other_kind}")
             msg = f"Agent collided against object with type={type_id} and id={c.other_id} {at(c.position)}"

@@ -13,7 +13,7 @@ import numpy as np
 from drivebench.world.town_model import SIGNAL_HEAD_SIZE
 from drivebench.world.towns import load_town
 from drivebench.world.walkers import WALKER_HEIGHT, WALKER_SIZE
-from drivebench.world.world import World
+from drivebench.world.world import PROP_ID_BASE, World
 
 # semantic classes (seed paper, Table 2): 0 unlabeled, 1 vehicle, 2 road, 3 red light, 4 pedestrian,
 # 5 road line, 6 sidewalk
@@ -141,7 +141,7 @@ def scene_boxes(world: World, radius: float = 90.0) -> SceneBoxes:
     if props:
         parts.append(_boxes([p.center for p in props], [p.heading for p in props], [p.length for p in props],
                             [p.width for p in props], 0.0, [p.height for p in props], VEHICLE,
-                            _palette([p.id + 10_000 for p in props]), CAR_BODY))
+                            _palette([p.id + PROP_ID_BASE for p in props]), CAR_BODY))
     layout = town_layout(world.town.name)
     parts.append(select(layout, within(layout, world.ego.position, radius)))  # the static part first: most boxes
     parts.append(signal_heads(world.town.lights, world.light_states()))

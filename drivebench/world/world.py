@@ -46,12 +46,16 @@ class WorldConfig:
         return self.physics_dt * self.substeps
 
 
+PROP_ID_BASE = 10_000   # scenario props (spawned, as CARLA spawns them) are numbered from here; town objects below
+
+
 @dataclass(frozen=True)
 class Contact:
     other_type: str                  # vehicle | walker | layout (CARLA: vehicle.*, walker.*, static.*)
     other_id: int
     other_kind: str                  # car, suv, ..., pedestrian, sidewalk, barrier, pole, ...
     position: tuple[float, float]    # ego position at contact
+    map_geometry: bool = False       # part of the town itself (CARLA: the map mesh, actor id 0), not a spawned prop
 
 
 @dataclass(frozen=True)
@@ -320,12 +324,12 @@ class World:
             boxes = self.scenarios.prop_boxes
             near = np.flatnonzero(np.linalg.norm(boxes.mean(1) - e.position, axis=1) < CONTACT_RADIUS)
             for k in near[boxes_overlap(box, boxes[near])]:
-                out.append(Contact("layout", 10_000 + props[k].id, props[k].kind, pos))
+                out.append(Contact("layout", PROP_ID_BASE + props[k].id, props[k].kind, pos))
         cand = self.layout.near(e.position, 4.0)
         if len(cand):
             for k in cand[boxes_overlap(box, self.town.object_boxes[cand])]:
                 obj = self.town.objects[k]
-                out.append(Contact("layout", obj.id, obj.kind, pos))
+                out.append(Contact("layout", obj.id, obj.kind, pos, map_geometry=True))
         if any(c.other_type != "layout" or c.other_kind != "sidewalk" for c in out):
             self.ego = EgoState(e.x, e.y, e.heading, e.speed * 0.2, e.wheel, e.accel)  # an impact
         return out
