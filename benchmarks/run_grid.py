@@ -5,7 +5,8 @@
 Every job is a drivebench command with `--resume`, so a grid killed at any point (a session's
 end) continues where it stopped when started again; a finished job is skipped. Outputs go under
 `--root` (default: the repository): `data/`, `checkpoints/`, `runs/`, each job's log in
-`runs/grid_logs/NAME.log`. The order is what the results need first: the data, the teacher, the
+`runs/grid_logs/NAME.log`. The order is what the results need first: the shipped pair on `longest6-like`
+over three seeds (Table 4's learned rows for what users drive today), the data, the teacher, the
 curriculum student, their evaluations, then the regimes, the second training seed, the ablation
 arms and the other fusion baselines. On this 2-core machine the whole grid is about 30 hours.
 
@@ -109,13 +110,22 @@ def jobs(root: Path) -> list[Job]:
                           "--workers", "2", "--out", str(runs / name), "--resume", "--quiet"], f"runs/{name}",
                    "evaluate")
 
+    # the shipped pair (agents/weights) on longest6-like over the evaluation seeds: Table 4's learned
+    # rows for what `drivebench evaluate --agent lightfuser` drives today (about 40 min each here)
+    grid = [evaluate(f"{agent}_shipped_l6_s{s}", agent, None, s) for s in EVAL_SEEDS
+            for agent in ("lightfuser", "transfuser")]
     # directional lamps and far signal heads (docs/world.md): the world the ego's camera sees changed,
     # so the data, the teacher and everything distilled from it are made again on it (4 m target rule)
-    grid = [collect(LAMPS_DATA, "perturb", TARGET_MIN_DISTANCE),
-            train("teacher_lamps_s0", "transfuser", 0, LAMPS_DATA),
-            evaluate("transfuser_lamps_mini_s0", "transfuser", "teacher_lamps_s0", 0, "mini"),
-            distill("student_lamps_curriculum_s0", "curriculum", "teacher_lamps_s0", 0),
-            evaluate("lightfuser_lamps_mini_s0", "lightfuser", "student_lamps_curriculum_s0", 0, "mini")]
+    grid += [collect(LAMPS_DATA, "perturb", TARGET_MIN_DISTANCE),
+             train("teacher_lamps_s0", "transfuser", 0, LAMPS_DATA),
+             evaluate("transfuser_lamps_mini_s0", "transfuser", "teacher_lamps_s0", 0, "mini"),
+             distill("student_lamps_curriculum_s0", "curriculum", "teacher_lamps_s0", 0),
+             evaluate("lightfuser_lamps_mini_s0", "lightfuser", "student_lamps_curriculum_s0", 0, "mini")]
+    # the target rule on its own (session 12: both 4 m networks drove worse than the 7.5 m one, with the
+    # world and plan also differing in one pair): the same world, plan and recipe with the 7.5 m rule
+    grid += [collect(f"{LAMPS_DATA}_target75", "perturb", 7.5),
+             train("teacher_lamps75_s0", "transfuser", 0, f"{LAMPS_DATA}_target75"),
+             evaluate("transfuser_lamps75_mini_s0", "transfuser", "teacher_lamps75_s0", 0, "mini")]
     pair = (("transfuser", "teacher_lamps_s0"), ("lightfuser", "student_lamps_curriculum_s0"))
     grid += [evaluate(f"{agent}_lamps_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS for agent, ckpt in pair]
     for regime in ARMS[:2]:                                  # Table 5: the paper's other two regimes

@@ -37,9 +37,13 @@ def test_data_is_collected_again_only_for_an_unfinished_job(tmp_path):
     assert not run_grid.needed_later(collect, [], tmp_path)
 
 
-def test_the_grid_starts_with_the_data_and_the_teacher_on_todays_world(tmp_path):
-    names = [job.name for job in run_grid.jobs(tmp_path)]
-    assert names[:2] == [run_grid.LAMPS_DATA, "teacher_lamps_s0"]
+def test_the_grid_starts_with_the_shipped_pair_then_the_data_and_the_teacher_on_todays_world(tmp_path):
+    grid = run_grid.jobs(tmp_path)
+    names = [job.name for job in grid]
+    shipped = [job for job in grid if "_shipped_" in job.name]
+    assert names[:len(shipped)] == [job.name for job in shipped] and len(shipped) == 2 * len(run_grid.EVAL_SEEDS)
+    assert all("--checkpoint" not in job.argv for job in shipped)         # the shipped weights, as users run it
+    assert names[len(shipped):len(shipped) + 2] == [run_grid.LAMPS_DATA, "teacher_lamps_s0"]
     assert len(names) == len(set(names))
     student = next(job for job in run_grid.jobs(tmp_path) if job.name == "student_lamps_curriculum_s0")
     teacher = student.argv[student.argv.index("--teacher") + 1]
