@@ -2,7 +2,8 @@
 (ego frame), whether it lay beside the car (the turn's entry point skipped: the target is the turn's
 exit), the next manoeuvre of the route and the distance to its junction, the speed, the object hit,
 and for how long the ego had already been touching it: the leaderboard counts a contact that goes on
-again every 3 m (and 5 s), so an ego pressed along a wall adds a collision per 3 m of one event.
+again every 3 m, so an ego pressed along a wall adds a collision per 3 m of one event. First, how
+each failed route ended: touching what (other than a sidewalk), for how long, coming at what speed.
 
     python benchmarks/failure_context.py docs/results/transfuser_compact_mini_seed0 --traces runs/tf_mini
 
@@ -93,13 +94,52 @@ def contexts(folder: str, traces: Path, before: float) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def final_contact(trace: dict) -> tuple[str, float, float]:
+    """(object, seconds, speed before) of the contact the route ended in: the object (other than a
+    sidewalk) the ego touched at every step up to its last, for how long, and how fast it came;
+    ("", 0, nan) when the route did not end touching anything."""
+    touching = {e["step"]: {c["other_kind"] for c in e["contacts"] if c["other_kind"] != "sidewalk"}
+                for e in trace["events"]}
+    last = len(trace["time"]) - 1
+    kinds = touching.get(last, set())
+    k = last
+    while kinds and touching.get(k - 1, set()) & kinds:
+        kinds = touching[k - 1] & kinds
+        k -= 1
+    if not kinds:
+        return "", 0.0, float("nan")
+    return ",".join(sorted(kinds)), round(float(trace["time"][last] - trace["time"][k]), 1), \
+        round(float(trace["speed"][max(k - 1, 0)]), 1)
+
+
+def route_ends(folder: str, traces: Path) -> pd.DataFrame:
+    """How each route that failed early ended: touching what, for how long (an ego that stays in
+    contact stands: 180 s of it is "Agent got blocked")."""
+    _, _, records = load_run(folder)
+    rows = []
+    for rec in records:
+        path = traces / "traces" / f"route_{rec.route_id}_rep{rec.repetition}.npz"
+        if rec.status.startswith("Failed - ") and path.exists():
+            kind, seconds, speed = final_contact(load_trace(path))
+            rows.append({"route": rec.route_id, "status": rec.status.removeprefix("Failed - "),
+                         "touching_at_end": kind or "-", "for_s": seconds, "came_at": speed})
+    return pd.DataFrame(rows)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("results", help="a results folder (records)")
     ap.add_argument("--traces", default=None, help="the run's own folder with traces/ (default: results)")
     ap.add_argument("--before", type=float, default=1.0, help="[s] before contact to read the context")
     args = ap.parse_args()
-    table = contexts(args.results, Path(args.traces or args.results), args.before)
+    traces = Path(args.traces or args.results)
+    ends = route_ends(args.results, traces)
+    table = contexts(args.results, traces, args.before)
+    if not ends.empty:
+        print(ends.to_string(index=False))
+        held = ends[ends.touching_at_end != "-"]
+        print(f"{len(held)} of {len(ends)} failed routes ended touching something, "
+              f"{int((held.for_s >= 179).sum())} of them for the blocked test's 180 s\n")
     if table.empty:
         print("no collisions with a trace")
         return
