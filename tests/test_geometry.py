@@ -1,6 +1,6 @@
 import numpy as np
 
-from drivebench.world.geometry import (box_corners, boxes_overlap, point_segment_distance, resample_polyline,
+from drivebench.world.geometry import (box_corners, boxes_overlap, overlap_depths, point_segment_distance, resample_polyline,
                                        segment_crossed, to_local, to_world, wrap_angle)
 
 
@@ -27,3 +27,13 @@ def test_wrap_and_segments():
     assert np.isclose(d[0, 0], 3.0)
     pts = resample_polyline(np.array([[0.0, 0.0], [10.0, 0.0]]), 1.0)
     assert len(pts) == 11 and np.allclose(np.diff(pts[:, 0]), 1.0)
+
+
+def test_overlap_depth_is_the_smallest_penetration_and_zero_apart():
+    a = box_corners(np.array([0.0, 0.0]), 0.0, 2.0, 2.0)[0]
+    others = box_corners(np.array([[1.8, 0.0], [5.0, 0.0], [0.0, 1.9], [0.0, 0.0]]), [0.0, 0.0, np.pi / 2, 0.3],
+                         [2.0, 2.0, 2.0, 0.5], [2.0, 2.0, 2.0, 0.5])
+    depth = overlap_depths(a, others)
+    assert np.allclose(depth[:3], [0.2, 0.0, 0.1])
+    assert np.isclose(depth[3], 0.5)                        # a small box inside: its own width on its axes
+    assert (depth > 0).tolist() == boxes_overlap(a, others).tolist()

@@ -313,3 +313,12 @@ def test_noise_runs_must_repeat_the_baseline(base_and_partial, tmp_path):
     (short / "run.json").write_text(json.dumps(run_info))
     with pytest.raises(ValueError, match="short: a noise run must hold every route"):
         regress(str(ref), str(ref), max_ds_drop=2.0, noise=[str(short)])
+
+
+def test_the_contact_model_is_recorded_and_a_resume_with_another_is_refused(short_suite, tmp_path):  # noqa: F811
+    out = tmp_path / "kerb"
+    res = run(short_suite, out, agent="tests.fake_agents:KerbAgent", routes="2", contact_model="slide")
+    assert json.loads((out / "run.json").read_text())["contact_model"] == "slide"
+    assert res["_checkpoint"]["progress"] == [1, 1]
+    with pytest.raises(RunError, match="contact_model"):
+        run(short_suite, out, agent="tests.fake_agents:KerbAgent", routes="2", resume=True)   # pin, the default

@@ -1,11 +1,14 @@
 """Pedestrians cross; NPCs yield to them; contact events name each actor type."""
+from dataclasses import replace
+
 import numpy as np
+import pytest
 
 from drivebench.world.ego import Control
 from drivebench.world.walkers import CROSSING, WALKER_HEIGHT
 from drivebench.world.world import World
 from drivebench.world.towns import load_town
-from tests.conftest import empty_world, far_lane, place_ego
+from tests.conftest import EMPTY, empty_world, far_lane, place_ego
 
 
 def test_walkers_cross_at_crosswalks_and_midblock():
@@ -94,3 +97,45 @@ def test_after_a_collision_the_npc_is_stopped_once_and_then_drives_on():
     for _ in range(50):                                    # 5 s: it pulls away instead of standing welded
         touching += bool(world.step(Control(brake=1.0)).contacts)
     assert npc.s > 28.0 and npc.speed > 1.0 and touching <= 30
+
+
+def _beside_a_building(model: str, facing_it: bool = False):
+    """An empty Town01 world with the ego touching a long building: along its side (0.1 m into it)
+    or, `facing_it`, nose first (0.1 m in), both models' first tick already past the impact."""
+    world = World(load_town("Town01"), 0, replace(EMPTY, contact_model=model))
+    ego = world.config.ego
+    b = next(o for o in world.town.objects if o.kind == "building" and o.length > 20)
+    along = np.array([np.cos(b.heading), np.sin(b.heading)])
+    normal = np.array([-along[1], along[0]])
+    if facing_it:
+        p = np.array(b.center) + normal * (b.width / 2 + ego.length / 2 - 0.1)
+        world.reset(float(p[0]), float(p[1]), float(b.heading - np.pi / 2), 0.0)
+    else:
+        p = np.array(b.center) - along * 5.0 + normal * (b.width / 2 + ego.width / 2 - 0.1)
+        world.reset(float(p[0]), float(p[1]), float(b.heading), 0.0)
+    return world, b
+
+
+def test_the_pin_model_holds_an_ego_scraping_a_wall_the_slide_model_lets_it_drive_on():
+    moved = {}
+    for model in ("pin", "slide"):
+        world, b = _beside_a_building(model)
+        start = world.ego.position
+        touched = [any(c.other_id == b.id for c in world.step(Control(throttle=0.7)).contacts) for _ in range(30)]
+        moved[model] = float(np.linalg.norm(world.ego.position - start))
+        assert touched[0]                                    # it scrapes the wall from the first step
+    assert moved["pin"] < 0.5 and moved["slide"] > 3.0, moved  # 3 s of throttle along the wall
+
+
+def test_the_slide_model_never_lets_the_ego_push_into_a_wall():
+    world, b = _beside_a_building("slide", facing_it=True)
+    start = world.ego.position
+    for _ in range(30):
+        ev = world.step(Control(throttle=1.0))
+        assert any(c.other_id == b.id for c in ev.contacts)
+    assert np.linalg.norm(world.ego.position - start) < 0.05 and world.ego.speed == 0.0
+
+
+def test_an_unknown_contact_model_is_refused_by_name():
+    with pytest.raises(ValueError, match="contact_model 'rubber'"):
+        World(load_town("Town01"), 0, replace(EMPTY, contact_model="rubber"))

@@ -40,12 +40,12 @@ from drivebench.routing.suites import load_suite, select_routes, suite_path
 from drivebench.runner.jobs import Job, file_digest, make_jobs
 from drivebench.runner.progress import RunProgress
 from drivebench.world.ego import Control
-from drivebench.world.world import WorldConfig
+from drivebench.world.world import CONTACT_MODELS, WorldConfig
 
 SENSORS = ("rgb", "depth", "semantics", "bev", "bev_semantics", "objects")
 CONFIG_FILE, INDEX_FILE = "collect.json", "index.parquet"
-SAME_DATASET_KEYS = ("suite_digest", "preset", "hz", "seed", "recovery", "scenarios", "traffic", "target_min_distance",
-                     "target_plan")
+SAME_DATASET_KEYS = ("suite_digest", "preset", "hz", "seed", "recovery", "scenarios", "traffic", "contact_model",
+                     "target_min_distance", "target_plan")
 COMMAND_LOOKAHEAD = 30      # [m] a junction this close ahead sets the route command
 
 
@@ -66,6 +66,7 @@ class CollectConfig:
     recovery: str = "perturb"         # perturb | none
     scenarios: str = "suite"
     traffic: str = "carla"
+    contact_model: str = "pin"        # the ego against what it touches (world.CONTACT_MODELS)
     max_steps: int | None = None      # cap on agent steps per route (tests, smoke runs)
     target_min_distance: float = TARGET_MIN_DISTANCE  # [m] the target point rule of the frames (7.5: older data)
     target_plan: str = TARGET_PLAN    # leaderboard | route (older data): the points targets are taken from
@@ -85,6 +86,8 @@ class CollectConfig:
             raise CollectError(f"--target-plan {self.target_plan!r}: choose one of {', '.join(PLANS)}")
         if self.executor not in ("local", "ray"):
             raise CollectError(f"--executor {self.executor!r}: choose local or ray")
+        if self.contact_model not in CONTACT_MODELS:
+            raise CollectError(f"--contact-model {self.contact_model!r}: choose one of {', '.join(CONTACT_MODELS)}")
 
 
 def preset_sensors(preset: str) -> dict:
@@ -126,7 +129,8 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
     """Drive one route with the expert and write its archive; returns its metadata."""
     wall0 = time.perf_counter()
     env = DriveEnv(job.route, job.seed, EnvOptions(privileged=True, scenarios=scenario_triggers(cfg.scenarios, cfg.suite),
-                                                   world=WorldConfig(traffic_mode=cfg.traffic),
+                                                   world=WorldConfig(traffic_mode=cfg.traffic,
+                                                                     contact_model=cfg.contact_model),
                                                    target_min_distance=cfg.target_min_distance,
                                                    target_plan=cfg.target_plan,
                                                    **preset_sensors(cfg.preset)))
@@ -198,6 +202,7 @@ def prepare(cfg: CollectConfig, run: dict) -> Path:
         old = json.loads(existing.read_text())
         old["target_min_distance"] = recorded_target_rule(old)
         old["target_plan"] = recorded_target_plan(old)
+        old.setdefault("contact_model", "pin")   # folders from before the contact models
         if not cfg.resume:
             raise CollectError(f"{out} already holds a collection ({old.get('suite')}, preset {old.get('preset')}); "
                                "pass --resume to continue it or choose another --out")

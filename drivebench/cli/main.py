@@ -43,7 +43,7 @@ def _evaluate(args: argparse.Namespace) -> int:
                     seed=args.seed, workers=args.workers, shard=args.shard, out=args.out, resume=args.resume,
                     video=args.video, checkpoint=args.checkpoint, agent_options=tuple(args.agent_option),
                     penalties=args.penalties, scenarios=args.scenarios,
-                    traffic=args.traffic, step_timeout=args.step_timeout,
+                    traffic=args.traffic, contact_model=args.contact_model, step_timeout=args.step_timeout,
                     startup_timeout=args.startup_timeout, retries=args.retries,
                     executor=args.executor, address=args.address)
     try:
@@ -69,7 +69,8 @@ def _collect(args: argparse.Namespace) -> int:
     from agents.training.collect import CollectConfig, collect
     cfg = CollectConfig(suite=args.suite, out=args.out, preset=args.preset, workers=args.workers, hz=args.hz,
                         resume=args.resume, routes=args.routes, seed=args.seed, recovery=args.recovery,
-                        scenarios=args.scenarios, traffic=args.traffic, executor=args.executor,
+                        scenarios=args.scenarios, traffic=args.traffic, contact_model=args.contact_model,
+                        executor=args.executor,
                         address=args.address, target_min_distance=args.target_min_distance,
                         target_plan=args.target_plan)
     try:
@@ -304,6 +305,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="suite (default: the suite's scenario file) | none | PATH.json (leaderboard 1.0)")
     p.add_argument("--traffic", default="carla", choices=("carla", "orderly"),
                    help="NPC behaviour: carla (default: finite reaction, cut-ins, denser) | orderly (docs/world.md)")
+    p.add_argument("--contact-model", default="pin", choices=("pin", "slide"),
+                   help="the ego against what it touches: pin (default: held while in contact) | slide "
+                        "(impact once, pushing deeper undone; docs/world.md)")
     p.add_argument("--step-timeout", type=float, default=120.0, help="[s] watchdog for a hung agent")
     p.add_argument("--startup-timeout", type=float, default=600.0,
                    help="[s] watchdog before a worker's first message (imports and weights on a loaded machine)")
@@ -325,6 +329,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="perturb (default): steering-noise bursts, frames after them show the expert recovering")
     p.add_argument("--scenarios", default="suite", help="suite (default) | none | PATH.json")
     p.add_argument("--traffic", default="carla", choices=("carla", "orderly"))
+    p.add_argument("--contact-model", default="pin", choices=("pin", "slide"),
+                   help="the ego against what it touches (as evaluate's)")
     p.add_argument("--target-min-distance", type=float, default=4.0,  # env.TARGET_MIN_DISTANCE (lazy imports)
                    help="[m] route points closer are skipped for the target point (7.5: data before the option)")
     p.add_argument("--target-plan", default="leaderboard", choices=("leaderboard", "route"),

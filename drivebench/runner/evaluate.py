@@ -32,6 +32,7 @@ from drivebench.scoring.statistics import route_frame
 from drivebench.sensors.rig import sensor_options
 from drivebench.world.towns import load_town
 from drivebench.world.traffic_modes import TRAFFIC_MODES
+from drivebench.world.world import CONTACT_MODELS
 
 RUN_FILE, RESULTS_FILE, CSV_FILE = "run.json", "results.json", "routes.csv"
 EXECUTORS = ("local", "ray")
@@ -58,6 +59,7 @@ class RunConfig:
     penalties: str = "longest6"   # penalty preset (scoring.penalties.PRESETS)
     scenarios: str = "suite"      # suite (the suite's scenario file) | none | PATH.json
     traffic: str = "carla"        # NPC behaviour (world/traffic_modes.py)
+    contact_model: str = "pin"    # the ego against what it touches (world.CONTACT_MODELS)
     step_timeout: float = 120.0   # [s] wall without progress before a worker counts as hung
     startup_timeout: float = 600.0  # [s] before a worker's first message (imports, weights; a loaded machine)
     retries: int = 2              # re-runs of a route whose worker process died
@@ -73,6 +75,8 @@ class RunConfig:
             raise RunError(f"--executor {self.executor!r}: choose one of {', '.join(EXECUTORS)}")
         if self.traffic not in TRAFFIC_MODES:
             raise RunError(f"--traffic {self.traffic!r}: choose one of {', '.join(TRAFFIC_MODES)}")
+        if self.contact_model not in CONTACT_MODELS:
+            raise RunError(f"--contact-model {self.contact_model!r}: choose one of {', '.join(CONTACT_MODELS)}")
         for flag, value in (("--step-timeout", self.step_timeout), ("--startup-timeout", self.startup_timeout)):
             if not value > 0:
                 raise RunError(f"{flag} {value!r}: expected a number of seconds > 0")
@@ -123,7 +127,8 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
             "suite": cfg.suite, "suite_file": str(path),
             "suite_digest": file_digest(path), "routes": cfg.routes, "repetitions": cfg.repetitions,
             "seed": cfg.seed, "penalties": cfg.penalties, "scoring_rules": SCORING_RULES,
-            "scenarios": cfg.scenarios, "traffic": cfg.traffic, "scenario_digest": _scenario_digest(cfg),
+            "scenarios": cfg.scenarios, "traffic": cfg.traffic, "contact_model": cfg.contact_model,
+            "scenario_digest": _scenario_digest(cfg),
             "checkpoint": cfg.checkpoint, "agent_options": dict(cfg.agent_options),
             "agent_provenance": provenance, "shard": cfg.shard,
             "jobs": [{"index": j.index, "route": j.route.id, "repetition": j.repetition, "seed": j.seed}
@@ -132,7 +137,7 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
 
 
 SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "penalties", "scoring_rules",
-                 "scenarios", "scenario_digest", "traffic", "checkpoint", "agent_options", "agent_provenance", "shard")
+                 "scenarios", "scenario_digest", "traffic", "contact_model", "checkpoint", "agent_options", "agent_provenance", "shard")
 
 
 def read_run(path: str | Path) -> dict:
@@ -145,6 +150,7 @@ def read_run(path: str | Path) -> dict:
     run.setdefault("scenarios", "none")         # runs from before scenarios existed drove without them
     run.setdefault("scenario_digest", None)
     run.setdefault("traffic", "orderly")        # ... and before the traffic modes, in today's `orderly` traffic
+    run.setdefault("contact_model", "pin")      # ... and before the contact models, in today's `pin`
     run.setdefault("agent_provenance", {})      # ... and before agents named their weights
     run.setdefault("agent_options", {})         # ... or took --agent-option
     if "weights" in run["agent_provenance"]:    # learned agents ran PyTorch eager before they chose a runtime
@@ -275,7 +281,8 @@ def drive_jobs(cfg: RunConfig, out: Path, run: dict, jobs: list[Job], progress: 
     """Run the jobs without a record in `out`, `cfg.workers` processes at a time; returns the results."""
     done = load_records(out, jobs)
     wcfg = WorkerConfig(cfg.agent, agent_config(cfg), cfg.penalties,
-                        str(out), cfg.video, scenario_triggers(cfg.scenarios, cfg.suite), cfg.traffic)
+                        str(out), cfg.video, scenario_triggers(cfg.scenarios, cfg.suite), cfg.traffic,
+                        cfg.contact_model)
     todo = [j for j in jobs if j.index not in done]
     results = write_results(out, list(done.values()), len(jobs), run)
     start = worker_starter(cfg)

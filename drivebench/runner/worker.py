@@ -35,6 +35,7 @@ class WorkerConfig:
     video: bool = False
     scenarios: tuple = ()            # the scenario file's triggers (env.scenario_triggers)
     traffic: str = "carla"           # NPC behaviour (world/traffic_modes.py)
+    contact_model: str = "pin"       # the ego against what it touches (world.CONTACT_MODELS)
 
 
 class AgentError(Exception):
@@ -69,7 +70,9 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
     except Exception as err:  # noqa: BLE001 - any agent failure is the agent's
         agent, rig, construction_error = None, {}, f"agent construction failed: {err!r}"
     env = DriveEnv(route, job.seed, EnvOptions(privileged=agent_cls.privileged, scenarios=cfg.scenarios,
-                                               world=WorldConfig(traffic_mode=cfg.traffic), **rig))
+                                               world=WorldConfig(traffic_mode=cfg.traffic,
+                                                                           contact_model=cfg.contact_model),
+                                               **rig))
     trace = TraceWriter()
     partial_trace = trace_path(cfg.out_dir, job)
     partial_trace.parent.mkdir(parents=True, exist_ok=True)

@@ -55,6 +55,22 @@ def boxes_overlap(box: np.ndarray, others: np.ndarray) -> np.ndarray:
     return ~separated.any(1)
 
 
+def overlap_depths(box: np.ndarray, others: np.ndarray) -> np.ndarray:
+    """How deep one box (4, 2) is in each of boxes (N, 4, 2) [m]: the smallest overlap of their
+    projections over the four unit edge normals (the separating-axis test's depth); 0 where apart."""
+    if len(others) == 0:
+        return np.zeros(0)
+    def axes(b: np.ndarray) -> np.ndarray:  # (N, 2, 2): the two unit edge normals of each box
+        e = np.stack([b[:, 1] - b[:, 0], b[:, 2] - b[:, 1]], 1)
+        n = np.stack([-e[..., 1], e[..., 0]], -1)
+        return n / np.linalg.norm(n, axis=-1, keepdims=True)
+    a = np.concatenate([np.broadcast_to(axes(box[None])[0], (len(others), 2, 2)), axes(others)], 1)
+    pa = np.einsum("nkd,cd->nkc", a, box)
+    pb = np.einsum("nkd,ncd->nkc", a, others)
+    overlap = np.minimum(pa.max(-1), pb.max(-1)) - np.maximum(pa.min(-1), pb.min(-1))
+    return np.clip(overlap.min(1), 0.0, None)
+
+
 def polyline_lengths(points: np.ndarray) -> np.ndarray:
     """Cumulative arc length at each vertex of a polyline (N, 2)."""
     seg = np.linalg.norm(np.diff(points, axis=0), axis=1)

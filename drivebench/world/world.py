@@ -12,7 +12,7 @@ import numpy as np
 
 from drivebench.world.actor_tables import VEHICLE_COLUMNS, WALKER_COLUMNS
 from drivebench.world.ego import Control, EgoState, VehicleParams, step_ego
-from drivebench.world.geometry import box_corners, boxes_overlap, to_local
+from drivebench.world.geometry import box_corners, boxes_overlap, overlap_depths, to_local
 from drivebench.world.scenario_director import ScenarioConfig, ScenarioDirector, ScenarioEvent
 from drivebench.world.signals import RED, SignalTiming, light_state
 from drivebench.world.town_model import Town
@@ -27,12 +27,24 @@ NPC_HALF_WIDTH = 1.2      # [m] a lane's centre line this close to the ego's foo
 CONTACT_RADIUS = 8.0      # [m] centres further apart cannot touch (half diagonals: truck 4.2, ego 2.7, props less)
 
 
+CONTACT_MODELS = {
+    # every physics tick in which the ego overlaps anything but a sidewalk multiplies its speed by 0.2:
+    # once in contact it can neither push through nor roll away (the model of all runs up to session 12)
+    "pin": "speed x 0.2 at every tick in contact",
+    # an impact slows the ego once per object (x 0.2, as NPCs are stopped once); while in contact a
+    # tick's move that takes it deeper into a vehicle or a layout object is undone (speed 0), a move
+    # along or away from it is kept: a car scraping a pole slides on, one nosed into a wall stays
+    "slide": "impact once per object; moves deeper into it undone",
+}
+
+
 @dataclass(frozen=True)
 class WorldConfig:
     physics_dt: float = 0.05         # [s] 20 Hz physics
     substeps: int = 2                # physics ticks per agent step: the agent acts at 10 Hz
     populate_period: float = 0.5     # [s] between NPC / walker spawn-and-retire passes
     traffic_mode: str = "carla"      # NPC behaviour: carla | orderly (world/traffic_modes.py)
+    contact_model: str = "pin"       # the ego against what it touches: one of CONTACT_MODELS
     traffic_density: float = 1.0     # x the town's NPC density (0: no NPC vehicles), times the mode's
     pedestrian_density: float = 1.0  # x the town's walker count (0: no walkers)
     traffic: TrafficConfig = field(default_factory=TrafficConfig)
@@ -111,6 +123,8 @@ class World:
 
     def __init__(self, town: Town, seed: int, config: WorldConfig = WorldConfig(),
                  scenarios: tuple[ScenarioEvent, ...] = ()) -> None:
+        if config.contact_model not in CONTACT_MODELS:
+            raise ValueError(f"contact_model {config.contact_model!r}: expected one of {', '.join(CONTACT_MODELS)}")
         self.town, self.config = town, config
         self.rng = np.random.default_rng(seed)
         mode = traffic_mode(config.traffic_mode)
@@ -133,6 +147,7 @@ class World:
         self._next_populate = 0.0
         self._hard_brake_at = -np.inf   # [s] when the ego last braked harder than HARD_BRAKE
         self._touching: set[int] = set()  # NPCs overlapping the ego at the last physics tick
+        self._ego_touching: set[tuple[str, int]] = set()  # everything but sidewalks, at the last tick
         self._ego_lanes_cache: tuple[tuple | None, list[tuple[int, float]]] = (None, [])
 
     # -- static tables -----------------------------------------------------------------
@@ -164,6 +179,7 @@ class World:
         self._next_populate = 0.0
         self._hard_brake_at = -np.inf
         self._touching = set()
+        self._ego_touching = set()
         self._populate(initial=True)
         self.scenarios.place(self.walkers)
 
@@ -266,8 +282,11 @@ class World:
                                  self.time - self._hard_brake_at <= HARD_BRAKE_MEMORY)
             self.traffic.step(dt, ctx, occ)
             self.walkers.step(dt, self._crossing_allowed, self._road_clear, self._walkers_paused())
-            prev = self.ego.position
-            self.ego = step_ego(self.ego, self.scenarios.perturb(control, self.time), dt, self.config.ego)
+            before = self.ego
+            prev = before.position
+            self.ego = step_ego(before, self.scenarios.perturb(control, self.time), dt, self.config.ego)
+            if self.config.contact_model == "slide":
+                self.ego = self._undo_pushing_in(before, self.ego)
             if self.ego.accel < -HARD_BRAKE:
                 self._hard_brake_at = self.time
             self.time = round(self.time + dt, 6)
@@ -330,9 +349,49 @@ class World:
             for k in cand[boxes_overlap(box, self.town.object_boxes[cand])]:
                 obj = self.town.objects[k]
                 out.append(Contact("layout", obj.id, obj.kind, pos, map_geometry=True))
-        if any(c.other_type != "layout" or c.other_kind != "sidewalk" for c in out):
+        solid = {(c.other_type, c.other_id) for c in out if c.other_type != "layout" or c.other_kind != "sidewalk"}
+        impact = solid - self._ego_touching if self.config.contact_model == "slide" else solid
+        self._ego_touching = solid
+        if impact:
             self.ego = EgoState(e.x, e.y, e.heading, e.speed * 0.2, e.wheel, e.accel)  # an impact
         return out
+
+    def _solid_boxes(self, position: np.ndarray) -> np.ndarray:
+        """Corners (N, 4, 2) of what the ego cannot drive through near `position`: NPC vehicles on its
+        level, scenario props and the town's layout objects but sidewalks (walkers are not here: a
+        struck walker stands, and the ego is not held by one)."""
+        boxes = []
+        npcs = self.traffic.npcs
+        if npcs:
+            xy, hd = self.traffic.poses()
+            level = self.ego_level()
+            near = np.flatnonzero((np.linalg.norm(xy - position, axis=1) < CONTACT_RADIUS) &
+                                  (np.array([self.town.lanes[n.lane].level for n in npcs]) == level))
+            if len(near):
+                boxes.append(box_corners(xy[near], hd[near], [npcs[i].length for i in near],
+                                         [npcs[i].width for i in near]))
+        if self.scenarios.props:
+            props = self.scenarios.prop_boxes
+            boxes.append(props[np.linalg.norm(props.mean(1) - position, axis=1) < CONTACT_RADIUS])
+        cand = self.layout.near(position, 4.0)
+        cand = [k for k in cand if self.town.objects[k].kind != "sidewalk"]
+        if cand:
+            boxes.append(self.town.object_boxes[cand])
+        return np.concatenate(boxes) if boxes else np.zeros((0, 4, 2))
+
+    def _undo_pushing_in(self, before: EgoState, after: EgoState) -> EgoState:
+        """The `slide` contact model: a tick's move that takes the ego deeper into something it was
+        already touching is undone (the ego stops there); any other move stands. A first impact is
+        never undone, so that every collision is still made and counted."""
+        boxes = self._solid_boxes(after.position)
+        if not len(boxes):
+            return after
+        p = self.config.ego
+        was = overlap_depths(box_corners(before.position, before.heading, p.length, p.width)[0], boxes)
+        now = overlap_depths(box_corners(after.position, after.heading, p.length, p.width)[0], boxes)
+        if not ((was > 0) & (now > was + 1e-6)).any():
+            return after
+        return EgoState(before.x, before.y, before.heading, 0.0, after.wheel, -before.speed / self.config.physics_dt)
 
     def _line_crossings(self, prev: np.ndarray, now: np.ndarray, states: dict[int, str]) -> list[LineCrossing]:
         if len(self._lines) == 0 or np.allclose(prev, now):
