@@ -114,6 +114,10 @@ def jobs(root: Path) -> list[Job]:
     # rows for what `drivebench evaluate --agent lightfuser` drives today (about 40 min each here)
     grid = [evaluate(f"{agent}_shipped_l6_s{s}", agent, None, s) for s in EVAL_SEEDS
             for agent in ("lightfuser", "transfuser")]
+    # the world's `slide` contact model against today's `pin` (session 12: 16 of 36 routes ended with
+    # the ego held against what it touched): measured on seed 0 before it can become the default
+    grid[2:2] = [evaluate(f"{agent}_shipped_slide_l6_s0", agent, None, 0, extra=("--contact-model", "slide"))
+                 for agent in ("lightfuser", "transfuser")]
     # directional lamps and far signal heads (docs/world.md): the world the ego's camera sees changed,
     # so the data, the teacher and everything distilled from it are made again on it (4 m target rule)
     grid += [collect(LAMPS_DATA, "perturb", TARGET_MIN_DISTANCE),
