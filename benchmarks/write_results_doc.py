@@ -65,8 +65,9 @@ def overview_table(groups: dict[str, list[str]]) -> pd.DataFrame:
     """One row per group, as the paper's Table 4: every global figure as mean +- std across seeds."""
     rows = []
     for title, folders in groups.items():
-        values = pd.DataFrame([[float(v) for v in load_run(f)[0]["values"]] for f in folders], columns=SHORT)
-        rules = sorted({load_run(f)[1].get("scoring_rules", 1) for f in folders})
+        runs = [load_run(f)[:2] for f in folders]
+        values = pd.DataFrame([[float(v) for v in res["values"]] for res, _ in runs], columns=SHORT)
+        rules = sorted({run.get("scoring_rules", 1) for _, run in runs})
         rows.append({"agent": title, "seeds": len(folders), "rules": ",".join(map(str, rules)),
                      **{c: f"{values[c].mean():.2f} +- {values[c].std(ddof=0):.2f}" if len(values) > 1
                         else f"{values[c].mean():.2f}" for c in SHORT}})

@@ -137,7 +137,8 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
 
 
 SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "penalties", "scoring_rules",
-                 "scenarios", "scenario_digest", "traffic", "contact_model", "checkpoint", "agent_options", "agent_provenance", "shard")
+                 "scenarios", "scenario_digest", "traffic", "contact_model", "checkpoint", "agent_options",
+                 "agent_provenance", "shard")
 
 
 def read_run(path: str | Path) -> dict:

@@ -41,16 +41,22 @@ def box_corners(center: np.ndarray, heading: np.ndarray | float, length: np.ndar
     return np.stack([center + fwd + left, center - fwd + left, center - fwd - left, center + fwd - left], 1)
 
 
+def _projections(box: np.ndarray, others: np.ndarray, unit: bool) -> tuple[np.ndarray, np.ndarray]:
+    """Corners of one box (4, 2) and of boxes (N, 4, 2) projected on the four edge normals of each
+    pair (N, 4 axes, 4 corners); `unit`: normals of length 1 (distances), else edge-length ones."""
+    def axes(b: np.ndarray) -> np.ndarray:  # (N, 2, 2): the two edge normals of each box
+        e = np.stack([b[:, 1] - b[:, 0], b[:, 2] - b[:, 1]], 1)
+        n = np.stack([-e[..., 1], e[..., 0]], -1)
+        return n / np.linalg.norm(n, axis=-1, keepdims=True) if unit else n
+    a = np.concatenate([np.broadcast_to(axes(box[None])[0], (len(others), 2, 2)), axes(others)], 1)
+    return np.einsum("nkd,cd->nkc", a, box), np.einsum("nkd,ncd->nkc", a, others)
+
+
 def boxes_overlap(box: np.ndarray, others: np.ndarray) -> np.ndarray:
     """Separating-axis test of one box (4, 2) against boxes (N, 4, 2) -> bool (N,)."""
     if len(others) == 0:
         return np.zeros(0, dtype=bool)
-    def axes(b: np.ndarray) -> np.ndarray:  # (N, 2, 2): the two edge normals of each box
-        e = np.stack([b[:, 1] - b[:, 0], b[:, 2] - b[:, 1]], 1)
-        return np.stack([-e[..., 1], e[..., 0]], -1)
-    a = np.concatenate([np.broadcast_to(axes(box[None])[0], (len(others), 2, 2)), axes(others)], 1)
-    pa = np.einsum("nkd,cd->nkc", a, box)           # (N, 4 axes, 4 corners)
-    pb = np.einsum("nkd,ncd->nkc", a, others)
+    pa, pb = _projections(box, others, unit=False)
     separated = (pa.max(-1) < pb.min(-1)) | (pb.max(-1) < pa.min(-1))
     return ~separated.any(1)
 
@@ -60,13 +66,7 @@ def overlap_depths(box: np.ndarray, others: np.ndarray) -> np.ndarray:
     projections over the four unit edge normals (the separating-axis test's depth); 0 where apart."""
     if len(others) == 0:
         return np.zeros(0)
-    def axes(b: np.ndarray) -> np.ndarray:  # (N, 2, 2): the two unit edge normals of each box
-        e = np.stack([b[:, 1] - b[:, 0], b[:, 2] - b[:, 1]], 1)
-        n = np.stack([-e[..., 1], e[..., 0]], -1)
-        return n / np.linalg.norm(n, axis=-1, keepdims=True)
-    a = np.concatenate([np.broadcast_to(axes(box[None])[0], (len(others), 2, 2)), axes(others)], 1)
-    pa = np.einsum("nkd,cd->nkc", a, box)
-    pb = np.einsum("nkd,ncd->nkc", a, others)
+    pa, pb = _projections(box, others, unit=True)
     overlap = np.minimum(pa.max(-1), pb.max(-1)) - np.maximum(pa.min(-1), pb.min(-1))
     return np.clip(overlap.min(1), 0.0, None)
 

@@ -27,15 +27,13 @@ NPC_HALF_WIDTH = 1.2      # [m] a lane's centre line this close to the ego's foo
 CONTACT_RADIUS = 8.0      # [m] centres further apart cannot touch (half diagonals: truck 4.2, ego 2.7, props less)
 
 
-CONTACT_MODELS = {
-    # every physics tick in which the ego overlaps anything but a sidewalk multiplies its speed by 0.2:
-    # once in contact it can neither push through nor roll away (the model of all runs up to session 12)
-    "pin": "speed x 0.2 at every tick in contact",
-    # an impact slows the ego once per object (x 0.2, as NPCs are stopped once); while in contact a
-    # tick's move that takes it deeper into a vehicle or a layout object is undone (speed 0), a move
-    # along or away from it is kept: a car scraping a pole slides on, one nosed into a wall stays
-    "slide": "impact once per object; moves deeper into it undone",
-}
+# what the ego does against what it touches (anything but a sidewalk):
+# - pin: every physics tick in contact multiplies its speed by 0.2, so once in contact it can neither
+#   push through nor roll away (the model of all runs up to session 12);
+# - slide: an impact slows it once per object (x 0.2, as NPCs are stopped once); while in contact a
+#   tick's move that takes it deeper into a vehicle or a layout object is undone (speed 0), a move
+#   along or away from it is kept: a car scraping a pole slides on, one nosed into a wall stays.
+CONTACT_MODELS = ("pin", "slide")
 
 
 @dataclass(frozen=True)
@@ -383,6 +381,8 @@ class World:
         """The `slide` contact model: a tick's move that takes the ego deeper into something it was
         already touching is undone (the ego stops there); any other move stands. A first impact is
         never undone, so that every collision is still made and counted."""
+        if not self._ego_touching:   # touching nothing at the last tick: nothing to push into
+            return after
         boxes = self._solid_boxes(after.position)
         if not len(boxes):
             return after
