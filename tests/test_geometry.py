@@ -1,6 +1,6 @@
 import numpy as np
 
-from drivebench.world.geometry import (box_corners, boxes_overlap, overlap_depths, point_segment_distance, resample_polyline,
+from drivebench.world.geometry import (box_corners, boxes_overlap, overlap_depths, penetrations, point_segment_distance, resample_polyline,
                                        segment_crossed, to_local, to_world, wrap_angle)
 
 
@@ -37,3 +37,14 @@ def test_overlap_depth_is_the_smallest_penetration_and_zero_apart():
     assert np.allclose(depth[:3], [0.2, 0.0, 0.1])
     assert np.isclose(depth[3], 0.5)                        # a small box inside: its own width on its axes
     assert (depth > 0).tolist() == boxes_overlap(a, others).tolist()
+
+
+def test_penetration_points_out_of_the_other_box_along_its_shallowest_axis():
+    a = box_corners(np.array([0.0, 0.0]), 0.0, 2.0, 2.0)[0]
+    others = box_corners(np.array([[1.8, 0.0], [0.0, 1.9], [-1.7, 0.0], [5.0, 0.0]]), 0.0, 2.0, 2.0)
+    depth, away = penetrations(a, others)
+    assert np.allclose(depth, [0.2, 0.1, 0.3, 0.0])
+    assert np.allclose(away[:3], [[-1.0, 0.0], [0.0, -1.0], [1.0, 0.0]])
+    for k in range(3):  # moving by depth along `away` ends the overlap, half of it does not
+        assert not boxes_overlap(a + away[k] * (depth[k] + 1e-9), others[k:k + 1])[0]
+        assert boxes_overlap(a + away[k] * depth[k] / 2, others[k:k + 1])[0]

@@ -4,6 +4,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from drivebench.world.geometry import box_corners, overlap_depths
 from drivebench.world.ego import Control
 from drivebench.world.walkers import CROSSING, WALKER_HEIGHT
 from drivebench.world.world import World
@@ -134,6 +135,22 @@ def test_the_slide_model_never_lets_the_ego_push_into_a_wall():
         ev = world.step(Control(throttle=1.0))
         assert any(c.other_id == b.id for c in ev.contacts)
     assert np.linalg.norm(world.ego.position - start) < 0.05 and world.ego.speed == 0.0
+
+
+def test_the_slide_model_lets_an_ego_angled_into_a_wall_slide_along_it_never_deeper():
+    world, b = _beside_a_building("slide")
+    ego = world.config.ego
+    along = np.array([np.cos(b.heading), np.sin(b.heading)])
+    e = world.ego
+    world.reset(e.x, e.y, float(b.heading - np.radians(15)), 0.0)   # 15 degrees into the wall
+    box = lambda: box_corners(world.ego.position, world.ego.heading, ego.length, ego.width)
+    world.step(Control(throttle=0.7))   # the impact (never pushed back: it is made and counted)
+    start, first = world.ego.position, overlap_depths(box()[0], box_corners(b.center, b.heading, b.length, b.width))[0]
+    for _ in range(30):
+        world.step(Control(throttle=0.7))
+        depth = overlap_depths(box()[0], box_corners(b.center, b.heading, b.length, b.width))[0]
+        assert 0 < depth <= first + 1e-6    # in contact all along, never pushed in deeper
+    assert (world.ego.position - start) @ along > 2.0 and world.ego.speed > 0.5
 
 
 def test_an_unknown_contact_model_is_refused_by_name():

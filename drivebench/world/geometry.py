@@ -41,34 +41,51 @@ def box_corners(center: np.ndarray, heading: np.ndarray | float, length: np.ndar
     return np.stack([center + fwd + left, center - fwd + left, center - fwd - left, center + fwd - left], 1)
 
 
-def _projections(box: np.ndarray, others: np.ndarray, unit: bool) -> tuple[np.ndarray, np.ndarray]:
-    """Corners of one box (4, 2) and of boxes (N, 4, 2) projected on the four edge normals of each
-    pair (N, 4 axes, 4 corners); `unit`: normals of length 1 (distances), else edge-length ones."""
-    def axes(b: np.ndarray) -> np.ndarray:  # (N, 2, 2): the two edge normals of each box
+def _axes(box: np.ndarray, others: np.ndarray, unit: bool) -> np.ndarray:
+    """The four edge normals (N, 4, 2) of one box (4, 2) paired with each of boxes (N, 4, 2); `unit`:
+    of length 1 (distances), else edge-length ones (cheaper, enough for a yes/no test)."""
+    def normals(b: np.ndarray) -> np.ndarray:  # (N, 2, 2): the two edge normals of each box
         e = np.stack([b[:, 1] - b[:, 0], b[:, 2] - b[:, 1]], 1)
         n = np.stack([-e[..., 1], e[..., 0]], -1)
         return n / np.linalg.norm(n, axis=-1, keepdims=True) if unit else n
-    a = np.concatenate([np.broadcast_to(axes(box[None])[0], (len(others), 2, 2)), axes(others)], 1)
-    return np.einsum("nkd,cd->nkc", a, box), np.einsum("nkd,ncd->nkc", a, others)
+    return np.concatenate([np.broadcast_to(normals(box[None])[0], (len(others), 2, 2)), normals(others)], 1)
+
+
+def _projections(box: np.ndarray, others: np.ndarray, axes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Corners of one box and of boxes (N, 4, 2) projected on each pair's axes (N, 4 axes, 4 corners)."""
+    return np.einsum("nkd,cd->nkc", axes, box), np.einsum("nkd,ncd->nkc", axes, others)
 
 
 def boxes_overlap(box: np.ndarray, others: np.ndarray) -> np.ndarray:
     """Separating-axis test of one box (4, 2) against boxes (N, 4, 2) -> bool (N,)."""
     if len(others) == 0:
         return np.zeros(0, dtype=bool)
-    pa, pb = _projections(box, others, unit=False)
+    pa, pb = _projections(box, others, _axes(box, others, unit=False))
     separated = (pa.max(-1) < pb.min(-1)) | (pb.max(-1) < pa.min(-1))
     return ~separated.any(1)
+
+
+def penetrations(box: np.ndarray, others: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """How deep one box (4, 2) is in each of boxes (N, 4, 2) [m], and the unit direction (N, 2) that
+    moving it by that depth takes it out (the separating-axis test's minimum translation); depth 0
+    where apart. A rigid body's contact pushes along this normal only, so motion along it is lost
+    and motion across it is kept."""
+    if len(others) == 0:
+        return np.zeros(0), np.zeros((0, 2))
+    axes = _axes(box, others, unit=True)
+    pa, pb = _projections(box, others, axes)
+    overlap = np.minimum(pa.max(-1), pb.max(-1)) - np.maximum(pa.min(-1), pb.min(-1))
+    k = overlap.argmin(1)
+    rows = np.arange(len(others))
+    axis = axes[rows, k]
+    away = np.where((pa.mean(-1) < pb.mean(-1))[rows, k], -1.0, 1.0)   # from the other's centre to this one's
+    return np.clip(overlap[rows, k], 0.0, None), axis * away[:, None]
 
 
 def overlap_depths(box: np.ndarray, others: np.ndarray) -> np.ndarray:
     """How deep one box (4, 2) is in each of boxes (N, 4, 2) [m]: the smallest overlap of their
     projections over the four unit edge normals (the separating-axis test's depth); 0 where apart."""
-    if len(others) == 0:
-        return np.zeros(0)
-    pa, pb = _projections(box, others, unit=True)
-    overlap = np.minimum(pa.max(-1), pb.max(-1)) - np.maximum(pa.min(-1), pb.min(-1))
-    return np.clip(overlap.min(1), 0.0, None)
+    return penetrations(box, others)[0]
 
 
 def polyline_lengths(points: np.ndarray) -> np.ndarray:

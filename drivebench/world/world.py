@@ -12,7 +12,7 @@ import numpy as np
 
 from drivebench.world.actor_tables import VEHICLE_COLUMNS, WALKER_COLUMNS
 from drivebench.world.ego import Control, EgoState, VehicleParams, step_ego
-from drivebench.world.geometry import box_corners, boxes_overlap, overlap_depths, to_local
+from drivebench.world.geometry import box_corners, boxes_overlap, overlap_depths, penetrations, to_local
 from drivebench.world.scenario_director import ScenarioConfig, ScenarioDirector, ScenarioEvent
 from drivebench.world.signals import RED, SignalTiming, light_state
 from drivebench.world.town_model import Town
@@ -30,10 +30,12 @@ CONTACT_RADIUS = 8.0      # [m] centres further apart cannot touch (half diagona
 # what the ego does against what it touches (anything but a sidewalk):
 # - pin: every physics tick in contact multiplies its speed by 0.2, so once in contact it can neither
 #   push through nor roll away (the model of all runs up to session 12);
-# - slide: an impact slows it once per object (x 0.2, as NPCs are stopped once); while in contact a
-#   tick's move that takes it deeper into a vehicle or a layout object is undone (speed 0), a move
-#   along or away from it is kept: a car scraping a pole slides on, one nosed into a wall stays.
+# - slide: an impact slows it once per object (x 0.2, as NPCs are stopped once); while in contact
+#   the part of a tick's move that takes it deeper into a vehicle or a layout object is pushed back
+#   out along the contact's normal, the part across it is kept: a car scraping a pole or brushing
+#   an oncoming car at a shallow angle slides along it, one nosed square into a wall stays.
 CONTACT_MODELS = ("pin", "slide")
+SLIDE_ITERATIONS = 3      # push-outs per tick: out of one box may be into another one already touched
 
 
 @dataclass(frozen=True)
@@ -284,7 +286,7 @@ class World:
             prev = before.position
             self.ego = step_ego(before, self.scenarios.perturb(control, self.time), dt, self.config.ego)
             if self.config.contact_model == "slide":
-                self.ego = self._undo_pushing_in(before, self.ego)
+                self.ego = self._slide_along(before, self.ego)
             if self.ego.accel < -HARD_BRAKE:
                 self._hard_brake_at = self.time
             self.time = round(self.time + dt, 6)
@@ -377,21 +379,35 @@ class World:
             boxes.append(self.town.object_boxes[cand])
         return np.concatenate(boxes) if boxes else np.zeros((0, 4, 2))
 
-    def _undo_pushing_in(self, before: EgoState, after: EgoState) -> EgoState:
-        """The `slide` contact model: a tick's move that takes the ego deeper into something it was
-        already touching is undone (the ego stops there); any other move stands. A first impact is
-        never undone, so that every collision is still made and counted."""
+    def _slide_along(self, before: EgoState, after: EgoState) -> EgoState:
+        """The `slide` contact model: what a tick's move takes the ego deeper into something it was
+        already touching is pushed back out along that contact's normal (the separating axis), as a
+        rigid contact does; the move across the normal stands, and the speed keeps only the part of
+        the move that stood. A first impact is never pushed back, so that every collision is still
+        made and counted."""
         if not self._ego_touching:   # touching nothing at the last tick: nothing to push into
             return after
         boxes = self._solid_boxes(after.position)
-        if not len(boxes):
-            return after
         p = self.config.ego
-        was = overlap_depths(box_corners(before.position, before.heading, p.length, p.width)[0], boxes)
-        now = overlap_depths(box_corners(after.position, after.heading, p.length, p.width)[0], boxes)
-        if not ((was > 0) & (now > was + 1e-6)).any():
+        depths = overlap_depths(box_corners(before.position, before.heading, p.length, p.width)[0], boxes)
+        held, was = boxes[depths > 0], depths[depths > 0]
+        if not len(held):
             return after
-        return EgoState(before.x, before.y, before.heading, 0.0, after.wheel, -before.speed / self.config.physics_dt)
+        position = after.position
+        for _ in range(SLIDE_ITERATIONS):   # out of one box may be into another one it touches
+            depth, away = penetrations(box_corners(position, after.heading, p.length, p.width)[0], held)
+            excess = depth - was
+            k = int(excess.argmax())
+            if excess[k] <= 1e-9:
+                break
+            position = position + away[k] * excess[k]
+        if np.array_equal(position, after.position):
+            return after
+        dt = self.config.physics_dt
+        forward = np.array([np.cos(after.heading), np.sin(after.heading)])
+        speed = float(np.clip((position - before.position) @ forward / dt, 0.0, after.speed))
+        return EgoState(float(position[0]), float(position[1]), after.heading, speed, after.wheel,
+                        (speed - before.speed) / dt)
 
     def _line_crossings(self, prev: np.ndarray, now: np.ndarray, states: dict[int, str]) -> list[LineCrossing]:
         if len(self._lines) == 0 or np.allclose(prev, now):
