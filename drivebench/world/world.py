@@ -311,23 +311,37 @@ class World:
                 busy.setdefault(j, {}).update({a: src for *_, a in items})
         return busy
 
+    def _npcs_near(self, position: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Indices of the NPCs near enough to `position` to touch a car there, on the ego's deck
+        (flyovers pass over level-0 traffic), and their corners (N, 4, 2)."""
+        npcs = self.traffic.npcs
+        if not npcs:
+            return np.zeros(0, dtype=int), np.zeros((0, 4, 2))
+        xy, hd = self.traffic.poses()
+        level = self.ego_level()
+        near = np.flatnonzero((np.linalg.norm(xy - position, axis=1) < CONTACT_RADIUS) &
+                              (np.array([self.town.lanes[n.lane].level for n in npcs]) == level))
+        if not len(near):
+            return near, np.zeros((0, 4, 2))
+        return near, box_corners(xy[near], hd[near], [npcs[i].length for i in near], [npcs[i].width for i in near])
+
+    def _props_near(self, position: np.ndarray) -> np.ndarray:
+        """Indices of the scenario props near enough to `position` to touch a car there."""
+        boxes = self.scenarios.prop_boxes
+        return np.flatnonzero(np.linalg.norm(boxes.mean(1) - position, axis=1) < CONTACT_RADIUS) if len(boxes) \
+            else np.zeros(0, dtype=int)
+
     def _contacts(self) -> list[Contact]:
         e, p = self.ego, self.config.ego
         box = box_corners(e.position, e.heading, p.length, p.width)[0]
         pos = (float(e.x), float(e.y))
         out = []
-        npcs, lanes = self.traffic.npcs, self.town.lanes
-        if npcs:
-            xy, hd = self.traffic.poses()
-            level = self.ego_level()  # flyovers pass over level-0 traffic without contact
-            near = np.flatnonzero((np.linalg.norm(xy - e.position, axis=1) < CONTACT_RADIUS) &
-                                  (np.array([lanes[n.lane].level for n in npcs]) == level))
-            if len(near):
-                boxes = box_corners(xy[near], hd[near], [npcs[i].length for i in near], [npcs[i].width for i in near])
-                for i in near[boxes_overlap(box, boxes)]:
-                    out.append(Contact("vehicle", npcs[i].id, npcs[i].kind, pos))
-                    if npcs[i].id not in self._touching:
-                        npcs[i].speed = 0.0  # the impact stops it; then it drives on, as CARLA traffic does
+        npcs = self.traffic.npcs
+        near, boxes = self._npcs_near(e.position)
+        for i in near[boxes_overlap(box, boxes)]:
+            out.append(Contact("vehicle", npcs[i].id, npcs[i].kind, pos))
+            if npcs[i].id not in self._touching:
+                npcs[i].speed = 0.0  # the impact stops it; then it drives on, as CARLA traffic does
         self._touching = {c.other_id for c in out}
         w = self.walkers
         if len(w.ids):
@@ -339,11 +353,9 @@ class World:
                     out.append(Contact("walker", int(w.ids[i]), "pedestrian", pos))
                     w.hit[i] = True
         props = self.scenarios.props
-        if props:
-            boxes = self.scenarios.prop_boxes
-            near = np.flatnonzero(np.linalg.norm(boxes.mean(1) - e.position, axis=1) < CONTACT_RADIUS)
-            for k in near[boxes_overlap(box, boxes[near])]:
-                out.append(Contact("layout", PROP_ID_BASE + props[k].id, props[k].kind, pos))
+        near = self._props_near(e.position)
+        for k in near[boxes_overlap(box, self.scenarios.prop_boxes[near])]:
+            out.append(Contact("layout", PROP_ID_BASE + props[k].id, props[k].kind, pos))
         cand = self.layout.near(e.position, 4.0)
         if len(cand):
             for k in cand[boxes_overlap(box, self.town.object_boxes[cand])]:
@@ -360,24 +372,9 @@ class World:
         """Corners (N, 4, 2) of what the ego cannot drive through near `position`: NPC vehicles on its
         level, scenario props and the town's layout objects but sidewalks (walkers are not here: a
         struck walker stands, and the ego is not held by one)."""
-        boxes = []
-        npcs = self.traffic.npcs
-        if npcs:
-            xy, hd = self.traffic.poses()
-            level = self.ego_level()
-            near = np.flatnonzero((np.linalg.norm(xy - position, axis=1) < CONTACT_RADIUS) &
-                                  (np.array([self.town.lanes[n.lane].level for n in npcs]) == level))
-            if len(near):
-                boxes.append(box_corners(xy[near], hd[near], [npcs[i].length for i in near],
-                                         [npcs[i].width for i in near]))
-        if self.scenarios.props:
-            props = self.scenarios.prop_boxes
-            boxes.append(props[np.linalg.norm(props.mean(1) - position, axis=1) < CONTACT_RADIUS])
-        cand = self.layout.near(position, 4.0)
-        cand = [k for k in cand if self.town.objects[k].kind != "sidewalk"]
-        if cand:
-            boxes.append(self.town.object_boxes[cand])
-        return np.concatenate(boxes) if boxes else np.zeros((0, 4, 2))
+        cand = [k for k in self.layout.near(position, 4.0) if self.town.objects[k].kind != "sidewalk"]
+        return np.concatenate([self._npcs_near(position)[1], self.scenarios.prop_boxes[self._props_near(position)],
+                               self.town.object_boxes[cand].reshape(-1, 4, 2)])
 
     def _slide_along(self, before: EgoState, after: EgoState) -> EgoState:
         """The `slide` contact model: what a tick's move takes the ego deeper into something it was
