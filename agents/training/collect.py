@@ -40,7 +40,8 @@ from drivebench.routing.suites import load_suite, select_routes, suite_path
 from drivebench.runner.jobs import Job, file_digest, make_jobs
 from drivebench.runner.progress import RunProgress
 from drivebench.world.ego import Control
-from drivebench.world.world import CONTACT_MODELS, WorldConfig
+from drivebench.world.contact_models import BEFORE_CONTACT_MODELS, CONTACT_MODELS, DEFAULT_CONTACT_MODEL
+from drivebench.world.world import WorldConfig
 
 SENSORS = ("rgb", "depth", "semantics", "bev", "bev_semantics", "objects")
 CONFIG_FILE, INDEX_FILE = "collect.json", "index.parquet"
@@ -66,7 +67,7 @@ class CollectConfig:
     recovery: str = "perturb"         # perturb | none
     scenarios: str = "suite"
     traffic: str = "carla"
-    contact_model: str = "pin"        # the ego against what it touches (world.CONTACT_MODELS)
+    contact_model: str = DEFAULT_CONTACT_MODEL  # the ego against what it touches (world/contact_models.py)
     max_steps: int | None = None      # cap on agent steps per route (tests, smoke runs)
     target_min_distance: float = TARGET_MIN_DISTANCE  # [m] the target point rule of the frames (7.5: older data)
     target_plan: str = TARGET_PLAN    # leaderboard | route (older data): the points targets are taken from
@@ -202,7 +203,7 @@ def prepare(cfg: CollectConfig, run: dict) -> Path:
         old = json.loads(existing.read_text())
         old["target_min_distance"] = recorded_target_rule(old)
         old["target_plan"] = recorded_target_plan(old)
-        old.setdefault("contact_model", "pin")   # folders from before the contact models
+        old.setdefault("contact_model", BEFORE_CONTACT_MODELS)   # folders from before the contact models
         if not cfg.resume:
             raise CollectError(f"{out} already holds a collection ({old.get('suite')}, preset {old.get('preset')}); "
                                "pass --resume to continue it or choose another --out")

@@ -7,6 +7,8 @@ import sys
 import time
 from pathlib import Path
 
+from drivebench.world.contact_models import CONTACT_MODELS, DEFAULT_CONTACT_MODEL
+
 
 def _town(args: argparse.Namespace) -> int:
     from drivebench.render.town_map import draw_town, save_png
@@ -305,9 +307,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="suite (default: the suite's scenario file) | none | PATH.json (leaderboard 1.0)")
     p.add_argument("--traffic", default="carla", choices=("carla", "orderly"),
                    help="NPC behaviour: carla (default: finite reaction, cut-ins, denser) | orderly (docs/world.md)")
-    p.add_argument("--contact-model", default="pin", choices=("pin", "slide"),
-                   help="the ego against what it touches: pin (default: held while in contact) | slide "
-                        "(impact once, pushing deeper undone; docs/world.md)")
+    p.add_argument("--contact-model", default=DEFAULT_CONTACT_MODEL, choices=CONTACT_MODELS,
+                   help=f"the ego against what it touches (default {DEFAULT_CONTACT_MODEL}): pin (held while in "
+                        "contact) | slide (impact once, then slides along it; docs/world.md)")
     p.add_argument("--step-timeout", type=float, default=120.0, help="[s] watchdog for a hung agent")
     p.add_argument("--startup-timeout", type=float, default=600.0,
                    help="[s] watchdog before a worker's first message (imports and weights on a loaded machine)")
@@ -329,7 +331,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="perturb (default): steering-noise bursts, frames after them show the expert recovering")
     p.add_argument("--scenarios", default="suite", help="suite (default) | none | PATH.json")
     p.add_argument("--traffic", default="carla", choices=("carla", "orderly"))
-    p.add_argument("--contact-model", default="pin", choices=("pin", "slide"),
+    p.add_argument("--contact-model", default=DEFAULT_CONTACT_MODEL, choices=CONTACT_MODELS,
                    help="the ego against what it touches (as evaluate's)")
     p.add_argument("--target-min-distance", type=float, default=4.0,  # env.TARGET_MIN_DISTANCE (lazy imports)
                    help="[m] route points closer are skipped for the target point (7.5: data before the option)")

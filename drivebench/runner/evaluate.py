@@ -32,7 +32,7 @@ from drivebench.scoring.statistics import route_frame
 from drivebench.sensors.rig import sensor_options
 from drivebench.world.towns import load_town
 from drivebench.world.traffic_modes import TRAFFIC_MODES
-from drivebench.world.world import CONTACT_MODELS
+from drivebench.world.contact_models import BEFORE_CONTACT_MODELS, CONTACT_MODELS, DEFAULT_CONTACT_MODEL
 
 RUN_FILE, RESULTS_FILE, CSV_FILE = "run.json", "results.json", "routes.csv"
 EXECUTORS = ("local", "ray")
@@ -59,7 +59,7 @@ class RunConfig:
     penalties: str = "longest6"   # penalty preset (scoring.penalties.PRESETS)
     scenarios: str = "suite"      # suite (the suite's scenario file) | none | PATH.json
     traffic: str = "carla"        # NPC behaviour (world/traffic_modes.py)
-    contact_model: str = "pin"    # the ego against what it touches (world.CONTACT_MODELS)
+    contact_model: str = DEFAULT_CONTACT_MODEL  # the ego against what it touches (world/contact_models.py)
     step_timeout: float = 120.0   # [s] wall without progress before a worker counts as hung
     startup_timeout: float = 600.0  # [s] before a worker's first message (imports, weights; a loaded machine)
     retries: int = 2              # re-runs of a route whose worker process died
@@ -151,7 +151,7 @@ def read_run(path: str | Path) -> dict:
     run.setdefault("scenarios", "none")         # runs from before scenarios existed drove without them
     run.setdefault("scenario_digest", None)
     run.setdefault("traffic", "orderly")        # ... and before the traffic modes, in today's `orderly` traffic
-    run.setdefault("contact_model", "pin")      # ... and before the contact models, in today's `pin`
+    run.setdefault("contact_model", BEFORE_CONTACT_MODELS)  # ... and before the contact models
     run.setdefault("agent_provenance", {})      # ... and before agents named their weights
     run.setdefault("agent_options", {})         # ... or took --agent-option
     if "weights" in run["agent_provenance"]:    # learned agents ran PyTorch eager before they chose a runtime

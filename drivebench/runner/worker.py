@@ -22,6 +22,7 @@ from drivebench.scoring.records import (STATUS_AGENT_CRASHED, RouteRecord, infra
                                         route_status, scenario_outcomes,
                                         write_json_atomic)
 from drivebench.sensors.rig import sensor_options
+from drivebench.world.contact_models import DEFAULT_CONTACT_MODEL
 from drivebench.world.world import WorldConfig
 
 
@@ -35,7 +36,7 @@ class WorkerConfig:
     video: bool = False
     scenarios: tuple = ()            # the scenario file's triggers (env.scenario_triggers)
     traffic: str = "carla"           # NPC behaviour (world/traffic_modes.py)
-    contact_model: str = "pin"       # the ego against what it touches (world.CONTACT_MODELS)
+    contact_model: str = DEFAULT_CONTACT_MODEL  # the ego against what it touches (world/contact_models.py)
 
 
 class AgentError(Exception):

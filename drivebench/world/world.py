@@ -12,6 +12,7 @@ import numpy as np
 
 from drivebench.world.actor_tables import VEHICLE_COLUMNS, WALKER_COLUMNS
 from drivebench.world.ego import Control, EgoState, VehicleParams, step_ego
+from drivebench.world.contact_models import CONTACT_MODELS, DEFAULT_CONTACT_MODEL
 from drivebench.world.geometry import box_corners, boxes_overlap, overlap_depths, penetrations, to_local
 from drivebench.world.scenario_director import ScenarioConfig, ScenarioDirector, ScenarioEvent
 from drivebench.world.signals import RED, SignalTiming, light_state
@@ -27,14 +28,6 @@ NPC_HALF_WIDTH = 1.2      # [m] a lane's centre line this close to the ego's foo
 CONTACT_RADIUS = 8.0      # [m] centres further apart cannot touch (half diagonals: truck 4.2, ego 2.7, props less)
 
 
-# what the ego does against what it touches (anything but a sidewalk):
-# - pin: every physics tick in contact multiplies its speed by 0.2, so once in contact it can neither
-#   push through nor roll away (the model of all runs up to session 12);
-# - slide: an impact slows it once per object (x 0.2, as NPCs are stopped once); while in contact
-#   the part of a tick's move that takes it deeper into a vehicle or a layout object is pushed back
-#   out along the contact's normal, the part across it is kept: a car scraping a pole or brushing
-#   an oncoming car at a shallow angle slides along it, one nosed square into a wall stays.
-CONTACT_MODELS = ("pin", "slide")
 SLIDE_ITERATIONS = 3      # push-outs per tick: out of one box may be into another one already touched
 
 
@@ -44,7 +37,7 @@ class WorldConfig:
     substeps: int = 2                # physics ticks per agent step: the agent acts at 10 Hz
     populate_period: float = 0.5     # [s] between NPC / walker spawn-and-retire passes
     traffic_mode: str = "carla"      # NPC behaviour: carla | orderly (world/traffic_modes.py)
-    contact_model: str = "pin"       # the ego against what it touches: one of CONTACT_MODELS
+    contact_model: str = DEFAULT_CONTACT_MODEL  # the ego against what it touches (world/contact_models.py)
     traffic_density: float = 1.0     # x the town's NPC density (0: no NPC vehicles), times the mode's
     pedestrian_density: float = 1.0  # x the town's walker count (0: no walkers)
     traffic: TrafficConfig = field(default_factory=TrafficConfig)
