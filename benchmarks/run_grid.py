@@ -111,13 +111,10 @@ def jobs(root: Path) -> list[Job]:
                    "evaluate")
 
     # the shipped pair (agents/weights) on longest6-like over the evaluation seeds: Table 4's learned
-    # rows for what `drivebench evaluate --agent lightfuser` drives today (about 40 min each here)
+    # rows for what `drivebench evaluate --agent lightfuser` drives today (about 40 min each here), in
+    # the default `slide` contact model (the `pin` runs of session 12 are docs/results/*_shipped_pin_l6_s0)
     grid = [evaluate(f"{agent}_shipped_l6_s{s}", agent, None, s) for s in EVAL_SEEDS
             for agent in ("lightfuser", "transfuser")]
-    # the world's `slide` contact model against today's `pin` (session 12: 16 of 36 routes ended with
-    # the ego held against what it touched): measured on seed 0 before it can become the default
-    grid[2:2] = [evaluate(f"{agent}_shipped_slide_l6_s0", agent, None, 0, extra=("--contact-model", "slide"))
-                 for agent in ("lightfuser", "transfuser")]
     # directional lamps and far signal heads (docs/world.md): the world the ego's camera sees changed,
     # so the data, the teacher and everything distilled from it are made again on it (4 m target rule)
     grid += [collect(LAMPS_DATA, "perturb", TARGET_MIN_DISTANCE),

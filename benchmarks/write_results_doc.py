@@ -27,6 +27,7 @@ from drivebench.reports.bootstrap import ds_matrix, paired_bootstrap
 from drivebench.reports.scenario_table import scenario_table
 from drivebench.reports.tables import load_run, markdown_table
 from drivebench.scoring.records import LABELS
+from drivebench.world.contact_models import BEFORE_CONTACT_MODELS
 from drivebench.scoring.statistics import route_frame
 
 MARKER = "<!-- everything above is written by benchmarks/write_results_doc.py; hand-written analysis below -->"
@@ -68,7 +69,9 @@ def overview_table(groups: dict[str, list[str]]) -> pd.DataFrame:
         runs = [load_run(f)[:2] for f in folders]
         values = pd.DataFrame([[float(v) for v in res["values"]] for res, _ in runs], columns=SHORT)
         rules = sorted({run.get("scoring_rules", 1) for _, run in runs})
+        contact = sorted({run.get("contact_model", BEFORE_CONTACT_MODELS) for _, run in runs})
         rows.append({"agent": title, "seeds": len(folders), "rules": ",".join(map(str, rules)),
+                     "contact": ",".join(contact),
                      **{c: f"{values[c].mean():.2f} +- {values[c].std(ddof=0):.2f}" if len(values) > 1
                         else f"{values[c].mean():.2f}" for c in SHORT}})
     return pd.DataFrame(rows)
@@ -80,6 +83,10 @@ def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
     if rules[a] != rules[b] or len(rules[a]) > 1:
         raise SystemExit(f"--pair {a}|{b}: scored by different rules ({rules[a]} against {rules[b]}; "
                          "drivebench/scoring/criteria.py SCORING_RULES); pair runs of one version")
+    contact = {t: {load_run(f)[1].get("contact_model", BEFORE_CONTACT_MODELS) for f in groups[t]} for t in (a, b)}
+    if contact[a] != contact[b] or len(contact[a]) > 1:
+        raise SystemExit(f"--pair {a}|{b}: driven in different contact models ({contact[a]} against {contact[b]}; "
+                         "drivebench/world/contact_models.py); pair runs of one world")
     frames = {t: [route_frame(load_run(f)[2]) for f in groups[t]] for t in (a, b)}
     ma, routes = ds_matrix(frames[a])
     mb, routes_b = ds_matrix(frames[b])
@@ -161,7 +168,8 @@ def main() -> None:
              "Overview (DS, RC, IS; then infractions per km: pedestrian, vehicle and layout collisions, red "
              "lights, stop signs, off-road (% of distance), route deviations, timeouts, blocked). `rules`: the "
              "scoring rules' version the runs were scored by (docs/scoring.md; 1: sidewalk contacts counted as "
-             "layout collisions, 2: as the leaderboard, not):", "",
+             "layout collisions, 2: as the leaderboard, not); `contact`: the world's contact model the runs drove in "
+             "(docs/world.md; pin: every run before session 13):", "",
              markdown_table(overview_table(groups)), ""]
     for title, folders in groups.items():
         summary, scen, per_route = group_tables(folders)

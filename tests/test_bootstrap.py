@@ -58,3 +58,29 @@ def test_the_results_document_is_made_from_its_committed_spec(tmp_path):
     bad.write_text(json.dumps({"groups": [{"title": "x", "folders": [str(tmp_path / "none")]}]}))
     done = subprocess.run([*script, "--spec", str(bad), "--out", str(out)], cwd=root, capture_output=True, text=True)
     assert done.returncode != 0 and f"{bad}: groups[0] (x)" in done.stderr and "no results.json" in done.stderr
+
+
+def test_a_pair_across_scoring_rules_or_contact_models_is_refused(tmp_path):
+    """A bootstrap pair compares two agents in one world: runs scored by other rules or driven in
+    another contact model are refused by name, with where the version lives."""
+    import json
+    import shutil
+    import subprocess
+    import sys
+    from pathlib import Path
+    root = Path(__file__).resolve().parents[1]
+    base = root / "docs" / "results" / "lightfuser_compact_mini_seed0_pin"
+    script = [sys.executable, "benchmarks/write_results_doc.py"]
+    for key, other, message in (("contact_model", "slide", "different contact models"),
+                                ("scoring_rules", 1, "different rules")):
+        changed = tmp_path / key
+        shutil.copytree(base, changed)
+        run = json.loads((changed / "run.json").read_text())
+        run[key] = other
+        (changed / "run.json").write_text(json.dumps(run))
+        spec = tmp_path / f"{key}.json"
+        spec.write_text(json.dumps({"groups": [{"title": "a", "folders": [str(base)]},
+                                               {"title": "b", "folders": [str(changed)]}], "pairs": [["a", "b"]]}))
+        done = subprocess.run([*script, "--spec", str(spec), "--out", str(tmp_path / "r.md")], cwd=root,
+                              capture_output=True, text=True)
+        assert done.returncode != 0 and message in done.stderr, done.stderr
