@@ -54,6 +54,20 @@ def test_the_baseline_was_made_with_the_shipped_weights():
             f"remake the baseline ({REMAKE}) and commit it")
 
 
+def test_the_committed_gate_fails_a_lightfuser_that_stops_driving(tmp_path):
+    """What the gate can catch with the committed noise (docs/results.md: its suite bar lies below 0,
+    so only the stable route can fail it): a run that scores nothing on any route must fail, or the
+    noise has made the gate one that cannot fail."""
+    from drivebench.reports.regress import regress
+    from tests.test_reliability import planted
+    routes = len(list((BASELINE / "records").glob("*.json")))
+    stopped = planted(BASELINE, tmp_path / "stopped", [0.0] * routes,
+                      weights=json.loads((BASELINE / "run.json").read_text())["agent_provenance"]["weights_sha256"])
+    result = regress(str(BASELINE), str(stopped), max_ds_drop=MAX_DS_DROP, max_route_drop=MAX_ROUTE_DROP,
+                     noise=[str(n) for n in NOISE], noise_alpha=NOISE_ALPHA)
+    assert not result.ok, result.report
+
+
 def test_the_shipped_lightfuser_drives_mini_no_worse_than_its_baseline(tmp_path):
     out = tmp_path / "mini"
     evaluate = [sys.executable, "-m", "drivebench.cli", "evaluate", "--agent", AGENT, "--suite", "mini",
