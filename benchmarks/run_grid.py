@@ -89,9 +89,11 @@ def jobs(root: Path) -> list[Job]:
         return local if local.exists() else (committed_weights(run) or local)
 
     def collect(name: str, recovery: str, target: float = TARGET_MIN_DISTANCE) -> Job:
+        # `pin`: the contact model train_lamps_s0 was collected in (session 11), so that a re-collection
+        # gives its frames again (benchmarks/data_manifest.py) and the 7.5 m A/B differs in the rule only
         return Job(name, ["collect", "--suite", "training", "--out", str(data / name), "--workers", "2",
                           "--seed", "0", "--recovery", recovery, "--target-min-distance", str(target),
-                          "--resume", "--quiet"], f"data/{name}", "collect")
+                          "--contact-model", "pin", "--resume", "--quiet"], f"data/{name}", "collect")
 
     def train(name: str, model: str, seed: int, dataset: str = LAMPS_DATA) -> Job:
         return Job(name, ["train", "--model", model, "--preset", "compact", "--data", str(data / dataset),
