@@ -317,8 +317,8 @@ def test_noise_runs_must_repeat_the_baseline(base_and_partial, tmp_path):
 
 def test_the_contact_model_is_recorded_and_a_resume_with_another_is_refused(short_suite, tmp_path):  # noqa: F811
     out = tmp_path / "kerb"
-    res = run(short_suite, out, agent="tests.fake_agents:KerbAgent", routes="2", contact_model="slide")
-    assert json.loads((out / "run.json").read_text())["contact_model"] == "slide"
+    res = run(short_suite, out, agent="tests.fake_agents:KerbAgent", routes="2", contact_model="pin")
+    assert json.loads((out / "run.json").read_text())["contact_model"] == "pin"
     assert res["_checkpoint"]["progress"] == [1, 1]
     with pytest.raises(RunError, match="contact_model"):
-        run(short_suite, out, agent="tests.fake_agents:KerbAgent", routes="2", resume=True)   # pin, the default
+        run(short_suite, out, agent="tests.fake_agents:KerbAgent", routes="2", resume=True, contact_model="slide")
