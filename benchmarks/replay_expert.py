@@ -21,7 +21,7 @@ from drivebench.agent import RoutePlan  # noqa: E402
 from drivebench.env import make_env  # noqa: E402
 from drivebench.runner.evaluate import read_run  # noqa: E402
 from drivebench.world.world import WorldConfig  # noqa: E402
-from drivebench.world.geometry import to_local  # noqa: E402
+from replay_trace import around_ego  # noqa: E402 - benchmarks/ is the script's sys.path[0]
 
 
 def describe(env, agent: ExpertAgent, obs: dict, radius: float) -> list[str]:
@@ -30,18 +30,9 @@ def describe(env, agent: ExpertAgent, obs: dict, radius: float) -> list[str]:
     lines = [f"t={env.world.time:.1f} ego ({ego.position[0]:.1f}, {ego.position[1]:.1f}) heading "
              f"{np.degrees(ego.heading):.0f} deg speed {speed:.2f} m/s progress {agent.progress}/"
              f"{len(agent.route.points)} lane change {agent.change} holding {agent.holding}"]
-    marks = env.world.ego_marks()
-    if marks:  # the lanes NPCs see us across (world.ego_marks)
-        lines.append("  ego across lanes: " + ", ".join(f"{m.lane} (near edge s={m.rear:.1f})" for m in marks))
-    for ob in agent.obstacles(obs, speed):
-        lines.append(f"  obstacle {ob.reason}: {ob.distance:.1f} m ahead, {ob.speed:.1f} m/s")
-    xy, heading = env.world.traffic.poses()
-    for npc, p, h in zip(env.world.traffic.npcs, xy, heading):
-        local = to_local(p, ego.position, ego.heading)
-        if np.hypot(*local) < radius:
-            lines.append(f"  npc {npc.id}: ego frame ({local[0]:+.1f}, {local[1]:+.1f}) m, heading "
-                         f"{np.degrees(h - ego.heading):+.0f} deg, speed {npc.speed:.1f} m/s, lane {npc.lane} "
-                         f"s={npc.s:.1f}, next {npc.plan[:2]}")
+    lines += [f"  obstacle {ob.reason}: {ob.distance:.1f} m ahead, {ob.speed:.1f} m/s"
+              for ob in agent.obstacles(obs, speed)]
+    lines += around_ego(env, radius)
     return lines
 
 
@@ -58,7 +49,7 @@ def main() -> None:
     record = json.loads((folder / "records" / f"route_{args.route}_rep{args.repetition}.json").read_text())
     scenarios = run["scenarios"]
     env = make_env(run["suite"], args.route, record["seed"], scenarios=scenarios, privileged=True,
-                   world=WorldConfig(traffic_mode=run["traffic"]))
+                   world=WorldConfig(traffic_mode=run["traffic"], contact_model=run["contact_model"]))
     obs, _ = env.reset(seed=record["seed"])
     agent = ExpertAgent()
     agent.reset(RoutePlan(env.route.id, env.route.town, env.route.waypoints, env.dense))
