@@ -59,6 +59,12 @@ def group_tables(folders: list[str]) -> tuple[pd.DataFrame, pd.DataFrame, pd.Dat
     return summary, scen_sum, per_route.round(1).reset_index()
 
 
+# what makes two runs of one world and one score: (run.json key, value of runs without it, how two
+# differ, where the version lives); the overview shows them, a bootstrap pair must share them
+VERSIONS = (("scoring_rules", 1, "scored by different rules", "drivebench/scoring/criteria.py SCORING_RULES"),
+            ("contact_model", BEFORE_CONTACT_MODELS, "driven in different contact models",
+             "drivebench/world/contact_models.py"))
+
 SHORT = ["DS", "RC", "IS", "Ped", "Veh", "Lay", "Red", "Stop", "Off", "Dev", "TO", "Block"]
 
 
@@ -68,10 +74,9 @@ def overview_table(groups: dict[str, list[str]]) -> pd.DataFrame:
     for title, folders in groups.items():
         runs = [load_run(f)[:2] for f in folders]
         values = pd.DataFrame([[float(v) for v in res["values"]] for res, _ in runs], columns=SHORT)
-        rules = sorted({run.get("scoring_rules", 1) for _, run in runs})
-        contact = sorted({run.get("contact_model", BEFORE_CONTACT_MODELS) for _, run in runs})
-        rows.append({"agent": title, "seeds": len(folders), "rules": ",".join(map(str, rules)),
-                     "contact": ",".join(contact),
+        rules, contact = (",".join(map(str, sorted({run.get(key, default) for _, run in runs})))
+                          for key, default, _, _ in VERSIONS)
+        rows.append({"agent": title, "seeds": len(folders), "rules": rules, "contact": contact,
                      **{c: f"{values[c].mean():.2f} +- {values[c].std(ddof=0):.2f}" if len(values) > 1
                         else f"{values[c].mean():.2f}" for c in SHORT}})
     return pd.DataFrame(rows)
@@ -79,15 +84,13 @@ def overview_table(groups: dict[str, list[str]]) -> pd.DataFrame:
 
 def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
     """A paired bootstrap (over routes and seeds) of the DS difference of two groups."""
-    rules = {t: {load_run(f)[1].get("scoring_rules", 1) for f in groups[t]} for t in (a, b)}
-    if rules[a] != rules[b] or len(rules[a]) > 1:
-        raise SystemExit(f"--pair {a}|{b}: scored by different rules ({rules[a]} against {rules[b]}; "
-                         "drivebench/scoring/criteria.py SCORING_RULES); pair runs of one version")
-    contact = {t: {load_run(f)[1].get("contact_model", BEFORE_CONTACT_MODELS) for f in groups[t]} for t in (a, b)}
-    if contact[a] != contact[b] or len(contact[a]) > 1:
-        raise SystemExit(f"--pair {a}|{b}: driven in different contact models ({contact[a]} against {contact[b]}; "
-                         "drivebench/world/contact_models.py); pair runs of one world")
-    frames = {t: [route_frame(load_run(f)[2]) for f in groups[t]] for t in (a, b)}
+    runs = {t: [load_run(f) for f in groups[t]] for t in (a, b)}
+    for key, default, differ, home in VERSIONS:
+        seen = {t: {run.get(key, default) for _, run, _ in runs[t]} for t in (a, b)}
+        if seen[a] != seen[b] or len(seen[a]) > 1:
+            raise SystemExit(f"--pair {a}|{b}: {differ} ({seen[a]} against {seen[b]}; {home}); pair runs of one "
+                             "version")
+    frames = {t: [route_frame(records) for _, _, records in runs[t]] for t in (a, b)}
     ma, routes = ds_matrix(frames[a])
     mb, routes_b = ds_matrix(frames[b])
     if routes != routes_b or ma.shape != mb.shape:
