@@ -13,6 +13,11 @@ analysis below the marker line is kept as it is.
 Per group: DS, RC, IS and every infraction per km as mean +- std across seeds (each seed's value is
 its leaderboard global record), the scenario x infraction table summed over seeds, and the DS of
 every route per seed; with `--pair A|B`, a paired bootstrap interval on DS(A) - DS(B).
+
+The page opens with the paper's tables over the current world (the spec's `tables`): each row is a
+group, or a row not measured yet with the reason, so that what is missing is as plain as what is
+there; a row with a `target` shows its DS as a fraction of another row's and whether the issue's
+target is met. Then Table 6 (latency), the bootstrap pairs, and every group ever run, newest world first.
 """
 from __future__ import annotations
 
@@ -68,18 +73,63 @@ VERSIONS = (("scoring_rules", 1, "scored by different rules", "drivebench/scorin
 SHORT = ["DS", "RC", "IS", "Ped", "Veh", "Lay", "Red", "Stop", "Off", "Dev", "TO", "Block"]
 
 
+def group_values(folders: list[str]) -> tuple[pd.DataFrame, dict[str, str]]:
+    """Each seed's global figures (a row per seed), and the versions the runs share ("1,2" where
+    they differ)."""
+    runs = [load_run(f)[:2] for f in folders]
+    values = pd.DataFrame([[float(v) for v in res["values"]] for res, _ in runs], columns=SHORT)
+    versions = {key: ",".join(map(str, sorted({run.get(key, default) for _, run in runs})))
+                for key, default, _, _ in VERSIONS}
+    return values, versions
+
+
+def mean_std(values: pd.Series) -> str:
+    return f"{values.mean():.2f} +- {values.std(ddof=0):.2f}" if len(values) > 1 else f"{values.mean():.2f}"
+
+
 def overview_table(groups: dict[str, list[str]]) -> pd.DataFrame:
     """One row per group, as the paper's Table 4: every global figure as mean +- std across seeds."""
     rows = []
     for title, folders in groups.items():
-        runs = [load_run(f)[:2] for f in folders]
-        values = pd.DataFrame([[float(v) for v in res["values"]] for res, _ in runs], columns=SHORT)
-        rules, contact = (",".join(map(str, sorted({run.get(key, default) for _, run in runs})))
-                          for key, default, _, _ in VERSIONS)
-        rows.append({"agent": title, "seeds": len(folders), "rules": rules, "contact": contact,
-                     **{c: f"{values[c].mean():.2f} +- {values[c].std(ddof=0):.2f}" if len(values) > 1
-                        else f"{values[c].mean():.2f}" for c in SHORT}})
+        values, versions = group_values(folders)
+        rows.append({"agent": title, "seeds": len(folders), "rules": versions["scoring_rules"],
+                     "contact": versions["contact_model"], **{c: mean_std(values[c]) for c in SHORT}})
     return pd.DataFrame(rows)
+
+
+def paper_table(table: dict, groups: dict[str, list[str]], commands: dict[str, str]) -> list[str]:
+    """One of the paper's tables over one world: a row per agent from its group (mean +- std across
+    seeds), or the reason it is not measured yet; a row with a target gets its DS as a fraction of
+    another row's mean DS, and whether that meets the target."""
+    measured = {row["label"]: group_values(groups[row["group"]]) for row in table["rows"] if "group" in row}
+    worlds = {tuple(sorted(versions.items())) for _, versions in measured.values()}
+    if len(worlds) > 1:
+        raise SystemExit(f"table {table['title']!r}: its rows were driven or scored in different versions "
+                         f"({sorted(worlds)}); a table holds one world")
+    rows, notes = [], []
+    for row in table["rows"]:
+        label = row["label"]
+        if "missing" in row:
+            rows.append({"agent": label, "seeds": 0, **{c: "not measured" if c == "DS" else "" for c in SHORT},
+                         "DS ratio": "", "target": ""})
+            notes.append(f"- {label}: not measured yet: {row['missing']}")
+            continue
+        values, _ = measured[label]
+        ratio = target = ""
+        if "target" in row:
+            of, at_least = row["target"]["of"], float(row["target"]["at_least"])
+            fraction = values["DS"].mean() / measured[of][0]["DS"].mean()
+            ratio = f"{fraction:.3f} of {of}"
+            target = f">= {at_least:g}: {'met' if fraction >= at_least else 'missed'}"
+        rows.append({"agent": label, "seeds": len(values), **{c: mean_std(values[c]) for c in SHORT},
+                     "DS ratio": ratio, "target": target})
+        command = commands.get(row["group"])
+        notes.append(f"- {label}: group \"{row['group']}\"" + (f"; `{command}`" if command else ""))
+    (versions,) = worlds or {()}
+    world = ", ".join(f"{key} {value}" for key, value in versions)
+    head = [f"## {table['title']}", ""] + [line for text in (table.get("caption"), world and f"World: {world}.")
+                                            if text for line in (text, "")]
+    return head + [markdown_table(pd.DataFrame(rows)), "", "Rows:", "", *notes, ""]
 
 
 def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
@@ -132,6 +182,19 @@ def read_spec(path: str) -> dict:
         for folder in g["folders"]:
             if not (Path(folder) / "results.json").exists():
                 raise SystemExit(f"{path}: groups[{k}] ({g['title']}): {folder} holds no results.json")
+    titles = {g["title"] for g in spec.get("groups", [])}
+    for k, t in enumerate(spec.get("tables", [])):
+        if "title" not in t or "rows" not in t:
+            raise SystemExit(f"{path}: tables[{k}] needs a title and rows")
+        labels = {row.get("label") for row in t["rows"] if "group" in row}
+        for j, row in enumerate(t["rows"]):
+            where = f"{path}: tables[{k}] ({t['title']}) rows[{j}]"
+            if "label" not in row or ("group" in row) == ("missing" in row):
+                raise SystemExit(f"{where}: give a label and one of group (a group's title) or missing (why not yet)")
+            if "group" in row and row["group"] not in titles:
+                raise SystemExit(f"{where}: no group titled {row['group']!r}")
+            if "target" in row and row["target"].get("of") not in labels - {row["label"]}:
+                raise SystemExit(f"{where}: target.of must be the label of another measured row of this table")
     for k, e in enumerate(spec.get("latency", [])):
         missing = [key for key in ("title", "command", "profile") if key not in e]
         if missing:
@@ -143,7 +206,8 @@ def read_spec(path: str) -> dict:
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--spec", default=None, help="a JSON file: {groups: [{title, folders, command}], pairs: [[A, B]], latency: [{title, command, profile}]}")
+    p.add_argument("--spec", default=None, help="a JSON file: {tables: [{title, caption, rows: [{label, group | missing, target: {of, at_least}}]}], "
+                        "groups: [{title, folders, command}], pairs: [[A, B]], latency: [{title, command, profile}]}")
     p.add_argument("--group", action="append", default=[], help="TITLE=folder,folder,...")
     p.add_argument("--command", action="append", default=[], help="TITLE=the command that made the group")
     p.add_argument("--pair", action="append", default=[],
@@ -168,12 +232,24 @@ def main() -> None:
              "Machine: the project's 2-core x86-64 machine, no GPU. Each seed's figures are its leaderboard "
              "global record (DS, RC, IS; infractions per km; off-road as % of the distance); mean and "
              "std are across seeds.", "",
-             "Overview (DS, RC, IS; then infractions per km: pedestrian, vehicle and layout collisions, red "
-             "lights, stop signs, off-road (% of distance), route deviations, timeouts, blocked). `rules`: the "
-             "scoring rules' version the runs were scored by (docs/scoring.md; 1: sidewalk contacts counted as "
-             "layout collisions, 2: as the leaderboard, not); `contact`: the world's contact model the runs drove in "
-             "(docs/world.md; pin: every run before session 13):", "",
-             markdown_table(overview_table(groups)), ""]
+             "Columns: DS, RC, IS; then infractions per km: pedestrian, vehicle and layout collisions, red "
+             "lights, stop signs, off-road (% of distance), route deviations, timeouts, blocked.", ""]
+    tables = spec.get("tables", []) if args.spec else []
+    if tables:
+        lines += ["Contents: " + "; ".join(t["title"] for t in tables) + "; Table 6 (latency); the bootstrap "
+                  "pairs; every run (overview, then each group); the analysis of each session.", ""]
+    for table in tables:
+        lines += paper_table(table, groups, commands)
+    if args.spec and spec.get("latency"):
+        lines += latency_section(spec["latency"])
+    for a, b in pairs:
+        lines += pair_section(a, b, groups)
+    lines += ["## Every run", "",
+              "Every group, as it was measured. `rules`: the scoring rules' version the runs were scored by "
+              "(docs/scoring.md; 1: sidewalk contacts counted as layout collisions, 2: as the leaderboard, not); "
+              "`contact`: the world's contact model the runs drove in (docs/world.md; pin: every run before "
+              "session 13). Groups of different versions are not comparable:", "",
+              markdown_table(overview_table(groups)), ""]
     for title, folders in groups.items():
         summary, scen, per_route = group_tables(folders)
         lines += [f"## {title}", ""]
@@ -185,10 +261,6 @@ def main() -> None:
             lines += ["Scenarios met (summed over seeds) and the infractions within 15 s of their trigger:", "",
                       markdown_table(scen), ""]
         lines += ["DS per route and seed (`min`: the route's worst seed):", "", markdown_table(per_route), ""]
-    for a, b in pairs:
-        lines += pair_section(a, b, groups)
-    if args.spec and spec.get("latency"):
-        lines += latency_section(spec["latency"])
     path = Path(args.out)
     kept = path.read_text().split(MARKER, 1)[1] if path.exists() and MARKER in path.read_text() else "\n"
     path.write_text("\n".join(lines) + "\n" + MARKER + kept)

@@ -1,0 +1,65 @@
+"""The paper's tables on docs/results.md: rows from result folders, targets as ratios of another
+row, rows not measured yet, and a refusal to put two worlds in one table."""
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+
+from tests.benchmark_scripts import load_benchmark
+
+RESULTS = Path(__file__).resolve().parents[1] / "docs" / "results"
+SLIDE = RESULTS / "lightfuser_compact_mini_seed0"        # scoring rules 2, contact model slide
+PIN = RESULTS / "lightfuser_compact_mini_seed0_pin"      # scoring rules 2, contact model pin
+
+
+def halved_copy(tmp_path: Path) -> Path:
+    """The slide run with its global DS halved: a second agent of the same world."""
+    folder = tmp_path / "halved"
+    shutil.copytree(SLIDE, folder)
+    results = json.loads((folder / "results.json").read_text())
+    results["values"][0] = f"{float(results['values'][0]) / 2:.3f}"
+    (folder / "results.json").write_text(json.dumps(results))
+    return folder
+
+
+def table(rows: list[dict]) -> dict:
+    return {"title": "Table 4 analogue", "caption": "test", "rows": rows}
+
+
+def test_a_target_row_reports_its_ratio_and_whether_it_is_met(tmp_path):
+    doc = load_benchmark("write_results_doc")
+    groups = {"base": [str(SLIDE)], "half": [str(halved_copy(tmp_path))]}
+    rows = [{"label": "Base", "group": "base"},
+            {"label": "Half", "group": "half", "target": {"of": "Base", "at_least": 0.9}},
+            {"label": "Other", "missing": "grid job other_l6_s0"}]
+    text = "\n".join(doc.paper_table(table(rows), groups, {"half": "drivebench evaluate --agent half"}))
+    half_row = next(line for line in text.splitlines() if line.startswith("| Half |"))
+    assert "0.500 of Base" in half_row and ">= 0.9: missed" in half_row
+    assert "| Other | 0 | not measured |" in text and "- Other: not measured yet: grid job other_l6_s0" in text
+    assert "`drivebench evaluate --agent half`" in text and "World: contact_model slide, scoring_rules 2." in text
+    rows[1]["target"]["at_least"] = 0.5
+    assert ">= 0.5: met" in "\n".join(doc.paper_table(table(rows), groups, {}))
+
+
+def test_a_table_of_two_worlds_is_refused():
+    doc = load_benchmark("write_results_doc")
+    groups = {"slide": [str(SLIDE)], "pin": [str(PIN)]}
+    with pytest.raises(SystemExit, match="different versions"):
+        doc.paper_table(table([{"label": "A", "group": "slide"}, {"label": "B", "group": "pin"}]), groups, {})
+
+
+@pytest.mark.parametrize("row, message", [
+    ({"label": "A", "group": "g", "missing": "why"}, "one of group"),
+    ({"label": "A"}, "one of group"),
+    ({"label": "A", "group": "nobody"}, "no group titled 'nobody'"),
+    ({"label": "A", "group": "g", "target": {"of": "Later", "at_least": 0.9}}, "target.of"),
+])
+def test_a_bad_table_row_names_the_file_and_the_row(tmp_path, row, message):
+    doc = load_benchmark("write_results_doc")
+    spec = tmp_path / "groups.json"
+    spec.write_text(json.dumps({"groups": [{"title": "g", "folders": [str(SLIDE)]}],
+                                "tables": [table([row, {"label": "Later", "missing": "not yet"}])]}))
+    with pytest.raises(SystemExit, match=message) as error:
+        doc.read_spec(str(spec))
+    assert f"{spec}: tables[0] (Table 4 analogue) rows[0]" in str(error.value)
