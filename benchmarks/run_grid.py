@@ -1,6 +1,7 @@
 """The project's training and evaluation grid (issues 13 and 14), run in priority order, resumable.
 
     nohup python benchmarks/run_grid.py [--root DIR] [--only NAME,...] [--list] > runs/grid.log 2>&1 &
+    python benchmarks/run_grid.py --park     # before a session ends: keep unfinished training in git
 
 Every job is a drivebench command with `--resume`, so a grid killed at any point (a session's
 end) continues where it stopped when started again; a finished job is skipped. Outputs go under
@@ -17,6 +18,12 @@ records the run's name in the card), and the jobs that need it (a distillation's
 evaluation) read the committed file. The data is re-collected (deterministic: same seed, same
 frames) when a training job needs it again.
 
+A distillation here (about 2.5 h) plus the collection it reads (40-53 min) is longer than a session,
+so an unfinished training run is parked in git before the session ends (`--park`: its newest epoch's
+weights and optimizer state, best checkpoint and logs into `agents/weights/in_progress/RUN/`, about
+20 MB for a student), and the next session's grid puts it back into `checkpoints/RUN/` before the job
+resumes from that epoch (`--resume` checks that the settings are the same).
+
 Jobs run with the code of the checkout this script is in. The grid of the world before the
 directional lamps (sessions 4-10) made the figures quoted with `before_lamps` in docs/results.md;
 its commands are in those result folders' run.json and in this file's history.
@@ -25,6 +32,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import subprocess
 import sys
 import time
@@ -42,6 +50,7 @@ ARMS = ("none", "full", "step", "ramp", "task", "feature")
 LAMPS_DATA = "train_lamps_s0"   # collected on the world with directional lamps and far signal heads
 SHIPPED = REPO / "agents" / "weights"
 COMMITTED_RESULTS = REPO / "docs" / "results"   # an evaluation committed as docs/results/JOB is done
+PARKED = SHIPPED / "in_progress"                # unfinished training runs kept in git across machines
 
 
 def finished_results(results: Path) -> bool:
@@ -150,6 +159,54 @@ def jobs(root: Path) -> list[Job]:
     return grid
 
 
+def resume_files(run: Path) -> list[Path]:
+    """What a training run needs to resume from its newest epoch: its last.json, the weights and
+    optimizer state that names, the best checkpoint and the loss logs (not the older epochs' weights)."""
+    last = json.loads((run / "last.json").read_text())
+    files = [run / "last.json", run / last["weights"], run / last["optimizer"]]
+    return files + [f for f in (run / "best.safetensors", run / "epochs.csv", run / "steps.csv") if f.exists()]
+
+
+def copy_run(files: list[Path], dest: Path) -> None:
+    """Copy a run's resume files into `dest`, whole or not at all (a temporary folder, then renamed)."""
+    tmp = dest.with_name(dest.name + ".tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    tmp.mkdir(parents=True)
+    for f in files:
+        shutil.copy2(f, tmp / f.name)
+    shutil.rmtree(dest, ignore_errors=True)
+    tmp.rename(dest)
+
+
+def park(todo: list[Job], root: Path, parked: Path = PARKED) -> list[str]:
+    """Keep each unfinished training run's resume files under `parked/RUN` (to be committed), and
+    drop the parked copy of a run that has finished since. Returns what it did, a line each."""
+    done = []
+    for job in (j for j in todo if j.kind == "train"):
+        run, kept = root / job.output, parked / job.name
+        if job.done(root):
+            if kept.exists():
+                shutil.rmtree(kept)
+                done.append(f"{job.name}: finished, its parked copy removed")
+        elif (run / "last.json").exists():
+            files = resume_files(run)
+            copy_run(files, kept)
+            epoch = json.loads((run / "last.json").read_text())["epoch"]
+            done.append(f"{job.name}: epoch {epoch} parked in {kept} ({sum(f.stat().st_size for f in files) / 1e6:.1f} MB)")
+    return done
+
+
+def unpark(job: Job, root: Path, parked: Path = PARKED) -> bool:
+    """Put a parked run back where its job writes, unless that folder already holds a run (a run on
+    this machine is newer than any parked copy of it)."""
+    run, kept = root / job.output, parked / job.name
+    if job.kind != "train" or not (kept / "last.json").exists() or (run / "last.json").exists():
+        return False
+    run.parent.mkdir(parents=True, exist_ok=True)
+    copy_run(resume_files(kept), run)       # what a run without a finished epoch wrote is replaced
+    return True
+
+
 def needed_later(collect: Job, later: list[Job], root: Path) -> bool:
     """Whether an unfinished job reads this data (on a new machine the data of finished runs is gone,
     and collecting it again only for them would cost the grid its longest step for nothing)."""
@@ -162,6 +219,8 @@ def main() -> None:
     p.add_argument("--root", type=Path, default=REPO, help="where data/, checkpoints/ and runs/ live")
     p.add_argument("--only", default=None, help="comma-separated job names")
     p.add_argument("--list", action="store_true", help="print the jobs and whether each is done")
+    p.add_argument("--park", action="store_true",
+                   help=f"copy each unfinished training run's resume files into {PARKED.relative_to(REPO)}/RUN to commit")
     args = p.parse_args()
     root = args.root.resolve()
     todo = jobs(root)
@@ -172,6 +231,11 @@ def main() -> None:
         for j in todo:
             print(f"{'done' if j.done(root) else 'todo':4}  {j.name:32} drivebench {' '.join(j.argv)}")
         return
+    if args.park:
+        for line in park(todo, root) or ["no training run to park"]:
+            print(line)
+        print(f"commit them: git add {PARKED.relative_to(REPO)}")
+        return
     logs = root / "runs" / "grid_logs"
     logs.mkdir(parents=True, exist_ok=True)
     for i, j in enumerate(todo):
@@ -180,6 +244,8 @@ def main() -> None:
         if j.kind == "collect" and not needed_later(j, todo[i + 1:], root):
             continue
         start = time.time()
+        if unpark(j, root):
+            print(f"{time.strftime('%H:%M:%S')} {j.name}: resumes from its parked copy in {PARKED / j.name}", flush=True)
         print(f"{time.strftime('%H:%M:%S')} start {j.name}", flush=True)
         with (logs / f"{j.name}.log").open("a") as log:
             rc = subprocess.call([sys.executable, "-m", "drivebench.cli", *j.argv], cwd=REPO, stdout=log,
@@ -188,6 +254,10 @@ def main() -> None:
               flush=True)
         if rc != 0:
             sys.exit(f"{j.name} failed (exit {rc}); its log: {logs / f'{j.name}.log'}")
+        manifest = REPO / "docs" / "data" / f"{j.name}.csv"
+        if j.kind == "collect" and manifest.exists():   # the same frames as the runs trained on before?
+            subprocess.call([sys.executable, str(REPO / "benchmarks" / "data_manifest.py"), str(root / j.output),
+                             "--check", str(manifest)], cwd=REPO)
 
 
 if __name__ == "__main__":

@@ -52,3 +52,38 @@ def test_the_grid_starts_with_the_shipped_pair_then_the_data_and_the_teacher_on_
     teacher = student.argv[student.argv.index("--teacher") + 1]
     local = tmp_path / "checkpoints" / "teacher_lamps_s0" / "best.safetensors"
     assert teacher == str(run_grid.committed_weights("teacher_lamps_s0") or local)   # committed, else trained here
+
+
+def a_run_at_epoch(folder: Path, epoch: int) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    for e in range(1, epoch + 1):
+        (folder / f"epoch_{e:03d}.safetensors").write_bytes(f"weights {e}".encode())
+    (folder / f"epoch_{epoch:03d}.state.pt").write_bytes(b"optimizer")
+    (folder / "best.safetensors").write_bytes(b"best")
+    (folder / "epochs.csv").write_text("epoch\n1\n")
+    (folder / "last.json").write_text(json.dumps({"epoch": epoch, "weights": f"epoch_{epoch:03d}.safetensors",
+                                                  "optimizer": f"epoch_{epoch:03d}.state.pt"}))
+
+
+def test_an_unfinished_run_is_parked_in_git_and_put_back_on_the_next_machine(tmp_path):
+    """A distillation is longer than a session: its newest epoch travels in git, and the next
+    machine's job resumes from it, without overwriting a run that machine has made itself."""
+    job = run_grid.Job("student_x", ["distill"], "checkpoints/student_x", "train")
+    old, new, parked = tmp_path / "old", tmp_path / "new", tmp_path / "parked"
+    a_run_at_epoch(old / job.output, 3)
+    assert run_grid.park([job], old, parked) == [
+        f"student_x: epoch 3 parked in {parked / 'student_x'} (0.0 MB)"]
+    kept = sorted(f.name for f in (parked / "student_x").iterdir())
+    assert kept == ["best.safetensors", "epoch_003.safetensors", "epoch_003.state.pt", "epochs.csv", "last.json"]
+    (new / job.output).mkdir(parents=True)
+    (new / job.output / "steps.csv").write_text("a step of an epoch that did not finish\n")
+    assert run_grid.unpark(job, new, parked)
+    restored = new / job.output
+    assert sorted(f.name for f in restored.iterdir()) == kept
+    assert (restored / "epoch_003.state.pt").read_bytes() == b"optimizer"
+    a_run_at_epoch(restored, 5)                      # this machine went further: never replaced
+    assert not run_grid.unpark(job, new, parked)
+    assert json.loads((restored / "last.json").read_text())["epoch"] == 5
+    a_run_at_epoch(old / job.output, int(run_grid.BUDGET[1]))   # finished: the parked copy goes
+    assert run_grid.park([job], old, parked) == ["student_x: finished, its parked copy removed"]
+    assert not (parked / "student_x").exists()
