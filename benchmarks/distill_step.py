@@ -1,0 +1,108 @@
+"""Where a real training and distillation step's time goes, on collected frames with the real losses.
+
+    python benchmarks/distill_step.py [--data data/train_lamps_s0] [--teacher CKPT] [--steps 12] [--batch 16]
+
+`benchmarks/train_step.py` times forward + a proxy loss + backward + Adam on random tensors; the runs
+here took 1.7x (teacher) to 3x (student) longer per sample than it says (docs/training.md). This
+script runs the trainers themselves (`agents/training/train.py`, `distill.py`) on frames from a
+collected folder (without `--data`: three `mini` routes collected into a temporary folder first) and
+times each part of a step: drawing the batch from the DataLoader, the teacher's frozen forward, the
+student's forward with its supervised losses, the whole distillation objective, and the backward
+pass with the optimizer step. The distiller is put at epoch 25 of 30, where every KD term is on.
+Prints the median of each part and what an epoch of `--samples` frames costs at that rate.
+"""
+from __future__ import annotations
+
+import argparse
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+import torch
+
+from agents.training.collect import CollectConfig, collect
+from agents.training.distill import DistillConfig, Distiller
+from agents.training.train import Trainer, TrainConfig, to_device
+
+SHIPPED_TEACHER = Path(__file__).resolve().parents[1] / "agents" / "weights" / "transfuser_compact.safetensors"
+
+
+def median_ms(fn, runs: int) -> float:
+    times = []
+    for _ in range(runs + 2):                    # two warm-up runs
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times[2:]) * 1000
+
+
+def step_parts(trainer: Trainer, steps: int) -> dict[str, float]:
+    """Median ms of each part of one training step of `trainer` on its own batches."""
+    batches = []
+
+    def draw() -> None:                          # batches from the trainer's own loader, round and round
+        nonlocal loader
+        try:
+            batches.append(next(loader))
+        except StopIteration:
+            loader = iter(trainer._loader(trainer.train_set, shuffle=True))
+            batches.append(next(loader))
+    loader = iter(())
+    parts = {"load a batch": median_ms(draw, steps)}
+    batch = to_device(batches[-1], trainer.device)
+    trainer.model.train()
+    with torch.no_grad():
+        if isinstance(trainer, Distiller):
+            parts["teacher forward (frozen)"] = median_ms(lambda: trainer._run(trainer.teacher, batch), steps)
+        parts["student forward + supervised losses"] = median_ms(lambda: Trainer.objective(trainer, batch), steps)
+        if isinstance(trainer, Distiller):
+            parts["distillation objective (all of the above but loading)"] = median_ms(
+                lambda: trainer.objective(batch), steps)
+
+    def step() -> None:
+        total, _ = trainer.objective(batch, trainer.net)
+        trainer.optimizer.zero_grad(set_to_none=True)
+        total.backward()
+        torch.nn.utils.clip_grad_norm_(list(trainer.parameters()), trainer.cfg.grad_clip)
+        trainer.optimizer.step()
+
+    parts["objective + backward + clip + Adam"] = median_ms(step, steps)
+    return parts
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--data", default=None, help="a collected folder (default: collect three mini routes first)")
+    p.add_argument("--teacher", default=str(SHIPPED_TEACHER))
+    p.add_argument("--steps", type=int, default=12)
+    p.add_argument("--batch", type=int, default=16)
+    p.add_argument("--samples", type=int, default=6500, help="training frames per epoch, for the epoch estimate")
+    args = p.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        data = args.data
+        if data is None:
+            data = str(Path(tmp) / "data")
+            t0 = time.perf_counter()
+            collect(CollectConfig(suite="mini", routes="0-2", out=data, max_steps=600), progress=False)
+            print(f"collected three mini routes in {time.perf_counter() - t0:.0f} s")
+        common = dict(data=data, batch_size=args.batch, epochs=30)
+        teacher = Trainer(TrainConfig(model="transfuser", out=str(Path(tmp) / "t"), **common))
+        student = Distiller(DistillConfig(out=str(Path(tmp) / "s"), teacher=args.teacher, regime="curriculum",
+                                          **common))
+        student.epoch = 25
+        print(f"batch {args.batch}, {torch.get_num_threads()} threads, torch {torch.__version__}, data {data}")
+        for name, trainer in (("TransFuser, supervised (drivebench train)", teacher),
+                              ("LightFuser, curriculum distillation (drivebench distill)", student)):
+            parts = step_parts(trainer, args.steps)
+            per_step = parts["load a batch"] + parts["objective + backward + clip + Adam"]
+            print(f"\n{name}")
+            for part, ms in parts.items():
+                print(f"  {part:58s} {ms:8.1f} ms")
+            print(f"  {'a step (load + objective + backward + Adam)':58s} {per_step:8.1f} ms = "
+                  f"{args.batch / per_step * 1000:.1f} samples/s; an epoch of {args.samples}: "
+                  f"{args.samples / args.batch * per_step / 1000:.0f} s")
+
+
+if __name__ == "__main__":
+    main()
