@@ -69,6 +69,19 @@ def test_figure_5_is_drawn_from_the_archived_logs(teacher, tmp_path):
         plot_training([str(tmp_path)], str(tmp_path / "x.png"))
 
 
+def test_figure_5_of_the_shipped_runs_is_drawn_from_git_alone(tmp_path):
+    """Committed weights carry their run's logs and config: the figure needs no training folder."""
+    from pathlib import Path
+    from agents.training.figures import activation_epochs, plot_training, run_label
+    weights = Path(__file__).resolve().parents[1] / "agents" / "weights"
+    student, teacher = weights / "lightfuser_compact.safetensors", weights / "transfuser_compact.json"
+    assert run_label(student) == "student_curriculum_s0 (curriculum)"
+    assert run_label(teacher) == "teacher_s0 (supervised)"
+    assert activation_epochs([str(student), str(teacher)]) == {11.0: ["depth"], 21.0: ["bev", "semantics"]}
+    path = plot_training([str(teacher), str(student)], str(tmp_path / "fig5.png"))
+    assert path.stat().st_size > 10_000
+
+
 def test_figure_5_marks_the_activation_epochs_of_the_ordered_runs_only(tmp_path):
     import json
     from agents.training.figures import activation_epochs

@@ -1,5 +1,9 @@
 """`drivebench plot-training RUN... --out fig.png`: the paper's Figure 5 drawn from archived logs.
 
+A RUN is a training folder (`epochs.csv`, `last.json`) or committed weights (`NAME.safetensors` or
+its card `NAME.json`, with the run's `NAME.epochs.csv` beside it, as `benchmarks/ship_weights.py`
+writes them), so the figure of the shipped runs is drawn from git alone.
+
 Left: each run's total training objective per epoch, normalised by its first epoch (so regimes
 with different KD terms compare by shape), with the curriculum's activation epochs (e0 of depth
 and of segmentation / BEV, scaled to the budget) marked. Right: the driving terms of each run
@@ -16,20 +20,39 @@ from agents.training.distill import PAPER_EPOCHS, KDConfig
 from agents.training.train import EPOCH_LOG, LAST
 
 
+def committed(run: str | Path) -> Path | None:
+    """The card of committed weights named by `run` (the weights or the card), else None."""
+    path = Path(run)
+    return path.with_suffix(".json") if path.suffix in (".safetensors", ".json") else None
+
+
+def epoch_log(run: str | Path) -> Path:
+    card = committed(run)
+    return card.with_suffix(".epochs.csv") if card else Path(run) / EPOCH_LOG
+
+
 def read_epochs(run: str | Path) -> pd.DataFrame:
-    path = Path(run) / EPOCH_LOG
+    path = epoch_log(run)
     if not path.exists():
-        raise FileNotFoundError(f"{path}: no epoch log; is {run} a `drivebench train` or `distill` folder?")
+        raise FileNotFoundError(f"{path}: no epoch log; is {run} a `drivebench train` or `distill` folder, or "
+                                "committed weights with their NAME.epochs.csv?")
     return pd.read_csv(path)
 
 
 def train_config(run: str | Path) -> dict:
-    last = Path(run) / LAST
-    return json.loads(last.read_text())["train_config"] if last.exists() else {}
+    card = committed(run)
+    source = card if card else Path(run) / LAST
+    return json.loads(source.read_text())["train_config"] if source.exists() else {}
+
+
+def run_name(run: str | Path) -> str:
+    """The training run's own name (a committed card names the folder it was trained in)."""
+    card = committed(run)
+    return Path(json.loads(card.read_text())["run"]).name if card and card.exists() else Path(run).name
 
 
 def run_label(run: str | Path) -> str:
-    return f"{Path(run).name} ({train_config(run).get('regime', 'supervised')})"
+    return f"{run_name(run)} ({train_config(run).get('regime', 'supervised')})"
 
 
 def activation_epochs(runs: list[str]) -> dict[float, list[str]]:
@@ -58,7 +81,7 @@ def plot_training(runs: list[str], out: str) -> Path:
         left.plot(log.epoch, log.train_total / log.train_total.iloc[0], marker="o", ms=3, label=run_label(run))
         for col in [c for c in log.columns if c.startswith("train_kd_") or
                     c in ("train_sup_waypoints", "train_waypoints", "val_waypoints")]:
-            right.plot(log.epoch, log[col].clip(lower=1e-6), lw=1, label=f"{Path(run).name}: {col}")
+            right.plot(log.epoch, log[col].clip(lower=1e-6), lw=1, label=f"{run_name(run)}: {col}")
     for epoch, tasks in activation_epochs(runs).items():
         left.axvline(epoch, color="grey", ls="--", lw=0.8)
         left.text(epoch, left.get_ylim()[1], f" {' / '.join(tasks)} KD on", fontsize=7, va="top", rotation=90)
