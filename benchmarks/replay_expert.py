@@ -7,7 +7,6 @@ low route of a results folder (an evaluation is deterministic per route seed).
 """
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 from pathlib import Path
@@ -21,7 +20,7 @@ from drivebench.agent import RoutePlan  # noqa: E402
 from drivebench.env import make_env  # noqa: E402
 from drivebench.runner.evaluate import read_run  # noqa: E402
 from drivebench.world.world import WorldConfig  # noqa: E402
-from replay_trace import around_ego  # noqa: E402 - benchmarks/ is the script's sys.path[0]
+from replay_trace import around_ego, replay_arguments  # noqa: E402 - benchmarks/ is the script's sys.path[0]
 
 
 def describe(env, agent: ExpertAgent, obs: dict, radius: float) -> list[str]:
@@ -37,13 +36,7 @@ def describe(env, agent: ExpertAgent, obs: dict, radius: float) -> list[str]:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("results", help="a results folder of the expert")
-    ap.add_argument("--route", required=True)
-    ap.add_argument("--repetition", type=int, default=0)
-    ap.add_argument("--at", type=float, nargs="+", required=True, help="simulated times [s] to describe")
-    ap.add_argument("--radius", type=float, default=25.0, help="[m] NPCs listed within this distance")
-    args = ap.parse_args()
+    args = replay_arguments(__doc__, ("results", "a results folder of the expert"), 25.0)
     folder = Path(args.results)
     run = read_run(folder / "run.json")
     record = json.loads((folder / "records" / f"route_{args.route}_rep{args.repetition}.json").read_text())

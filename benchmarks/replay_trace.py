@@ -86,14 +86,20 @@ def around_ego(env: DriveEnv, radius: float = 20.0) -> list[str]:
     return lines
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("run", help="a run's folder with records/ and traces/")
+def replay_arguments(doc: str, folder: tuple[str, str], radius: float) -> argparse.Namespace:
+    """The command line of a replay script: a results folder, its route and repetition, the
+    simulated times to describe and the radius of the NPCs listed."""
+    ap = argparse.ArgumentParser(description=doc.split("\n\n")[0])
+    ap.add_argument(folder[0], help=folder[1])
     ap.add_argument("--route", required=True)
     ap.add_argument("--repetition", type=int, default=0)
     ap.add_argument("--at", type=float, nargs="+", required=True, help="simulated times [s] to describe")
-    ap.add_argument("--radius", type=float, default=20.0, help="[m] NPCs listed within this distance")
-    args = ap.parse_args()
+    ap.add_argument("--radius", type=float, default=radius, help="[m] NPCs listed within this distance")
+    return ap.parse_args()
+
+
+def main() -> None:
+    args = replay_arguments(__doc__, ("run", "a run's folder with records/ and traces/"), 20.0)
     _, steps, worst = replay(Path(args.run), args.route, args.repetition, tuple(args.at),
                              lambda env: print("\n".join(describe(env, args.radius))))
     if worst > POSE_TOLERANCE:
