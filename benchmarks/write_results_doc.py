@@ -30,8 +30,8 @@ import pandas as pd
 from agents.profiling import format_onnx, format_table, read_onnx_ms, read_profiles
 from drivebench.reports.bootstrap import ds_matrix, paired_bootstrap
 from drivebench.reports.scenario_table import scenario_table
-from drivebench.reports.tables import load_run, markdown_table
-from drivebench.scoring.records import LABELS
+from drivebench.reports.tables import INFRACTION_SHORT, load_run, markdown_table
+from drivebench.scoring.records import LABELS, STATUS_COMPLETED
 from drivebench.world.contact_models import BEFORE_CONTACT_MODELS
 from drivebench.scoring.statistics import route_frame
 
@@ -156,6 +156,42 @@ def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
             f"| DS({b}) / DS({a}) | {res.ratio:.3f} | [{res.ratio_interval[0]:.3f}, {res.ratio_interval[1]:.3f}] |", ""]
 
 
+def compare_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
+    """`drivebench compare` over seeds: per route the mean DS of each group and the infractions summed
+    over seeds, side by side, then the scenario table of each, summed over seeds."""
+    labels = {a: "A", b: "B"}
+    routes, scenarios = [], []
+    for title, name in labels.items():
+        frames, scen = [], []
+        for folder in groups[title]:
+            _, _, records = load_run(folder)
+            frames.append(route_frame(records))
+            scen.append(scenario_table(records))
+        frame = pd.concat(frames)
+        per_route = frame.groupby(["route", "town"]).agg(
+            DS=("DS", "mean"), **{short: (key, "sum") for key, short in INFRACTION_SHORT.items()},
+            finished=("status", lambda st: int(sum(x == STATUS_COMPLETED for x in st))))
+        routes.append(per_route.round(1).add_prefix(f"{name}."))
+        kept = [t for t in scen if not t.empty]
+        if kept:
+            scenarios.append(pd.concat(kept).groupby(level=0).sum().add_prefix(f"{name}."))
+    table = pd.concat(routes, axis=1).reset_index()
+    table["route"] = table["route"].astype(int)
+    table = table.sort_values("route")
+    table["B-A.DS"] = (table["B.DS"] - table["A.DS"]).round(1)
+    seeds = len(groups[a])
+    lines = ["## Route by route: A against B", "", f"A: {a}.", "", f"B: {b}.", "",
+             f"`drivebench compare` over {seeds} seed{'s' if seeds > 1 else ''}: per route the mean DS across seeds, the infractions "
+             "summed over seeds (ped, veh, lay: collisions; red, stop; dev: route deviations; tout: timeouts; "
+             "blk: blocked) and how many seeds completed the route:", "", markdown_table(table), ""]
+    if scenarios:
+        scen = pd.concat(scenarios, axis=1).fillna(0).astype(int)
+        order = sorted(scen.index, key=lambda t: int(t[len("Scenario"):]))
+        lines += ["Scenarios met, triggered and with an infraction within 15 s of the trigger, summed over seeds:",
+                  "", markdown_table(scen.loc[order].reset_index()), ""]
+    return lines
+
+
 def latency_section(entries: list[dict]) -> list[str]:
     """Table 6 analogue: per-component latency of teacher and student, side by side, from the
     committed `drivebench profile --json` files."""
@@ -207,7 +243,8 @@ def read_spec(path: str) -> dict:
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--spec", default=None, help="a JSON file: {tables: [{title, caption, rows: [{label, group | missing, target: {of, at_least}}]}], "
-                        "groups: [{title, folders, command}], pairs: [[A, B]], latency: [{title, command, profile}]}")
+                        "groups: [{title, folders, command}], pairs: [[A, B]] (bootstrap), compare: [[A, B]] (route by "
+                        "route), latency: [{title, command, profile}]}")
     p.add_argument("--group", action="append", default=[], help="TITLE=folder,folder,...")
     p.add_argument("--command", action="append", default=[], help="TITLE=the command that made the group")
     p.add_argument("--pair", action="append", default=[],
@@ -217,14 +254,16 @@ def main() -> None:
     commands = dict(c.split("=", 1) for c in args.command)
     groups = {spec.split("=", 1)[0]: spec.split("=", 1)[1].split(",") for spec in args.group}
     pairs = [tuple(spec.split("|", 1)) for spec in args.pair]
+    compares: list[tuple[str, str]] = []
     if args.spec:
         spec = read_spec(args.spec)
         groups.update({g["title"]: g["folders"] for g in spec["groups"]})
         commands.update({g["title"]: g["command"] for g in spec["groups"] if g.get("command")})
         pairs += [tuple(pair) for pair in spec.get("pairs", [])]
+        compares = [tuple(pair) for pair in spec.get("compare", [])]
     if not groups:
         p.error("give --spec FILE or at least one --group")
-    for a, b in pairs:
+    for a, b in pairs + compares:
         for t in (a, b):
             if t not in groups:
                 p.error(f"pair {a!r} | {b!r}: no group titled {t!r}")
@@ -237,13 +276,16 @@ def main() -> None:
     tables = spec.get("tables", []) if args.spec else []
     if tables:
         lines += ["Contents: " + "; ".join(t["title"] for t in tables) + "; Table 6 (latency); the bootstrap "
-                  "pairs; every run (overview, then each group); the analysis of each session.", ""]
+                  "pairs; teacher and student route by route (A against B); every run (overview, then each group); the analysis "
+                  "of each session.", ""]
     for table in tables:
         lines += paper_table(table, groups, commands)
     if args.spec and spec.get("latency"):
         lines += latency_section(spec["latency"])
     for a, b in pairs:
         lines += pair_section(a, b, groups)
+    for a, b in compares:
+        lines += compare_section(a, b, groups)
     lines += ["## Every run", "",
               "Every group, as it was measured. `rules`: the scoring rules' version the runs were scored by "
               "(docs/scoring.md; 1: sidewalk contacts counted as layout collisions, 2: as the leaderboard, not); "

@@ -63,3 +63,14 @@ def test_a_bad_table_row_names_the_file_and_the_row(tmp_path, row, message):
     with pytest.raises(SystemExit, match=message) as error:
         doc.read_spec(str(spec))
     assert f"{spec}: tables[0] (Table 4 analogue) rows[0]" in str(error.value)
+
+
+def test_route_by_route_puts_two_groups_side_by_side_over_their_seeds(tmp_path):
+    doc = load_benchmark("write_results_doc")
+    groups = {"base": [str(SLIDE)], "same": [str(SLIDE)]}
+    text = "\n".join(doc.compare_section("base", "same", groups))
+    rows = [line for line in text.splitlines() if line.startswith("| ") and line[2].isdigit()]
+    routes = len(json.loads((SLIDE / "results.json").read_text())["_checkpoint"]["records"])
+    assert len(rows) == routes and "A: base." in text and "B: same." in text
+    assert all(line.rstrip(" |").endswith("| 0.0") for line in rows)   # B - A: nothing differs
+    assert "Scenarios met" in text
