@@ -7,7 +7,8 @@ made with the shipped weights, with its jittered re-runs (`..._jitterK`, the net
 by a float rounding): the same weights and code on another CPU drive other routes (under the old
 collision rule mini DS 14.03 on one machine, 10.81 on an AMD EPYC with AVX2 only), so a new run is gated
 against the mean over those runs with allowed drops at least the one-sided prediction bound (alpha
-0.001) of a new run from their scores. Shipping new weights means committing a new
+0.001) of a new run from their scores; the route completion is gated the same way (`--max-rc-drop`),
+since routes 1, 3 and 5 are finished in every committed run while their DS moves. Shipping new weights means committing a new
 baseline and noise runs with them, which the first test checks so that a stale baseline fails loudly
 instead of gating the wrong thing.
 """
@@ -30,6 +31,7 @@ NOISE = sorted(BASELINE.parent.glob(f"{BASELINE.name}_jitter*"))
 MIN_NOISE_RUNS = 4
 MAX_DS_DROP = 2.0       # [DS points] on the suite's driving score, at least
 MAX_ROUTE_DROP = 20.0   # [DS points] on any one route, at least
+MAX_RC_DROP = 20.0      # [RC points] on the suite and on any one route, at least
 NOISE_ALPHA = 0.001     # probability that a run with nothing changed falls below the allowed drop
 REMAKE = (f"rm -r {BASELINE.relative_to(ROOT)} {BASELINE.relative_to(ROOT)}_jitter* && "
           f"python benchmarks/make_ds_gate_baseline.py --agent {AGENT}")
@@ -68,6 +70,32 @@ def test_the_committed_gate_fails_a_lightfuser_that_stops_driving(tmp_path):
     assert not result.ok, result.report
 
 
+def test_the_committed_gate_fails_a_lightfuser_newly_stuck_on_a_route_it_always_finished(tmp_path):
+    """Route 1 of `mini` is finished in the baseline and every jittered run, at DS 1.7-3.4: a
+    LightFuser stuck half-way there loses about 1.3 DS, which no DS bound can see, and the
+    completion gate fails it."""
+    import shutil
+    from drivebench.reports.regress import regress
+    stuck = tmp_path / "stuck"
+    shutil.copytree(BASELINE, stuck)
+    record = stuck / "records" / "route_1_rep0.json"
+    rec = json.loads(record.read_text())
+    assert rec["score_route"] == 100.0, "route 1 is no longer finished in the baseline: pick another route"
+    rec["score_route"] = 50.0
+    record.write_text(json.dumps(rec))
+    results = json.loads((stuck / "results.json").read_text())
+    scores = results["_checkpoint"]["global_record"]["scores"]
+    routes = len(list((stuck / "records").glob("*.json")))
+    scores["score_route"] -= 50.0 / routes
+    scores["score_composed"] -= rec["score_penalty"] * 50.0 / routes
+    (stuck / "results.json").write_text(json.dumps(results))
+    gate = dict(max_ds_drop=MAX_DS_DROP, max_route_drop=MAX_ROUTE_DROP, noise=[str(n) for n in NOISE],
+                noise_alpha=NOISE_ALPHA)
+    assert regress(str(BASELINE), str(stuck), **gate).ok          # the DS gate alone lets it through
+    result = regress(str(BASELINE), str(stuck), **gate, max_rc_drop=MAX_RC_DROP)
+    assert not result.ok and "route 1 (rep 0" in result.report and "RC 100.0 -> 50.0" in result.report
+
+
 def test_the_shipped_lightfuser_drives_mini_no_worse_than_its_baseline(tmp_path):
     out = tmp_path / "mini"
     evaluate = [sys.executable, "-m", "drivebench.cli", "evaluate", "--agent", AGENT, "--suite", "mini",
@@ -77,6 +105,7 @@ def test_the_shipped_lightfuser_drives_mini_no_worse_than_its_baseline(tmp_path)
     gate = subprocess.run([sys.executable, "-m", "drivebench.cli", "regress", "--baseline", str(BASELINE),
                            "--results", str(out),
                            "--max-ds-drop", str(MAX_DS_DROP), "--max-route-drop", str(MAX_ROUTE_DROP),
+                           "--max-rc-drop", str(MAX_RC_DROP),
                            "--noise", *map(str, NOISE), "--noise-alpha", str(NOISE_ALPHA)],
                           cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert gate.returncode == 0, f"the DS gate failed:\n{gate.stdout}{gate.stderr}"

@@ -262,6 +262,44 @@ def planted(base: Path, out: Path, penalties: list[float], weights: str = "aaaa"
     return out
 
 
+def planted_completion(base: Path, out: Path, completions: list[float], penalty: float = 0.5) -> Path:
+    """A copy of `base` whose routes reach the given route completions, each at infraction score
+    `penalty` (DS = RC x penalty)."""
+    shutil.copytree(base, out)
+    for path, rc in zip(sorted((out / "records").glob("*.json")), completions, strict=True):
+        rec = json.loads(path.read_text())
+        rec.update(score_route=rc, score_penalty=penalty)         # DS is their product (RouteRecord)
+        path.write_text(json.dumps(rec))
+    res = json.loads((out / "results.json").read_text())
+    res["_checkpoint"]["global_record"]["scores"].update(score_route=float(np.mean(completions)),
+                                                         score_composed=float(np.mean(completions)) * penalty)
+    (out / "results.json").write_text(json.dumps(res))
+    run_info = json.loads((out / "run.json").read_text())
+    run_info["agent_provenance"] = {"weights": "w.safetensors", "weights_sha256": "aaaa"}
+    (out / "run.json").write_text(json.dumps(run_info))
+    return out
+
+
+def test_the_completion_gate_catches_a_route_newly_left_unfinished_where_ds_cannot(base_and_partial, tmp_path):
+    """Route 0's completion is chaotic across the noise runs, routes 1 and 2 always finish: a run
+    stuck half-way on route 1 fails the completion gate while its DS drop (25 points of a route
+    whose DS the noise moves) passes the DS gate; the same drop on route 0 passes both."""
+    base, _ = base_and_partial
+    ref = planted_completion(base, tmp_path / "ref", [60.0, 100.0, 100.0], penalty=0.2)
+    noise = [str(planted_completion(base, tmp_path / f"jitter{k}", [rc, 100.0, 100.0], penalty=pen))
+             for k, (rc, pen) in enumerate(((20.0, 0.6), (100.0, 0.1), (40.0, 0.5), (80.0, 0.9)))]
+    stuck = planted_completion(base, tmp_path / "stuck", [60.0, 50.0, 100.0], penalty=0.2)
+    ds_only = regress(str(ref), str(stuck), max_ds_drop=20.0, max_route_drop=20.0, noise=noise)
+    assert ds_only.ok, ds_only.report
+    gated = regress(str(ref), str(stuck), max_ds_drop=20.0, max_route_drop=20.0, noise=noise, max_rc_drop=20.0)
+    assert not gated.ok and "route 1 (rep 0" in gated.report and "RC 100.0 -> 50.0" in gated.report
+    assert "route 0 " not in gated.report.split("FAIL", 1)[1]
+    chaotic = planted_completion(base, tmp_path / "chaotic", [20.0, 100.0, 100.0], penalty=0.2)
+    assert regress(str(ref), str(chaotic), max_ds_drop=20.0, noise=noise, max_rc_drop=20.0).ok
+    with pytest.raises(ValueError, match="max-rc-drop"):
+        regress(str(ref), str(ref), max_ds_drop=2.0, max_rc_drop=-1.0)
+
+
 def test_noise_runs_widen_the_gate_only_where_the_noise_moves_the_score(base_and_partial, tmp_path):
     """A route that jitter moves (route 0 here) may move as much in the results; a route that no
     jitter moves is gated as tightly as without noise runs, and so is the suite when the noise is small."""

@@ -26,7 +26,7 @@ jobs:
         # agent's routes move with the runner's CPU; commit a few re-runs of the baseline's command
         # with `--agent-option jitter_seed=K` (if your agent has such an option) and add
         # `--noise baselines/mini_jitter*` so the allowed drops cover that noise
-        run: drivebench regress --baseline baselines/mini --results runs/ci --max-ds-drop 5 --max-route-drop 20
+        run: drivebench regress --baseline baselines/mini --results runs/ci --max-ds-drop 5 --max-route-drop 20 --max-rc-drop 20
       - uses: actions/upload-artifact@v4
         if: always()
         with:

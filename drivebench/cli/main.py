@@ -156,7 +156,7 @@ def _compare(args: argparse.Namespace) -> int:
 def _regress(args: argparse.Namespace) -> int:
     from drivebench.reports.regress import regress
     result = regress(args.baseline, args.results, args.max_ds_drop, args.max_route_drop, args.allow_missing,
-                     args.noise, args.noise_alpha)
+                     args.noise, args.noise_alpha, args.max_rc_drop)
     print(result.report)
     return 0 if result.ok else 1
 
@@ -373,6 +373,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--results", required=True, help="results folder of the new run")
     p.add_argument("--max-ds-drop", type=float, required=True, help="allowed drop of the global DS")
     p.add_argument("--max-route-drop", type=float, default=None, help="allowed DS drop of any one route")
+    p.add_argument("--max-rc-drop", type=float, default=None,
+                   help="allowed drop of the route completion [points], of the suite and of any one route")
     p.add_argument("--allow-missing", action="store_true",
                    help="gate even when routes are missing or extra (a missing route scores 0)")
     p.add_argument("--noise", nargs="+", default=[], metavar="RUN",

@@ -10,6 +10,12 @@ at least the one-sided prediction bound of a new run from the scores of the base
 (Student's t at `--noise-alpha`, times their std and sqrt(1 + 1/n)), for the suite and for each
 route: a route that no jitter moves stays gated tightly, a chaotic one loosely, and few noise runs
 give a wide bound, as they should.
+
+With `--max-rc-drop` the route completion is gated the same way, for the suite and each route. A
+learned driver's DS moves with every collision a float rounding adds or removes, while whether it
+finishes a route often does not move at all (the shipped LightFuser on `mini`: DS std 5.6 across its
+jittered runs, RC 100 on three routes in every one), so a driver that newly gets stuck on such a
+route fails the gate even where its DS is too chaotic to tell.
 """
 from __future__ import annotations
 
@@ -54,8 +60,9 @@ def _weights_line(base_run: dict, new_run: dict) -> list[str]:
     return lines
 
 
-def _global_ds(res: dict) -> float:
-    return res["_checkpoint"]["global_record"]["scores"]["score_composed"]
+def _global(res: dict, score: str = "score_composed") -> float:
+    """A run's global DS (`score_composed`) or RC (`score_route`), as the leaderboard records it."""
+    return res["_checkpoint"]["global_record"]["scores"][score]
 
 
 @dataclass(frozen=True)
@@ -63,8 +70,9 @@ class Noise:
     """The spread of scores over the baseline and its jittered re-runs: a new run with nothing
     changed is another draw of them, so it is gated against their mean, not the baseline's draw."""
     scores: list[float]            # their global DS, the baseline's first
-    route_mean: pd.Series          # mean of each (route, repetition)'s DS over them
-    route_std: pd.Series           # std of each (route, repetition)'s DS over them
+    route_mean: pd.DataFrame       # mean of each (route, repetition)'s DS and RC over them
+    route_std: pd.DataFrame        # std of each (route, repetition)'s DS and RC over them
+    rc_scores: list[float] = ()    # their global RC, the baseline's first
 
     @property
     def mean(self) -> float:
@@ -77,6 +85,14 @@ class Noise:
     @property
     def std(self) -> float:
         return float(np.std(self.scores, ddof=1))
+
+    @property
+    def rc_mean(self) -> float:
+        return float(np.mean(self.rc_scores))
+
+    @property
+    def rc_std(self) -> float:
+        return float(np.std(self.rc_scores, ddof=1))
 
     def factor(self, alpha: float) -> float:
         """Standard deviations a new run may fall below the mean with probability alpha (prediction
@@ -108,9 +124,9 @@ def _by_route(records: list) -> pd.DataFrame:
     return route_frame(records).set_index(["route", "repetition"])
 
 
-def read_noise(baseline: str, base_run: dict, base_ds: float, base_frame: pd.DataFrame, folders: list[str]) -> Noise:
+def read_noise(baseline: str, base_run: dict, base_res: dict, base_frame: pd.DataFrame, folders: list[str]) -> Noise:
     """The noise runs, each checked to be the baseline's command and weights on the same routes."""
-    scores, frames = [base_ds], [base_frame["DS"]]
+    scores, rc_scores, frames = [_global(base_res)], [_global(base_res, "score_route")], [base_frame[["DS", "RC"]]]
     digest = base_run.get("agent_provenance", {}).get("weights_sha256")
     for folder in folders:
         res, run, rec = load_run(folder)
@@ -122,21 +138,54 @@ def read_noise(baseline: str, base_run: dict, base_ds: float, base_frame: pd.Dat
             raise ValueError(f"{folder}/run.json: driven by weights "
                              f"{run.get('agent_provenance', {}).get('weights_sha256')}, the baseline by {digest}; "
                              "re-make the noise runs with the baseline's weights")
-        frame = _by_route(rec)["DS"] if rec else pd.Series(dtype=float)
+        frame = _by_route(rec)[["DS", "RC"]] if rec else pd.DataFrame(columns=["DS", "RC"])
         if set(frame.index) != set(base_frame.index) or res["_checkpoint"]["progress"][0] < len(base_frame):
             raise ValueError(f"{folder}: a noise run must hold every route of the baseline ({len(base_frame)}), "
                              f"it holds {len(frame)}; finish it with --resume")
-        scores.append(_global_ds(res))
+        scores.append(_global(res))
+        rc_scores.append(_global(res, "score_route"))
         frames.append(frame)
-    table = pd.concat(frames, axis=1)
-    return Noise(scores, table.mean(axis=1), table.std(axis=1, ddof=1))
+    stacked = pd.concat(frames, keys=range(len(frames)), names=["run"])
+    by_route = stacked.groupby(level=["route", "repetition"])
+    return Noise(scores, by_route.mean(), by_route.std(ddof=1), rc_scores)
+
+
+def _rc_failures(table: pd.DataFrame, base_res: dict, new_res: dict, spread: Noise | None, k: float,
+                 max_rc_drop: float) -> tuple[list[str], str]:
+    """The route-completion gate: the suite's RC and each route's against the noise's mean (the
+    baseline's without noise runs), allowed at least `max_rc_drop` points or the noise's bound.
+    Adds the columns RC_ref and rc_allowed to `table` for the report; returns the failures and the
+    report's line on the suite's bar."""
+    table["RC_ref"] = (spread.route_mean["RC"].reindex(table.index).fillna(table["RC_base"]).round(3) if spread
+                       else table["RC_base"])
+    noisy = k * spread.route_std["RC"].reindex(table.index).fillna(0.0) if spread else 0.0
+    table["rc_allowed"] = np.round(np.maximum(max_rc_drop, noisy), 1)
+    failures = []
+    reference = spread.rc_mean if spread else _global(base_res, "score_route")
+    allowed = max(max_rc_drop, k * spread.rc_std) if spread else max_rc_drop
+    rc_new = _global(new_res, "score_route")
+    if reference - rc_new > allowed:
+        failures.append(f"route completion {rc_new:.3f} is {reference - rc_new:.3f} below {reference:.3f}: more than "
+                        f"{allowed:.3f} (--max-rc-drop {max_rc_drop}" +
+                        (f" or {k:.2f} x the noise's std {spread.rc_std:.2f})" if spread else ")"))
+    drop = table["RC_ref"] - table["RC_new"]
+    for (route, rep), row in table[drop > table["rc_allowed"]].iterrows():
+        failures.append(f"route {route} (rep {rep}, {row['town']}): RC {row['RC_ref']:.1f} -> {row['RC_new']:.1f} "
+                        f"(-{row['RC_ref'] - row['RC_new']:.1f} > allowed {row['rc_allowed']:.1f}), now "
+                        f"{row['status_new']}")
+    line = (f"completion: RC {reference:.2f}" + (f" (mean over the baseline and its noise runs, std {spread.rc_std:.2f})"
+                                                 if spread else " (the baseline's)") +
+            f"; allowed drop {allowed:.2f}, so a suite RC below {reference - allowed:.2f} fails, and a route's RC more "
+            "than its rc_allowed below its RC_ref")
+    return failures, line
 
 
 def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: float | None = None,
             allow_missing: bool = False, noise: list[str] | tuple[str, ...] = (),
-            noise_alpha: float = 0.001) -> RegressResult:
+            noise_alpha: float = 0.001, max_rc_drop: float | None = None) -> RegressResult:
     _check_drop("max-ds-drop", max_ds_drop)
     _check_drop("max-route-drop", max_route_drop)
+    _check_drop("max-rc-drop", max_rc_drop)
     if not 0 < noise_alpha < 0.5:
         raise ValueError(f"--noise-alpha {noise_alpha}: a false-alarm probability between 0 and 0.5 (e.g. 0.001)")
     base_res, base_run, base_rec = load_run(baseline)
@@ -164,10 +213,11 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
                                 "(a missing route scores 0)")
     table = b.merge(n, left_index=True, right_index=True, how="left", suffixes=("_base", "_new"))
     table["DS_new"] = table["DS_new"].fillna(0.0)  # a route missing from the new run scores 0
+    table["RC_new"] = table["RC_new"].fillna(0.0)
     table["status_new"] = table["status_new"].fillna("missing")
-    ds_base, ds_new = _global_ds(base_res), _global_ds(new_res)
-    spread = read_noise(baseline, base_run, ds_base, b, list(noise)) if noise else None
-    table["DS_ref"] = spread.route_mean.reindex(table.index).fillna(table["DS_base"]).round(3) if spread \
+    ds_base, ds_new = _global(base_res), _global(new_res)
+    spread = read_noise(baseline, base_run, base_res, b, list(noise)) if noise else None
+    table["DS_ref"] = spread.route_mean["DS"].reindex(table.index).fillna(table["DS_base"]).round(3) if spread \
         else table["DS_base"]
     table["drop"] = table["DS_ref"] - table["DS_new"]
     reference = spread.mean if spread else ds_base
@@ -180,11 +230,15 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
         failures.append(f"driving score {ds_new:.3f} is {reference - ds_new:.3f} below {against}: more than "
                         f"{allowed:.3f} ({why})")
     if max_route_drop is not None:
-        noisy = k * spread.route_std.reindex(table.index).fillna(0.0) if spread else 0.0
+        noisy = k * spread.route_std["DS"].reindex(table.index).fillna(0.0) if spread else 0.0
         table["allowed"] = np.round(np.maximum(max_route_drop, noisy), 1)
         for (route, rep), row in table[table["drop"] > table["allowed"]].iterrows():
             failures.append(f"route {route} (rep {rep}, {row['town']}): DS {row['DS_ref']:.1f} -> {row['DS_new']:.1f} "
                             f"(-{row['drop']:.1f} > allowed {row['allowed']:.1f}), now {row['status_new']}")
+    rc_line = None
+    if max_rc_drop is not None:
+        rc_failures, rc_line = _rc_failures(table, base_res, new_res, spread, k, max_rc_drop)
+        failures += rc_failures
     if not spread:
         table = table.drop(columns="DS_ref")
     worst = table.sort_values("drop", ascending=False).reset_index()
@@ -197,6 +251,8 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
                      f"{allowed:.2f} ({why}), so a suite DS below {reference - allowed:.2f} fails: a run with "
                      f"nothing changed falls there with probability {noise_alpha:g}; per route against its mean "
                      "(DS_ref)")
+    if rc_line:
+        lines.append(rc_line)
     lines += ["", "largest per-route drops:", worst.head(10).to_string(index=False), ""]
     lines += [f"FAIL: {f}" for f in failures] or ["PASS: no regression beyond the allowed drops"]
     return RegressResult(not failures, "\n".join(lines))
