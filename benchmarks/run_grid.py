@@ -159,23 +159,38 @@ def jobs(root: Path) -> list[Job]:
     return grid
 
 
-def resume_files(run: Path) -> list[Path]:
-    """What a training run needs to resume from its newest epoch: its last.json, the weights and
-    optimizer state that names, the best checkpoint and the loss logs (not the older epochs' weights)."""
+def resume_files(run: Path) -> tuple[dict, list[Path]]:
+    """What a training run needs to resume from its newest epoch: its last.json (read once, as a
+    dict), and the weights and optimizer state that names, the best checkpoint and the loss logs
+    (not the older epochs' weights)."""
     last = json.loads((run / "last.json").read_text())
-    files = [run / "last.json", run / last["weights"], run / last["optimizer"]]
-    return files + [f for f in (run / "best.safetensors", run / "epochs.csv", run / "steps.csv") if f.exists()]
+    files = [run / last["weights"], run / last["optimizer"]]
+    return last, files + [f for f in (run / "best.safetensors", run / "epochs.csv", run / "steps.csv") if f.exists()]
 
 
-def copy_run(files: list[Path], dest: Path) -> None:
-    """Copy a run's resume files into `dest`, whole or not at all (a temporary folder, then renamed)."""
-    tmp = dest.with_name(dest.name + ".tmp")
-    shutil.rmtree(tmp, ignore_errors=True)
-    tmp.mkdir(parents=True)
-    for f in files:
-        shutil.copy2(f, tmp / f.name)
-    shutil.rmtree(dest, ignore_errors=True)
-    tmp.rename(dest)
+def copy_run(run: Path, dest: Path, tries: int = 3) -> tuple[int, int]:
+    """Copy a run's resume files into `dest`, whole or not at all (a temporary folder, then renamed),
+    while the run may still be training: between reading its last.json and copying, the trainer may
+    finish an epoch and delete the optimizer state named there, so read again and retry. The
+    last.json written is the one read, so it names the files copied. Returns (epoch, bytes)."""
+    for attempt in range(tries):
+        tmp = dest.with_name(dest.name + ".tmp")
+        shutil.rmtree(tmp, ignore_errors=True)
+        tmp.mkdir(parents=True)
+        try:
+            last, files = resume_files(run)
+            for f in files:
+                shutil.copy2(f, tmp / f.name)
+        except FileNotFoundError:
+            if attempt == tries - 1:
+                raise
+            time.sleep(1.0)
+            continue
+        (tmp / "last.json").write_text(json.dumps(last, indent=1))
+        shutil.rmtree(dest, ignore_errors=True)
+        tmp.rename(dest)
+        return last["epoch"], sum(f.stat().st_size for f in files)
+    raise AssertionError("unreachable")
 
 
 def park(todo: list[Job], root: Path, parked: Path = PARKED) -> list[str]:
@@ -189,10 +204,8 @@ def park(todo: list[Job], root: Path, parked: Path = PARKED) -> list[str]:
                 shutil.rmtree(kept)
                 done.append(f"{job.name}: finished, its parked copy removed")
         elif (run / "last.json").exists():
-            files = resume_files(run)
-            copy_run(files, kept)
-            epoch = json.loads((run / "last.json").read_text())["epoch"]
-            done.append(f"{job.name}: epoch {epoch} parked in {kept} ({sum(f.stat().st_size for f in files) / 1e6:.1f} MB)")
+            epoch, size = copy_run(run, kept)
+            done.append(f"{job.name}: epoch {epoch} parked in {kept} ({size / 1e6:.1f} MB)")
     return done
 
 
@@ -203,7 +216,7 @@ def unpark(job: Job, root: Path, parked: Path = PARKED) -> bool:
     if job.kind != "train" or not (kept / "last.json").exists() or (run / "last.json").exists():
         return False
     run.parent.mkdir(parents=True, exist_ok=True)
-    copy_run(resume_files(kept), run)       # what a run without a finished epoch wrote is replaced
+    copy_run(kept, run)                     # what a run without a finished epoch wrote is replaced
     return True
 
 

@@ -87,3 +87,26 @@ def test_an_unfinished_run_is_parked_in_git_and_put_back_on_the_next_machine(tmp
     a_run_at_epoch(old / job.output, int(run_grid.BUDGET[1]))   # finished: the parked copy goes
     assert run_grid.park([job], old, parked) == ["student_x: finished, its parked copy removed"]
     assert not (parked / "student_x").exists()
+
+
+def test_parking_a_run_that_finishes_an_epoch_meanwhile_retries_and_stays_consistent(tmp_path, monkeypatch):
+    """The trainer may replace last.json and delete the optimizer state it named while the run is
+    being parked: the copy reads again, and the parked last.json names the files parked with it."""
+    run, kept = tmp_path / "run", tmp_path / "kept"
+    a_run_at_epoch(run, 3)
+    real = run_grid.resume_files
+    calls = []
+
+    def racing(folder):
+        last, files = real(folder)
+        if not calls:                       # the trainer moves on to epoch 4 right after the first read
+            a_run_at_epoch(folder, 4)
+            (folder / "epoch_003.state.pt").unlink()
+        calls.append(last["epoch"])
+        return last, files
+    monkeypatch.setattr(run_grid, "resume_files", racing)
+    monkeypatch.setattr(run_grid.time, "sleep", lambda s: None)
+    assert run_grid.copy_run(run, kept)[0] == 4 and calls == [3, 4]
+    last = json.loads((kept / "last.json").read_text())
+    assert (kept / last["weights"]).exists() and (kept / last["optimizer"]).exists() and last["epoch"] == 4
+    assert not (tmp_path / "kept.tmp").exists()
