@@ -45,6 +45,23 @@ def test_same_seed_same_losses_and_resume_continues_from_the_last_epoch(data, tm
         train(small(data, tmp_path / "a"))
 
 
+def test_a_run_resumed_on_a_re_collection_that_differs_says_so_and_logs_each_epochs_data(data, tmp_path):
+    """Across machines a run resumes on data collected again (benchmarks/run_grid.py --park): when
+    that collection differs, the resume says so and every epoch row names the data it trained on."""
+    import shutil
+    folder = tmp_path / "d"
+    shutil.copytree(data, folder)
+    train(small(folder, tmp_path / "run"))
+    shutil.rmtree(folder)
+    collect(CollectConfig(suite="mini", routes="0-3", out=str(folder), max_steps=100), progress=False)
+    said = []
+    train(TrainConfig(**{**small(folder, tmp_path / "run").__dict__, "epochs": 2, "resume": True}), said.append)
+    rows = list(csv.DictReader((tmp_path / "run" / "epochs.csv").open()))
+    assert [r["epoch"] for r in rows] == ["1", "2"] and rows[0]["data_digest"] != rows[1]["data_digest"]
+    assert int(rows[0]["train_frames"]) > 0 and int(rows[1]["train_frames"]) > 0
+    assert any(f"the epochs before were trained on {rows[0]['data_digest']}" in line for line in said)
+
+
 def test_weights_that_do_not_fit_name_the_file_and_the_tensors(data, tmp_path):
     train(small(data, tmp_path / "run"))
     student = build_model("lightfuser", "compact")

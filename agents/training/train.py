@@ -138,6 +138,7 @@ class Trainer:
         self.scheduler = torch.optim.lr_scheduler.CosineAnnealingLR(self.optimizer, T_max=cfg.epochs)
         self.scaler = torch.amp.GradScaler("cuda", enabled=self.dtype == torch.float16)
         self.epoch, self.step, self.best = 0, 0, math.inf
+        self.resumed_data: dict | None = None    # the data the checkpoint resumed from was trained on
         self.meta = {"model": cfg.model, "preset": cfg.preset, "model_config": config_dict(self.model_cfg),
                      "train_config": config_dict(cfg), "data": data_meta(root), "code": code_commit()}
         self._prepare()
@@ -174,7 +175,7 @@ class Trainer:
             if diff:
                 raise TrainError(f"{self.out}: --resume with other settings: " +
                                  ", ".join(f"{k} {old.get(k)!r} -> {same[k]!r}" for k in diff))
-            load_weights(self.out / state["weights"], self.model)
+            self.resumed_data = load_weights(self.out / state["weights"], self.model).get("data", {})
             opt = load_state(self.out / state["optimizer"])
             self.optimizer.load_state_dict(opt["optimizer"])
             self.scheduler.load_state_dict(opt["scheduler"])
@@ -290,6 +291,11 @@ class Trainer:
         progress(f"{self.cfg.model} {self.cfg.preset}: {epoch_size(len(self.train_set), self.cfg.samples_per_epoch)}"
                  f" of {len(self.train_set)} training frames per epoch, validation on "
                  f"{epoch_size(len(self.val_set), self.cfg.val_samples)} of {len(self.val_set)}")
+        old = (self.resumed_data or {}).get("index_digest")
+        if old and old != self.meta["data"]["index_digest"]:
+            progress(f"resuming at epoch {self.epoch} on {self.cfg.data} with index digest "
+                     f"{self.meta['data']['index_digest']}; the epochs before were trained on {old} (a re-collection "
+                     "that differs: epochs.csv records each epoch's data_digest)")
         while self.epoch < self.cfg.epochs:
             t0 = time.perf_counter()
             train = self.train_epoch(progress)
@@ -300,6 +306,7 @@ class Trainer:
             self.epoch += 1
             self._log(EPOCH_LOG, {"epoch": self.epoch, "lr": self.optimizer.param_groups[0]["lr"],
                                   "seconds": round(time.perf_counter() - t0, 1),
+                                  "data_digest": self.meta["data"]["index_digest"], "train_frames": len(self.train_set),
                                   **{f"train_{k}": v for k, v in train.items()},
                                   **{f"val_{k}": v for k, v in val.items()}})
             self._checkpoint(val)
