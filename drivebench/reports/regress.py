@@ -150,6 +150,15 @@ def read_noise(baseline: str, base_run: dict, base_res: dict, base_frame: pd.Dat
     return Noise(scores, by_route.mean(), by_route.std(ddof=1), rc_scores)
 
 
+def _route_failures(table: pd.DataFrame, metric: str, ref: str, allowed: str) -> list[str]:
+    """One line per route whose `metric` fell from its reference (column `ref`) by more than its
+    allowance (column `allowed`): the per-route gate of DS and of RC alike."""
+    drop = table[ref] - table[f"{metric}_new"]
+    return [f"route {route} (rep {rep}, {row['town']}): {metric} {row[ref]:.1f} -> {row[f'{metric}_new']:.1f} "
+            f"(-{row[ref] - row[f'{metric}_new']:.1f} > allowed {row[allowed]:.1f}), now {row['status_new']}"
+            for (route, rep), row in table[drop > table[allowed]].iterrows()]
+
+
 def _rc_failures(table: pd.DataFrame, base_res: dict, new_res: dict, spread: Noise | None, k: float,
                  max_rc_drop: float) -> tuple[list[str], str]:
     """The route-completion gate: the suite's RC and each route's against the noise's mean (the
@@ -168,11 +177,7 @@ def _rc_failures(table: pd.DataFrame, base_res: dict, new_res: dict, spread: Noi
         failures.append(f"route completion {rc_new:.3f} is {reference - rc_new:.3f} below {reference:.3f}: more than "
                         f"{allowed:.3f} (--max-rc-drop {max_rc_drop}" +
                         (f" or {k:.2f} x the noise's std {spread.rc_std:.2f})" if spread else ")"))
-    drop = table["RC_ref"] - table["RC_new"]
-    for (route, rep), row in table[drop > table["rc_allowed"]].iterrows():
-        failures.append(f"route {route} (rep {rep}, {row['town']}): RC {row['RC_ref']:.1f} -> {row['RC_new']:.1f} "
-                        f"(-{row['RC_ref'] - row['RC_new']:.1f} > allowed {row['rc_allowed']:.1f}), now "
-                        f"{row['status_new']}")
+    failures += _route_failures(table, "RC", "RC_ref", "rc_allowed")
     line = (f"completion: RC {reference:.2f}" + (f" (mean over the baseline and its noise runs, std {spread.rc_std:.2f})"
                                                  if spread else " (the baseline's)") +
             f"; allowed drop {allowed:.2f}, so a suite RC below {reference - allowed:.2f} fails, and a route's RC more "
@@ -232,9 +237,7 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
     if max_route_drop is not None:
         noisy = k * spread.route_std["DS"].reindex(table.index).fillna(0.0) if spread else 0.0
         table["allowed"] = np.round(np.maximum(max_route_drop, noisy), 1)
-        for (route, rep), row in table[table["drop"] > table["allowed"]].iterrows():
-            failures.append(f"route {route} (rep {rep}, {row['town']}): DS {row['DS_ref']:.1f} -> {row['DS_new']:.1f} "
-                            f"(-{row['drop']:.1f} > allowed {row['allowed']:.1f}), now {row['status_new']}")
+        failures += _route_failures(table, "DS", "DS_ref", "allowed")
     rc_line = None
     if max_rc_drop is not None:
         rc_failures, rc_line = _rc_failures(table, base_res, new_res, spread, k, max_rc_drop)
