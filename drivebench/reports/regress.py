@@ -60,39 +60,34 @@ def _weights_line(base_run: dict, new_run: dict) -> list[str]:
     return lines
 
 
-def _global(res: dict, score: str = "score_composed") -> float:
-    """A run's global DS (`score_composed`) or RC (`score_route`), as the leaderboard records it."""
-    return res["_checkpoint"]["global_record"]["scores"][score]
+# each gated metric: its column in the per-route table, its global score in the leaderboard's record,
+# the report's name for it and the option that sets its allowed drop
+METRICS = {"DS": ("score_composed", "driving score", "--max-ds-drop"),
+           "RC": ("score_route", "route completion", "--max-rc-drop")}
+
+
+def _global(res: dict, metric: str = "DS") -> float:
+    """A run's global DS or RC, as the leaderboard records it (`score_composed`, `score_route`)."""
+    return res["_checkpoint"]["global_record"]["scores"][METRICS[metric][0]]
 
 
 @dataclass(frozen=True)
 class Noise:
     """The spread of scores over the baseline and its jittered re-runs: a new run with nothing
     changed is another draw of them, so it is gated against their mean, not the baseline's draw."""
-    scores: list[float]            # their global DS, the baseline's first
+    suite: dict[str, list[float]]  # each metric's global score over them ("DS", "RC"), the baseline's first
     route_mean: pd.DataFrame       # mean of each (route, repetition)'s DS and RC over them
     route_std: pd.DataFrame        # std of each (route, repetition)'s DS and RC over them
-    rc_scores: list[float] = ()    # their global RC, the baseline's first
-
-    @property
-    def mean(self) -> float:
-        return float(np.mean(self.scores))
 
     @property
     def runs(self) -> int:
-        return len(self.scores)
+        return len(self.suite["DS"])
 
-    @property
-    def std(self) -> float:
-        return float(np.std(self.scores, ddof=1))
+    def mean(self, metric: str = "DS") -> float:
+        return float(np.mean(self.suite[metric]))
 
-    @property
-    def rc_mean(self) -> float:
-        return float(np.mean(self.rc_scores))
-
-    @property
-    def rc_std(self) -> float:
-        return float(np.std(self.rc_scores, ddof=1))
+    def std(self, metric: str = "DS") -> float:
+        return float(np.std(self.suite[metric], ddof=1))
 
     def factor(self, alpha: float) -> float:
         """Standard deviations a new run may fall below the mean with probability alpha (prediction
@@ -126,7 +121,8 @@ def _by_route(records: list) -> pd.DataFrame:
 
 def read_noise(baseline: str, base_run: dict, base_res: dict, base_frame: pd.DataFrame, folders: list[str]) -> Noise:
     """The noise runs, each checked to be the baseline's command and weights on the same routes."""
-    scores, rc_scores, frames = [_global(base_res)], [_global(base_res, "score_route")], [base_frame[["DS", "RC"]]]
+    suite = {metric: [_global(base_res, metric)] for metric in METRICS}
+    frames = [base_frame[list(METRICS)]]
     digest = base_run.get("agent_provenance", {}).get("weights_sha256")
     for folder in folders:
         res, run, rec = load_run(folder)
@@ -138,51 +134,75 @@ def read_noise(baseline: str, base_run: dict, base_res: dict, base_frame: pd.Dat
             raise ValueError(f"{folder}/run.json: driven by weights "
                              f"{run.get('agent_provenance', {}).get('weights_sha256')}, the baseline by {digest}; "
                              "re-make the noise runs with the baseline's weights")
-        frame = _by_route(rec)[["DS", "RC"]] if rec else pd.DataFrame(columns=["DS", "RC"])
+        frame = _by_route(rec)[list(METRICS)] if rec else pd.DataFrame(columns=list(METRICS))
         if set(frame.index) != set(base_frame.index) or res["_checkpoint"]["progress"][0] < len(base_frame):
             raise ValueError(f"{folder}: a noise run must hold every route of the baseline ({len(base_frame)}), "
                              f"it holds {len(frame)}; finish it with --resume")
-        scores.append(_global(res))
-        rc_scores.append(_global(res, "score_route"))
+        for metric in METRICS:
+            suite[metric].append(_global(res, metric))
         frames.append(frame)
     stacked = pd.concat(frames, keys=range(len(frames)), names=["run"])
     by_route = stacked.groupby(level=["route", "repetition"])
-    return Noise(scores, by_route.mean(), by_route.std(ddof=1), rc_scores)
+    return Noise(suite, by_route.mean(), by_route.std(ddof=1))
 
 
-def _route_failures(table: pd.DataFrame, metric: str, ref: str, allowed: str) -> list[str]:
-    """One line per route whose `metric` fell from its reference (column `ref`) by more than its
-    allowance (column `allowed`): the per-route gate of DS and of RC alike."""
-    drop = table[ref] - table[f"{metric}_new"]
-    return [f"route {route} (rep {rep}, {row['town']}): {metric} {row[ref]:.1f} -> {row[f'{metric}_new']:.1f} "
-            f"(-{row[ref] - row[f'{metric}_new']:.1f} > allowed {row[allowed]:.1f}), now {row['status_new']}"
+def _route_failures(table: pd.DataFrame, metric: str) -> list[str]:
+    """One line per route whose `metric` fell from its reference (column METRIC_ref) by more than its
+    allowance (column METRIC_allowed): the per-route gate of DS and of RC alike."""
+    ref, new, allowed = f"{metric}_ref", f"{metric}_new", f"{metric}_allowed"
+    drop = table[ref] - table[new]
+    return [f"route {route} (rep {rep}, {row['town']}): {metric} {row[ref]:.1f} -> {row[new]:.1f} "
+            f"(-{row[ref] - row[new]:.1f} > allowed {row[allowed]:.1f}), now {row['status_new']}"
             for (route, rep), row in table[drop > table[allowed]].iterrows()]
 
 
-def _rc_failures(table: pd.DataFrame, base_res: dict, new_res: dict, spread: Noise | None, k: float,
-                 max_rc_drop: float) -> tuple[list[str], str]:
-    """The route-completion gate: the suite's RC and each route's against the noise's mean (the
-    baseline's without noise runs), allowed at least `max_rc_drop` points or the noise's bound.
-    Adds the columns RC_ref and rc_allowed to `table` for the report; returns the failures and the
-    report's line on the suite's bar."""
-    table["RC_ref"] = (spread.route_mean["RC"].reindex(table.index).fillna(table["RC_base"]).round(3) if spread
-                       else table["RC_base"])
-    noisy = k * spread.route_std["RC"].reindex(table.index).fillna(0.0) if spread else 0.0
-    table["rc_allowed"] = np.round(np.maximum(max_rc_drop, noisy), 1)
-    failures = []
-    reference = spread.rc_mean if spread else _global(base_res, "score_route")
-    allowed = max(max_rc_drop, k * spread.rc_std) if spread else max_rc_drop
-    rc_new = _global(new_res, "score_route")
-    if reference - rc_new > allowed:
-        failures.append(f"route completion {rc_new:.3f} is {reference - rc_new:.3f} below {reference:.3f}: more than "
-                        f"{allowed:.3f} (--max-rc-drop {max_rc_drop}" +
-                        (f" or {k:.2f} x the noise's std {spread.rc_std:.2f})" if spread else ")"))
-    failures += _route_failures(table, "RC", "RC_ref", "rc_allowed")
-    line = (f"completion: RC {reference:.2f}" + (f" (mean over the baseline and its noise runs, std {spread.rc_std:.2f})"
-                                                 if spread else " (the baseline's)") +
-            f"; allowed drop {allowed:.2f}, so a suite RC below {reference - allowed:.2f} fails, and a route's RC more "
-            "than its rc_allowed below its RC_ref")
-    return failures, line
+@dataclass(frozen=True)
+class SuiteBar:
+    """Where a metric's suite score fails: `allowed` below `reference`, and why."""
+    reference: float
+    allowed: float
+    why: str
+    failure: str | None
+
+
+def _suite_bar(metric: str, base_res: dict, new_res: dict, spread: Noise | None, k: float,
+               max_drop: float) -> SuiteBar:
+    """The suite-level gate of one metric: the new run's global score against the noise's mean (the
+    baseline's without noise runs), allowed at least `max_drop` or the noise's prediction bound."""
+    _, name, option = METRICS[metric]
+    reference = spread.mean(metric) if spread else _global(base_res, metric)
+    allowed = max(max_drop, k * spread.std(metric)) if spread else max_drop
+    why = f"{option} {max_drop}" + (f" or {k:.2f} x the noise's std {spread.std(metric):.2f}" if spread else "")
+    against = (f"the mean of the baseline and its noise runs, {reference:.3f}" if spread
+               else f"the baseline's {reference:.3f}")
+    new = _global(new_res, metric)
+    failure = (f"{name} {new:.3f} is {reference - new:.3f} below {against}: more than {allowed:.3f} ({why})"
+               if reference - new > allowed else None)
+    return SuiteBar(reference, allowed, why, failure)
+
+
+def _route_columns(table: pd.DataFrame, metric: str, spread: Noise | None, k: float, max_drop: float) -> None:
+    """Adds METRIC_ref (the noise's per-route mean, else the baseline's) and METRIC_allowed (at least
+    `max_drop`, or the noise's per-route bound) to `table`."""
+    base = table[f"{metric}_base"]
+    table[f"{metric}_ref"] = (spread.route_mean[metric].reindex(table.index).fillna(base).round(3) if spread
+                              else base)
+    noisy = k * spread.route_std[metric].reindex(table.index).fillna(0.0) if spread else 0.0
+    table[f"{metric}_allowed"] = np.round(np.maximum(max_drop, noisy), 1)
+
+
+def _gate(metric: str, table: pd.DataFrame, base_res: dict, new_res: dict, spread: Noise | None, k: float,
+          max_drop: float | None, max_route_drop: float | None) -> tuple[SuiteBar, list[str]]:
+    """One metric's gate, for the suite and (with a per-route allowance) for each route; adds the
+    metric's reference and allowance columns to `table` for the report."""
+    bar = _suite_bar(metric, base_res, new_res, spread, k, max_drop)
+    failures = [bar.failure] if bar.failure else []
+    _route_columns(table, metric, spread, k, max_route_drop or 0.0)  # the report ranks routes by METRIC_ref
+    if max_route_drop is None:
+        del table[f"{metric}_allowed"]
+    else:
+        failures += _route_failures(table, metric)
+    return bar, failures
 
 
 def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: float | None = None,
@@ -222,25 +242,13 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
     table["status_new"] = table["status_new"].fillna("missing")
     ds_base, ds_new = _global(base_res), _global(new_res)
     spread = read_noise(baseline, base_run, base_res, b, list(noise)) if noise else None
-    table["DS_ref"] = spread.route_mean["DS"].reindex(table.index).fillna(table["DS_base"]).round(3) if spread \
-        else table["DS_base"]
-    table["drop"] = table["DS_ref"] - table["DS_new"]
-    reference = spread.mean if spread else ds_base
     k = spread.factor(noise_alpha) if spread else 0.0
-    allowed = max(max_ds_drop, k * spread.std) if spread else max_ds_drop
-    why = f"--max-ds-drop {max_ds_drop}" + (f" or {k:.2f} x the noise's std {spread.std:.2f}" if spread else "")
-    against = (f"the mean of the baseline and its noise runs, {reference:.3f}" if spread
-               else f"the baseline's {reference:.3f}")
-    if reference - ds_new > allowed:
-        failures.append(f"driving score {ds_new:.3f} is {reference - ds_new:.3f} below {against}: more than "
-                        f"{allowed:.3f} ({why})")
-    if max_route_drop is not None:
-        noisy = k * spread.route_std["DS"].reindex(table.index).fillna(0.0) if spread else 0.0
-        table["allowed"] = np.round(np.maximum(max_route_drop, noisy), 1)
-        failures += _route_failures(table, "DS", "DS_ref", "allowed")
-    rc_line = None
+    ds_bar, ds_failures = _gate("DS", table, base_res, new_res, spread, k, max_ds_drop, max_route_drop)
+    failures += ds_failures
+    table["drop"] = table["DS_ref"] - table["DS_new"]
+    rc_bar = None
     if max_rc_drop is not None:
-        rc_failures, rc_line = _rc_failures(table, base_res, new_res, spread, k, max_rc_drop)
+        rc_bar, rc_failures = _gate("RC", table, base_res, new_res, spread, k, max_rc_drop, max_rc_drop)
         failures += rc_failures
     if not spread:
         table = table.drop(columns="DS_ref")
@@ -249,13 +257,17 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
              f"results  {results}: DS {ds_new:.3f} ({ds_new - ds_base:+.3f}, {len(new_rec)} routes)",
              *_weights_line(base_run, new_run)]
     if spread:
-        lines.append(f"noise: DS over the baseline and {spread.runs - 1} jittered re-run(s) {min(spread.scores):.2f}"
-                     f"..{max(spread.scores):.2f}, mean {spread.mean:.2f}, std {spread.std:.2f}; allowed drop "
-                     f"{allowed:.2f} ({why}), so a suite DS below {reference - allowed:.2f} fails: a run with "
-                     f"nothing changed falls there with probability {noise_alpha:g}; per route against its mean "
-                     "(DS_ref)")
-    if rc_line:
-        lines.append(rc_line)
+        lines.append(f"noise: DS over the baseline and {spread.runs - 1} jittered re-run(s) {min(spread.suite['DS']):.2f}"
+                     f"..{max(spread.suite['DS']):.2f}, mean {spread.mean():.2f}, std {spread.std():.2f}; allowed drop "
+                     f"{ds_bar.allowed:.2f} ({ds_bar.why}), so a suite DS below {ds_bar.reference - ds_bar.allowed:.2f} "
+                     f"fails: a run with nothing changed falls there with probability {noise_alpha:g}; per route "
+                     "against its mean (DS_ref)")
+    if rc_bar:
+        lines.append(f"completion: RC {rc_bar.reference:.2f}" +
+                     (f" (mean over the baseline and its noise runs, std {spread.std('RC'):.2f})" if spread
+                      else " (the baseline's)") +
+                     f"; allowed drop {rc_bar.allowed:.2f}, so a suite RC below {rc_bar.reference - rc_bar.allowed:.2f}"
+                     " fails, and a route's RC more than its RC_allowed below its RC_ref")
     lines += ["", "largest per-route drops:", worst.head(10).to_string(index=False), ""]
     lines += [f"FAIL: {f}" for f in failures] or ["PASS: no regression beyond the allowed drops"]
     return RegressResult(not failures, "\n".join(lines))
