@@ -22,6 +22,7 @@ target is met. Then Table 6 (latency), the bootstrap pairs, and every group ever
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 from pathlib import Path
 
@@ -35,6 +36,13 @@ from drivebench.scoring.records import LABELS, STATUS_COMPLETED
 from drivebench.world.contact_models import BEFORE_CONTACT_MODELS
 from drivebench.scoring.statistics import route_frame
 
+@functools.lru_cache(maxsize=None)
+def load_folder(folder: str) -> tuple[dict, dict, list]:
+    """`load_run` once per folder: the sections read the same result folders again and again, and
+    only read them."""
+    return load_run(folder)
+
+
 MARKER = "<!-- everything above is written by benchmarks/write_results_doc.py; hand-written analysis below -->"
 
 
@@ -42,7 +50,7 @@ def group_tables(folders: list[str]) -> tuple[pd.DataFrame, pd.DataFrame, pd.Dat
     """(summary mean +- std across seeds, scenario table summed, per-route DS per seed)."""
     values, scenarios, routes = [], [], {}
     for folder in folders:
-        results, run, records = load_run(folder)
+        results, run, records = load_folder(folder)
         values.append(pd.Series([float(v) for v in results["values"]], index=LABELS, name=f"seed {run['seed']}"))
         scenarios.append(scenario_table(records))
         frame = route_frame(records).set_index("route")
@@ -76,7 +84,7 @@ SHORT = ["DS", "RC", "IS", "Ped", "Veh", "Lay", "Red", "Stop", "Off", "Dev", "TO
 def group_values(folders: list[str]) -> tuple[pd.DataFrame, dict[str, str]]:
     """Each seed's global figures (a row per seed), and the versions the runs share ("1,2" where
     they differ)."""
-    runs = [load_run(f)[:2] for f in folders]
+    runs = [load_folder(f)[:2] for f in folders]
     values = pd.DataFrame([[float(v) for v in res["values"]] for res, _ in runs], columns=SHORT)
     versions = {key: ",".join(map(str, sorted({run.get(key, default) for _, run in runs})))
                 for key, default, _, _ in VERSIONS}
@@ -134,7 +142,7 @@ def paper_table(table: dict, groups: dict[str, list[str]], commands: dict[str, s
 
 def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
     """A paired bootstrap (over routes and seeds) of the DS difference of two groups."""
-    runs = {t: [load_run(f) for f in groups[t]] for t in (a, b)}
+    runs = {t: [load_folder(f) for f in groups[t]] for t in (a, b)}
     for key, default, differ, home in VERSIONS:
         seen = {t: {run.get(key, default) for _, run, _ in runs[t]} for t in (a, b)}
         if seen[a] != seen[b] or len(seen[a]) > 1:
@@ -164,7 +172,7 @@ def compare_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
     for title, name in labels.items():
         frames, scen = [], []
         for folder in groups[title]:
-            _, _, records = load_run(folder)
+            _, _, records = load_folder(folder)
             frames.append(route_frame(records))
             scen.append(scenario_table(records))
         frame = pd.concat(frames)
