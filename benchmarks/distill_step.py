@@ -60,14 +60,7 @@ def step_parts(trainer: Trainer, steps: int) -> dict[str, float]:
             parts["distillation objective (all of the above but loading)"] = median_ms(
                 lambda: trainer.objective(batch), steps)
 
-    def step() -> None:
-        total, _ = trainer.objective(batch, trainer.net)
-        trainer.optimizer.zero_grad(set_to_none=True)
-        total.backward()
-        torch.nn.utils.clip_grad_norm_(list(trainer.parameters()), trainer.cfg.grad_clip)
-        trainer.optimizer.step()
-
-    parts["objective + backward + clip + Adam"] = median_ms(step, steps)
+    parts["objective + backward + clip + Adam"] = median_ms(lambda: trainer.optimizer_step(batch), steps)
     return parts
 
 

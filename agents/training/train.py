@@ -211,6 +211,19 @@ class Trainer:
     def parameters(self):
         return self.model.parameters()
 
+    def optimizer_step(self, batch: dict) -> tuple[torch.Tensor, dict[str, torch.Tensor], float]:
+        """One update on a batch already on the device: the objective, its (scaled) backward, the
+        gradient clip and Adam. Returns (total, every term, the gradient norm before clipping)."""
+        total, losses = self.objective(batch, self.net)
+        self.optimizer.zero_grad(set_to_none=True)
+        self.scaler.scale(total).backward()
+        self._sync_extra_gradients()
+        self.scaler.unscale_(self.optimizer)
+        grad_norm = float(torch.nn.utils.clip_grad_norm_(list(self.parameters()), self.cfg.grad_clip))
+        self.scaler.step(self.optimizer)
+        self.scaler.update()
+        return total, losses, grad_norm
+
     def train_epoch(self, progress) -> dict[str, float]:
         self.model.train()
         if self.cfg.freeze_norm:
@@ -223,15 +236,7 @@ class Trainer:
         for i, batch in enumerate(self._loader(self.train_set, shuffle=True)):
             if self.cfg.max_steps_per_epoch is not None and i >= self.cfg.max_steps_per_epoch:
                 break
-            batch = to_device(batch, self.device)
-            total, losses = self.objective(batch, self.net)
-            self.optimizer.zero_grad(set_to_none=True)
-            self.scaler.scale(total).backward()
-            self._sync_extra_gradients()
-            self.scaler.unscale_(self.optimizer)
-            grad_norm = float(torch.nn.utils.clip_grad_norm_(list(self.parameters()), self.cfg.grad_clip))
-            self.scaler.step(self.optimizer)
-            self.scaler.update()
+            total, losses, grad_norm = self.optimizer_step(to_device(batch, self.device))
             self.step += 1
             if redraw and self.step % redraw == 0:
                 redraw_favor_features(self.model)
