@@ -132,17 +132,23 @@ def jobs(root: Path) -> list[Job]:
              train("teacher_lamps_s0", "transfuser", 0, LAMPS_DATA),
              evaluate("transfuser_lamps_mini_s0", "transfuser", "teacher_lamps_s0", 0, "mini"),
              distill("student_lamps_curriculum_s0", "curriculum", "teacher_lamps_s0", 0),
-             evaluate("lightfuser_lamps_mini_s0", "lightfuser", "student_lamps_curriculum_s0", 0, "mini")]
+             evaluate("lightfuser_lamps_mini_s0", "lightfuser", "student_lamps_curriculum_s0", 0, "mini"),
+             # the corrected-world pair on the benchmark at seed 0 (the teacher's run is committed)
+             evaluate("lightfuser_lamps_l6_s0", "lightfuser", "student_lamps_curriculum_s0", 0)]
+    # Table 5, the paper's other two regimes, on the data just collected (a session that has the
+    # data need not collect it again, 40-53 min, for them)
+    for regime in ARMS[:2]:
+        grid += [distill(f"student_lamps_{regime}_s0", regime, "teacher_lamps_s0", 0),
+                 evaluate(f"lightfuser_lamps_{regime}_l6_s0", "lightfuser", f"student_lamps_{regime}_s0", 0)]
     # the target rule on its own (session 12: both 4 m networks drove worse than the 7.5 m one, with the
     # world and plan also differing in one pair): the same world, plan and recipe with the 7.5 m rule
     grid += [collect(f"{LAMPS_DATA}_target75", "perturb", 7.5),
              train("teacher_lamps75_s0", "transfuser", 0, f"{LAMPS_DATA}_target75"),
              evaluate("transfuser_lamps75_mini_s0", "transfuser", "teacher_lamps75_s0", 0, "mini")]
     pair = (("transfuser", "teacher_lamps_s0"), ("lightfuser", "student_lamps_curriculum_s0"))
-    grid += [evaluate(f"{agent}_lamps_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS for agent, ckpt in pair]
-    for regime in ARMS[:2]:                                  # Table 5: the paper's other two regimes
-        grid += [distill(f"student_lamps_{regime}_s0", regime, "teacher_lamps_s0", 0),
-                 evaluate(f"lightfuser_lamps_{regime}_l6_s0", "lightfuser", f"student_lamps_{regime}_s0", 0)]
+    listed = {job.name for job in grid}                      # seed 0's student run is listed above
+    grid += [job for job in (evaluate(f"{agent}_lamps_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS
+                             for agent, ckpt in pair) if job.name not in listed]
     grid += [train("teacher_lamps_s1", "transfuser", 1, LAMPS_DATA),   # the second training seed
              distill("student_lamps_curriculum_s1", "curriculum", "teacher_lamps_s1", 1),
              evaluate("transfuser_lamps_t1_l6_s0", "transfuser", "teacher_lamps_s1", 0),
