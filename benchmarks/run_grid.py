@@ -165,6 +165,12 @@ def jobs(root: Path) -> list[Job]:
     return grid
 
 
+def committed_manifests(name: str, folder: Path = REPO / "docs" / "data") -> list[Path]:
+    """The committed manifests of a collection: NAME.csv and one NAME.LABEL.csv per other machine's
+    re-collection that runs trained on (each CPU's float rounding drives a few routes otherwise)."""
+    return sorted(p for p in folder.glob(f"{name}*.csv") if p.name == f"{name}.csv" or p.name.startswith(f"{name}."))
+
+
 def resume_files(run: Path) -> tuple[dict, list[Path]]:
     """What a training run needs to resume from its newest epoch: its last.json (read once, as a
     dict), and the weights and optimizer state that names, the best checkpoint and the loss logs
@@ -273,10 +279,11 @@ def main() -> None:
               flush=True)
         if rc != 0:
             sys.exit(f"{j.name} failed (exit {rc}); its log: {logs / f'{j.name}.log'}")
-        manifest = REPO / "docs" / "data" / f"{j.name}.csv"
-        if j.kind == "collect" and manifest.exists():   # the same frames as the runs trained on before?
-            subprocess.call([sys.executable, str(REPO / "benchmarks" / "data_manifest.py"), str(root / j.output),
-                             "--check", str(manifest)], cwd=REPO)
+        if j.kind == "collect":                         # the same frames as the runs trained on before?
+            for manifest in committed_manifests(j.name):
+                print(f"against {manifest.relative_to(REPO)}:", flush=True)
+                subprocess.call([sys.executable, str(REPO / "benchmarks" / "data_manifest.py"),
+                                 str(root / j.output), "--check", str(manifest)], cwd=REPO)
 
 
 if __name__ == "__main__":

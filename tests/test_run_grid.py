@@ -110,3 +110,10 @@ def test_parking_a_run_that_finishes_an_epoch_meanwhile_retries_and_stays_consis
     last = json.loads((kept / "last.json").read_text())
     assert (kept / last["weights"]).exists() and (kept / last["optimizer"]).exists() and last["epoch"] == 4
     assert not (tmp_path / "kept.tmp").exists()
+
+
+def test_a_collection_is_checked_against_each_committed_manifest_of_it_only(tmp_path):
+    for name in ("train_s0.csv", "train_s0.session16.csv", "train_s0_target75.csv", "train_s0_norecovery.x.csv"):
+        (tmp_path / name).write_text("route\n")
+    found = [p.name for p in run_grid.committed_manifests("train_s0", tmp_path)]
+    assert found == ["train_s0.csv", "train_s0.session16.csv"]
