@@ -108,8 +108,9 @@ def overview_table(groups: dict[str, list[str]]) -> pd.DataFrame:
 def paper_table(table: dict, groups: dict[str, list[str]], commands: dict[str, str]) -> list[str]:
     """One of the paper's tables over one world: a row per agent from its group (mean +- std across
     seeds), or the reason it is not measured yet; a row with a target gets its DS as a fraction of
-    another row's mean DS, and whether that meets the target."""
+    another row's mean DS, and whether that meets the target (`target_verdict`)."""
     measured = {row["label"]: group_values(groups[row["group"]]) for row in table["rows"] if "group" in row}
+    groups_of = {row["label"]: row["group"] for row in table["rows"] if "group" in row}
     worlds = {tuple(sorted(versions.items())) for _, versions in measured.values()}
     if len(worlds) > 1:
         raise SystemExit(f"table {table['title']!r}: its rows were driven or scored in different versions "
@@ -128,7 +129,7 @@ def paper_table(table: dict, groups: dict[str, list[str]], commands: dict[str, s
             of, at_least = row["target"]["of"], float(row["target"]["at_least"])
             fraction = values["DS"].mean() / measured[of][0]["DS"].mean()
             ratio = f"{fraction:.3f} of {of}"
-            target = f">= {at_least:g}: {'met' if fraction >= at_least else 'missed'}"
+            target = target_verdict(fraction, at_least, groups_of[of], row["group"], groups)
         rows.append({"agent": label, "seeds": len(values), **{c: mean_std(values[c]) for c in SHORT},
                      "DS ratio": ratio, "target": target})
         command = commands.get(row["group"])
@@ -140,8 +141,9 @@ def paper_table(table: dict, groups: dict[str, list[str]], commands: dict[str, s
     return head + [markdown_table(pd.DataFrame(rows)), "", "Rows:", "", *notes, ""]
 
 
-def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
-    """A paired bootstrap (over routes and seeds) of the DS difference of two groups."""
+def bootstrap_pair(a: str, b: str, groups: dict[str, list[str]]):
+    """The paired bootstrap (over routes and seeds) of two groups' DS, refused across versions or where
+    they cover different routes or seeds."""
     runs = {t: [load_folder(f) for f in groups[t]] for t in (a, b)}
     for key, default, differ, home in VERSIONS:
         seen = {t: {run.get(key, default) for _, run, _ in runs[t]} for t in (a, b)}
@@ -153,7 +155,12 @@ def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
     mb, routes_b = ds_matrix(frames[b])
     if routes != routes_b or ma.shape != mb.shape:
         raise SystemExit(f"--pair {a}|{b}: the groups cover different routes or seeds")
-    res = paired_bootstrap(ma, mb)
+    return paired_bootstrap(ma, mb)
+
+
+def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
+    """A paired bootstrap (over routes and seeds) of the DS difference of two groups."""
+    res = bootstrap_pair(a, b, groups)
     return [f"## DS({a}) - DS({b}): paired bootstrap", "",
             f"Over {res.seeds} seeds x {res.routes} routes, {res.resamples} replicates drawing seeds and routes "
             f"with replacement (`drivebench/reports/bootstrap.py`), {res.level:.0%} percentile intervals:", "",
@@ -162,6 +169,19 @@ def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
             f"| DS({a}) - DS({b}) | {res.difference:.2f} | [{res.difference_interval[0]:.2f}, "
             f"{res.difference_interval[1]:.2f}] |",
             f"| DS({b}) / DS({a}) | {res.ratio:.3f} | [{res.ratio_interval[0]:.3f}, {res.ratio_interval[1]:.3f}] |", ""]
+
+
+def target_verdict(fraction: float, at_least: float, of_group: str, group: str, groups: dict[str, list[str]]) -> str:
+    """Whether a row's DS ratio meets its target, from the paired bootstrap's interval on the ratio
+    where the two groups drove the same routes and seeds: met when the whole interval is at or above
+    it, missed when the whole interval is below, not shown when it straddles the target."""
+    try:
+        res = bootstrap_pair(of_group, group, groups)
+    except SystemExit:                   # other routes or seeds: only the point estimate can be given
+        return f">= {at_least:g}: {'met' if fraction >= at_least else 'missed'} (point estimate, no paired interval)"
+    low, high = res.ratio_interval
+    verdict = "met" if low >= at_least else "missed" if high < at_least else "not shown"
+    return f">= {at_least:g}: {verdict} ({res.level:.0%} interval [{low:.3f}, {high:.3f}])"
 
 
 def compare_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:

@@ -13,13 +13,21 @@ SLIDE = RESULTS / "lightfuser_compact_mini_seed0"        # scoring rules 2, cont
 PIN = RESULTS / "lightfuser_compact_mini_seed0_pin"      # scoring rules 2, contact model pin
 
 
+JITTER = RESULTS / "lightfuser_compact_mini_seed0_jitter1"  # the same weights, other routes' DS
+
+
 def halved_copy(tmp_path: Path) -> Path:
-    """The slide run with its global DS halved: a second agent of the same world."""
+    """The slide run with its DS halved, globally and on every route (the infraction score): a second
+    agent of the same world."""
     folder = tmp_path / "halved"
     shutil.copytree(SLIDE, folder)
     results = json.loads((folder / "results.json").read_text())
     results["values"][0] = f"{float(results['values'][0]) / 2:.3f}"
     (folder / "results.json").write_text(json.dumps(results))
+    for path in (folder / "records").glob("*.json"):
+        record = json.loads(path.read_text())
+        record["score_penalty"] /= 2
+        path.write_text(json.dumps(record))
     return folder
 
 
@@ -35,11 +43,24 @@ def test_a_target_row_reports_its_ratio_and_whether_it_is_met(tmp_path):
             {"label": "Other", "missing": "grid job other_l6_s0"}]
     text = "\n".join(doc.paper_table(table(rows), groups, {"half": "drivebench evaluate --agent half"}))
     half_row = next(line for line in text.splitlines() if line.startswith("| Half |"))
-    assert "0.500 of Base" in half_row and ">= 0.9: missed" in half_row
+    assert "0.500 of Base" in half_row and ">= 0.9: missed (95% interval [0.500, 0.500])" in half_row
     assert "| Other | 0 | not measured |" in text and "- Other: not measured yet: grid job other_l6_s0" in text
     assert "`drivebench evaluate --agent half`" in text and "World: contact_model slide, scoring_rules 2." in text
-    rows[1]["target"]["at_least"] = 0.5
-    assert ">= 0.5: met" in "\n".join(doc.paper_table(table(rows), groups, {}))
+    rows[1]["target"]["at_least"] = 0.45
+    assert ">= 0.45: met" in "\n".join(doc.paper_table(table(rows), groups, {}))
+
+
+def test_a_target_is_met_only_when_the_whole_bootstrap_interval_is_above_it():
+    """A point estimate above the target with an interval reaching below it is 'not shown', not met
+    (the shipped student against its teacher: 1.198, interval [0.598, 2.718])."""
+    doc = load_benchmark("write_results_doc")
+    groups = {"base": [str(SLIDE)], "other": [str(JITTER)]}
+    low, high = doc.bootstrap_pair("base", "other", groups).ratio_interval
+    assert low < high
+    for at_least, verdict in ((low * 0.9, "met"), ((low + high) / 2, "not shown"), (high * 1.1, "missed")):
+        assert doc.target_verdict(1.0, at_least, "base", "other", groups).startswith(f">= {at_least:g}: {verdict} (")
+    two_seeds = {"base": [str(SLIDE)], "other": [str(JITTER), str(SLIDE)]}   # no paired interval
+    assert "point estimate" in doc.target_verdict(1.2, 1.0, "base", "other", two_seeds)
 
 
 def test_a_table_of_two_worlds_is_refused():
