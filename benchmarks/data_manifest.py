@@ -73,7 +73,7 @@ def compare(new: pd.DataFrame, old: pd.DataFrame) -> str:
     lines = [f"{int(same.sum())} of {len(both)} routes drove the same frames; "
              f"frames {int(old.frames.sum())} -> {int(new.frames.sum())}"]
     if path.notna().any():
-        rounding = int((path[~same] == True).sum())  # noqa: E712 (a nullable boolean)
+        rounding = int(path[~same].sum())          # a nullable boolean: NA rows count as not the same
         lines.append(f"of the {len(differ)} that differ, {rounding} drove the same path (frames, length and end "
                      f"within {PATH_TOLERANCE_M} m: other float rounding) and {len(differ) - rounding} another")
     else:

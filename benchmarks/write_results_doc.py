@@ -141,26 +141,38 @@ def paper_table(table: dict, groups: dict[str, list[str]], commands: dict[str, s
     return head + [markdown_table(pd.DataFrame(rows)), "", "Rows:", "", *notes, ""]
 
 
+class PairRefused(ValueError):
+    """Two groups that cannot be paired: other versions, routes or seeds."""
+
+
 def bootstrap_pair(a: str, b: str, groups: dict[str, list[str]]):
-    """The paired bootstrap (over routes and seeds) of two groups' DS, refused across versions or where
-    they cover different routes or seeds."""
-    runs = {t: [load_folder(f) for f in groups[t]] for t in (a, b)}
+    """The paired bootstrap (over routes and seeds) of two groups' DS, refused (PairRefused) across
+    versions or where they cover different routes or seeds; computed once per pair of folder lists."""
+    return _bootstrap(a, b, tuple(groups[a]), tuple(groups[b]))
+
+
+@functools.lru_cache(maxsize=None)
+def _bootstrap(a: str, b: str, folders_a: tuple[str, ...], folders_b: tuple[str, ...]):
+    runs = {a: [load_folder(f) for f in folders_a], b: [load_folder(f) for f in folders_b]}
     for key, default, differ, home in VERSIONS:
         seen = {t: {run.get(key, default) for _, run, _ in runs[t]} for t in (a, b)}
         if seen[a] != seen[b] or len(seen[a]) > 1:
-            raise SystemExit(f"--pair {a}|{b}: {differ} ({seen[a]} against {seen[b]}; {home}); pair runs of one "
-                             "version")
+            raise PairRefused(f"--pair {a}|{b}: {differ} ({seen[a]} against {seen[b]}; {home}); pair runs of one "
+                              "version")
     frames = {t: [route_frame(records) for _, _, records in runs[t]] for t in (a, b)}
     ma, routes = ds_matrix(frames[a])
     mb, routes_b = ds_matrix(frames[b])
     if routes != routes_b or ma.shape != mb.shape:
-        raise SystemExit(f"--pair {a}|{b}: the groups cover different routes or seeds")
+        raise PairRefused(f"--pair {a}|{b}: the groups cover different routes or seeds")
     return paired_bootstrap(ma, mb)
 
 
 def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
     """A paired bootstrap (over routes and seeds) of the DS difference of two groups."""
-    res = bootstrap_pair(a, b, groups)
+    try:
+        res = bootstrap_pair(a, b, groups)
+    except PairRefused as refused:
+        raise SystemExit(str(refused)) from None
     return [f"## DS({a}) - DS({b}): paired bootstrap", "",
             f"Over {res.seeds} seeds x {res.routes} routes, {res.resamples} replicates drawing seeds and routes "
             f"with replacement (`drivebench/reports/bootstrap.py`), {res.level:.0%} percentile intervals:", "",
@@ -177,7 +189,7 @@ def target_verdict(fraction: float, at_least: float, of_group: str, group: str, 
     it, missed when the whole interval is below, not shown when it straddles the target."""
     try:
         res = bootstrap_pair(of_group, group, groups)
-    except SystemExit:                   # other routes or seeds: only the point estimate can be given
+    except PairRefused:                  # other routes or seeds: only the point estimate can be given
         return f">= {at_least:g}: {'met' if fraction >= at_least else 'missed'} (point estimate, no paired interval)"
     low, high = res.ratio_interval
     verdict = "met" if low >= at_least else "missed" if high < at_least else "not shown"
