@@ -46,6 +46,8 @@ from drivebench.env import TARGET_MIN_DISTANCE  # noqa: E402
 
 BUDGET = ["--epochs", "30", "--samples-per-epoch", "6500", "--val-samples", "1500"]
 EVAL_SEEDS = (0, 1, 2)
+# the corrected-world pair: each agent and the training run of its weights
+LAMPS_PAIR = (("transfuser", "teacher_lamps_s0"), ("lightfuser", "student_lamps_curriculum_s0"))
 ARMS = ("none", "full", "step", "ramp", "task", "feature")
 LAMPS_DATA = "train_lamps_s0"   # collected on the world with directional lamps and far signal heads
 SHIPPED = REPO / "agents" / "weights"
@@ -133,8 +135,9 @@ def jobs(root: Path) -> list[Job]:
              evaluate("transfuser_lamps_mini_s0", "transfuser", "teacher_lamps_s0", 0, "mini"),
              distill("student_lamps_curriculum_s0", "curriculum", "teacher_lamps_s0", 0),
              evaluate("lightfuser_lamps_mini_s0", "lightfuser", "student_lamps_curriculum_s0", 0, "mini"),
-             # the corrected-world pair on the benchmark at seed 0 (the teacher's run is committed)
-             evaluate("lightfuser_lamps_l6_s0", "lightfuser", "student_lamps_curriculum_s0", 0)]
+             # the corrected-world pair on the benchmark at seed 0, the student's run first (the
+             # teacher's is committed); its other evaluation seeds follow the 7.5 m A/B
+             *(evaluate(f"{agent}_lamps_l6_s0", agent, ckpt, 0) for agent, ckpt in LAMPS_PAIR[::-1])]
     # Table 5, the paper's other two regimes, on the data just collected (a session that has the
     # data need not collect it again, 40-53 min, for them)
     for regime in ARMS[:2]:
@@ -145,10 +148,7 @@ def jobs(root: Path) -> list[Job]:
     grid += [collect(f"{LAMPS_DATA}_target75", "perturb", 7.5),
              train("teacher_lamps75_s0", "transfuser", 0, f"{LAMPS_DATA}_target75"),
              evaluate("transfuser_lamps75_mini_s0", "transfuser", "teacher_lamps75_s0", 0, "mini")]
-    pair = (("transfuser", "teacher_lamps_s0"), ("lightfuser", "student_lamps_curriculum_s0"))
-    listed = {job.name for job in grid}                      # seed 0's student run is listed above
-    grid += [job for job in (evaluate(f"{agent}_lamps_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS
-                             for agent, ckpt in pair) if job.name not in listed]
+    grid += [evaluate(f"{agent}_lamps_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS[1:] for agent, ckpt in LAMPS_PAIR]
     grid += [train("teacher_lamps_s1", "transfuser", 1, LAMPS_DATA),   # the second training seed
              distill("student_lamps_curriculum_s1", "curriculum", "teacher_lamps_s1", 1),
              evaluate("transfuser_lamps_t1_l6_s0", "transfuser", "teacher_lamps_s1", 0),

@@ -181,28 +181,44 @@ def _suite_bar(metric: str, base_res: dict, new_res: dict, spread: Noise | None,
     return SuiteBar(reference, allowed, why, failure)
 
 
-def _route_columns(table: pd.DataFrame, metric: str, spread: Noise | None, k: float, max_drop: float) -> None:
-    """Adds METRIC_ref (the noise's per-route mean, else the baseline's) and METRIC_allowed (at least
-    `max_drop`, or the noise's per-route bound) to `table`."""
+def _route_columns(table: pd.DataFrame, metric: str, spread: Noise | None, k: float,
+                   max_route_drop: float | None) -> None:
+    """Adds METRIC_ref (the noise's per-route mean, else the baseline's) and, with a per-route
+    allowance, METRIC_allowed (at least `max_route_drop`, or the noise's per-route bound) to `table`."""
     base = table[f"{metric}_base"]
     table[f"{metric}_ref"] = (spread.route_mean[metric].reindex(table.index).fillna(base).round(3) if spread
                               else base)
-    noisy = k * spread.route_std[metric].reindex(table.index).fillna(0.0) if spread else 0.0
-    table[f"{metric}_allowed"] = np.round(np.maximum(max_drop, noisy), 1)
+    if max_route_drop is not None:
+        noisy = k * spread.route_std[metric].reindex(table.index).fillna(0.0) if spread else 0.0
+        table[f"{metric}_allowed"] = np.round(np.maximum(max_route_drop, noisy), 1)
 
 
 def _gate(metric: str, table: pd.DataFrame, base_res: dict, new_res: dict, spread: Noise | None, k: float,
-          max_drop: float | None, max_route_drop: float | None) -> tuple[SuiteBar, list[str]]:
+          max_drop: float, max_route_drop: float | None) -> tuple[SuiteBar, list[str]]:
     """One metric's gate, for the suite and (with a per-route allowance) for each route; adds the
-    metric's reference and allowance columns to `table` for the report."""
+    metric's reference and allowance columns to `table` for the report (which ranks routes by DS_ref)."""
     bar = _suite_bar(metric, base_res, new_res, spread, k, max_drop)
-    failures = [bar.failure] if bar.failure else []
-    _route_columns(table, metric, spread, k, max_route_drop or 0.0)  # the report ranks routes by METRIC_ref
-    if max_route_drop is None:
-        del table[f"{metric}_allowed"]
+    _route_columns(table, metric, spread, k, max_route_drop)
+    per_route = _route_failures(table, metric) if max_route_drop is not None else []
+    return bar, [bar.failure] * (bar.failure is not None) + per_route
+
+
+def _bar_line(metric: str, bar: SuiteBar, spread: Noise | None, alpha: float, per_route: bool) -> str:
+    """The report's line on where one metric's gate lies and why: its reference (the noise runs'
+    range and spread, else the baseline's score), the allowed drop and, with noise runs, the chance
+    that a run with nothing changed fails it."""
+    if spread:
+        scores = spread.suite[metric]
+        source = (f"over the baseline and {spread.runs - 1} jittered re-run(s) {min(scores):.2f}..{max(scores):.2f},"
+                  f" mean {bar.reference:.2f}, std {spread.std(metric):.2f}")
+        chance = f": a run with nothing changed falls there with probability {alpha:g}"
     else:
-        failures += _route_failures(table, metric)
-    return bar, failures
+        source, chance = f"{bar.reference:.2f} (the baseline's)", ""
+    ref_column = f"{metric}_ref" if spread else f"{metric}_base"
+    routes = (f"; per route, more than {metric}_allowed below {ref_column} fails" if per_route
+              else "; routes are not gated one by one")
+    return (f"{METRICS[metric][1]}: {metric} {source}; allowed drop {bar.allowed:.2f} ({bar.why}), so a suite "
+            f"{metric} below {bar.reference - bar.allowed:.2f} fails{chance}{routes}")
 
 
 def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: float | None = None,
@@ -243,31 +259,21 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
     ds_base, ds_new = _global(base_res), _global(new_res)
     spread = read_noise(baseline, base_run, base_res, b, list(noise)) if noise else None
     k = spread.factor(noise_alpha) if spread else 0.0
-    ds_bar, ds_failures = _gate("DS", table, base_res, new_res, spread, k, max_ds_drop, max_route_drop)
-    failures += ds_failures
+    gated = {"DS": (max_ds_drop, max_route_drop)} | ({"RC": (max_rc_drop, max_rc_drop)} if max_rc_drop is not None
+                                                   else {})
+    bars = {}
+    for metric, (max_drop, max_drop_per_route) in gated.items():
+        bars[metric], metric_failures = _gate(metric, table, base_res, new_res, spread, k, max_drop,
+                                              max_drop_per_route)
+        failures += metric_failures
     table["drop"] = table["DS_ref"] - table["DS_new"]
-    rc_bar = None
-    if max_rc_drop is not None:
-        rc_bar, rc_failures = _gate("RC", table, base_res, new_res, spread, k, max_rc_drop, max_rc_drop)
-        failures += rc_failures
-    if not spread:
-        table = table.drop(columns="DS_ref")
+    if not spread:  # the reference is the baseline's own column
+        table = table.drop(columns=[f"{metric}_ref" for metric in gated])
     worst = table.sort_values("drop", ascending=False).reset_index()
     lines = [f"baseline {baseline}: DS {ds_base:.3f} ({len(base_rec)} routes)",
              f"results  {results}: DS {ds_new:.3f} ({ds_new - ds_base:+.3f}, {len(new_rec)} routes)",
              *_weights_line(base_run, new_run)]
-    if spread:
-        lines.append(f"noise: DS over the baseline and {spread.runs - 1} jittered re-run(s) {min(spread.suite['DS']):.2f}"
-                     f"..{max(spread.suite['DS']):.2f}, mean {spread.mean():.2f}, std {spread.std():.2f}; allowed drop "
-                     f"{ds_bar.allowed:.2f} ({ds_bar.why}), so a suite DS below {ds_bar.reference - ds_bar.allowed:.2f} "
-                     f"fails: a run with nothing changed falls there with probability {noise_alpha:g}; per route "
-                     "against its mean (DS_ref)")
-    if rc_bar:
-        lines.append(f"completion: RC {rc_bar.reference:.2f}" +
-                     (f" (mean over the baseline and its noise runs, std {spread.std('RC'):.2f})" if spread
-                      else " (the baseline's)") +
-                     f"; allowed drop {rc_bar.allowed:.2f}, so a suite RC below {rc_bar.reference - rc_bar.allowed:.2f}"
-                     " fails, and a route's RC more than its RC_allowed below its RC_ref")
+    lines += [_bar_line(metric, bar, spread, noise_alpha, gated[metric][1] is not None) for metric, bar in bars.items()]
     lines += ["", "largest per-route drops:", worst.head(10).to_string(index=False), ""]
     lines += [f"FAIL: {f}" for f in failures] or ["PASS: no regression beyond the allowed drops"]
     return RegressResult(not failures, "\n".join(lines))
