@@ -91,6 +91,11 @@ def group_values(folders: list[str]) -> tuple[pd.DataFrame, dict[str, str]]:
     return values, versions
 
 
+def seed_list(folders: list[str]) -> str:
+    """The evaluation seeds a group's runs drove ("0, 1, 2"), as their run.json records them."""
+    return ", ".join(str(load_folder(f)[1].get("seed", "?")) for f in folders)
+
+
 def mean_std(values: pd.Series) -> str:
     return f"{values.mean():.2f} +- {values.std(ddof=0):.2f}" if len(values) > 1 else f"{values.mean():.2f}"
 
@@ -100,7 +105,7 @@ def overview_table(groups: dict[str, list[str]]) -> pd.DataFrame:
     rows = []
     for title, folders in groups.items():
         values, versions = group_values(folders)
-        rows.append({"agent": title, "seeds": len(folders), "rules": versions["scoring_rules"],
+        rows.append({"agent": title, "seeds": seed_list(folders), "rules": versions["scoring_rules"],
                      "contact": versions["contact_model"], **{c: mean_std(values[c]) for c in SHORT}})
     return pd.DataFrame(rows)
 
@@ -119,7 +124,7 @@ def paper_table(table: dict, groups: dict[str, list[str]], commands: dict[str, s
     for row in table["rows"]:
         label = row["label"]
         if "missing" in row:
-            rows.append({"agent": label, "seeds": 0, **{c: "not measured" if c == "DS" else "" for c in SHORT},
+            rows.append({"agent": label, "seeds": "", **{c: "not measured" if c == "DS" else "" for c in SHORT},
                          "DS ratio": "", "target": ""})
             notes.append(f"- {label}: not measured yet: {row['missing']}")
             continue
@@ -130,7 +135,7 @@ def paper_table(table: dict, groups: dict[str, list[str]], commands: dict[str, s
             fraction = values["DS"].mean() / measured[of][0]["DS"].mean()
             ratio = f"{fraction:.3f} of {of}"
             target = target_verdict(fraction, at_least, groups_of[of], row["group"], groups)
-        rows.append({"agent": label, "seeds": len(values), **{c: mean_std(values[c]) for c in SHORT},
+        rows.append({"agent": label, "seeds": seed_list(groups[row["group"]]), **{c: mean_std(values[c]) for c in SHORT},
                      "DS ratio": ratio, "target": target})
         command = commands.get(row["group"])
         notes.append(f"- {label}: group \"{row['group']}\"" + (f"; `{command}`" if command else ""))
