@@ -7,7 +7,8 @@ writes them), so the figure of the shipped runs is drawn from git alone.
 Left: each run's total training objective per epoch, normalised by its first epoch (so regimes
 with different KD terms compare by shape), with the curriculum's activation epochs (e0 of depth
 and of segmentation / BEV, scaled to the budget) marked. Right: the driving terms of each run
-(supervised and validation waypoint loss, every `kd_*` term), on a log scale; `epochs.csv` has all.
+(supervised and validation waypoint loss, every `kd_*` term), on a log scale, in the run's colour
+of the left panel and one line style per term; `epochs.csv` has all.
 """
 from __future__ import annotations
 
@@ -71,24 +72,38 @@ def activation_epochs(runs: list[str]) -> dict[float, list[str]]:
     return {e: sorted(tasks) for e, tasks in sorted(marks.items())}
 
 
+# the right panel's terms and each one's line style (a run's colour is its left-panel colour);
+# `train_waypoints` is the supervised waypoint loss of every run (a student's `train_sup_waypoints`)
+TERM_STYLES = {"train_waypoints": ("-", ""), "val_waypoints": ("--", ""), "train_kd_waypoints": (":", "o"),
+               "train_kd_feature": (":", "x"), "train_kd_depth": (":", "v"), "train_kd_semantics": (":", "s"),
+               "train_kd_bev": (":", "^")}
+
+
 def plot_training(runs: list[str], out: str) -> Path:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, (left, right) = plt.subplots(1, 2, figsize=(13, 4.8))
+    drawn = []
     for run in runs:
         log = read_epochs(run)
-        left.plot(log.epoch, log.train_total / log.train_total.iloc[0], marker="o", ms=3, label=run_label(run))
-        for col in [c for c in log.columns if c.startswith("train_kd_") or
-                    c in ("train_sup_waypoints", "train_waypoints", "val_waypoints")]:
-            right.plot(log.epoch, log[col].clip(lower=1e-6), lw=1, label=f"{run_name(run)}: {col}")
+        (line,) = left.plot(log.epoch, log.train_total / log.train_total.iloc[0], marker="o", ms=3,
+                            label=run_label(run))
+        for term, (style, marker) in TERM_STYLES.items():
+            if term in log.columns:
+                right.plot(log.epoch, log[term].clip(lower=1e-6), lw=1, color=line.get_color(), ls=style,
+                           marker=marker, ms=3)
+                drawn.append(term)
     for epoch, tasks in activation_epochs(runs).items():
         left.axvline(epoch, color="grey", ls="--", lw=0.8)
         left.text(epoch, left.get_ylim()[1], f" {' / '.join(tasks)} KD on", fontsize=7, va="top", rotation=90)
     left.set(xlabel="epoch", ylabel="total objective / first epoch", title="Figure 5: training objective")
     left.legend(fontsize=7)
     right.set(xlabel="epoch", ylabel="loss", yscale="log", title="terms")
-    right.legend(fontsize=5, ncol=2)
+    terms = [plt.Line2D([], [], color="black", lw=1, ls=TERM_STYLES[t][0], marker=TERM_STYLES[t][1], ms=3,
+                        label=t.removeprefix("train_")) for t in TERM_STYLES if t in drawn]
+    right.legend(handles=terms, fontsize=7, title="term (colour: run)", title_fontsize=7, loc="upper left",
+                 bbox_to_anchor=(1.0, 1.0))
     fig.tight_layout()
     path = Path(out)
     path.parent.mkdir(parents=True, exist_ok=True)
