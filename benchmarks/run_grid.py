@@ -138,30 +138,30 @@ def jobs(root: Path) -> list[Job]:
              # the corrected-world pair on the benchmark at seed 0, the student's run first (the
              # teacher's is committed); its other evaluation seeds follow the 7.5 m A/B
              *(evaluate(f"{agent}_lamps_l6_s0", agent, ckpt, 0) for agent, ckpt in LAMPS_PAIR[::-1])]
-    # Table 5, the paper's other two regimes, on the data just collected (a session that has the
-    # data need not collect it again, 40-53 min, for them)
-    for regime in ARMS[:2]:
+    # what the issues still ask for, on the data just collected first (a session that has the data need
+    # not collect it again, 37-53 min, for them): Table 5's other two regimes, then Section 8's
+    # component ablation, the second training seed, and Table 4's other fusion baselines
+    for regime in ARMS:
         grid += [distill(f"student_lamps_{regime}_s0", regime, "teacher_lamps_s0", 0),
                  evaluate(f"lightfuser_lamps_{regime}_l6_s0", "lightfuser", f"student_lamps_{regime}_s0", 0)]
+    grid += [train("teacher_lamps_s1", "transfuser", 1, LAMPS_DATA),   # the second training seed
+             distill("student_lamps_curriculum_s1", "curriculum", "teacher_lamps_s1", 1),
+             evaluate("transfuser_lamps_t1_l6_s0", "transfuser", "teacher_lamps_s1", 0),
+             evaluate("lightfuser_lamps_t1_l6_s0", "lightfuser", "student_lamps_curriculum_s1", 0)]
+    for model in ("latefusion", "geometricfusion"):
+        grid += [train(f"{model}_lamps_s0", model, 0, LAMPS_DATA)]
+        grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s) for s in EVAL_SEEDS]
+    # recovery data on/off (issue 13: the same recipe on data collected without the bursts)
+    grid += [collect(f"{LAMPS_DATA}_norecovery", "none", TARGET_MIN_DISTANCE),
+             train("teacher_lamps_norecovery_s0", "transfuser", 0, f"{LAMPS_DATA}_norecovery"),
+             evaluate("transfuser_lamps_norecovery_l6_s0", "transfuser", "teacher_lamps_norecovery_s0", 0)]
+    # the corrected-world pair's other evaluation seeds
+    grid += [evaluate(f"{agent}_lamps_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS[1:] for agent, ckpt in LAMPS_PAIR]
     # the target rule on its own (session 12: both 4 m networks drove worse than the 7.5 m one, with the
     # world and plan also differing in one pair): the same world, plan and recipe with the 7.5 m rule
     grid += [collect(f"{LAMPS_DATA}_target75", "perturb", 7.5),
              train("teacher_lamps75_s0", "transfuser", 0, f"{LAMPS_DATA}_target75"),
              evaluate("transfuser_lamps75_mini_s0", "transfuser", "teacher_lamps75_s0", 0, "mini")]
-    grid += [evaluate(f"{agent}_lamps_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS[1:] for agent, ckpt in LAMPS_PAIR]
-    grid += [train("teacher_lamps_s1", "transfuser", 1, LAMPS_DATA),   # the second training seed
-             distill("student_lamps_curriculum_s1", "curriculum", "teacher_lamps_s1", 1),
-             evaluate("transfuser_lamps_t1_l6_s0", "transfuser", "teacher_lamps_s1", 0),
-             evaluate("lightfuser_lamps_t1_l6_s0", "lightfuser", "student_lamps_curriculum_s1", 0)]
-    for regime in ARMS[2:]:                                  # Section 8's component ablation
-        grid += [distill(f"student_lamps_{regime}_s0", regime, "teacher_lamps_s0", 0),
-                 evaluate(f"lightfuser_lamps_{regime}_l6_s0", "lightfuser", f"student_lamps_{regime}_s0", 0)]
-    for model in ("latefusion", "geometricfusion"):          # Table 4's other fusion baselines
-        grid += [train(f"{model}_lamps_s0", model, 0, LAMPS_DATA)]
-        grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s) for s in EVAL_SEEDS]
-    grid += [collect(f"{LAMPS_DATA}_norecovery", "none", TARGET_MIN_DISTANCE),   # recovery data on/off
-             train("teacher_lamps_norecovery_s0", "transfuser", 0, f"{LAMPS_DATA}_norecovery"),
-             evaluate("transfuser_lamps_norecovery_l6_s0", "transfuser", "teacher_lamps_norecovery_s0", 0)]
     return grid
 
 
