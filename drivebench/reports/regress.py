@@ -200,7 +200,7 @@ def _gate(metric: str, table: pd.DataFrame, base_res: dict, new_res: dict, sprea
     bar = _suite_bar(metric, base_res, new_res, spread, k, max_drop)
     _route_columns(table, metric, spread, k, max_route_drop)
     per_route = _route_failures(table, metric) if max_route_drop is not None else []
-    return bar, [bar.failure] * (bar.failure is not None) + per_route
+    return bar, ([bar.failure] if bar.failure else []) + per_route
 
 
 def _bar_line(metric: str, bar: SuiteBar, spread: Noise | None, alpha: float, per_route: bool) -> str:
@@ -259,8 +259,9 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
     ds_base, ds_new = _global(base_res), _global(new_res)
     spread = read_noise(baseline, base_run, base_res, b, list(noise)) if noise else None
     k = spread.factor(noise_alpha) if spread else 0.0
-    gated = {"DS": (max_ds_drop, max_route_drop)} | ({"RC": (max_rc_drop, max_rc_drop)} if max_rc_drop is not None
-                                                   else {})
+    gated = {"DS": (max_ds_drop, max_route_drop)}   # metric -> (suite allowance, per-route allowance or None)
+    if max_rc_drop is not None:
+        gated["RC"] = (max_rc_drop, max_rc_drop)
     bars = {}
     for metric, (max_drop, max_drop_per_route) in gated.items():
         bars[metric], metric_failures = _gate(metric, table, base_res, new_res, spread, k, max_drop,
