@@ -136,7 +136,7 @@ def jobs(root: Path) -> list[Job]:
              distill("student_lamps_curriculum_s0", "curriculum", "teacher_lamps_s0", 0),
              evaluate("lightfuser_lamps_mini_s0", "lightfuser", "student_lamps_curriculum_s0", 0, "mini"),
              # the corrected-world pair on the benchmark at seed 0, the student's run first (the
-             # teacher's is committed); its other evaluation seeds follow the 7.5 m A/B
+             # teacher's is committed); its other evaluation seeds follow recovery off
              *(evaluate(f"{agent}_lamps_l6_s0", agent, ckpt, 0) for agent, ckpt in LAMPS_PAIR[::-1])]
     # what the issues still ask for, on the data just collected first (a session that has the data need
     # not collect it again, 37-53 min, for them): Table 5's other two regimes, then Section 8's
