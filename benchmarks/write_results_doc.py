@@ -30,7 +30,7 @@ import pandas as pd
 
 from agents.profiling import format_onnx, format_table, read_onnx_ms, read_profiles
 from drivebench.reports.bootstrap import ds_matrix, paired_bootstrap
-from drivebench.reports.scenario_table import scenario_table
+from drivebench.reports.scenario_table import scenario_table, side_by_side, summed
 from drivebench.reports.tables import INFRACTION_SHORT, load_run, markdown_table
 from drivebench.scoring.records import LABELS, STATUS_COMPLETED
 from drivebench.world.contact_models import BEFORE_CONTACT_MODELS
@@ -60,11 +60,8 @@ def group_tables(folders: list[str]) -> tuple[pd.DataFrame, pd.DataFrame, pd.Dat
                             "mean": table.mean(axis=1).round(3).values,
                             "std across seeds": table.std(axis=1, ddof=0).round(3).values,
                             **{c: table[c].round(3).values for c in table.columns}})
-    scen = [s for s in scenarios if not s.empty]
-    scen_sum = pd.concat(scen).fillna(0).astype(int).groupby(level=0).sum().reset_index() if scen else pd.DataFrame()
-    if not scen_sum.empty:
-        order = sorted(scen_sum["type"], key=lambda t: int(t[len("Scenario"):]))
-        scen_sum = scen_sum.set_index("type").loc[order].reset_index()
+    scen_sum = summed(scenarios)
+    scen_sum = scen_sum.reset_index() if not scen_sum.empty else scen_sum
     per_route = pd.DataFrame(routes)
     per_route.index = per_route.index.astype(int)
     per_route = per_route.sort_index()
@@ -205,7 +202,7 @@ def compare_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
     """`drivebench compare` over seeds: per route the mean DS of each group and the infractions summed
     over seeds, side by side, then the scenario table of each, summed over seeds."""
     labels = {a: "A", b: "B"}
-    routes, scenarios = [], []
+    routes, scenarios = [], {}
     for title, name in labels.items():
         frames, scen = [], []
         for folder in groups[title]:
@@ -217,9 +214,7 @@ def compare_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
             DS=("DS", "mean"), **{short: (key, "sum") for key, short in INFRACTION_SHORT.items()},
             finished=("status", lambda st: int(sum(x == STATUS_COMPLETED for x in st))))
         routes.append(per_route.round(1).add_prefix(f"{name}."))
-        kept = [t for t in scen if not t.empty]
-        if kept:
-            scenarios.append(pd.concat(kept).groupby(level=0).sum().add_prefix(f"{name}."))
+        scenarios[name] = summed(scen)
     table = pd.concat(routes, axis=1).reset_index()
     table["route"] = table["route"].astype(int)
     table = table.sort_values("route")
@@ -229,11 +224,10 @@ def compare_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
              f"`drivebench compare` over {seeds} seed{'s' if seeds > 1 else ''}: per route the mean DS across seeds, the infractions "
              "summed over seeds (ped, veh, lay: collisions; red, stop; dev: route deviations; tout: timeouts; "
              "blk: blocked) and how many seeds completed the route:", "", markdown_table(table), ""]
-    if scenarios:
-        scen = pd.concat(scenarios, axis=1).fillna(0).astype(int)
-        order = sorted(scen.index, key=lambda t: int(t[len("Scenario"):]))
+    scen = side_by_side(scenarios)
+    if not scen.empty:
         lines += ["Scenarios met, triggered and with an infraction within 15 s of the trigger, summed over seeds:",
-                  "", markdown_table(scen.loc[order].reset_index()), ""]
+                  "", markdown_table(scen.reset_index()), ""]
     return lines
 
 

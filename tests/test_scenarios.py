@@ -107,3 +107,26 @@ def test_scenario_table_counts_types_and_infractions_in_their_windows():
     assert table.loc["Scenario3", "met"] == 2 and table.loc["Scenario3", "ped"] == 1
     assert table.loc["Scenario1", "triggered"] == 0
     assert "A.met" in compare_scenarios({"A": [rec], "B": [rec]})
+
+
+def test_two_runs_scenario_tables_share_their_columns_and_their_order():
+    """A kind that one run never had still gets its column (0) there, and both runs list the kinds
+    in one order: session 17's page put A's `lay` under B's `ped` heading."""
+    from drivebench.reports.scenario_table import side_by_side, scenario_table
+    from drivebench.scoring.records import RouteRecord, scenario_outcomes
+
+    def record(keys: list[str], kind: str) -> RouteRecord:
+        infractions = [{"key": k, "message": "", "position": [0, 0], "time": 30.0} for k in keys]
+        met = [{"id": 0, "type": kind, "x": 0, "y": 0, "triggered_at": 25.0, "adversary": True}]
+        return RouteRecord("0", 0, 0, 0, "Town01", "Cloudy", "Noon", "Completed", 100.0, 100.0, 0.5, 90.0,
+                           1.0, infractions, scenarios=scenario_outcomes(met, infractions))
+
+    a = scenario_table([record(["collisions_layout", "route_timeout"], "Scenario10")])
+    b = scenario_table([record(["red_light", "collisions_pedestrian"], "Scenario3")])
+    assert list(b.columns) == ["met", "triggered", "with_infraction", "ped", "red"]
+    both = side_by_side({"A": a, "B": b})
+    a_cols = [c[2:] for c in both.columns if c.startswith("A.")]
+    assert a_cols == [c[2:] for c in both.columns if c.startswith("B.")]
+    assert a_cols == ["met", "triggered", "with_infraction", "ped", "lay", "red", "tout"]
+    assert list(both.index) == ["Scenario3", "Scenario10"]
+    assert both.loc["Scenario10", "B.met"] == 0 and both.loc["Scenario3", "A.ped"] == 0

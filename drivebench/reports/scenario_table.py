@@ -8,6 +8,19 @@ from drivebench.reports.tables import INFRACTION_SHORT
 from drivebench.scoring.records import RouteRecord
 
 SHORT = {**INFRACTION_SHORT, "outside_route_lanes": "off"}
+COUNTS = ("met", "triggered", "with_infraction")
+
+
+def column_order(columns) -> list[str]:
+    """The counts first, then the infraction columns in SHORT's order, then any other key sorted: one
+    order for every run, so that two runs' tables read column for column."""
+    known = [c for c in (*COUNTS, *SHORT.values()) if c in columns]
+    return known + sorted(c for c in columns if c not in known)
+
+
+def type_order(types) -> list[str]:
+    """Scenario1, Scenario2, ..., Scenario10 by number, not as strings; other names last."""
+    return sorted(types, key=lambda t: int(t[len("Scenario"):]) if t[len("Scenario"):].isdigit() else 99)
 
 
 def scenario_table(records: list[RouteRecord]) -> pd.DataFrame:
@@ -23,8 +36,30 @@ def scenario_table(records: list[RouteRecord]) -> pd.DataFrame:
     if not rows:
         return pd.DataFrame()
     frame = pd.DataFrame(rows).fillna(0).groupby("type").sum()
-    order = sorted(frame.index, key=lambda t: int(t[len("Scenario"):]) if t[len("Scenario"):].isdigit() else 99)
-    return frame.loc[order].astype(int)
+    return frame.loc[type_order(frame.index), column_order(frame.columns)].astype(int)
+
+
+def summed(tables: list[pd.DataFrame]) -> pd.DataFrame:
+    """The scenario tables of several seeds of one run added up, in the canonical order."""
+    kept = [t for t in tables if not t.empty]
+    if not kept:
+        return pd.DataFrame()
+    total = pd.concat(kept).fillna(0).groupby(level=0).sum()
+    return total.loc[type_order(total.index), column_order(total.columns)].astype(int)
+
+
+def side_by_side(tables: dict[str, pd.DataFrame]) -> pd.DataFrame:
+    """Several runs' scenario tables in one frame, each run's columns prefixed by its name. Every run
+    gets the same columns in the same order (a kind one run never had reads 0), so A.ped sits under
+    the same heading as B.ped."""
+    tables = {name: t for name, t in tables.items() if not t.empty}
+    if not tables:
+        return pd.DataFrame()
+    columns = column_order(set().union(*(t.columns for t in tables.values())))
+    types = type_order(set().union(*(t.index for t in tables.values())))
+    aligned = [t.reindex(index=types, columns=columns, fill_value=0).add_prefix(f"{name}.")
+               for name, t in tables.items()]
+    return pd.concat(aligned, axis=1).astype(int).rename_axis("type")
 
 
 def scenario_text(records: list[RouteRecord]) -> str:
@@ -36,8 +71,7 @@ def scenario_text(records: list[RouteRecord]) -> str:
 
 def compare_scenarios(runs: dict[str, list[RouteRecord]]) -> str:
     """The scenario tables of several runs side by side, columns prefixed by run name."""
-    tables = [scenario_table(recs).add_prefix(f"{name}.") for name, recs in runs.items()]
-    tables = [t for t in tables if not t.empty]
-    if not tables:
+    table = side_by_side({name: scenario_table(recs) for name, recs in runs.items()})
+    if table.empty:
         return "(no scenarios in these runs)"
-    return pd.concat(tables, axis=1).fillna(0).astype(int).reset_index().to_string(index=False)
+    return table.reset_index().to_string(index=False)
