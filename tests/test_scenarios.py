@@ -130,3 +130,18 @@ def test_two_runs_scenario_tables_share_their_columns_and_their_order():
     assert a_cols == ["met", "triggered", "with_infraction", "ped", "lay", "red", "tout"]
     assert list(both.index) == ["Scenario3", "Scenario10"]
     assert both.loc["Scenario10", "B.met"] == 0 and both.loc["Scenario3", "A.ped"] == 0
+
+
+def test_the_heat_map_shades_an_infraction_by_its_share_of_the_triggered_scenarios():
+    """1 infraction in 2 triggers of 10 met is half the triggers: full red (by met it would be pale)."""
+    import pandas as pd
+
+    from drivebench.reports.plots import scenario_heatmap
+    table = pd.DataFrame({"met": [10], "triggered": [2], "with_infraction": [1], "ped": [1]},
+                         index=pd.Index(["Scenario3"], name="type"))
+    (w, h), left, top = (74, 34), 110, 70
+    img = scenario_heatmap(table, cell=(w, h))
+    pixel = lambda column: tuple(int(v) for v in img[top + 3, left + column * w + 3])   # noqa: E731
+    assert pixel(2) == (0, 0, 255) and pixel(3) == (0, 0, 255)      # w/ infr. and ped: 1 of 2
+    assert pixel(0) == pixel(1) == (235, 235, 235)                   # the counts are not shaded
+    assert pixel(4) == (255, 255, 255)                               # veh: none

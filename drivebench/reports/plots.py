@@ -63,17 +63,17 @@ def write_plots(records: list[RouteRecord], folder: str | Path) -> list[Path]:
 
 def scenario_heatmap(table, title: str = "scenario type x infraction", cell: tuple[int, int] = (74, 34)) -> np.ndarray:
     """The scenario table (reports.scenario_table) as a heat map: each infraction count shaded by
-    its share of the type's met scenarios, with the count written in the cell."""
-    from drivebench.reports.scenario_table import SHORT
-    kinds = list(dict.fromkeys(SHORT.values()))
-    cols = ["met", "with_infraction"] + kinds + [c for c in table.columns
-                                                 if c not in ("met", "triggered", "with_infraction", *kinds)]
+    its share of the type's triggered scenarios (only a triggered one has a window to count in), with
+    the count written in the cell."""
+    from drivebench.reports.scenario_table import column_order
+    cols = column_order(table.columns, every_kind=True)
+    counts = ("met", "triggered")
     w, h = cell
     left, top = 110, 70
     img = np.full((top + h * len(table) + 20, left + w * len(cols) + 20, 3), 255, np.uint8)
     cv2.putText(img, title, (10, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (0, 0, 0), 1, cv2.LINE_AA)
     for j, col in enumerate(cols):
-        label = "w/ infr." if col == "with_infraction" else col
+        label = {"with_infraction": "w/ infr.", "triggered": "trig."}.get(col, col)
         cv2.putText(img, label, (left + j * w + 4, top - 10), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (0, 0, 0), 1,
                     cv2.LINE_AA)
     for i, (kind, row) in enumerate(table.iterrows()):
@@ -81,10 +81,10 @@ def scenario_heatmap(table, title: str = "scenario type x infraction", cell: tup
         cv2.putText(img, kind, (8, y + h - 12), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1, cv2.LINE_AA)
         for j, col in enumerate(cols):
             value = int(row[col]) if col in row.index else 0
-            share = 0.0 if col == "met" else value / max(int(row["met"]), 1)
-            shade = int(255 * (1 - min(share * 2, 1.0)))          # half the scenarios or more: full red
+            share = 0.0 if col in counts else value / max(int(row["triggered"]), 1)
+            shade = int(255 * (1 - min(share * 2, 1.0)))          # half the triggers or more: full red
             x = left + j * w
-            cv2.rectangle(img, (x, y), (x + w - 2, y + h - 2), (shade, shade, 255) if col != "met" else (235, 235, 235), -1)
+            cv2.rectangle(img, (x, y), (x + w - 2, y + h - 2), (235, 235, 235) if col in counts else (shade, shade, 255), -1)
             cv2.putText(img, str(value), (x + 6, y + h - 12), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1,
                         cv2.LINE_AA)
     return img

@@ -11,10 +11,11 @@ SHORT = {**INFRACTION_SHORT, "outside_route_lanes": "off"}
 COUNTS = ("met", "triggered", "with_infraction")
 
 
-def column_order(columns) -> list[str]:
+def column_order(columns, every_kind: bool = False) -> list[str]:
     """The counts first, then the infraction columns in SHORT's order, then any other key sorted: one
-    order for every run, so that two runs' tables read column for column."""
-    known = [c for c in (*COUNTS, *SHORT.values()) if c in columns]
+    order for every run, so that two runs' tables read column for column. every_kind: every infraction
+    column, present or not (a heat map's fixed grid)."""
+    known = [c for c in (*COUNTS, *SHORT.values()) if c in columns or (every_kind and c in SHORT.values())]
     return known + sorted(c for c in columns if c not in known)
 
 
