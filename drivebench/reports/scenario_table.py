@@ -36,12 +36,12 @@ def scenario_table(records: list[RouteRecord]) -> pd.DataFrame:
             rows.append(row)
     if not rows:
         return pd.DataFrame()
-    frame = pd.DataFrame(rows).fillna(0).groupby("type").sum()
-    return frame.loc[type_order(frame.index), column_order(frame.columns)].astype(int)
+    return summed([pd.DataFrame(rows).fillna(0).groupby("type").sum()])
 
 
 def summed(tables: list[pd.DataFrame]) -> pd.DataFrame:
-    """The scenario tables of several seeds of one run added up, in the canonical order."""
+    """Scenario tables (of several seeds of one run, or one run's rows grouped by type) added up,
+    in the canonical row and column order."""
     kept = [t for t in tables if not t.empty]
     if not kept:
         return pd.DataFrame()
