@@ -32,6 +32,7 @@ from agents.profiling import format_onnx, format_table, read_onnx_ms, read_profi
 from drivebench.reports.bootstrap import ds_matrix, paired_bootstrap
 from drivebench.reports.scenario_table import scenario_table, side_by_side, summed
 from drivebench.reports.tables import INFRACTION_SHORT, load_run, markdown_table
+from drivebench.runner.jobs import file_digest
 from drivebench.scoring.records import LABELS, STATUS_COMPLETED
 from drivebench.world.contact_models import BEFORE_CONTACT_MODELS
 from drivebench.scoring.statistics import route_frame
@@ -88,6 +89,28 @@ def group_values(folders: list[str]) -> tuple[pd.DataFrame, dict[str, str]]:
     return values, versions
 
 
+WEIGHTS = Path(__file__).resolve().parents[1] / "agents" / "weights"
+
+
+@functools.lru_cache(maxsize=None)
+def committed_cards(weights: Path = WEIGHTS) -> dict[str, dict]:
+    """The card of every committed weights file (shipped and candidates), by the file's digest as a
+    run's `agent_provenance.weights_sha256` records it: a run names its weights by content, so a
+    run driven from a checkpoint folder finds the card of the same file committed later."""
+    files = [*weights.glob("*.safetensors"), *(weights / "candidates").glob("*.safetensors")]
+    return {file_digest(w): json.loads(w.with_suffix(".json").read_text())
+            for w in sorted(files) if w.with_suffix(".json").exists()}
+
+
+def open_loop_waypoints(folders: list[str]) -> str:
+    """The validation waypoint loss of the weights a group drove (their card's best epoch, on their
+    own data's validation routes): beside DS, the open-loop figure the checkpoint was chosen by.
+    Blank for a rule-based agent, for runs of different weights, or for weights not committed."""
+    digests = {load_folder(f)[1].get("agent_provenance", {}).get("weights_sha256") for f in folders}
+    card = committed_cards().get(digests.pop()) if len(digests) == 1 else None
+    return f"{card['val']['waypoints']:.3f}" if card and "waypoints" in card.get("val", {}) else ""
+
+
 def seed_list(folders: list[str]) -> str:
     """The evaluation seeds a group's runs drove ("0, 1, 2"), as their run.json records them."""
     return ", ".join(str(load_folder(f)[1].get("seed", "?")) for f in folders)
@@ -122,7 +145,7 @@ def paper_table(table: dict, groups: dict[str, list[str]], commands: dict[str, s
         label = row["label"]
         if "missing" in row:
             rows.append({"agent": label, "seeds": "", **{c: "not measured" if c == "DS" else "" for c in SHORT},
-                         "DS ratio": "", "target": ""})
+                         "val wp": "", "DS ratio": "", "target": ""})
             notes.append(f"- {label}: not measured yet: {row['missing']}")
             continue
         values, _ = measured[label]
@@ -133,14 +156,20 @@ def paper_table(table: dict, groups: dict[str, list[str]], commands: dict[str, s
             ratio = f"{fraction:.3f} of {of}"
             target = target_verdict(fraction, at_least, groups_of[of], row["group"], groups)
         rows.append({"agent": label, "seeds": seed_list(groups[row["group"]]), **{c: mean_std(values[c]) for c in SHORT},
-                     "DS ratio": ratio, "target": target})
+                     "val wp": open_loop_waypoints(groups[row["group"]]), "DS ratio": ratio, "target": target})
         command = commands.get(row["group"])
         notes.append(f"- {label}: group \"{row['group']}\"" + (f"; `{command}`" if command else ""))
     (versions,) = worlds or {()}
     world = ", ".join(f"{key} {value}" for key, value in versions)
-    head = [f"## {table['title']}", ""] + [line for text in (table.get("caption"), world and f"World: {world}.")
+    frame = pd.DataFrame(rows)
+    open_loop = frame["val wp"].ne("").any()
+    if not open_loop:
+        frame = frame.drop(columns="val wp")
+    legend = open_loop and ("`val wp`: the validation waypoint loss (Smooth L1) of the weights the row drove, at the best "
+                            "epoch their card records (agents/weights), on their own data's validation routes.")
+    head = [f"## {table['title']}", ""] + [line for text in (table.get("caption"), world and f"World: {world}.", legend)
                                             if text for line in (text, "")]
-    return head + [markdown_table(pd.DataFrame(rows)), "", "Rows:", "", *notes, ""]
+    return head + [markdown_table(frame), "", "Rows:", "", *notes, ""]
 
 
 class PairRefused(ValueError):

@@ -51,6 +51,34 @@ def test_a_target_row_reports_its_ratio_and_whether_it_is_met(tmp_path):
     assert ">= 0.45: met" in "\n".join(doc.paper_table(table(rows), groups, {}))
 
 
+def with_weights_digest(tmp_path: Path, digest: str) -> Path:
+    """The slide run as if driven by other weights (its run.json names them by content)."""
+    folder = tmp_path / f"weights_{digest}"
+    shutil.copytree(SLIDE, folder)
+    run = json.loads((folder / "run.json").read_text())
+    run["agent_provenance"]["weights_sha256"] = digest
+    (folder / "run.json").write_text(json.dumps(run))
+    return folder
+
+
+def test_a_row_shows_the_open_loop_loss_of_the_weights_it_drove(tmp_path):
+    """Found by the weights' digest in run.json, not by their path: the card's validation waypoint
+    loss; blank for weights not committed or a group of two weights, and no column without any."""
+    doc = load_benchmark("write_results_doc")
+    card = json.loads((RESULTS.parents[1] / "agents" / "weights" / "lightfuser_compact.json").read_text())
+    other = str(with_weights_digest(tmp_path, "0123456789abcdef"))
+    assert doc.open_loop_waypoints([str(SLIDE)]) == f"{card['val']['waypoints']:.3f}"
+    assert doc.open_loop_waypoints([other]) == ""
+    assert doc.open_loop_waypoints([str(SLIDE), other]) == ""
+    groups = {"shipped": [str(SLIDE)], "other": [other]}
+    text = "\n".join(doc.paper_table(table([{"label": "Shipped", "group": "shipped"},
+                                            {"label": "Other", "group": "other"}]), groups, {}))
+    header = next(line for line in text.splitlines() if line.startswith("| agent |"))
+    assert "| val wp |" in header and f"| {card['val']['waypoints']:.3f} |" in text
+    text = "\n".join(doc.paper_table(table([{"label": "Other", "group": "other"}]), groups, {}))
+    assert "val wp" not in text
+
+
 def test_a_target_is_met_only_when_the_whole_bootstrap_interval_is_above_it():
     """A point estimate above the target with an interval reaching below it is 'not shown', not met
     (the shipped student against its teacher: 1.198, interval [0.598, 2.718])."""
