@@ -25,6 +25,7 @@ import numpy as np
 import pandas as pd
 
 from agents.training.frames import MEASUREMENTS
+from drivebench.scoring.records import write_csv_atomic
 
 COLUMNS = ["route", "frames", "steps", "driven_s", "route_completion", "trajectory_sha256", "path_m", "end_x",
            "end_y"]
@@ -94,9 +95,7 @@ def main() -> None:
     table = manifest(args.data)
     if args.out:
         args.out.parent.mkdir(parents=True, exist_ok=True)
-        tmp = args.out.with_suffix(".tmp")
-        table.to_csv(tmp, index=False)
-        tmp.replace(args.out)
+        write_csv_atomic(args.out, table)
         print(f"wrote {args.out}: {len(table)} routes, {int(table.frames.sum())} frames")
     if args.check:
         print(compare(table, pd.read_csv(args.check, dtype={"route": str})))

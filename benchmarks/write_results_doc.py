@@ -30,6 +30,7 @@ import pandas as pd
 
 from agents.profiling import format_onnx, format_table, read_onnx_ms, read_profiles
 from drivebench.reports.bootstrap import ds_matrix, paired_bootstrap
+from drivebench.reports.route_end import ROUTE_ENDS, cause_counts
 from drivebench.reports.scenario_table import scenario_table, side_by_side, summed
 from drivebench.reports.tables import INFRACTION_SHORT, load_run, markdown_table
 from drivebench.runner.jobs import file_digest
@@ -109,6 +110,15 @@ def open_loop_waypoints(folders: list[str]) -> str:
     digests = {load_folder(f)[1].get("agent_provenance", {}).get("weights_sha256") for f in folders}
     card = committed_cards().get(digests.pop()) if len(digests) == 1 else None
     return f"{card['val']['waypoints']:.3f}" if card and "waypoints" in card.get("val", {}) else ""
+
+
+def route_ends(folders: list[str]) -> pd.DataFrame | None:
+    """Routes per (status, cause of the last stand) over a group's seeds, when every folder has its
+    `route_ends.csv` (the traces it is made from are not committed)."""
+    files = [Path(f) / ROUTE_ENDS for f in folders]
+    if not all(f.exists() for f in files):
+        return None
+    return cause_counts([pd.read_csv(f) for f in files])
 
 
 def seed_list(folders: list[str]) -> str:
@@ -370,6 +380,12 @@ def main() -> None:
         if not scen.empty:
             lines += ["Scenarios met (summed over seeds) and the infractions within 15 s of their trigger:", "",
                       markdown_table(scen), ""]
+        ends = route_ends(folders)
+        if ends is not None:
+            lines += ["How the blocked and timed-out routes ended, summed over seeds (`route_ends.csv` in the folders, "
+                      "written from the run's traces by `drivebench report RUN --route-ends CSV`; pushing: the "
+                      "agent asked to move during its last stand while touching what it names):", "",
+                      markdown_table(ends), ""]
         lines += ["DS per route and seed (`min`: the route's worst seed):", "", markdown_table(per_route), ""]
     path = Path(args.out)
     kept = path.read_text().split(MARKER, 1)[1] if path.exists() and MARKER in path.read_text() else "\n"

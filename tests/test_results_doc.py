@@ -124,3 +124,19 @@ def test_route_by_route_puts_two_groups_side_by_side_over_their_seeds(tmp_path):
     assert len(rows) == routes and "A: base." in text and "B: same." in text
     assert all(line.rstrip(" |").endswith("| 0.0") for line in rows)   # B - A: nothing differs
     assert "Scenarios met" in text
+
+
+def test_a_group_shows_how_its_failed_routes_ended_when_every_folder_has_them(tmp_path):
+    doc = load_benchmark("write_results_doc")
+    folders = []
+    for seed, cause in ((0, "pushing against layout:building"), (1, "braking")):
+        folder = tmp_path / f"seed{seed}"
+        shutil.copytree(SLIDE, folder)
+        (folder / "route_ends.csv").write_text("route,rep,status,stood,stood_pushing,last_stand_s,asked,touching,cause\n"
+                                               f"3,0,got blocked,0.8,0.5,180.1,1.0,1.0,{cause}\n"
+                                               f"4,0,got blocked,0.8,0.5,180.1,1.0,1.0,pushing against layout:building\n")
+        folders.append(str(folder))
+    counts = doc.route_ends(folders)
+    assert counts.set_index("cause")["routes"].to_dict() == {"braking": 1, "pushing against layout:building": 3}
+    (tmp_path / "seed1" / "route_ends.csv").unlink()
+    assert doc.route_ends(folders) is None

@@ -134,11 +134,20 @@ def _plot_training(args: argparse.Namespace) -> int:
 def _report(args: argparse.Namespace) -> int:
     from drivebench.reports.tables import load_run, per_route_text, summary_text
     from drivebench.reports.scenario_table import scenario_text
+    from drivebench.reports.route_end import route_end_frame, route_end_text
+    from drivebench.scoring.records import write_csv_atomic
     results, run, records = load_run(args.results)
     print(per_route_text(records))
     print(summary_text(results, run, records))
     if any(r.scenarios for r in records):
         print(scenario_text(records))
+    folder = Path(args.results).parent if Path(args.results).is_file() else Path(args.results)
+    ends = route_end_frame(folder, records)
+    if not ends.empty:
+        print(route_end_text(ends))
+    if args.route_ends:
+        write_csv_atomic(args.route_ends, ends)
+        print(f"wrote {args.route_ends}")
     if args.png:
         from drivebench.reports.plots import write_plots, write_scenario_plot
         for path in write_plots(records, args.png) + [write_scenario_plot(records, args.png)]:
@@ -361,6 +370,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("report", help="summary and per-route table of a results folder")
     p.add_argument("results", help="results folder (or its results.json)")
     p.add_argument("--png", default=None, help="folder for town maps with infractions, a bar chart and the scenario heat map")
+    p.add_argument("--route-ends", default=None, metavar="CSV",
+                   help="also write how each blocked or timed-out route ended (from the traces) to this CSV")
     p.set_defaults(run=_report)
 
     p = sub.add_parser("compare", help="per-route DS/RC/IS and infractions of several runs side by side")

@@ -27,7 +27,7 @@ from drivebench.runner.worker import WorkerConfig, record_path, worker_main
 from drivebench.scoring.penalties import penalties
 from drivebench.scoring.criteria import SCORING_RULES, Infraction
 from drivebench.scoring.records import (STATUS_AGENT_CRASHED, STATUS_SIM_CRASHED, RouteRecord, checkpoint,
-                                        infraction_score, read_json, write_json_atomic)
+                                        infraction_score, read_json, write_csv_atomic, write_json_atomic)
 from drivebench.scoring.statistics import route_frame
 from drivebench.sensors.rig import sensor_options
 from drivebench.world.towns import load_town
@@ -189,10 +189,7 @@ def write_results(out: Path, records: list[RouteRecord], total: int, run: dict) 
     data = checkpoint(records, total, run["sensors"] + (["drivebench.privileged_world_state"] if run["privileged"]
                                                         else []), run["privileged"])
     write_json_atomic(out / RESULTS_FILE, data)
-    frame = route_frame(records)
-    tmp = out / f".{CSV_FILE}.tmp"
-    frame.to_csv(tmp, index=False)
-    tmp.replace(out / CSV_FILE)
+    write_csv_atomic(out / CSV_FILE, route_frame(records))
     return data
 
 

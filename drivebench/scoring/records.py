@@ -171,6 +171,14 @@ def write_json_atomic(path: str | Path, data: dict) -> None:
     os.replace(tmp, path)
 
 
+def write_csv_atomic(path: str | Path, frame) -> None:
+    """Write a pandas frame as CSV (no index), via a temporary file and a rename."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp")
+    frame.to_csv(tmp, index=False)
+    os.replace(tmp, path)
+
+
 def _plain(value):
     if isinstance(value, np.generic):
         return value.item()

@@ -12,3 +12,4 @@ imported by the world, the runner, collection and the command line (cheap: no si
 CONTACT_MODELS = ("pin", "slide")
 DEFAULT_CONTACT_MODEL = "slide"   # since session 13 (docs/world.md); every run before drove `pin`
 BEFORE_CONTACT_MODELS = "pin"   # what runs and datasets recorded before the option drove with
+NOT_SOLID = frozenset({"sidewalk"})   # layout the ego drives over (a kerb): it neither holds nor stops it

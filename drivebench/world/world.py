@@ -12,7 +12,7 @@ import numpy as np
 
 from drivebench.world.actor_tables import VEHICLE_COLUMNS, WALKER_COLUMNS
 from drivebench.world.ego import Control, EgoState, VehicleParams, step_ego
-from drivebench.world.contact_models import CONTACT_MODELS, DEFAULT_CONTACT_MODEL
+from drivebench.world.contact_models import CONTACT_MODELS, DEFAULT_CONTACT_MODEL, NOT_SOLID
 from drivebench.world.geometry import box_corners, boxes_overlap, overlap_depths, penetrations, to_local
 from drivebench.world.scenario_director import ScenarioConfig, ScenarioDirector, ScenarioEvent
 from drivebench.world.signals import RED, SignalTiming, light_state
@@ -354,7 +354,7 @@ class World:
             for k in cand[boxes_overlap(box, self.town.object_boxes[cand])]:
                 obj = self.town.objects[k]
                 out.append(Contact("layout", obj.id, obj.kind, pos, map_geometry=True))
-        solid = {(c.other_type, c.other_id) for c in out if c.other_type != "layout" or c.other_kind != "sidewalk"}
+        solid = {(c.other_type, c.other_id) for c in out if c.other_type != "layout" or c.other_kind not in NOT_SOLID}
         impact = solid - self._ego_touching if self.config.contact_model == "slide" else solid
         self._ego_touching = solid
         if impact:
@@ -365,7 +365,7 @@ class World:
         """Corners (N, 4, 2) of what the ego cannot drive through near `position`: NPC vehicles on its
         level, scenario props and the town's layout objects but sidewalks (walkers are not here: a
         struck walker stands, and the ego is not held by one)."""
-        cand = [k for k in self.layout.near(position, 4.0) if self.town.objects[k].kind != "sidewalk"]
+        cand = [k for k in self.layout.near(position, 4.0) if self.town.objects[k].kind not in NOT_SOLID]
         return np.concatenate([self._npcs_near(position)[1], self.scenarios.prop_boxes[self._props_near(position)],
                                self.town.object_boxes[cand].reshape(-1, 4, 2)])
 

@@ -1,0 +1,110 @@
+"""How a failed route ended, read from its trace: the stand that ran out its time, whether the agent
+asked to move during it, and what held the ego.
+
+The leaderboard's status says *that* an agent got blocked (180 s below 0.1 m/s) or timed out, not
+why. A learned driver that brakes before a green light and one that drives on into a wall and
+pushes against it for three minutes both read "Agent got blocked". The trace tells them apart: its
+controls say what the agent asked for, its events say what the ego was touching.
+"""
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from drivebench.runner.trace import load_trace
+from drivebench.scoring.criteria import AgentBlocked
+from drivebench.scoring.records import RouteRecord
+from drivebench.world.contact_models import NOT_SOLID
+
+ASKS_TO_MOVE = 0.05   # throttle above which the agent asks to move (its controller's creep is 0.2+)
+FAILED_BY_TIME = ("Failed - Agent got blocked", "Failed - Agent timed out")
+ROUTE_ENDS = "route_ends.csv"   # the frame's name in a committed results folder (its traces are not committed)
+
+
+@dataclass(frozen=True)
+class LastStand:
+    seconds: float        # how long the ego stood at the end of the route (below AgentBlocked.MIN_SPEED)
+    stood: float          # share of the whole route's steps below that speed
+    stood_pushing: float  # share of those steps in which the agent asked to move and touched something solid
+    asked: float          # share of its steps with throttle above ASKS_TO_MOVE and no brake
+    held: float           # share of its steps touching something solid
+    held_by: str          # what it touched most ("layout:building", "vehicle:van"), "" for nothing
+
+    @property
+    def cause(self) -> str:
+        """moving: the route ended with the ego moving (a timeout); braking: the agent stood by its
+        own choice; pushing against X: it asked to move and X held it; asking to move: it asked, and
+        touched nothing solid."""
+        if self.seconds == 0.0:
+            return "moving"
+        if self.asked <= 0.5:
+            return "braking"
+        return f"pushing against {self.held_by}" if self.held > 0.5 else "asking to move"
+
+
+def solid_contacts(events: list[dict], steps: int) -> list[list[str]]:
+    """Per step, the solid things the ego touched, as "type:kind" (sidewalks are driven over)."""
+    out: list[list[str]] = [[] for _ in range(steps)]
+    for event in events:
+        if event["step"] < steps:
+            out[event["step"]] = sorted({f"{c['other_type']}:{c.get('other_kind', '')}" for c in event["contacts"]
+                                         if not (c["other_type"] == "layout" and c.get("other_kind") in NOT_SOLID)})
+    return out
+
+
+def last_stand(trace: dict) -> LastStand:
+    """The trailing run of steps below the blocked test's speed (0 s when the route ended moving)."""
+    speed = np.asarray(trace["speed"], float)
+    first = len(speed)
+    while first > 0 and speed[first - 1] < AgentBlocked.MIN_SPEED:
+        first -= 1
+    n = len(speed) - first
+    standing = speed < AgentBlocked.MIN_SPEED
+    asked = (np.asarray(trace["throttle"]) > ASKS_TO_MOVE) & (np.asarray(trace["brake"]) < 0.5)
+    contacts = solid_contacts(trace["events"], len(speed))
+    touching = np.array([bool(c) for c in contacts], bool)
+    stood = float(standing.mean()) if len(speed) else 0.0
+    pushing = float((asked & touching)[standing].mean()) if standing.any() else 0.0
+    if n == 0:
+        return LastStand(0.0, stood, pushing, 0.0, 0.0, "")
+    time = np.asarray(trace["time"], float)
+    seconds = float(time[-1] - time[first]) + (float(time[1] - time[0]) if len(time) > 1 else 0.0)
+    kinds = Counter(kind for step in contacts[first:] for kind in step)
+    return LastStand(round(seconds, 1), stood, pushing, float(asked[first:].mean()), float(touching[first:].mean()),
+                     kinds.most_common(1)[0][0] if kinds else "")
+
+
+def route_end_frame(folder: str | Path, records: list[RouteRecord]) -> pd.DataFrame:
+    """One row per blocked or timed-out route whose trace is in `folder`/traces (shares as fractions)."""
+    rows = []
+    for r in records:
+        path = Path(folder) / "traces" / f"route_{r.route_id}_rep{r.repetition}.npz"
+        if r.status not in FAILED_BY_TIME or not path.exists():
+            continue
+        stand = last_stand(load_trace(path))
+        rows.append({"route": r.route_id, "rep": r.repetition, "status": r.status.removeprefix("Failed - Agent "),
+                     "stood": round(stand.stood, 3), "stood_pushing": round(stand.stood_pushing, 3),
+                     "last_stand_s": stand.seconds, "asked": round(stand.asked, 3),
+                     "touching": round(stand.held, 3), "cause": stand.cause})
+    return pd.DataFrame(rows)
+
+
+def cause_counts(frames: list[pd.DataFrame]) -> pd.DataFrame:
+    """Routes per (status, cause), summed over runs (seeds)."""
+    return pd.concat(frames).groupby(["status", "cause"]).size().rename("routes").reset_index()
+
+
+def route_end_text(frame: pd.DataFrame) -> str:
+    """The table, shares in per cent, and a count per cause."""
+    shown = frame.rename(columns={"stood_pushing": "of it pushing", "last_stand_s": "last stand s",
+                                  "asked": "asked to move"})
+    for column in ("stood", "of it pushing", "asked to move", "touching"):
+        shown[column] = shown[column].map(lambda x: f"{x:.0%}")
+    return ("How the blocked and timed-out routes ended (the last stand below 0.1 m/s, from the traces; "
+            "`stood`: share of the route's time below it, `of it pushing`: share of that time asking to move "
+            "while touching something solid):\n"
+            + shown.to_string(index=False) + "\n\n" + cause_counts([frame]).to_string(index=False))
