@@ -1,5 +1,6 @@
 """How a failed route ended, from hand-made traces: the agent braking, pushing against what it hit
 (a sidewalk under its wheels does not count), or still moving when the time ran out."""
+from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
@@ -64,3 +65,24 @@ def test_the_frame_reads_the_traces_of_blocked_and_timed_out_routes_only(tmp_pat
     assert frame["route"].tolist() == ["0", "2"]
     assert frame["status"].tolist() == ["got blocked", "timed out"]
     assert set(frame["cause"]) == {"pushing against layout:pole"}
+
+
+def test_compare_counts_the_causes_side_by_side_and_marks_a_run_without_them(tmp_path):
+    import shutil
+    from drivebench.reports.compare import compare
+    mini = Path(__file__).resolve().parents[1] / "docs" / "results" / "lightfuser_compact_mini_seed0"
+    header = "route,rep,status,stood,stood_pushing,last_stand_s,asked,touching,cause\n"
+    folders = []
+    for name, rows in (("a", ["3,0,got blocked,0.8,0.5,180.1,1.0,1.0,braking"]),
+                       ("b", ["3,0,got blocked,0.8,0.5,180.1,1.0,1.0,pushing against layout:pole",
+                              "4,0,timed out,0.5,0.1,3.0,0.0,0.0,braking"]), ("c", None)):
+        folder = tmp_path / name
+        shutil.copytree(mini, folder, ignore=shutil.ignore_patterns("traces"))
+        if rows:
+            (folder / "route_ends.csv").write_text(header + "\n".join(rows) + "\n")
+        folders.append(str(folder))
+    lines = compare(folders).split("how the blocked and timed-out routes ended")[1].splitlines()
+    table = {tuple(line.split()[:3]): line.split()[-3:] for line in lines[2:]}
+    assert table[("got", "blocked", "braking")] == ["1", "0", "-"]
+    assert table[("got", "blocked", "pushing")] == ["0", "1", "-"]
+    assert table[("timed", "out", "braking")] == ["0", "1", "-"]

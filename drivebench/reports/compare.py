@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import pandas as pd
 
+from drivebench.reports.route_end import cause_counts, route_ends_of
 from drivebench.reports.scenario_table import compare_scenarios
 from drivebench.reports.tables import INFRACTION_SHORT, load_run
 from drivebench.scoring.records import LABELS
@@ -14,10 +15,11 @@ COUNTS = INFRACTION_SHORT
 def compare(folders: list[str], png: str | None = None) -> str:
     """The comparison as text; with `png` a folder, also the runs' scenario heat maps there."""
     names = [chr(ord("A") + k) for k in range(len(folders))]
-    frames, summaries, runs = [], [], {}
+    frames, summaries, runs, ends = [], [], {}, {}
     for name, folder in zip(names, folders):
         results, _, records = load_run(folder)
         runs[name] = records
+        ends[name] = route_ends_of(folder, records)
         f = route_frame(records)
         if f.empty:
             f = pd.DataFrame(columns=["route", "repetition", "town", "DS", "RC", "IS"] + list(COUNTS))
@@ -37,4 +39,21 @@ def compare(folders: list[str], png: str | None = None) -> str:
     if png:
         from drivebench.reports.plots import write_scenario_comparison
         out += "".join(f"\nwrote {p}" for p in write_scenario_comparison(runs, png))
-    return out + (f"\n\nscenarios (infractions within 15 s of the trigger):\n{scenarios}" if scenarios else "")
+    out += f"\n\nscenarios (infractions within 15 s of the trigger):\n{scenarios}" if scenarios else ""
+    return out + ends_side_by_side(ends)
+
+
+def ends_side_by_side(ends: dict[str, pd.DataFrame]) -> str:
+    """Blocked and timed-out routes per cause of their last stand, a column per run ("" when no run
+    has traces or a route_ends.csv)."""
+    counts = {name: cause_counts([frame]).set_index(["status", "cause"])["routes"]
+              for name, frame in ends.items() if not frame.empty}
+    if not counts:
+        return ""
+    table = pd.DataFrame(counts).fillna(0).astype(int)
+    for name in ends:
+        if name not in counts:
+            table[name] = "-"
+    table = table[list(ends)]
+    return ("\n\nhow the blocked and timed-out routes ended (last stand, from the traces; -: a run with no "
+            f"blocked or timed-out route that has a trace or route_ends.csv):\n{table.reset_index().to_string(index=False)}")

@@ -93,6 +93,13 @@ def route_end_frame(folder: str | Path, records: list[RouteRecord]) -> pd.DataFr
     return pd.DataFrame(rows)
 
 
+def route_ends_of(folder: str | Path, records: list[RouteRecord]) -> pd.DataFrame:
+    """From the run's traces where it has them, else from its committed `route_ends.csv`, else empty."""
+    frame = route_end_frame(folder, records)
+    saved = Path(folder) / ROUTE_ENDS
+    return frame if not frame.empty or not saved.exists() else pd.read_csv(saved, dtype={"route": str})
+
+
 def cause_counts(frames: list[pd.DataFrame]) -> pd.DataFrame:
     """Routes per (status, cause), summed over runs (seeds)."""
     return pd.concat(frames).groupby(["status", "cause"]).size().rename("routes").reset_index()
