@@ -20,7 +20,7 @@ from drivebench.scoring.criteria import AgentBlocked
 from drivebench.scoring.records import RouteRecord
 from drivebench.world.contact_models import NOT_SOLID
 
-ASKS_TO_MOVE = 0.05   # throttle above which the agent asks to move (its controller's creep is 0.2+)
+ASKS_TO_MOVE = 0.05   # throttle above which (with the brake off) the agent asks to move
 FAILED_BY_TIME = ("Failed - Agent got blocked", "Failed - Agent timed out")
 ROUTE_ENDS = "route_ends.csv"   # the frame's name in a committed results folder (its traces are not committed)
 
