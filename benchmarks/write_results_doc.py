@@ -30,7 +30,7 @@ import pandas as pd
 
 from agents.profiling import format_onnx, format_table, read_onnx_ms, read_profiles
 from drivebench.reports.bootstrap import ds_matrix, paired_bootstrap
-from drivebench.reports.route_end import ROUTE_ENDS, cause_counts
+from drivebench.reports.route_end import cause_counts, saved_route_ends
 from drivebench.reports.scenario_table import scenario_table, side_by_side, summed
 from drivebench.reports.tables import INFRACTION_SHORT, load_run, markdown_table
 from drivebench.runner.jobs import file_digest
@@ -115,10 +115,8 @@ def open_loop_waypoints(folders: list[str]) -> str:
 def route_ends(folders: list[str]) -> pd.DataFrame | None:
     """Routes per (status, cause of the last stand) over a group's seeds, when every folder has its
     `route_ends.csv` (the traces it is made from are not committed)."""
-    files = [Path(f) / ROUTE_ENDS for f in folders]
-    if not all(f.exists() for f in files):
-        return None
-    return cause_counts([pd.read_csv(f) for f in files])
+    frames = [saved_route_ends(f) for f in folders]
+    return None if any(f is None for f in frames) else cause_counts(frames)
 
 
 def seed_list(folders: list[str]) -> str:

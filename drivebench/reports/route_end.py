@@ -93,11 +93,17 @@ def route_end_frame(folder: str | Path, records: list[RouteRecord]) -> pd.DataFr
     return pd.DataFrame(rows)
 
 
+def saved_route_ends(folder: str | Path) -> pd.DataFrame | None:
+    """A results folder's committed `route_ends.csv`, or None."""
+    saved = Path(folder) / ROUTE_ENDS
+    return pd.read_csv(saved, dtype={"route": str}) if saved.exists() else None
+
+
 def route_ends_of(folder: str | Path, records: list[RouteRecord]) -> pd.DataFrame:
     """From the run's traces where it has them, else from its committed `route_ends.csv`, else empty."""
     frame = route_end_frame(folder, records)
-    saved = Path(folder) / ROUTE_ENDS
-    return frame if not frame.empty or not saved.exists() else pd.read_csv(saved, dtype={"route": str})
+    saved = saved_route_ends(folder) if frame.empty else None
+    return frame if saved is None else saved
 
 
 def cause_counts(frames: list[pd.DataFrame]) -> pd.DataFrame:
