@@ -106,9 +106,9 @@ def jobs(root: Path) -> list[Job]:
                           "--seed", "0", "--recovery", recovery, "--target-min-distance", str(target),
                           "--contact-model", "pin", "--resume", "--quiet"], f"data/{name}", "collect")
 
-    def train(name: str, model: str, seed: int, dataset: str = LAMPS_DATA) -> Job:
+    def train(name: str, model: str, seed: int, dataset: str = LAMPS_DATA, extra: tuple[str, ...] = ()) -> Job:
         return Job(name, ["train", "--model", model, "--preset", "compact", "--data", str(data / dataset),
-                          "--out", str(ck / name), *BUDGET, "--seed", str(seed), "--resume"],
+                          "--out", str(ck / name), *BUDGET, "--seed", str(seed), *extra, "--resume"],
                    f"checkpoints/{name}", "train")
 
     def distill(name: str, regime: str, teacher: str, seed: int, dataset: str = LAMPS_DATA) -> Job:
@@ -144,6 +144,12 @@ def jobs(root: Path) -> list[Job]:
     for regime in ARMS:
         grid += [distill(f"student_lamps_{regime}_s0", regime, "teacher_lamps_s0", 0),
                  evaluate(f"lightfuser_lamps_{regime}_l6_s0", "lightfuser", f"student_lamps_{regime}_s0", 0)]
+    # session 20: open loop the networks make 0.5-0.7 of the expert's lateral offset in turns (on training
+    # frames too), and in closed loop they leave the road on the outside of turns; the expert's own plan
+    # through the same controller leaves it nowhere. The teacher's recipe with a third of every epoch drawn
+    # from turning frames (about 0.11 as driven), against teacher_lamps_s0
+    grid += [train("teacher_lamps_turns_s0", "transfuser", 0, LAMPS_DATA, ("--turn-share", "0.33")),
+             evaluate("transfuser_lamps_turns_l6_s0", "transfuser", "teacher_lamps_turns_s0", 0)]
     grid += [train("teacher_lamps_s1", "transfuser", 1, LAMPS_DATA),   # the second training seed
              distill("student_lamps_curriculum_s1", "curriculum", "teacher_lamps_s1", 1),
              evaluate("transfuser_lamps_t1_l6_s0", "transfuser", "teacher_lamps_s1", 0),

@@ -30,6 +30,7 @@ import pandas as pd
 
 from agents.profiling import format_onnx, format_table, read_onnx_ms, read_profiles
 from drivebench.reports.bootstrap import ds_matrix, paired_bootstrap
+from drivebench.reports.road_exit import exit_counts, saved_road_exits
 from drivebench.reports.route_end import cause_counts, saved_route_ends
 from drivebench.reports.scenario_table import scenario_table, side_by_side, summed
 from drivebench.reports.tables import INFRACTION_SHORT, load_run, markdown_table
@@ -117,6 +118,12 @@ def route_ends(folders: list[str]) -> pd.DataFrame | None:
     `route_ends.csv` (the traces it is made from are not committed)."""
     frames = [saved_route_ends(f) for f in folders]
     return None if any(f is None for f in frames) else cause_counts(frames)
+
+
+def road_exits(folders: list[str]) -> pd.DataFrame | None:
+    """Road exits per (place, side) over a group's seeds, when every folder has its `road_exits.csv`."""
+    frames = [saved_road_exits(f) for f in folders]
+    return None if any(f is None for f in frames) else exit_counts(frames)
 
 
 def seed_list(folders: list[str]) -> str:
@@ -384,6 +391,12 @@ def main() -> None:
                       "written from the run's traces by `drivebench report RUN --route-ends CSV`; pushing: the "
                       "agent asked to move during its last stand while touching what it names):", "",
                       markdown_table(ends), ""]
+        exits = road_exits(folders)
+        if exits is not None:
+            lines += ["Where the ego's centre left the road for 1 s or more, summed over seeds (`road_exits.csv` in the "
+                      "folders, from `drivebench report RUN --road-exits CSV`; a turn is a junction's, a bend a "
+                      "corner of the road; side: of the turn, else of the route):", "",
+                      markdown_table(exits) if not exits.empty else "No road exits.", ""]
         lines += ["DS per route and seed (`min`: the route's worst seed):", "", markdown_table(per_route), ""]
     path = Path(args.out)
     kept = path.read_text().split(MARKER, 1)[1] if path.exists() and MARKER in path.read_text() else "\n"

@@ -64,3 +64,17 @@ def test_augmentations_are_reproducible_per_epoch_and_differ_across_epochs(folde
 def test_a_folder_without_an_index_is_a_clear_error(tmp_path):
     with pytest.raises(FileNotFoundError, match="drivebench collect"):
         DrivingDataset(tmp_path)
+
+
+def test_open_loop_splits_the_frames_by_what_the_expert_did_and_runs_a_network_on_them(folder, tmp_path):
+    from agents.models.builders import build_model
+    from agents.training.checkpoints import save_weights
+    from agents.training.frames import frame_kind
+    from agents.training.open_loop import OpenLoopConfig, open_loop
+    path = tmp_path / "random.safetensors"
+    save_weights(path, build_model("lightfuser", "compact"), {"model": "lightfuser", "preset": "compact"})
+    table = open_loop([str(path)], OpenLoopConfig(str(folder), split="all", frames=8))
+    kinds = frame_kind(DrivingDataset(folder, "all").waypoint_labels()[:, -1])
+    expected = {k: min(8, int((kinds == k).sum())) for k in set(kinds) - {""}}
+    assert dict(zip(table.kind, table.frames)) == expected
+    assert (table.checkpoint == "random.safetensors").all() and table.l1.notna().all()

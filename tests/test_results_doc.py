@@ -140,3 +140,23 @@ def test_a_group_shows_how_its_failed_routes_ended_when_every_folder_has_them(tm
     assert counts.set_index("cause")["routes"].to_dict() == {"braking": 1, "pushing against layout:building": 3}
     (tmp_path / "seed1" / "route_ends.csv").unlink()
     assert doc.route_ends(folders) is None
+
+
+def test_road_exits_are_summed_over_seeds_and_a_run_without_any_counts_as_none(tmp_path):
+    doc = load_benchmark("write_results_doc")
+    header = "route,rep,status,step,time,speed,place,side,route_offset,heading_error,plan_lead,tracking,final,by\n"
+    rows = {0: ["3,0,got blocked,10,1.0,3.0,left turn,outside,-1.9,-20.0,1.5,0.4,True,plan",
+                "4,0,Completed,10,1.0,3.0,left turn,outside,-1.9,-20.0,1.5,0.4,False,plan"],
+            1: ["3,0,got blocked,10,1.0,3.0,road,right,-1.9,-20.0,0.0,0.4,True,tracking"], 2: []}
+    folders = []
+    for seed, lines in rows.items():
+        folder = tmp_path / f"seed{seed}"
+        folder.mkdir()
+        (folder / "road_exits.csv").write_text(header + "".join(line + "\n" for line in lines))
+        folders.append(str(folder))
+    counts = doc.road_exits(folders).set_index(["place", "side"])
+    assert counts.loc[("left turn", "outside"), "exits"] == 2 and counts.loc[("left turn", "outside"), "route ended off the road"] == 1
+    assert counts.loc[("road", "right"), "exits"] == 1 and len(counts) == 2
+    assert doc.road_exits(folders[2:]).empty
+    (tmp_path / "seed1" / "road_exits.csv").unlink()
+    assert doc.road_exits(folders) is None

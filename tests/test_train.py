@@ -3,6 +3,7 @@ that carry their config and data, resume where they stopped, and refuse weights 
 import csv
 import json
 
+import numpy as np
 import pytest
 import torch
 
@@ -86,12 +87,30 @@ def test_an_epoch_draw_takes_distinct_frames_anew_each_epoch_and_covers_the_set(
     assert evenly_spaced(frames, 5).indices == [0, 25, 50, 74, 99]
 
 
-def test_an_epoch_of_drawn_samples_runs_that_many_steps(data, tmp_path):
+def test_a_turn_share_draws_that_share_of_the_epoch_from_turning_frames():
+    from agents.training.train import epoch_draw
+    frames = list(range(200))
+    turning = np.zeros(200, bool)
+    turning[:20] = True                                # a tenth of the frames turn
+    draw = epoch_draw(frames, 40, 0, 0, turning, 0.5).indices
+    assert len(set(draw)) == 40 and sum(turning[draw]) == 20
+    assert draw == epoch_draw(frames, 40, 0, 0, turning, 0.5).indices != epoch_draw(frames, 40, 0, 1, turning, 0.5).indices
+    assert sum(turning[epoch_draw(frames, 40, 0, 0, turning, 0.9).indices]) == 20   # no more than there are
+    assert epoch_draw(frames, 40, 0, 0).indices == epoch_draw(frames, 40, 0, 0, turning, None).indices
+
+
+def test_a_turn_share_outside_0_1_is_refused_before_training(data, tmp_path):
+    with pytest.raises(TrainError, match="--turn-share 1.5"):
+        train(TrainConfig(data=str(data), out=str(tmp_path / "run"), epochs=1, turn_share=1.5))
+
+
+@pytest.mark.parametrize("turn_share", [None, 0.5])
+def test_an_epoch_of_drawn_samples_runs_that_many_steps(data, tmp_path, turn_share):
     cfg = TrainConfig(data=str(data), out=str(tmp_path / "run"), epochs=1, batch_size=4, samples_per_epoch=8,
-                      val_samples=4)
+                      val_samples=4, turn_share=turn_share)
     train(cfg)
-    steps = int(json.loads((tmp_path / "run" / "last.json").read_text())["step"])
-    assert steps == 2
+    last = json.loads((tmp_path / "run" / "last.json").read_text())
+    assert int(last["step"]) == 2 and last["train_config"]["turn_share"] == turn_share
 
 
 def test_a_log_row_with_new_columns_keeps_the_csv_rectangular(tmp_path):

@@ -154,6 +154,11 @@ class DrivingDataset(Dataset):
     def __len__(self) -> int:
         return len(self.index)
 
+    def waypoint_labels(self) -> np.ndarray:
+        """The expert's waypoints (N, 4, 2) of every frame, unaugmented, without loading the rest."""
+        return np.stack([np.asarray(self._arrays(r.file)["waypoints"][int(r.frame)], np.float32)
+                         for r in self.index.itertuples()])
+
     def _arrays(self, file: str) -> dict[str, np.ndarray]:
         if file not in self.routes:
             self.routes[file] = cached_route(self.root, file)

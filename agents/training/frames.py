@@ -27,6 +27,10 @@ MEASUREMENTS = ("speed", "x", "y", "heading", "target_x", "target_y", "command",
 COMMANDS = {"left": 1, "right": 2, "straight": 3, "follow": 4}  # CARLA RoadOption values
 WAYPOINTS, WAYPOINT_DT = 4, 0.5   # [s] between label waypoints
 MAX_BOXES = 64
+TURN_LATERAL = 1.0      # [m] the expert's last waypoint this far to a side: a turning frame
+STRAIGHT_LATERAL = 0.3  # [m] within this: a straight frame
+MOVING_FORWARD = 3.0    # [m] a last waypoint nearer than this: a standing (or stopping) frame
+FRAME_KINDS = ("left", "right", "straight", "standing")
 
 
 @dataclass
@@ -35,6 +39,19 @@ class Frame:
     step: int                       # agent step of the frame
     sensors: dict                   # rgb, depth, semantics, bev, bev_semantics, objects, objects_count
     measurements: np.ndarray        # MEASUREMENTS
+
+
+def frame_kind(last: np.ndarray) -> np.ndarray:
+    """Per frame, the kind of the expert's 2 s from its last label waypoint (N, 2): left | right |
+    straight | standing | "" (a gentle curve, between straight and turning)."""
+    x, y = last[:, 0], last[:, 1]
+    kind = np.full(len(last), "", dtype=object)
+    moving = x > MOVING_FORWARD
+    kind[moving & (y > TURN_LATERAL)] = "left"
+    kind[moving & (y < -TURN_LATERAL)] = "right"
+    kind[moving & (np.abs(y) < STRAIGHT_LATERAL)] = "straight"
+    kind[~moving] = "standing"
+    return kind
 
 
 def future_waypoints(poses: np.ndarray, step: int, steps_per_label: int) -> np.ndarray | None:

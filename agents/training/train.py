@@ -25,6 +25,7 @@ from agents.models.attention import redraw_favor_features
 from agents.models.builders import build_model
 from agents.training.checkpoints import (config_dict, load_state, load_weights, save_state, save_weights)
 from agents.training.dataset import DrivingDataset
+from agents.training.frames import frame_kind
 from agents.training.losses import LossWeights, task_losses, weighted_total
 from drivebench.code_version import code_commit
 from drivebench.env import recorded_target_plan, recorded_target_rule
@@ -57,6 +58,7 @@ class TrainConfig:
     samples_per_epoch: int | None = None     # an epoch is this many training frames drawn anew each epoch
     val_samples: int | None = None           # validate on this many frames, evenly spaced (the same every epoch)
     max_steps_per_epoch: int | None = None   # smoke runs and tests
+    turn_share: float | None = None   # share of each epoch's frames drawn from turning ones (None: as they come)
     resume: bool = False
     freeze_norm: bool = False         # BatchNorm on running statistics while training (see distributed())
 
@@ -126,6 +128,9 @@ class Trainer:
             raise TrainError(f"{root}: frames are {self.train_set.image_size} / BEV {self.train_set.bev_size}, "
                              f"the {cfg.preset} {cfg.model} reads {self.model_cfg.image_size} / BEV "
                              f"{self.model_cfg.bev_size}; collect with --preset {cfg.preset}")
+        if cfg.turn_share is not None and not 0.0 < cfg.turn_share < 1.0:
+            raise TrainError(f"--turn-share {cfg.turn_share}: expected a share between 0 and 1 (exclusive)")
+        self.turning = turning_frames(self.train_set) if cfg.turn_share is not None else None
         self.setup()
         self.net: nn.Module = self.model
         if self.world > 1:
@@ -188,7 +193,8 @@ class Trainer:
         """Training: one permutation per (seed, epoch), split over the processes, so that N processes
         see the same global batches as one; validation: in order, on rank 0."""
         if shuffle:
-            dataset = epoch_draw(dataset, self.cfg.samples_per_epoch, self.cfg.seed, self.epoch)
+            dataset = epoch_draw(dataset, self.cfg.samples_per_epoch, self.cfg.seed, self.epoch,
+                                 self.turning, self.cfg.turn_share)
             sampler = DistributedSampler(dataset, self.world, self.rank, shuffle=True, seed=self.cfg.seed,
                                          drop_last=len(dataset) > self.cfg.batch_size)
             sampler.set_epoch(self.epoch)
@@ -324,13 +330,31 @@ def epoch_size(frames: int, samples: int | None) -> int:
     return frames if samples is None else min(frames, samples)
 
 
-def epoch_draw(dataset, samples: int | None, seed: int, epoch: int):
+def turning_frames(dataset: DrivingDataset) -> np.ndarray:
+    """Per frame of the set, whether the expert turned over its label's 2 s (`frames.frame_kind`)."""
+    return np.isin(frame_kind(dataset.waypoint_labels()[:, -1]), ("left", "right"))
+
+
+def epoch_draw(dataset, samples: int | None, seed: int, epoch: int, turning: np.ndarray | None = None,
+               turn_share: float | None = None):
     """The frames of one epoch when the data is larger than an epoch's budget: `samples` distinct
     frames drawn from the whole set, a new draw for every (seed, epoch), so that over the epochs
-    training sees all of it; the whole set when `samples` is None or not smaller."""
+    training sees all of it; the whole set when `samples` is None or not smaller.
+
+    With `turn_share`, that share of the epoch's frames is drawn from the turning ones (`turning`,
+    per frame) and the rest from the others: turns are about a tenth of the frames as driven, and
+    the networks trained on them as they come make 0.5-0.7 of the expert's lateral offset in them
+    (`drivebench open-loop`). Validation stays as driven."""
+    generator = torch.Generator().manual_seed(seed * 100_003 + epoch)
+    if turn_share is not None:
+        size = epoch_size(len(dataset), samples)
+        turns, others = np.flatnonzero(turning), np.flatnonzero(~turning)
+        want = min(int(round(size * turn_share)), len(turns))
+        pick = np.r_[turns[torch.randperm(len(turns), generator=generator)[:want].numpy()],
+                     others[torch.randperm(len(others), generator=generator)[:size - want].numpy()]]
+        return Subset(dataset, sorted(pick.tolist()))
     if samples is None or samples >= len(dataset):
         return dataset
-    generator = torch.Generator().manual_seed(seed * 100_003 + epoch)
     return Subset(dataset, torch.randperm(len(dataset), generator=generator)[:samples].tolist())
 
 

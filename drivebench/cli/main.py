@@ -104,7 +104,8 @@ def _training_settings(args: argparse.Namespace) -> dict:
                 batch_size=args.batch_size, lr=args.lr, workers=args.workers, seed=args.seed,
                 device=args.device, precision=args.precision, resume=args.resume,
                 samples_per_epoch=args.samples_per_epoch, val_samples=args.val_samples,
-                max_steps_per_epoch=args.max_steps_per_epoch, freeze_norm=args.freeze_norm)
+                max_steps_per_epoch=args.max_steps_per_epoch, freeze_norm=args.freeze_norm,
+                turn_share=args.turn_share)
 
 
 def _train(args: argparse.Namespace) -> int:
@@ -125,6 +126,19 @@ def _distill(args: argparse.Namespace) -> int:
     return 0
 
 
+def _open_loop(args: argparse.Namespace) -> int:
+    from agents.training.open_loop import OpenLoopConfig, open_loop
+    from drivebench.scoring.records import write_csv_atomic
+    table = open_loop(args.checkpoints, OpenLoopConfig(args.data, args.split, args.frames, args.seed))
+    print("The networks' last waypoint against the expert's, by what the expert did (gain: network / expert, "
+          "signed toward the turn; curvature does not shrink with a slower plan):")
+    print(table.to_string(index=False))
+    if args.csv:
+        write_csv_atomic(args.csv, table)
+        print(f"wrote {args.csv}")
+    return 0
+
+
 def _plot_training(args: argparse.Namespace) -> int:
     from agents.training.figures import plot_training
     print(f"wrote {plot_training(args.runs, args.out)}")
@@ -134,6 +148,7 @@ def _plot_training(args: argparse.Namespace) -> int:
 def _report(args: argparse.Namespace) -> int:
     from drivebench.reports.tables import load_run, per_route_text, summary_text
     from drivebench.reports.scenario_table import scenario_text
+    from drivebench.reports.road_exit import road_exit_frame, road_exit_text
     from drivebench.reports.route_end import route_end_frame, route_end_text
     from drivebench.scoring.records import write_csv_atomic
     results, run, records = load_run(args.results)
@@ -148,6 +163,12 @@ def _report(args: argparse.Namespace) -> int:
     if args.route_ends:
         write_csv_atomic(args.route_ends, ends)
         print(f"wrote {args.route_ends}")
+    exits = road_exit_frame(folder, run, records)
+    if not exits.empty:
+        print(road_exit_text(exits))
+    if args.road_exits:
+        write_csv_atomic(args.road_exits, exits)
+        print(f"wrote {args.road_exits}")
     if args.png:
         from drivebench.reports.plots import write_plots, write_scenario_plot
         for path in write_plots(records, args.png) + [write_scenario_plot(records, args.png)]:
@@ -274,6 +295,9 @@ def _add_training(p: argparse.ArgumentParser, model: str) -> None:
     p.add_argument("--val-samples", type=int, default=None,
                    help="validate on this many frames spread evenly over the validation routes (default: all)")
     p.add_argument("--max-steps-per-epoch", type=int, default=None, help="cap (smoke runs)")
+    p.add_argument("--turn-share", type=float, default=None,
+                   help="draw this share of each epoch from frames where the expert turns (default: as driven, "
+                        "about 0.11 here; see `drivebench open-loop`)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its last epoch")
     p.add_argument("--freeze-norm", action="store_true",
                    help="BatchNorm on running statistics (exact multi-process CPU training; see docs/training.md)")
@@ -362,6 +386,15 @@ def build_parser() -> argparse.ArgumentParser:
     _add_training(p, "lightfuser")
     p.set_defaults(run=_distill)
 
+    p = sub.add_parser("open-loop", help="networks' waypoints against the expert's, per kind of frame (turning, straight)")
+    p.add_argument("checkpoints", nargs="+", help="weights (.safetensors) to compare on the same frames")
+    p.add_argument("--data", required=True, help="a collected folder (`drivebench collect --out`)")
+    p.add_argument("--split", default="val", choices=("val", "train", "all"), help="route-wise split, as training's")
+    p.add_argument("--frames", type=int, default=1000, help="at most this many frames of each kind")
+    p.add_argument("--seed", type=int, default=0, help="which frames are drawn")
+    p.add_argument("--csv", default=None, help="also write the table to this CSV")
+    p.set_defaults(run=_open_loop)
+
     p = sub.add_parser("plot-training", help="Figure 5 and every loss term from training/distillation logs")
     p.add_argument("runs", nargs="+", help="checkpoint folders of `drivebench train` / `distill` runs")
     p.add_argument("--out", required=True, help="output PNG")
@@ -372,6 +405,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--png", default=None, help="folder for town maps with infractions, a bar chart and the scenario heat map")
     p.add_argument("--route-ends", default=None, metavar="CSV",
                    help="also write how each blocked or timed-out route ended (from the traces) to this CSV")
+    p.add_argument("--road-exits", default=None, metavar="CSV",
+                   help="also write where the ego left the road (from the traces and the route's map) to this CSV")
     p.set_defaults(run=_report)
 
     p = sub.add_parser("compare", help="per-route DS/RC/IS and infractions of several runs side by side")

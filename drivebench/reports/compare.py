@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import pandas as pd
 
+from drivebench.reports.road_exit import exit_counts, road_exits_of
 from drivebench.reports.route_end import cause_counts, route_ends_of
 from drivebench.reports.scenario_table import compare_scenarios
 from drivebench.reports.tables import INFRACTION_SHORT, load_run
@@ -15,11 +16,12 @@ COUNTS = INFRACTION_SHORT
 def compare(folders: list[str], png: str | None = None) -> str:
     """The comparison as text; with `png` a folder, also the runs' scenario heat maps there."""
     names = [chr(ord("A") + k) for k in range(len(folders))]
-    frames, summaries, runs, ends = [], [], {}, {}
+    frames, summaries, runs, ends, exits = [], [], {}, {}, {}
     for name, folder in zip(names, folders):
-        results, _, records = load_run(folder)
+        results, run, records = load_run(folder)
         runs[name] = records
         ends[name] = route_ends_of(folder, records)
+        exits[name] = road_exits_of(folder, run, records)
         f = route_frame(records)
         if f.empty:
             f = pd.DataFrame(columns=["route", "repetition", "town", "DS", "RC", "IS"] + list(COUNTS))
@@ -40,7 +42,7 @@ def compare(folders: list[str], png: str | None = None) -> str:
         from drivebench.reports.plots import write_scenario_comparison
         out += "".join(f"\nwrote {p}" for p in write_scenario_comparison(runs, png))
     out += f"\n\nscenarios (infractions within 15 s of the trigger):\n{scenarios}" if scenarios else ""
-    return out + ends_side_by_side(ends)
+    return out + ends_side_by_side(ends) + exits_side_by_side(exits)
 
 
 def ends_side_by_side(ends: dict[str, pd.DataFrame]) -> str:
@@ -57,3 +59,19 @@ def ends_side_by_side(ends: dict[str, pd.DataFrame]) -> str:
     table = table[list(ends)]
     return ("\n\nhow the blocked and timed-out routes ended (last stand, from the traces; -: a run with no "
             f"blocked or timed-out route that has a trace or route_ends.csv):\n{table.reset_index().to_string(index=False)}")
+
+
+def exits_side_by_side(exits: dict[str, pd.DataFrame | None]) -> str:
+    """Road exits per (place, side), a column per run ("-": a run with neither traces nor a
+    road_exits.csv; "" when no run has either)."""
+    if all(frame is None for frame in exits.values()):
+        return ""
+    counts = {name: exit_counts([frame]).set_index(["place", "side"])["exits"]
+              for name, frame in exits.items() if frame is not None}
+    table = pd.DataFrame(counts, dtype=float).fillna(0).astype(int)
+    for name, frame in exits.items():
+        if frame is None:
+            table[name] = "-"
+    table = table[list(exits)]
+    return ("\n\nwhere the ego left the road (from the traces and the route's map; -: a run with neither traces "
+            f"nor road_exits.csv):\n{table.reset_index().to_string(index=False)}")

@@ -22,6 +22,7 @@ from drivebench.world.contact_models import NOT_SOLID
 
 ASKS_TO_MOVE = 0.05   # throttle above which (with the brake off) the agent asks to move
 FAILED_BY_TIME = ("Failed - Agent got blocked", "Failed - Agent timed out")
+END_COLUMNS = ["route", "rep", "status", "stood", "stood_pushing", "last_stand_s", "asked", "touching", "cause"]
 ROUTE_ENDS = "route_ends.csv"   # the frame's name in a committed results folder (its traces are not committed)
 
 
@@ -90,7 +91,7 @@ def route_end_frame(folder: str | Path, records: list[RouteRecord]) -> pd.DataFr
                      "stood": round(stand.stood, 3), "stood_pushing": round(stand.stood_pushing, 3),
                      "last_stand_s": stand.seconds, "asked": round(stand.asked, 3),
                      "touching": round(stand.held, 3), "cause": stand.cause})
-    return pd.DataFrame(rows)
+    return pd.DataFrame(rows, columns=END_COLUMNS)   # with its header when no route failed by time
 
 
 def saved_route_ends(folder: str | Path) -> pd.DataFrame | None:

@@ -36,6 +36,19 @@ class GroundPaint:
     light: np.ndarray      # (h, w) float32 in [0, 1]: street-lamp light at night, LIGHT_SCALE px/m
 
 
+def on_asphalt(paint: GroundPaint, points: np.ndarray) -> np.ndarray:
+    """Per world point (N, 2): whether the ground there is road (asphalt or a marking), as the camera
+    and the BEV labels see it; points off the raster are terrain."""
+    points = np.asarray(points, float).reshape(-1, 2)
+    col = np.floor((points[:, 0] - paint.x0) * paint.scale + 0.5).astype(int)
+    row = np.floor((paint.y1 - points[:, 1]) * paint.scale + 0.5).astype(int)
+    h, w = paint.image.shape
+    inside = (col >= 0) & (col < w) & (row >= 0) & (row < h)
+    out = np.zeros(len(points), bool)
+    out[inside] = paint.image[row[inside], col[inside]] != TERRAIN
+    return out
+
+
 @lru_cache(maxsize=2)
 def town_paint(town_name: str, scale: float = 8.0) -> GroundPaint:
     town: Town = load_town(town_name)

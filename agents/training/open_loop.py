@@ -1,0 +1,102 @@
+"""Open loop, by kind of frame: how far a network's waypoints turn against the expert's on the same
+frames (`drivebench open-loop`).
+
+The validation waypoint loss averages over every frame, and about nine in ten frames here are
+straight or standing. A network that turns too little in the tenth barely moves that average, yet in
+closed loop it leaves the road on the outside of turns (`drivebench/reports/road_exit.py`). This
+splits the frames by what the expert did over the label's 2 s (turning left or right, going straight,
+standing) and reports, per kind, the network's lateral offset at its last waypoint against the
+expert's (the lateral gain), the same for the path's curvature (which does not shrink with a
+shorter, slower plan), and the forward distance (its speed).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import torch
+
+from agents.models.builders import build_from_checkpoint
+from agents.training.checkpoints import load_weights, read_meta
+from agents.training.dataset import DrivingDataset
+from agents.training.frames import FRAME_KINDS as KINDS
+from agents.training.frames import frame_kind
+
+
+@dataclass(frozen=True)
+class OpenLoopConfig:
+    data: str                 # a collected folder (`drivebench collect --out`)
+    split: str = "val"        # val | train | all (route-wise, as training splits it)
+    frames: int = 1000        # at most this many frames of each kind, drawn evenly with `seed`
+    seed: int = 0
+    batch_size: int = 64
+
+
+def curvature(last: np.ndarray) -> np.ndarray:
+    """Signed curvature [1/m] of the circle from the ego (heading along x) through each point (left +)."""
+    return 2.0 * last[:, 1] / np.maximum((last ** 2).sum(1), 1e-6)
+
+
+def turn_table(expert: np.ndarray, network: np.ndarray, kinds: np.ndarray) -> pd.DataFrame:
+    """One row per kind: frames, the expert's and the network's mean lateral offset [m] and median
+    curvature [1/m] at the last waypoint (a plan that ends near the ego makes the mean of curvature
+    meaningless), signed toward the turn, their ratios (gains), the mean forward distances [m] and
+    the mean L1 over every waypoint coordinate."""
+    rows = []
+    for kind in KINDS:
+        m = kinds == kind
+        if not m.any():
+            continue
+        sign = -1.0 if kind == "right" else 1.0
+        e, n = expert[m, -1], network[m, -1]
+        lat_e, lat_n = sign * e[:, 1].mean(), sign * n[:, 1].mean()
+        cur_e, cur_n = sign * np.median(curvature(e)), sign * np.median(curvature(n))
+        turning = kind in ("left", "right")
+        rows.append({"kind": kind, "frames": int(m.sum()), "expert_lateral": round(float(lat_e), 2),
+                     "network_lateral": round(float(lat_n), 2),
+                     "lateral_gain": round(float(lat_n / lat_e), 2) if turning else None,
+                     "expert_curvature": round(float(cur_e), 4), "network_curvature": round(float(cur_n), 4),
+                     "curvature_gain": round(float(cur_n / cur_e), 2) if turning else None,
+                     "expert_forward": round(float(e[:, 0].mean()), 1), "network_forward": round(float(n[:, 0].mean()), 1),
+                     "l1": round(float(np.abs(network[m] - expert[m]).mean()), 3)})
+    return pd.DataFrame(rows)
+
+
+def pick_frames(kinds: np.ndarray, per_kind: int, seed: int) -> np.ndarray:
+    """Indices: up to `per_kind` of each kind, drawn without replacement, sorted."""
+    rng = np.random.default_rng(seed)
+    chosen = [rng.choice(np.flatnonzero(kinds == k), min(per_kind, int((kinds == k).sum())), replace=False)
+              for k in KINDS if (kinds == k).any()]
+    return np.sort(np.concatenate(chosen)) if chosen else np.zeros(0, int)
+
+
+def predict_waypoints(checkpoint: str | Path, dataset: DrivingDataset, indices: np.ndarray,
+                      batch_size: int) -> np.ndarray:
+    """The checkpoint's waypoints (N, 4, 2) on the dataset's frames, in eval mode, on the CPU."""
+    net = build_from_checkpoint(read_meta(checkpoint), str(checkpoint))
+    load_weights(checkpoint, net)
+    net.eval()
+    out = []
+    with torch.no_grad():
+        for b in range(0, len(indices), batch_size):
+            items = [dataset[int(i)] for i in indices[b:b + batch_size]]
+            x = {k: torch.stack([it[k] for it in items]) for k in ("rgb", "bev", "target_point", "speed")}
+            out.append(net(x["rgb"], x["bev"], x["target_point"], x["speed"], heads="driving")["waypoints"].numpy())
+    return np.concatenate(out) if out else np.zeros((0, 4, 2), np.float32)
+
+
+def open_loop(checkpoints: list[str], cfg: OpenLoopConfig) -> pd.DataFrame:
+    """The turn table of each checkpoint on the same frames, one block of rows per checkpoint."""
+    dataset = DrivingDataset(cfg.data, split=cfg.split, augment=None)
+    labels = dataset.waypoint_labels()
+    kinds = frame_kind(labels[:, -1])
+    indices = pick_frames(kinds, cfg.frames, cfg.seed)
+    tables = []
+    for checkpoint in checkpoints:
+        predicted = predict_waypoints(checkpoint, dataset, indices, cfg.batch_size)
+        table = turn_table(labels[indices], predicted, kinds[indices])
+        table.insert(0, "checkpoint", Path(checkpoint).name)
+        tables.append(table)
+    return pd.concat(tables, ignore_index=True)

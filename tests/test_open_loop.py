@@ -1,0 +1,46 @@
+"""The open-loop turn table on hand-made waypoints: which frames are turns, and how much of the
+expert's turn a network's waypoints make."""
+import numpy as np
+
+from agents.training.frames import frame_kind
+from agents.training.open_loop import curvature, pick_frames, turn_table
+
+
+def arc(curv: float, length: float) -> np.ndarray:
+    """Four waypoints along a circle of curvature `curv` (left +), the last `length` metres on."""
+    s = np.linspace(length / 4, length, 4)
+    if curv == 0:
+        return np.stack([s, np.zeros(4)], 1)
+    return np.stack([np.sin(curv * s) / curv, (1 - np.cos(curv * s)) / curv], 1)
+
+
+def test_frames_are_named_by_the_expert_s_last_waypoint():
+    last = np.array([[10.0, 2.0], [10.0, -2.0], [10.0, 0.1], [1.0, 0.0], [10.0, 0.6]])
+    assert frame_kind(last).tolist() == ["left", "right", "straight", "standing", ""]
+
+
+def test_curvature_of_a_point_on_a_circle_is_the_circle_s():
+    assert np.isclose(curvature(arc(0.05, 12.0)[-1:])[0], 0.05)
+    assert np.isclose(curvature(arc(-0.1, 8.0)[-1:])[0], -0.1)
+
+
+def test_a_network_that_turns_half_as_sharply_has_half_the_gain_toward_either_side():
+    expert = np.stack([arc(0.05, 12.0)] * 3 + [arc(-0.05, 12.0)] * 3 + [arc(0.0, 12.0)] * 2)
+    network = np.stack([arc(0.025, 12.0)] * 3 + [arc(-0.025, 12.0)] * 3 + [arc(0.0, 12.0)] * 2)
+    table = turn_table(expert, network, frame_kind(expert[:, -1])).set_index("kind")
+    assert np.isclose(table.loc["left", "curvature_gain"], 0.5, atol=0.01)
+    assert np.isclose(table.loc["right", "curvature_gain"], 0.5, atol=0.01)
+    assert 0.4 < table.loc["right", "lateral_gain"] < 0.6 and table.loc["right", "expert_lateral"] > 0
+    assert table.loc["straight", "l1"] == 0.0 and np.isnan(table.loc["straight", "lateral_gain"])
+
+
+def test_a_slower_plan_on_the_same_circle_keeps_its_curvature_but_not_its_lateral_offset():
+    expert, network = arc(0.05, 12.0)[None], arc(0.05, 6.0)[None]
+    row = turn_table(expert, network, np.array(["left"])).iloc[0]
+    assert np.isclose(row.curvature_gain, 1.0, atol=0.01) and row.lateral_gain < 0.3
+
+
+def test_frames_are_drawn_up_to_a_number_of_each_kind():
+    kinds = np.array(["left"] * 5 + ["straight"] * 50 + [""] * 3)
+    picked = pick_frames(kinds, 4, seed=0)
+    assert len(picked) == 8 and (kinds[picked] != "").all() and np.array_equal(picked, pick_frames(kinds, 4, seed=0))
