@@ -18,8 +18,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from agents.expert import ExpertAgent  # noqa: E402
 from drivebench.agent import RoutePlan  # noqa: E402
 from drivebench.env import make_env  # noqa: E402
-from drivebench.runner.evaluate import read_run  # noqa: E402
-from drivebench.world.world import WorldConfig  # noqa: E402
+from drivebench.runner.evaluate import read_run, run_world  # noqa: E402
 from replay_trace import around_ego, replay_arguments  # noqa: E402 - benchmarks/ is the script's sys.path[0]
 
 
@@ -42,10 +41,10 @@ def main() -> None:
     record = json.loads((folder / "records" / f"route_{args.route}_rep{args.repetition}.json").read_text())
     scenarios = run["scenarios"]
     env = make_env(run["suite"], args.route, record["seed"], scenarios=scenarios, privileged=True,
-                   world=WorldConfig(traffic_mode=run["traffic"], contact_model=run["contact_model"]))
+                   world=run_world(run))
     obs, _ = env.reset(seed=record["seed"])
     agent = ExpertAgent()
-    agent.reset(RoutePlan(env.route.id, env.route.town, env.route.waypoints, env.dense))
+    agent.reset(RoutePlan(env.route.id, env.route.town, env.route.waypoints, env.dense, env.world.config.ego))
     times, done = sorted(args.at), False
     while times and not done:
         obs, _, term, trunc, _ = env.step(agent.act(obs))

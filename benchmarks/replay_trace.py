@@ -20,11 +20,10 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from drivebench.env import DriveEnv, make_env  # noqa: E402
-from drivebench.runner.evaluate import read_run  # noqa: E402
+from drivebench.runner.evaluate import read_run, run_world  # noqa: E402
 from drivebench.runner.trace import load_trace  # noqa: E402
 from drivebench.world.ego import Control  # noqa: E402
 from drivebench.world.geometry import to_local  # noqa: E402
-from drivebench.world.world import WorldConfig  # noqa: E402
 
 POSE_TOLERANCE = 1e-3   # [m] a replayed pose further than this from the traced one ends the replay
 
@@ -34,7 +33,7 @@ def run_env(folder: Path, route: str, repetition: int = 0) -> tuple[DriveEnv, di
     run = read_run(folder / "run.json")
     record = json.loads((folder / "records" / f"route_{route}_rep{repetition}.json").read_text())
     env = make_env(run["suite"], route, record["seed"], scenarios=run["scenarios"],
-                   privileged=False, world=WorldConfig(traffic_mode=run["traffic"], contact_model=run["contact_model"]))
+                   privileged=False, world=run_world(run))
     env.reset(seed=record["seed"])
     return env, record
 

@@ -37,6 +37,7 @@ from drivebench.reports.tables import INFRACTION_SHORT, load_run, markdown_table
 from drivebench.runner.jobs import file_digest
 from drivebench.scoring.records import LABELS, STATUS_COMPLETED
 from drivebench.world.contact_models import BEFORE_CONTACT_MODELS
+from drivebench.world.ego import BEFORE_EGO_MODELS
 from drivebench.scoring.statistics import route_frame
 
 @functools.lru_cache(maxsize=None)
@@ -76,7 +77,8 @@ def group_tables(folders: list[str]) -> tuple[pd.DataFrame, pd.DataFrame, pd.Dat
 # differ, where the version lives); the overview shows them, a bootstrap pair must share them
 VERSIONS = (("scoring_rules", 1, "scored by different rules", "drivebench/scoring/criteria.py SCORING_RULES"),
             ("contact_model", BEFORE_CONTACT_MODELS, "driven in different contact models",
-             "drivebench/world/contact_models.py"))
+             "drivebench/world/contact_models.py"),
+            ("ego_model", BEFORE_EGO_MODELS, "driven with different ego models", "drivebench/world/ego.py EGO_MODELS"))
 
 SHORT = ["DS", "RC", "IS", "Ped", "Veh", "Lay", "Red", "Stop", "Off", "Dev", "TO", "Block"]
 

@@ -72,6 +72,7 @@ def test_a_pair_across_scoring_rules_or_contact_models_is_refused(tmp_path):
     base = root / "docs" / "results" / "lightfuser_compact_mini_seed0_pin"
     script = [sys.executable, "benchmarks/write_results_doc.py"]
     for key, other, message in (("contact_model", "slide", "different contact models"),
+                                ("ego_model", "carla-fit", "different ego models"),
                                 ("scoring_rules", 1, "different rules")):
         changed = tmp_path / key
         shutil.copytree(base, changed)

@@ -353,6 +353,16 @@ def test_noise_runs_must_repeat_the_baseline(base_and_partial, tmp_path):
         regress(str(ref), str(ref), max_ds_drop=2.0, noise=[str(short)])
 
 
+def test_the_ego_model_is_recorded_and_a_resume_with_another_is_refused(short_suite, tmp_path):  # noqa: F811
+    out = tmp_path / "fit"
+    run(short_suite, out, agent="tests.fake_agents:KerbAgent", routes="2", ego_model="carla-fit")
+    assert json.loads((out / "run.json").read_text())["ego_model"] == "carla-fit"
+    with pytest.raises(RunError, match="ego_model"):
+        run(short_suite, out, agent="tests.fake_agents:KerbAgent", routes="2", resume=True)
+    with pytest.raises(RunError, match="--ego-model 'go-kart'"):
+        run(short_suite, tmp_path / "bad", agent="tests.fake_agents:KerbAgent", routes="2", ego_model="go-kart")
+
+
 def test_the_contact_model_is_recorded_and_a_resume_with_another_is_refused(short_suite, tmp_path):  # noqa: F811
     out = tmp_path / "kerb"
     res = run(short_suite, out, agent="tests.fake_agents:KerbAgent", routes="2", contact_model="pin")

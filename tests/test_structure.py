@@ -77,22 +77,25 @@ def test_unknown_agent_lists_the_registered_names():
         resolve("pathlib:Path")
 
 
-def test_every_entry_point_drives_the_one_default_contact_model():
-    """The command line, the runner's and collection's configs and the world take the contact
-    model's default from world/contact_models.py, so a change of default is one line."""
+@pytest.mark.parametrize("field, home", [("contact_model", "contact_models"), ("ego_model", "ego")])
+def test_every_entry_point_drives_the_one_default_world_model(field, home):
+    """The command line, the runner's and collection's configs (and the world, for the contact model)
+    take the model's default from its home in world/, so a change of default is one line."""
     from dataclasses import fields
 
     from agents.training.collect import CollectConfig
     from drivebench.cli.main import build_parser
     from drivebench.runner.evaluate import RunConfig
     from drivebench.runner.worker import WorkerConfig
-    from drivebench.world.contact_models import DEFAULT_CONTACT_MODEL
+    import importlib
+
     from drivebench.world.world import WorldConfig
 
-    defaults = {cls.__name__: next(f.default for f in fields(cls) if f.name == "contact_model")
-                for cls in (CollectConfig, RunConfig, WorkerConfig, WorldConfig)}
+    default = getattr(importlib.import_module(f"drivebench.world.{home}"), f"DEFAULT_{field.upper()}")
+    classes = (CollectConfig, RunConfig, WorkerConfig) + ((WorldConfig,) if field == "contact_model" else ())
+    defaults = {cls.__name__: next(f.default for f in fields(cls) if f.name == field) for cls in classes}
     parser = build_parser()
     for command in ("evaluate", "collect"):
         sub = parser._subparsers._group_actions[0].choices[command]
-        defaults[command] = next(a.default for a in sub._actions if a.dest == "contact_model")
-    assert set(defaults.values()) == {DEFAULT_CONTACT_MODEL}, defaults
+        defaults[command] = next(a.default for a in sub._actions if a.dest == field)
+    assert set(defaults.values()) == {default}, defaults

@@ -59,6 +59,7 @@ class ExpertAgent(Agent):
                 SensorSpec("privileged", "sensor.other.privileged")]
 
     def reset(self, route: RoutePlan) -> None:
+        self.vehicle = route.vehicle          # the ego's dynamics: what steering drives which curve
         self.route = route.dense
         self.town = load_town(route.town)
         self.progress = 0

@@ -21,7 +21,7 @@ def pure_pursuit_steer(target_local: np.ndarray, vehicle: VehicleParams) -> floa
     if dist2 < 1e-6:
         return 0.0
     curvature = 2.0 * target_local[1] / dist2
-    wheel = np.arctan(curvature * vehicle.wheelbase)
+    wheel = np.arctan(curvature * vehicle.steering_base)
     return float(np.clip(-wheel / vehicle.max_steer, -1.0, 1.0))
 
 

@@ -41,12 +41,13 @@ from drivebench.runner.jobs import Job, file_digest, make_jobs
 from drivebench.runner.progress import RunProgress
 from drivebench.world.ego import Control
 from drivebench.world.contact_models import BEFORE_CONTACT_MODELS, CONTACT_MODELS, DEFAULT_CONTACT_MODEL
+from drivebench.world.ego import BEFORE_EGO_MODELS, DEFAULT_EGO_MODEL, EGO_MODELS
 from drivebench.world.world import WorldConfig
 
 SENSORS = ("rgb", "depth", "semantics", "bev", "bev_semantics", "objects")
 CONFIG_FILE, INDEX_FILE = "collect.json", "index.parquet"
 SAME_DATASET_KEYS = ("suite_digest", "preset", "hz", "seed", "recovery", "scenarios", "traffic", "contact_model",
-                     "target_min_distance", "target_plan")
+                     "ego_model", "target_min_distance", "target_plan")
 COMMAND_LOOKAHEAD = 30      # [m] a junction this close ahead sets the route command
 
 
@@ -68,6 +69,7 @@ class CollectConfig:
     scenarios: str = "suite"
     traffic: str = "carla"
     contact_model: str = DEFAULT_CONTACT_MODEL  # the ego against what it touches (world/contact_models.py)
+    ego_model: str = DEFAULT_EGO_MODEL  # how far a steer command turns the ego (world/ego.py)
     max_steps: int | None = None      # cap on agent steps per route (tests, smoke runs)
     target_min_distance: float = TARGET_MIN_DISTANCE  # [m] the target point rule of the frames (7.5: older data)
     target_plan: str = TARGET_PLAN    # leaderboard | route (older data): the points targets are taken from
@@ -89,6 +91,8 @@ class CollectConfig:
             raise CollectError(f"--executor {self.executor!r}: choose local or ray")
         if self.contact_model not in CONTACT_MODELS:
             raise CollectError(f"--contact-model {self.contact_model!r}: choose one of {', '.join(CONTACT_MODELS)}")
+        if self.ego_model not in EGO_MODELS:
+            raise CollectError(f"--ego-model {self.ego_model!r}: choose one of {', '.join(EGO_MODELS)}")
 
 
 def preset_sensors(preset: str) -> dict:
@@ -131,13 +135,14 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
     wall0 = time.perf_counter()
     env = DriveEnv(job.route, job.seed, EnvOptions(privileged=True, scenarios=scenario_triggers(cfg.scenarios, cfg.suite),
                                                    world=WorldConfig(traffic_mode=cfg.traffic,
-                                                                     contact_model=cfg.contact_model),
+                                                                     contact_model=cfg.contact_model,
+                                                                     ego=EGO_MODELS[cfg.ego_model]),
                                                    target_min_distance=cfg.target_min_distance,
                                                    target_plan=cfg.target_plan,
                                                    **preset_sensors(cfg.preset)))
     agent = ExpertAgent()
     obs, _ = env.reset(seed=job.seed)
-    agent.reset(RoutePlan(job.route.id, job.route.town, env.route.waypoints, env.dense))
+    agent.reset(RoutePlan(job.route.id, job.route.town, env.route.waypoints, env.dense, EGO_MODELS[cfg.ego_model]))
     every = max(int(round(10.0 / cfg.hz)), 1)               # agent steps between kept frames
     per_label = int(round(WAYPOINT_DT / env.options.world.agent_dt))
     bursts = BurstSchedule(np.random.default_rng([job.seed, 0xB0257])) if cfg.recovery == "perturb" else None
@@ -204,6 +209,7 @@ def prepare(cfg: CollectConfig, run: dict) -> Path:
         old["target_min_distance"] = recorded_target_rule(old)
         old["target_plan"] = recorded_target_plan(old)
         old.setdefault("contact_model", BEFORE_CONTACT_MODELS)   # folders from before the contact models
+        old.setdefault("ego_model", BEFORE_EGO_MODELS)           # ... and before the ego models
         if not cfg.resume:
             raise CollectError(f"{out} already holds a collection ({old.get('suite')}, preset {old.get('preset')}); "
                                "pass --resume to continue it or choose another --out")

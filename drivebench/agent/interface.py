@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from drivebench.routing.planner import DenseRoute
-from drivebench.world.ego import Control
+from drivebench.world.ego import Control, VehicleParams
 
 __all__ = ["Agent", "Control", "RoutePlan", "SensorSpec"]
 
@@ -34,6 +34,7 @@ class RoutePlan:
     town: str
     sparse: np.ndarray       # (N, 3) waypoints x, y, yaw [deg] as in the route file
     dense: DenseRoute        # the lane route every metre (what the criteria score against)
+    vehicle: VehicleParams = VehicleParams()  # the ego's dynamics (CARLA: the hero's physics control)
 
 
 class Agent(abc.ABC):

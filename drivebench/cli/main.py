@@ -8,6 +8,7 @@ import time
 from pathlib import Path
 
 from drivebench.world.contact_models import CONTACT_MODELS, DEFAULT_CONTACT_MODEL
+from drivebench.world.ego import DEFAULT_EGO_MODEL, EGO_MODELS
 
 
 def _town(args: argparse.Namespace) -> int:
@@ -45,7 +46,8 @@ def _evaluate(args: argparse.Namespace) -> int:
                     seed=args.seed, workers=args.workers, shard=args.shard, out=args.out, resume=args.resume,
                     video=args.video, checkpoint=args.checkpoint, agent_options=tuple(args.agent_option),
                     penalties=args.penalties, scenarios=args.scenarios,
-                    traffic=args.traffic, contact_model=args.contact_model, step_timeout=args.step_timeout,
+                    traffic=args.traffic, contact_model=args.contact_model, ego_model=args.ego_model,
+                    step_timeout=args.step_timeout,
                     startup_timeout=args.startup_timeout, retries=args.retries,
                     executor=args.executor, address=args.address)
     try:
@@ -72,7 +74,7 @@ def _collect(args: argparse.Namespace) -> int:
     cfg = CollectConfig(suite=args.suite, out=args.out, preset=args.preset, workers=args.workers, hz=args.hz,
                         resume=args.resume, routes=args.routes, seed=args.seed, recovery=args.recovery,
                         scenarios=args.scenarios, traffic=args.traffic, contact_model=args.contact_model,
-                        executor=args.executor,
+                        ego_model=args.ego_model, executor=args.executor,
                         address=args.address, target_min_distance=args.target_min_distance,
                         target_plan=args.target_plan)
     try:
@@ -343,6 +345,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--contact-model", default=DEFAULT_CONTACT_MODEL, choices=CONTACT_MODELS,
                    help=f"the ego against what it touches (default {DEFAULT_CONTACT_MODEL}): pin (held while in "
                         "contact) | slide (impact once, then slides along it; docs/world.md)")
+    p.add_argument("--ego-model", default=DEFAULT_EGO_MODEL, choices=tuple(EGO_MODELS),
+                   help=f"how far a steer command turns the ego (default {DEFAULT_EGO_MODEL}): bicycle (35 degree "
+                        "wheel lock) | carla-fit (CARLA's vehicle as World on Rails fitted it; docs/world.md)")
     p.add_argument("--step-timeout", type=float, default=120.0, help="[s] watchdog for a hung agent")
     p.add_argument("--startup-timeout", type=float, default=600.0,
                    help="[s] watchdog before a worker's first message (imports and weights on a loaded machine)")
@@ -366,6 +371,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--traffic", default="carla", choices=("carla", "orderly"))
     p.add_argument("--contact-model", default=DEFAULT_CONTACT_MODEL, choices=CONTACT_MODELS,
                    help="the ego against what it touches (as evaluate's)")
+    p.add_argument("--ego-model", default=DEFAULT_EGO_MODEL, choices=tuple(EGO_MODELS),
+                   help="how far a steer command turns the ego (as evaluate's)")
     p.add_argument("--target-min-distance", type=float, default=4.0,  # env.TARGET_MIN_DISTANCE (lazy imports)
                    help="[m] route points closer are skipped for the target point (7.5: data before the option)")
     p.add_argument("--target-plan", default="leaderboard", choices=("leaderboard", "route"),

@@ -30,7 +30,7 @@ from drivebench.scoring.statistics import route_frame
 
 # run.json fields two runs must share to be compared (the checkpoint may differ: that is what is gated)
 COMPARABLE_KEYS = ("agent", "suite_digest", "seed", "repetitions", "penalties", "scoring_rules", "scenarios",
-                   "scenario_digest", "traffic", "contact_model")
+                   "scenario_digest", "traffic", "contact_model", "ego_model")
 
 
 @dataclass(frozen=True)

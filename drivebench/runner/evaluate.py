@@ -33,6 +33,8 @@ from drivebench.sensors.rig import sensor_options
 from drivebench.world.towns import load_town
 from drivebench.world.traffic_modes import TRAFFIC_MODES
 from drivebench.world.contact_models import BEFORE_CONTACT_MODELS, CONTACT_MODELS, DEFAULT_CONTACT_MODEL
+from drivebench.world.ego import BEFORE_EGO_MODELS, DEFAULT_EGO_MODEL, EGO_MODELS
+from drivebench.world.world import WorldConfig
 
 RUN_FILE, RESULTS_FILE, CSV_FILE = "run.json", "results.json", "routes.csv"
 EXECUTORS = ("local", "ray")
@@ -60,6 +62,7 @@ class RunConfig:
     scenarios: str = "suite"      # suite (the suite's scenario file) | none | PATH.json
     traffic: str = "carla"        # NPC behaviour (world/traffic_modes.py)
     contact_model: str = DEFAULT_CONTACT_MODEL  # the ego against what it touches (world/contact_models.py)
+    ego_model: str = DEFAULT_EGO_MODEL  # how far a steer command turns the ego (world/ego.py)
     step_timeout: float = 120.0   # [s] wall without progress before a worker counts as hung
     startup_timeout: float = 600.0  # [s] before a worker's first message (imports, weights; a loaded machine)
     retries: int = 2              # re-runs of a route whose worker process died
@@ -77,6 +80,8 @@ class RunConfig:
             raise RunError(f"--traffic {self.traffic!r}: choose one of {', '.join(TRAFFIC_MODES)}")
         if self.contact_model not in CONTACT_MODELS:
             raise RunError(f"--contact-model {self.contact_model!r}: choose one of {', '.join(CONTACT_MODELS)}")
+        if self.ego_model not in EGO_MODELS:
+            raise RunError(f"--ego-model {self.ego_model!r}: choose one of {', '.join(EGO_MODELS)}")
         for flag, value in (("--step-timeout", self.step_timeout), ("--startup-timeout", self.startup_timeout)):
             if not value > 0:
                 raise RunError(f"{flag} {value!r}: expected a number of seconds > 0")
@@ -128,7 +133,7 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
             "suite_digest": file_digest(path), "routes": cfg.routes, "repetitions": cfg.repetitions,
             "seed": cfg.seed, "penalties": cfg.penalties, "scoring_rules": SCORING_RULES,
             "scenarios": cfg.scenarios, "traffic": cfg.traffic, "contact_model": cfg.contact_model,
-            "scenario_digest": _scenario_digest(cfg),
+            "ego_model": cfg.ego_model, "scenario_digest": _scenario_digest(cfg),
             "checkpoint": cfg.checkpoint, "agent_options": dict(cfg.agent_options),
             "agent_provenance": provenance, "shard": cfg.shard,
             "jobs": [{"index": j.index, "route": j.route.id, "repetition": j.repetition, "seed": j.seed}
@@ -137,8 +142,13 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
 
 
 SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "penalties", "scoring_rules",
-                 "scenarios", "scenario_digest", "traffic", "contact_model", "checkpoint", "agent_options",
+                 "scenarios", "scenario_digest", "traffic", "contact_model", "ego_model", "checkpoint", "agent_options",
                  "agent_provenance", "shard")
+
+
+def run_world(run: dict) -> WorldConfig:
+    """The world a run (its read run.json) drove in: traffic, contact model and ego model."""
+    return WorldConfig(traffic_mode=run["traffic"], contact_model=run["contact_model"], ego=EGO_MODELS[run["ego_model"]])
 
 
 def read_run(path: str | Path) -> dict:
@@ -152,6 +162,7 @@ def read_run(path: str | Path) -> dict:
     run.setdefault("scenario_digest", None)
     run.setdefault("traffic", "orderly")        # ... and before the traffic modes, in today's `orderly` traffic
     run.setdefault("contact_model", BEFORE_CONTACT_MODELS)  # ... and before the contact models
+    run.setdefault("ego_model", BEFORE_EGO_MODELS)          # ... and before the ego models
     run.setdefault("agent_provenance", {})      # ... and before agents named their weights
     run.setdefault("agent_options", {})         # ... or took --agent-option
     if "weights" in run["agent_provenance"]:    # learned agents ran PyTorch eager before they chose a runtime
@@ -280,7 +291,7 @@ def drive_jobs(cfg: RunConfig, out: Path, run: dict, jobs: list[Job], progress: 
     done = load_records(out, jobs)
     wcfg = WorkerConfig(cfg.agent, agent_config(cfg), cfg.penalties,
                         str(out), cfg.video, scenario_triggers(cfg.scenarios, cfg.suite), cfg.traffic,
-                        cfg.contact_model)
+                        cfg.contact_model, cfg.ego_model)
     todo = [j for j in jobs if j.index not in done]
     results = write_results(out, list(done.values()), len(jobs), run)
     start = worker_starter(cfg)

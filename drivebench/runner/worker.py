@@ -23,6 +23,7 @@ from drivebench.scoring.records import (STATUS_AGENT_CRASHED, RouteRecord, infra
                                         write_json_atomic)
 from drivebench.sensors.rig import sensor_options
 from drivebench.world.contact_models import DEFAULT_CONTACT_MODEL
+from drivebench.world.ego import DEFAULT_EGO_MODEL, EGO_MODELS
 from drivebench.world.world import WorldConfig
 
 
@@ -37,6 +38,7 @@ class WorkerConfig:
     scenarios: tuple = ()            # the scenario file's triggers (env.scenario_triggers)
     traffic: str = "carla"           # NPC behaviour (world/traffic_modes.py)
     contact_model: str = DEFAULT_CONTACT_MODEL  # the ego against what it touches (world/contact_models.py)
+    ego_model: str = DEFAULT_EGO_MODEL  # how far a steer command turns the ego (world/ego.py)
 
 
 class AgentError(Exception):
@@ -72,7 +74,8 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
         agent, rig, construction_error = None, {}, f"agent construction failed: {err!r}"
     env = DriveEnv(route, job.seed, EnvOptions(privileged=agent_cls.privileged, scenarios=cfg.scenarios,
                                                world=WorldConfig(traffic_mode=cfg.traffic,
-                                                                           contact_model=cfg.contact_model),
+                                                                 contact_model=cfg.contact_model,
+                                                                 ego=EGO_MODELS[cfg.ego_model]),
                                                **rig))
     trace = TraceWriter()
     partial_trace = trace_path(cfg.out_dir, job)
@@ -88,7 +91,7 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
         try:
             if construction_error:
                 raise RuntimeError(construction_error)
-            agent.reset(RoutePlan(route.id, route.town, route.waypoints, env.dense))
+            agent.reset(RoutePlan(route.id, route.town, route.waypoints, env.dense, EGO_MODELS[cfg.ego_model]))
         except Exception as err:  # noqa: BLE001 - any agent failure is the agent's
             raise AgentError(f"agent reset failed: {err!r}") from err
         ended, sim_time, rc = False, 0.0, 0.0

@@ -1,4 +1,12 @@
-"""The ego vehicle: CARLA-style control mapped onto a kinematic bicycle model."""
+"""The ego vehicle: CARLA-style control mapped onto a kinematic bicycle model.
+
+How far a steer command turns the ego is a choice of the world (`EGO_MODELS`): `bicycle` is the
+MKZ-sized bicycle with a 35 degree wheel lock the world began with; `carla-fit` is CARLA's vehicle
+as World on Rails fitted it to driving data (wheel angle 0.3685 rad per unit steer, the slip point
+and yaw arm of its fit), the kinematics TransFuser's own agent filters its GPS with. TransFuser's
+steering PID was tuned against that vehicle; for small angles `bicycle` turns 0.76 as far per unit
+steer (0.211 against 0.278 1/m).
+"""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -30,11 +38,31 @@ class VehicleParams:
     height: float = 1.5            # [m]
     wheelbase: float = 2.9         # [m]
     max_steer: float = np.radians(35.0)   # [rad] front-wheel angle at |steer| = 1
+    front_arm: float = 1.45        # [m] reference point to the front axle (slip: rear / (front + rear))
+    rear_arm: float = 1.45         # [m] reference point to the rear axle (yaw rate: v sin(slip) / rear)
     steer_rate: float = np.radians(120.0)  # [rad/s] how fast the wheels turn
     max_accel: float = 3.5         # [m/s^2] at full throttle from standstill
     max_brake: float = 8.0         # [m/s^2] at full brake
     top_speed: float = 30.0        # [m/s]
     drag: float = 0.05             # [1/s] speed-proportional deceleration off throttle (engine, rolling)
+
+    def curvature(self, wheel: float) -> float:
+        """[1/m] of the path the reference point drives at a front-wheel angle (left +)."""
+        beta = np.arctan(self.rear_arm / (self.front_arm + self.rear_arm) * np.tan(wheel))
+        return float(np.sin(beta) / self.rear_arm)
+
+    @property
+    def steering_base(self) -> float:
+        """[m] the wheelbase the steering acts over: small angles drive a curvature of wheel / this."""
+        return self.front_arm + self.rear_arm
+
+
+EGO_MODELS = {
+    "bicycle": VehicleParams(),
+    "carla-fit": VehicleParams(max_steer=0.36848336, front_arm=-0.090769015, rear_arm=1.4178275),
+}
+DEFAULT_EGO_MODEL = "bicycle"
+BEFORE_EGO_MODELS = "bicycle"   # what runs and data from before the choice existed drove
 
 
 @dataclass(frozen=True)
@@ -60,8 +88,8 @@ def step_ego(state: EgoState, control: Control, dt: float, p: VehicleParams = Ve
         - control.brake * p.max_brake - p.drag * state.speed * (1.0 - control.throttle)
     speed = max(0.0, state.speed + accel * dt)
     v = 0.5 * (state.speed + speed)
-    beta = np.arctan(0.5 * np.tan(wheel))  # slip angle at the centre of mass
-    heading = state.heading + v / (p.wheelbase / 2) * np.sin(beta) * dt
+    beta = np.arctan(p.rear_arm / (p.front_arm + p.rear_arm) * np.tan(wheel))  # slip angle at the reference point
+    heading = state.heading + v / p.rear_arm * np.sin(beta) * dt
     x = state.x + v * np.cos(state.heading + beta) * dt
     y = state.y + v * np.sin(state.heading + beta) * dt
     return EgoState(float(x), float(y), float((heading + np.pi) % (2 * np.pi) - np.pi), float(speed),
