@@ -45,20 +45,22 @@ def compare(folders: list[str], png: str | None = None) -> str:
     return out + ends_side_by_side(ends) + exits_side_by_side(exits)
 
 
-def ends_side_by_side(ends: dict[str, pd.DataFrame]) -> str:
-    """Blocked and timed-out routes per cause of their last stand, a column per run ("" when no run
-    has traces or a route_ends.csv)."""
-    counts = {name: cause_counts([frame]).set_index(["status", "cause"])["routes"]
-              for name, frame in ends.items() if not frame.empty}
-    if not counts:
+def ends_side_by_side(ends: dict[str, pd.DataFrame | None]) -> str:
+    """Blocked and timed-out routes per cause of their last stand, a column per run ("-": a run with
+    neither traces nor a route_ends.csv; "" when no run has either)."""
+    if all(frame is None for frame in ends.values()):
         return ""
-    table = pd.DataFrame(counts).fillna(0).astype(int)
-    for name in ends:
-        if name not in counts:
+    counts = {name: cause_counts([frame]).set_index(["status", "cause"])["routes"]
+              for name, frame in ends.items() if frame is not None and not frame.empty}
+    table = pd.DataFrame(counts, dtype=float).fillna(0).astype(int)
+    for name, frame in ends.items():
+        if frame is None:
             table[name] = "-"
+        elif name not in table:
+            table[name] = 0
     table = table[list(ends)]
-    return ("\n\nhow the blocked and timed-out routes ended (last stand, from the traces; -: a run with no "
-            f"blocked or timed-out route that has a trace or route_ends.csv):\n{table.reset_index().to_string(index=False)}")
+    return ("\n\nhow the blocked and timed-out routes ended (last stand, from the traces; -: a run with neither "
+            f"traces nor route_ends.csv):\n{table.reset_index().to_string(index=False)}")
 
 
 def exits_side_by_side(exits: dict[str, pd.DataFrame | None]) -> str:

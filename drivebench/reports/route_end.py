@@ -100,11 +100,11 @@ def saved_route_ends(folder: str | Path) -> pd.DataFrame | None:
     return pd.read_csv(saved, dtype={"route": str}) if saved.exists() else None
 
 
-def route_ends_of(folder: str | Path, records: list[RouteRecord]) -> pd.DataFrame:
-    """From the run's traces where it has them, else from its committed `route_ends.csv`, else empty."""
-    frame = route_end_frame(folder, records)
-    saved = saved_route_ends(folder) if frame.empty else None
-    return frame if saved is None else saved
+def route_ends_of(folder: str | Path, records: list[RouteRecord]) -> pd.DataFrame | None:
+    """From the run's traces where it has them, else from its committed `route_ends.csv`, else None."""
+    if (Path(folder) / "traces").is_dir():
+        return route_end_frame(folder, records)
+    return saved_route_ends(folder)
 
 
 def cause_counts(frames: list[pd.DataFrame]) -> pd.DataFrame:
