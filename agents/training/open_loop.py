@@ -89,6 +89,8 @@ def predict_waypoints(checkpoint: str | Path, dataset: DrivingDataset, indices: 
 
 def open_loop(checkpoints: list[str], cfg: OpenLoopConfig) -> pd.DataFrame:
     """The turn table of each checkpoint on the same frames, one block of rows per checkpoint."""
+    for checkpoint in checkpoints:      # a bad path fails before any frame is read
+        read_meta(checkpoint)
     dataset = DrivingDataset(cfg.data, split=cfg.split, augment=None)
     labels = dataset.waypoint_labels()
     kinds = frame_kind(labels[:, -1])
