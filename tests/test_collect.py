@@ -76,6 +76,11 @@ def test_an_existing_collection_is_not_overwritten_nor_resumed_with_other_settin
         collect(CollectConfig(out=str(out), resume=True, hz=1.0, **SHORT), progress=False)
     with pytest.raises(CollectError, match="--recovery"):
         CollectConfig(recovery="shift")
+    assert json.loads((out / "collect.json").read_text())["ego_model"] == "bicycle"
+    with pytest.raises(CollectError, match="ego_model 'bicycle' -> 'carla-fit'"):
+        collect(CollectConfig(out=str(out), resume=True, ego_model="carla-fit", **SHORT), progress=False)
+    with pytest.raises(CollectError, match="--ego-model 'go-kart'"):
+        CollectConfig(ego_model="go-kart")
 
 
 def test_a_folder_from_before_the_target_rule_option_is_not_resumed_with_the_new_rule(dataset, tmp_path):
