@@ -148,3 +148,13 @@ def test_compare_counts_road_exits_side_by_side_and_marks_a_run_without_them(tmp
     lines = compare(folders).split("where the ego left the road")[1].splitlines()
     table = {" ".join(line.split()[:-3]): line.split()[-3:] for line in lines[2:]}
     assert table == {"left turn outside": ["2", "0", "-"], "road right": ["0", "1", "-"]}
+
+
+def test_turn_tracking_bins_the_share_of_the_plan_s_curve_the_ego_drove_by_speed():
+    import pandas as pd
+    from tests.benchmark_scripts import load_benchmark
+    tracking = load_benchmark("turn_tracking")
+    samples = pd.DataFrame({"speed": [1.5, 1.6, 3.5, 3.6], "route": 0.05, "plan": [0.2, 0.2, 0.1, 0.1],
+                            "ego": [0.04, 0.04, 0.05, 0.05]})
+    table = tracking.by_speed(samples)
+    assert table["samples"].tolist() == [2, 2] and table["ego_over_plan"].tolist() == [0.2, 0.5]
