@@ -28,7 +28,7 @@ from drivebench.env import DriveEnv, EnvOptions, recorded_target_plan, recorded_
 from drivebench.reports.tables import load_run  # noqa: E402
 from drivebench.routing.scenario_match import next_manoeuvre  # noqa: E402
 from drivebench.routing.suites import load_suite, select_routes  # noqa: E402
-from drivebench.runner.trace import load_trace  # noqa: E402
+from drivebench.runner.trace import load_trace, trace_file  # noqa: E402
 
 COLLISIONS = ("collisions_layout", "collisions_vehicle", "collisions_pedestrian")
 BESIDE = 4.0   # [m] lateral offset of a target point that lies past a turn
@@ -68,7 +68,7 @@ def contexts(folder: str, traces: Path, before: float) -> pd.DataFrame:
     routes = {r.id: r for r in select_routes(load_suite(run["suite"]), run.get("routes"), source=run["suite"])}
     rows = []
     for rec in records:
-        path = traces / "traces" / f"route_{rec.route_id}_rep{rec.repetition}.npz"
+        path = trace_file(traces, rec.route_id, rec.repetition)
         hits = [i for i in rec.infractions if i["key"] in COLLISIONS]
         if not hits or not path.exists():
             continue
@@ -118,7 +118,7 @@ def route_ends(folder: str, traces: Path) -> pd.DataFrame:
     _, _, records = load_run(folder)
     rows = []
     for rec in records:
-        path = traces / "traces" / f"route_{rec.route_id}_rep{rec.repetition}.npz"
+        path = trace_file(traces, rec.route_id, rec.repetition)
         if rec.status.startswith("Failed - ") and path.exists():
             kind, seconds, speed = final_contact(load_trace(path))
             rows.append({"route": rec.route_id, "status": rec.status.removeprefix("Failed - "),

@@ -44,7 +44,7 @@ def main() -> None:
                    world=run_world(run))
     obs, _ = env.reset(seed=record["seed"])
     agent = ExpertAgent()
-    agent.reset(RoutePlan(env.route.id, env.route.town, env.route.waypoints, env.dense, env.world.config.ego))
+    agent.reset(RoutePlan(env.route.id, env.route.town, env.route.waypoints, env.dense, env.options.world.ego))
     times, done = sorted(args.at), False
     while times and not done:
         obs, _, term, trunc, _ = env.step(agent.act(obs))

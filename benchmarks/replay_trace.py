@@ -21,7 +21,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from drivebench.env import DriveEnv, make_env  # noqa: E402
 from drivebench.runner.evaluate import read_run, run_world  # noqa: E402
-from drivebench.runner.trace import load_trace  # noqa: E402
+from drivebench.runner.trace import load_trace, trace_file  # noqa: E402
 from drivebench.world.ego import Control  # noqa: E402
 from drivebench.world.geometry import to_local  # noqa: E402
 
@@ -42,7 +42,7 @@ def replay(folder: Path, route: str, repetition: int = 0, at: tuple[float, ...] 
            visit=lambda env: None) -> tuple[DriveEnv, int, float]:
     """Step the route with its traced controls, calling `visit(env)` at each time in `at`; returns
     the env, the steps replayed and the largest distance between a replayed and a traced pose."""
-    trace = load_trace(folder / "traces" / f"route_{route}_rep{repetition}.npz")
+    trace = load_trace(trace_file(folder, route, repetition))
     env, _ = run_env(folder, route, repetition)
     times, worst = sorted(at), 0.0
     for k in range(len(trace["time"])):

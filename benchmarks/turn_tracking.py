@@ -19,13 +19,10 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from drivebench.reports.road_exit import place_of, route_point, suite_routes  # noqa: E402
+from drivebench.reports.road_exit import place_of, route_point, route_traces  # noqa: E402
 from drivebench.reports.tables import load_run  # noqa: E402
 from drivebench.routing.global_plan import road_options  # noqa: E402
-from drivebench.routing.planner import plan_route  # noqa: E402
-from drivebench.runner.trace import load_trace  # noqa: E402
 from drivebench.world.geometry import to_local  # noqa: E402
-from drivebench.world.towns import load_town  # noqa: E402
 
 SPEED_BINS = [0.5, 1, 2, 3, 4, 6, 12]   # [m/s]
 MIN_ROUTE_CURVATURE = 0.02              # [1/m] inside the curved part of a turn or bend
@@ -37,16 +34,9 @@ def turn_samples(folder: str) -> pd.DataFrame:
     """One row per sampled step in a turn: speed, the route's, the plan's and the ego's curvature
     (signed toward the turn)."""
     _, run, records = load_run(folder)
-    routes, towns, rows = suite_routes(run), {}, []
-    for r in records:
-        path = Path(folder) / "traces" / f"route_{r.route_id}_rep{r.repetition}.npz"
-        if not path.exists():
-            continue
-        spec = routes[r.route_id]
-        town = towns.setdefault(spec.town, load_town(spec.town))
-        route = plan_route(town, spec.waypoints)
+    rows = []
+    for _, town, route, t in route_traces(folder, run, records):
         options, headings = road_options(route, town), np.unwrap(route.headings)
-        t = load_trace(path)
         xy = np.stack([t["x"], t["y"]], 1).astype(float)
         yaw = np.unwrap(np.asarray(t["heading"], float))
         for k in range(2, len(xy) - 2, STRIDE):

@@ -25,7 +25,7 @@ from agents.expert import ExpertAgent  # noqa: E402
 from drivebench.agent import RoutePlan, resolve  # noqa: E402
 from drivebench.env import make_env  # noqa: E402
 from drivebench.runner.evaluate import read_run  # noqa: E402
-from drivebench.runner.trace import load_trace  # noqa: E402
+from drivebench.runner.trace import load_trace, trace_file  # noqa: E402
 from drivebench.sensors.rig import sensor_options  # noqa: E402
 from drivebench.world.signals import LightCode  # noqa: E402
 from drivebench.world.traffic import idm_accel  # noqa: E402
@@ -123,7 +123,7 @@ def replay(folder: Path, route: str, images: Path | None = None, min_steps: int 
     `min_steps` (written when the stand is that long)."""
     run = read_run(folder / "run.json")
     record = json.loads((folder / "records" / f"route_{route}_rep0.json").read_text())
-    trace = load_trace(folder / "traces" / f"route_{route}_rep0.npz")
+    trace = load_trace(trace_file(folder, route, 0))
     agent_cls = resolve(run["agent"])
     agent = agent_cls()
     config = dict(run.get("agent_options", {}))

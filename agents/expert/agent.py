@@ -46,10 +46,10 @@ class ExpertAgent(Agent):
 
     privileged = True
 
-    def __init__(self, params: ExpertParams = ExpertParams(), control: ControllerParams = ControllerParams(),
-                 vehicle: VehicleParams = VehicleParams()) -> None:
+    def __init__(self, params: ExpertParams = ExpertParams(), control: ControllerParams = ControllerParams()) -> None:
         super().__init__()
-        self.params, self.ctl, self.vehicle = params, control, vehicle
+        self.params, self.ctl = params, control
+        self.vehicle: VehicleParams | None = None   # the ego's dynamics, from the route plan at reset
         self.idm = DriverParams(comfort_acc=2.0, comfort_dec=3.0, distance_wanted=params.vehicle_gap,
                                 time_wanted=1.2)
         self.predicted: np.ndarray | None = None

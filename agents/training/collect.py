@@ -134,15 +134,13 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
     """Drive one route with the expert and write its archive; returns its metadata."""
     wall0 = time.perf_counter()
     env = DriveEnv(job.route, job.seed, EnvOptions(privileged=True, scenarios=scenario_triggers(cfg.scenarios, cfg.suite),
-                                                   world=WorldConfig(traffic_mode=cfg.traffic,
-                                                                     contact_model=cfg.contact_model,
-                                                                     ego=EGO_MODELS[cfg.ego_model]),
+                                                   world=WorldConfig.named(cfg.traffic, cfg.contact_model, cfg.ego_model),
                                                    target_min_distance=cfg.target_min_distance,
                                                    target_plan=cfg.target_plan,
                                                    **preset_sensors(cfg.preset)))
     agent = ExpertAgent()
     obs, _ = env.reset(seed=job.seed)
-    agent.reset(RoutePlan(job.route.id, job.route.town, env.route.waypoints, env.dense, EGO_MODELS[cfg.ego_model]))
+    agent.reset(RoutePlan(job.route.id, job.route.town, env.route.waypoints, env.dense, env.options.world.ego))
     every = max(int(round(10.0 / cfg.hz)), 1)               # agent steps between kept frames
     per_label = int(round(WAYPOINT_DT / env.options.world.agent_dt))
     bursts = BurstSchedule(np.random.default_rng([job.seed, 0xB0257])) if cfg.recovery == "perturb" else None

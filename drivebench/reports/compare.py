@@ -45,22 +45,26 @@ def compare(folders: list[str], png: str | None = None) -> str:
     return out + ends_side_by_side(ends) + exits_side_by_side(exits)
 
 
+def side_by_side(counts: dict[str, pd.Series | None]) -> pd.DataFrame:
+    """Counts per key, a column per run: 0 where a run has none of a key, "-" where it has no data."""
+    table = pd.DataFrame({n: c for n, c in counts.items() if c is not None}, dtype=float).fillna(0).astype(int)
+    for name, c in counts.items():
+        if c is None:
+            table[name] = "-"
+        elif name not in table:
+            table[name] = 0
+    return table[list(counts)].reset_index()
+
+
 def ends_side_by_side(ends: dict[str, pd.DataFrame | None]) -> str:
     """Blocked and timed-out routes per cause of their last stand, a column per run ("-": a run with
     neither traces nor a route_ends.csv; "" when no run has either)."""
     if all(frame is None for frame in ends.values()):
         return ""
-    counts = {name: cause_counts([frame]).set_index(["status", "cause"])["routes"]
-              for name, frame in ends.items() if frame is not None and not frame.empty}
-    table = pd.DataFrame(counts, dtype=float).fillna(0).astype(int)
-    for name, frame in ends.items():
-        if frame is None:
-            table[name] = "-"
-        elif name not in table:
-            table[name] = 0
-    table = table[list(ends)]
+    table = side_by_side({name: None if frame is None else cause_counts([frame]).set_index(["status", "cause"])["routes"]
+                          for name, frame in ends.items()})
     return ("\n\nhow the blocked and timed-out routes ended (last stand, from the traces; -: a run with neither "
-            f"traces nor route_ends.csv):\n{table.reset_index().to_string(index=False)}")
+            f"traces nor route_ends.csv):\n{table.to_string(index=False)}")
 
 
 def exits_side_by_side(exits: dict[str, pd.DataFrame | None]) -> str:
@@ -68,12 +72,7 @@ def exits_side_by_side(exits: dict[str, pd.DataFrame | None]) -> str:
     road_exits.csv; "" when no run has either)."""
     if all(frame is None for frame in exits.values()):
         return ""
-    counts = {name: exit_counts([frame]).set_index(["place", "side"])["exits"]
-              for name, frame in exits.items() if frame is not None}
-    table = pd.DataFrame(counts, dtype=float).fillna(0).astype(int)
-    for name, frame in exits.items():
-        if frame is None:
-            table[name] = "-"
-    table = table[list(exits)]
+    table = side_by_side({name: None if frame is None else exit_counts([frame]).set_index(["place", "side"])["exits"]
+                          for name, frame in exits.items()})
     return ("\n\nwhere the ego left the road (from the traces and the route's map; -: a run with neither traces "
-            f"nor road_exits.csv):\n{table.reset_index().to_string(index=False)}")
+            f"nor road_exits.csv):\n{table.to_string(index=False)}")

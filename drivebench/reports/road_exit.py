@@ -20,7 +20,7 @@ from drivebench.routing.global_plan import JUNCTION_KINDS, road_options
 from drivebench.routing.planner import DenseRoute, plan_route
 from drivebench.routing.route_file import RouteSpec
 from drivebench.routing.suites import load_suite
-from drivebench.runner.trace import load_trace
+from drivebench.runner.trace import load_trace, trace_file
 from drivebench.scoring.records import RouteRecord
 from drivebench.sensors.ground_paint import on_asphalt, town_paint
 from drivebench.world.geometry import to_local, wrap_angle
@@ -172,19 +172,25 @@ def suite_routes(run: dict) -> dict[str, RouteSpec]:
     return {r.id: r for r in load_suite(run.get("suite", "longest6-like"))}
 
 
-def road_exit_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -> pd.DataFrame:
-    """One row per road exit of every route whose trace is in `folder`/traces (none: an empty frame
-    with the columns, so that a written CSV says "no exit" rather than nothing)."""
-    routes, towns, rows = None, {}, []
+def route_traces(folder: str | Path, run: dict, records: list[RouteRecord]):
+    """(record, town, planned route, trace) of every route whose trace is in `folder`/traces."""
+    routes, towns = None, {}
     for r in records:
-        path = Path(folder) / "traces" / f"route_{r.route_id}_rep{r.repetition}.npz"
+        path = trace_file(folder, r.route_id, r.repetition)
         if not path.exists():
             continue
         routes = routes or suite_routes(run)
         spec = routes[r.route_id]
         town = towns.setdefault(spec.town, load_town(spec.town))
-        route = plan_route(town, spec.waypoints, name=f"route {spec.id}")
-        for e in road_exits(load_trace(path), town, route):
+        yield r, town, plan_route(town, spec.waypoints, name=f"route {spec.id}"), load_trace(path)
+
+
+def road_exit_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -> pd.DataFrame:
+    """One row per road exit of every route whose trace is in `folder`/traces (none: an empty frame
+    with the columns, so that a written CSV says "no exit" rather than nothing)."""
+    rows = []
+    for r, town, route, trace in route_traces(folder, run, records):
+        for e in road_exits(trace, town, route):
             rows.append({"route": r.route_id, "rep": r.repetition, "status": r.status.removeprefix("Failed - Agent "),
                          **asdict(e), "by": e.by})
     columns = ["route", "rep", "status", *RoadExit.__dataclass_fields__, "by"]

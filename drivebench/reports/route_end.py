@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from drivebench.runner.trace import load_trace
+from drivebench.runner.trace import load_trace, trace_file
 from drivebench.scoring.criteria import AgentBlocked
 from drivebench.scoring.records import RouteRecord
 from drivebench.world.contact_models import NOT_SOLID
@@ -83,7 +83,7 @@ def route_end_frame(folder: str | Path, records: list[RouteRecord]) -> pd.DataFr
     """One row per blocked or timed-out route whose trace is in `folder`/traces (shares as fractions)."""
     rows = []
     for r in records:
-        path = Path(folder) / "traces" / f"route_{r.route_id}_rep{r.repetition}.npz"
+        path = trace_file(folder, r.route_id, r.repetition)
         if r.status not in FAILED_BY_TIME or not path.exists():
             continue
         stand = last_stand(load_trace(path))

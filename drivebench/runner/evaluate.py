@@ -148,7 +148,7 @@ SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "pena
 
 def run_world(run: dict) -> WorldConfig:
     """The world a run (its read run.json) drove in: traffic, contact model and ego model."""
-    return WorldConfig(traffic_mode=run["traffic"], contact_model=run["contact_model"], ego=EGO_MODELS[run["ego_model"]])
+    return WorldConfig.named(run["traffic"], run["contact_model"], run["ego_model"])
 
 
 def read_run(path: str | Path) -> dict:

@@ -13,7 +13,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from drivebench.runner.evaluate import RUN_FILE, RunError, read_run, write_results
-from drivebench.runner.trace import load_trace
+from drivebench.runner.trace import load_trace, trace_file
 from drivebench.scoring.criteria import SCORING_RULES, Collisions, Infraction
 from drivebench.scoring.penalties import penalties
 from drivebench.scoring.records import (RouteRecord, infraction_json, infraction_score, read_json,
@@ -81,9 +81,9 @@ def rescore(folder: str | Path, out: str | Path, penalty_preset: str | None = No
     records: dict[str, RouteRecord] = {}
     for path in sorted((folder / "records").glob("*.json")):
         rec = RouteRecord.from_json(read_json(path))
-        trace_file = folder / "traces" / f"route_{rec.route_id}_rep{rec.repetition}.npz"
-        trace = load_trace(trace_file) if trace_file.exists() else None
-        records[path.name] = rescore_record(rec, trace, preset, str(trace_file if trace else path))
+        trace_path = trace_file(folder, rec.route_id, rec.repetition)
+        trace = load_trace(trace_path) if trace_path.exists() else None
+        records[path.name] = rescore_record(rec, trace, preset, str(trace_path if trace else path))
     if not records:
         raise RunError(f"{folder}: no finished route in records/; nothing to re-score")
     (out / "records").mkdir(parents=True, exist_ok=True)

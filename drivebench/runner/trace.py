@@ -40,6 +40,11 @@ class TraceWriter:
         os.replace(tmp, path)
 
 
+def trace_file(folder: str | Path, route_id: str, repetition: int) -> Path:
+    """Where a run's folder keeps the trace of one (route, repetition)."""
+    return Path(folder) / "traces" / f"route_{route_id}_rep{repetition}.npz"
+
+
 def load_trace(path: str | Path) -> dict:
     """Columns as arrays, the list of steps with events, and `predicted` (steps, 8, 2): the agent's
     planned points in the world frame (NaN-padded; absent from traces written before it existed)."""

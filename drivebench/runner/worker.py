@@ -16,14 +16,14 @@ from pathlib import Path
 from drivebench.agent import Control, RoutePlan, resolve
 from drivebench.env import DriveEnv, EnvOptions
 from drivebench.runner.jobs import Job
-from drivebench.runner.trace import TraceWriter
+from drivebench.runner.trace import TraceWriter, trace_file
 from drivebench.scoring.penalties import penalties
 from drivebench.scoring.records import (STATUS_AGENT_CRASHED, RouteRecord, infraction_json, infraction_score,
                                         route_status, scenario_outcomes,
                                         write_json_atomic)
 from drivebench.sensors.rig import sensor_options
 from drivebench.world.contact_models import DEFAULT_CONTACT_MODEL
-from drivebench.world.ego import DEFAULT_EGO_MODEL, EGO_MODELS
+from drivebench.world.ego import DEFAULT_EGO_MODEL
 from drivebench.world.world import WorldConfig
 
 
@@ -50,7 +50,7 @@ def record_path(out_dir: str | Path, job: Job) -> Path:
 
 
 def trace_path(out_dir: str | Path, job: Job) -> Path:
-    return Path(out_dir) / "traces" / f"{job.key}.npz"
+    return trace_file(out_dir, job.route.id, job.repetition)
 
 
 TRACE_FLUSH_STEPS = 200  # agent steps between saves of the partial trace
@@ -73,9 +73,7 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
     except Exception as err:  # noqa: BLE001 - any agent failure is the agent's
         agent, rig, construction_error = None, {}, f"agent construction failed: {err!r}"
     env = DriveEnv(route, job.seed, EnvOptions(privileged=agent_cls.privileged, scenarios=cfg.scenarios,
-                                               world=WorldConfig(traffic_mode=cfg.traffic,
-                                                                 contact_model=cfg.contact_model,
-                                                                 ego=EGO_MODELS[cfg.ego_model]),
+                                               world=WorldConfig.named(cfg.traffic, cfg.contact_model, cfg.ego_model),
                                                **rig))
     trace = TraceWriter()
     partial_trace = trace_path(cfg.out_dir, job)
@@ -91,7 +89,7 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
         try:
             if construction_error:
                 raise RuntimeError(construction_error)
-            agent.reset(RoutePlan(route.id, route.town, route.waypoints, env.dense, EGO_MODELS[cfg.ego_model]))
+            agent.reset(RoutePlan(route.id, route.town, route.waypoints, env.dense, env.options.world.ego))
         except Exception as err:  # noqa: BLE001 - any agent failure is the agent's
             raise AgentError(f"agent reset failed: {err!r}") from err
         ended, sim_time, rc = False, 0.0, 0.0

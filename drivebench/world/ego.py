@@ -46,10 +46,13 @@ class VehicleParams:
     top_speed: float = 30.0        # [m/s]
     drag: float = 0.05             # [1/s] speed-proportional deceleration off throttle (engine, rolling)
 
+    def slip(self, wheel: float) -> float:
+        """[rad] the reference point's slip angle at a front-wheel angle."""
+        return np.arctan(self.rear_arm / (self.front_arm + self.rear_arm) * np.tan(wheel))
+
     def curvature(self, wheel: float) -> float:
         """[1/m] of the path the reference point drives at a front-wheel angle (left +)."""
-        beta = np.arctan(self.rear_arm / (self.front_arm + self.rear_arm) * np.tan(wheel))
-        return float(np.sin(beta) / self.rear_arm)
+        return float(np.sin(self.slip(wheel)) / self.rear_arm)
 
     @property
     def steering_base(self) -> float:
@@ -88,7 +91,7 @@ def step_ego(state: EgoState, control: Control, dt: float, p: VehicleParams = Ve
         - control.brake * p.max_brake - p.drag * state.speed * (1.0 - control.throttle)
     speed = max(0.0, state.speed + accel * dt)
     v = 0.5 * (state.speed + speed)
-    beta = np.arctan(p.rear_arm / (p.front_arm + p.rear_arm) * np.tan(wheel))  # slip angle at the reference point
+    beta = p.slip(wheel)
     heading = state.heading + v / p.rear_arm * np.sin(beta) * dt
     x = state.x + v * np.cos(state.heading + beta) * dt
     y = state.y + v * np.sin(state.heading + beta) * dt

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from drivebench.world.actor_tables import VEHICLE_COLUMNS, WALKER_COLUMNS
-from drivebench.world.ego import Control, EgoState, VehicleParams, step_ego
+from drivebench.world.ego import EGO_MODELS, Control, EgoState, VehicleParams, step_ego
 from drivebench.world.contact_models import CONTACT_MODELS, DEFAULT_CONTACT_MODEL, NOT_SOLID
 from drivebench.world.geometry import box_corners, boxes_overlap, overlap_depths, penetrations, to_local
 from drivebench.world.scenario_director import ScenarioConfig, ScenarioDirector, ScenarioEvent
@@ -49,6 +49,11 @@ class WorldConfig:
     @property
     def agent_dt(self) -> float:
         return self.physics_dt * self.substeps
+
+    @classmethod
+    def named(cls, traffic: str, contact_model: str, ego_model: str) -> "WorldConfig":
+        """The world a run or a collection names by its options (`--traffic`, `--contact-model`, `--ego-model`)."""
+        return cls(traffic_mode=traffic, contact_model=contact_model, ego=EGO_MODELS[ego_model])
 
 
 PROP_ID_BASE = 10_000   # scenario props (spawned, as CARLA spawns them) are numbered from here; town objects below
