@@ -140,6 +140,10 @@ def jobs(root: Path) -> list[Job]:
     for regime in ARMS:
         grid += [distill(f"student_lamps_{regime}_s0", regime, "teacher_lamps_s0", 0),
                  evaluate(f"lightfuser_lamps_{regime}_l6_s0", "lightfuser", f"student_lamps_{regime}_s0", 0)]
+    # the corrected-world pair's other evaluation seeds (Table 4 asks for three), before the next training
+    # run (session 22): they need no data, so on a new machine they fill the session that would otherwise
+    # collect and start a 90-min training run that its end cuts off (one collection per training run)
+    grid += [evaluate(f"{agent}_lamps_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS[1:] for agent, ckpt in LAMPS_PAIR]
     # session 20: open loop the networks make 0.5-0.7 of the expert's lateral offset in turns (on training
     # frames too), and in closed loop they leave the road on the outside of turns; the expert's own plan
     # through the same controller leaves it nowhere. The teacher's recipe with a third of every epoch drawn
@@ -157,8 +161,6 @@ def jobs(root: Path) -> list[Job]:
     grid += [collect(f"{LAMPS_DATA}_norecovery", "none", TARGET_MIN_DISTANCE),
              train("teacher_lamps_norecovery_s0", "transfuser", 0, f"{LAMPS_DATA}_norecovery"),
              evaluate("transfuser_lamps_norecovery_l6_s0", "transfuser", "teacher_lamps_norecovery_s0", 0)]
-    # the corrected-world pair's other evaluation seeds
-    grid += [evaluate(f"{agent}_lamps_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS[1:] for agent, ckpt in LAMPS_PAIR]
     # the target rule on its own (session 12: both 4 m networks drove worse than the 7.5 m one, with the
     # world and plan also differing in one pair): the same world, plan and recipe with the 7.5 m rule
     grid += [collect(f"{LAMPS_DATA}_target75", "perturb", 7.5),
