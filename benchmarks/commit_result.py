@@ -1,14 +1,18 @@
 """Commit a finished evaluation as a results folder and register it for docs/results.md.
 
-    python benchmarks/commit_result.py runs/JOB --title "GROUP TITLE" --command "drivebench evaluate ..."
-        [--table "Table 5 analogue" --label "feature KD only"] [--pair-with GROUP] [--compare-with GROUP]
+    python benchmarks/commit_result.py runs/JOB [runs/JOB2 ...] --title "GROUP TITLE" --command "drivebench evaluate ..."
+        [--also docs/results/EARLIER_SEED] [--table "Table 5 analogue" --label "feature KD only" [--replace-row]]
+        [--pair-with GROUP] [--compare-with GROUP]
 
-Copies what the results page and later analyses read from `runs/JOB` (records/, results.json,
-routes.csv, run.json) to `docs/results/JOB`, writes its `route_ends.csv` and `road_exits.csv` from
-the run's traces (`drivebench report`; traces stay out of git), and adds to
-`docs/results/groups.json`: the group (its title, the command, the folder), the table row whose
-label is `--label` in the table whose title starts with `--table` (a "missing" row of that label is
-replaced), and a bootstrap pair and a route-by-route comparison against other groups. Then
+Copies what the results page and later analyses read from each `runs/JOB` (records/, results.json,
+routes.csv, run.json) to `docs/results/JOB`, writes its `route_ends.csv`, `road_exits.csv` and
+`collisions.csv` from the run's traces (`drivebench report`; traces stay out of git), and adds to
+`docs/results/groups.json`: the group (its title, the command, its folders: the runs', after any
+committed `--also` folders, e.g. a seed run in an earlier session), the table row whose label is
+`--label` in the table whose title starts with `--table` (a "missing" row of that label is
+replaced; a measured one only with `--replace-row`, e.g. a one-seed row by its three-seed group,
+the old group staying on the page), and a bootstrap pair and a route-by-route comparison against
+other groups. Then
 `python benchmarks/write_results_doc.py --spec docs/results/groups.json --out docs/results.md`
 redraws the page. A group title that exists already, or a run that has not finished, is refused.
 """
@@ -33,7 +37,8 @@ COPIED = ("records", "results.json", "routes.csv", "run.json")
 
 
 def copy_run(run: Path, folder: Path) -> None:
-    """The committed files of `run` into `folder`, then its route ends and road exits from the traces."""
+    """The committed files of `run` into `folder`, then its route ends, road exits and collisions from the
+    traces."""
     folder.mkdir(parents=True, exist_ok=True)
     for name in COPIED:
         src, dst = run / name, folder / name
@@ -42,12 +47,13 @@ def copy_run(run: Path, folder: Path) -> None:
         else:
             shutil.copy2(src, dst)
     subprocess.run([sys.executable, "-m", "drivebench.cli", "report", str(run), "--route-ends",
-                    str(folder / "route_ends.csv"), "--road-exits", str(folder / "road_exits.csv")],
+                    str(folder / "route_ends.csv"), "--road-exits", str(folder / "road_exits.csv"),
+                    "--collisions", str(folder / "collisions.csv")],
                    check=True, stdout=subprocess.DEVNULL)
 
 
-def register(spec: dict, title: str, command: str, folder: str, table: str | None, label: str | None,
-             pair_with: list[str], compare_with: list[str]) -> dict:
+def register(spec: dict, title: str, command: str, folders: list[str], table: str | None, label: str | None,
+             pair_with: list[str], compare_with: list[str], replace_row: bool = False) -> dict:
     """`spec` with the group, its table row, pairs and comparisons added (a new dict)."""
     spec = copy.deepcopy(spec)
     titles = {g["title"] for g in spec["groups"]}
@@ -57,7 +63,7 @@ def register(spec: dict, title: str, command: str, folder: str, table: str | Non
         if other not in titles:
             raise SystemExit(f"{SPEC}: no group titled {other!r} (--pair-with/--compare-with take a title from "
                              f"its 'groups')")
-    spec["groups"].append({"title": title, "command": command, "folders": [folder]})
+    spec["groups"].append({"title": title, "command": command, "folders": list(folders)})
     if table:
         tables = [t for t in spec["tables"] if t["title"].startswith(table)]
         if len(tables) != 1:
@@ -65,8 +71,9 @@ def register(spec: dict, title: str, command: str, folder: str, table: str | Non
         rows = tables[0]["rows"]
         row = {"label": label or title, "group": title}
         at = [i for i, r in enumerate(rows) if r["label"] == row["label"]]
-        if at and "missing" not in rows[at[0]]:
-            raise SystemExit(f"{SPEC}: table {tables[0]['title']!r} has a measured row {row['label']!r} already")
+        if at and "missing" not in rows[at[0]] and not replace_row:
+            raise SystemExit(f"{SPEC}: table {tables[0]['title']!r} has a measured row {row['label']!r} already "
+                             f"(--replace-row puts this group in its place)")
         if at:
             rows[at[0]] = row
         else:
@@ -78,26 +85,35 @@ def register(spec: dict, title: str, command: str, folder: str, table: str | Non
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("run", help="a finished evaluation's folder (runs/JOB)")
+    p.add_argument("runs", nargs="+", help="finished evaluations' folders (runs/JOB), one per seed")
     p.add_argument("--title", required=True, help="the group's title on the results page")
     p.add_argument("--command", required=True, help="the command that made it, as the page shows it")
     p.add_argument("--table", default=None, help="the start of the title of the table to put a row in")
     p.add_argument("--label", default=None, help="the row's label (a 'missing' row of this label is replaced)")
+    p.add_argument("--replace-row", action="store_true", help="replace a measured row of that label too")
+    p.add_argument("--also", action="append", default=[],
+                   help="a committed results folder (docs/results/...) of the same group, listed first")
     p.add_argument("--pair-with", action="append", default=[], help="a group to bootstrap DS against")
     p.add_argument("--compare-with", action="append", default=[], help="a group to compare route by route")
     args = p.parse_args()
-    run = Path(args.run)
-    if not all_routes_done(run / "results.json"):
-        raise SystemExit(f"{run / 'results.json'}: the run has not finished (or is not there); finish it with "
-                         f"its command and --resume first")
-    folder = Path("docs") / "results" / run.name
-    spec = register(json.loads(SPEC.read_text()), args.title, args.command, str(folder), args.table, args.label,
-                    args.pair_with, args.compare_with)
-    copy_run(run, REPO / folder)
+    runs = [Path(r) for r in args.runs]
+    for run in runs:
+        if not all_routes_done(run / "results.json"):
+            raise SystemExit(f"{run / 'results.json'}: the run has not finished (or is not there); finish it with "
+                             f"its command and --resume first")
+    for also in args.also:
+        if not (REPO / also / "results.json").exists():
+            raise SystemExit(f"--also {also}: no results.json there; name a committed folder under docs/results")
+    folders = [Path("docs") / "results" / run.name for run in runs]
+    spec = register(json.loads(SPEC.read_text()), args.title, args.command, [*args.also, *map(str, folders)],
+                    args.table, args.label, args.pair_with, args.compare_with, args.replace_row)
+    for run, folder in zip(runs, folders):
+        copy_run(run, REPO / folder)
+        print(f"{REPO / folder}: copied")
     tmp = SPEC.with_suffix(".tmp.json")
     tmp.write_text(json.dumps(spec, indent=2) + "\n")
     os.replace(tmp, SPEC)
-    print(f"{REPO / folder}: copied; {SPEC}: group {args.title!r} added")
+    print(f"{SPEC}: group {args.title!r} added")
 
 
 if __name__ == "__main__":

@@ -31,6 +31,7 @@ import pandas as pd
 from agents.profiling import format_onnx, format_table, read_onnx_ms, read_profiles
 from drivebench.reports.bootstrap import ds_matrix, paired_bootstrap
 from drivebench.reports.road_exit import exit_counts, saved_road_exits
+from drivebench.reports.collision import collision_counts, saved_collisions
 from drivebench.reports.route_end import cause_counts, saved_route_ends
 from drivebench.reports.scenario_table import scenario_table, side_by_side, summed
 from drivebench.reports.tables import INFRACTION_SHORT, load_run, markdown_table
@@ -126,6 +127,12 @@ def road_exits(folders: list[str]) -> pd.DataFrame | None:
     """Road exits per (place, side) over a group's seeds, when every folder has its `road_exits.csv`."""
     frames = [saved_road_exits(f) for f in folders]
     return None if any(f is None for f in frames) else exit_counts(frames)
+
+
+def collision_table(folders: list[str]) -> pd.DataFrame | None:
+    """Collisions per (other, side, who) over a group's seeds, when every folder has its `collisions.csv`."""
+    frames = [saved_collisions(f) for f in folders]
+    return None if any(f is None for f in frames) else collision_counts(frames)
 
 
 def seed_list(folders: list[str]) -> str:
@@ -399,6 +406,13 @@ def main() -> None:
                       "folders, from `drivebench report RUN --road-exits CSV`; a turn is a junction's, a bend a "
                       "corner of the road; side: of the turn, else of the route):", "",
                       markdown_table(exits) if not exits.empty else "No road exits.", ""]
+        hits = collision_table(folders)
+        if hits is not None:
+            lines += ["The collisions the rules counted, summed over seeds (`collisions.csv` in the folders, from "
+                      "`drivebench report RUN --collisions CSV`; where: the other's centre around the ego; by: who "
+                      "closed the gap, `unknown` for traces written before session 22 kept the other's state; plan "
+                      "stop: the agent's plan asked to stop 1 s before):", "",
+                      markdown_table(hits) if not hits.empty else "No collisions.", ""]
         lines += ["DS per route and seed (`min`: the route's worst seed):", "", markdown_table(per_route), ""]
     path = Path(args.out)
     kept = path.read_text().split(MARKER, 1)[1] if path.exists() and MARKER in path.read_text() else "\n"

@@ -17,7 +17,7 @@ SPEC = {"tables": [{"title": "Table 5 analogue: regimes", "rows": [
 
 def test_a_run_fills_its_missing_row_and_is_paired_and_compared_without_touching_the_input():
     before = json.dumps(SPEC)
-    spec = commit_result.register(SPEC, "feature", "drivebench evaluate ...", "docs/results/feature",
+    spec = commit_result.register(SPEC, "feature", "drivebench evaluate ...", ["docs/results/feature"],
                                   "Table 5", "feature KD only", ["curriculum"], ["curriculum", "task"])
     assert json.dumps(SPEC) == before
     assert spec["tables"][0]["rows"][1] == {"label": "feature KD only", "group": "feature"}
@@ -35,4 +35,12 @@ def test_a_run_fills_its_missing_row_and_is_paired_and_compared_without_touching
 ])
 def test_what_would_overwrite_or_point_nowhere_is_refused(title, table, label, others, message):
     with pytest.raises(SystemExit, match=message):
-        commit_result.register(SPEC, title, "c", "f", table, label, others, [])
+        commit_result.register(SPEC, title, "c", ["f"], table, label, others, [])
+
+
+def test_a_three_seed_group_replaces_a_measured_one_seed_row_when_asked():
+    spec = commit_result.register(SPEC, "task, seeds 0-2", "c", ["docs/results/task", "docs/results/task_s1",
+                                  "docs/results/task_s2"], "Table 5", "task KD only", [], [], replace_row=True)
+    assert spec["tables"][0]["rows"][0] == {"label": "task KD only", "group": "task, seeds 0-2"}
+    assert spec["groups"][-1]["folders"] == ["docs/results/task", "docs/results/task_s1", "docs/results/task_s2"]
+    assert [g["title"] for g in spec["groups"]][:2] == ["task", "curriculum"]      # the one-seed group stays

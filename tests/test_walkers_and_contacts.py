@@ -73,6 +73,26 @@ def test_contact_with_vehicle_walker_and_layout():
     assert all(c.map_geometry for c in ev.contacts)          # the town's own objects: CARLA's map mesh
 
 
+def test_a_contact_carries_the_others_state_before_the_impact_stops_it():
+    world = empty_world("Town01")
+    lane = next(l for l in world.town.lanes if l.kind == "road" and l.length > 80)
+    place_ego(world, lane.uid, 20.0)
+    npc = world.traffic.new_npc(lane.uid, 23.0, 6.0)
+    world.traffic.npcs.append(npc)
+    c = world.step(Control(brake=1.0)).contacts[0]
+    centre = lane.geom.position(npc.s, 0.0)
+    assert c.other_speed > 5.0 and npc.speed < 1.0                 # the speed it hit with, not the one after
+    assert np.allclose(c.other_position, centre, atol=0.05)
+    assert abs(np.cos(c.other_heading - lane.geom.heading_at(npc.s))) > 0.99
+
+    world = empty_world("Town01")
+    place_ego(world, lane.uid, 20.0)
+    p = lane.geom.position(21.5, 0.0)
+    world.walkers._append(p, p + [0.0, 3.0], CROSSING, 0, True, speed=1.3, scripted=True)  # does not give way
+    c = world.step(Control(brake=1.0)).contacts[0]
+    assert c.other_speed == 1.3 and abs(c.other_heading - np.pi / 2) < 1e-6
+
+
 def test_red_light_crossing_event_carries_state():
     world = empty_world("Town01")
     town = world.town

@@ -58,6 +58,11 @@ class Walkers:
         return np.arctan2(d[:, 1], d[:, 0])
 
     @property
+    def walking(self) -> np.ndarray:
+        """Who moved on its leg the last step: not waiting, hidden, struck or giving way to a vehicle."""
+        return (self.mode != WAITING) & (self.mode != HIDDEN) & ~self.hit & (self.paused_for == 0.0)
+
+    @property
     def on_road(self) -> np.ndarray:
         return self.mode == CROSSING
 

@@ -66,6 +66,11 @@ class Contact:
     other_kind: str                  # car, suv, ..., pedestrian, sidewalk, barrier, pole, ...
     position: tuple[float, float]    # ego position at contact
     map_geometry: bool = False       # part of the town itself (CARLA: the map mesh, actor id 0), not a spawned prop
+    # the other's state as the contact began its tick (before an impact stops it), for saying who ran
+    # into whom (drivebench/reports/collision.py): its centre, heading [rad] and speed [m/s]
+    other_position: tuple[float, float] | None = None
+    other_heading: float | None = None
+    other_speed: float | None = None
 
 
 @dataclass(frozen=True)
@@ -336,8 +341,11 @@ class World:
         out = []
         npcs = self.traffic.npcs
         near, boxes = self._npcs_near(e.position)
+        xy, hd = self.traffic.poses()
         for i in near[boxes_overlap(box, boxes)]:
-            out.append(Contact("vehicle", npcs[i].id, npcs[i].kind, pos))
+            out.append(Contact("vehicle", npcs[i].id, npcs[i].kind, pos,
+                               other_position=(float(xy[i, 0]), float(xy[i, 1])), other_heading=float(hd[i]),
+                               other_speed=float(npcs[i].speed)))
             if npcs[i].id not in self._touching:
                 npcs[i].speed = 0.0  # the impact stops it; then it drives on, as CARLA traffic does
         self._touching = {c.other_id for c in out}
@@ -347,18 +355,26 @@ class World:
             near = np.flatnonzero(np.linalg.norm(wxy - e.position, axis=1) < 4.0)
             if len(near):
                 boxes = box_corners(wxy[near], w.headings[near], WALKER_SIZE, WALKER_SIZE)
+                walking = w.walking
                 for i in near[boxes_overlap(box, boxes)]:
-                    out.append(Contact("walker", int(w.ids[i]), "pedestrian", pos))
+                    out.append(Contact("walker", int(w.ids[i]), "pedestrian", pos,
+                                       other_position=(float(wxy[i, 0]), float(wxy[i, 1])),
+                                       other_heading=float(w.headings[i]),
+                                       other_speed=float(w.speed[i]) if walking[i] else 0.0))
                     w.hit[i] = True
         props = self.scenarios.props
         near = self._props_near(e.position)
         for k in near[boxes_overlap(box, self.scenarios.prop_boxes[near])]:
-            out.append(Contact("layout", PROP_ID_BASE + props[k].id, props[k].kind, pos))
+            centre = self.scenarios.prop_boxes[k].mean(0)
+            out.append(Contact("layout", PROP_ID_BASE + props[k].id, props[k].kind, pos,
+                               other_position=(float(centre[0]), float(centre[1])), other_speed=0.0))
         cand = self.layout.near(e.position, 4.0)
         if len(cand):
             for k in cand[boxes_overlap(box, self.town.object_boxes[cand])]:
                 obj = self.town.objects[k]
-                out.append(Contact("layout", obj.id, obj.kind, pos, map_geometry=True))
+                centre = self.town.object_boxes[k].mean(0)
+                out.append(Contact("layout", obj.id, obj.kind, pos, map_geometry=True,
+                                   other_position=(float(centre[0]), float(centre[1])), other_speed=0.0))
         solid = {(c.other_type, c.other_id) for c in out if c.other_type != "layout" or c.other_kind not in NOT_SOLID}
         impact = solid - self._ego_touching if self.config.contact_model == "slide" else solid
         self._ego_touching = solid

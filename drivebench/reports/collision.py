@@ -1,0 +1,186 @@
+"""Who ran into whom: each scored collision of a run, read from its record and its trace.
+
+The learned drivers' Infraction Score is 0.12-0.21 (Table 4): collisions with vehicles (3-6 per km),
+pedestrians (1-2 per km) and the layout multiply their driving score down as much as their short
+route completion does. A count says nothing of the cause. This says, for each collision the
+leaderboard rules counted (the record's infractions), where the other was (ahead of the ego, behind,
+to a side), which of the two closed the gap, how fast each moved, and whether the agent's own plan
+asked to stop a second before (a plan that brakes and a car that does not stop in time, against a
+plan that never saw the hazard).
+
+The other's state (centre, heading, speed) is in the trace's contact events from session 22 on
+(`world.Contact.other_position`...); an older trace gives the ego's side of each collision only.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from drivebench.reports.road_exit import place_of, route_point, route_traces
+from drivebench.routing.global_plan import road_options
+from drivebench.routing.planner import DenseRoute
+from drivebench.scoring.records import RouteRecord
+from drivebench.world.geometry import to_local
+from drivebench.world.town_model import Town
+
+DT = 0.1                     # [s] between trace steps
+BEFORE = 1.0                 # [s] before the collision at which the ego's speed and its plan are read
+PLAN_DT = 0.5                # [s] between a learned agent's planned points (TransFuser's waypoints)
+PLAN_STOP_SPEED = 0.4        # [m/s] a plan slower than this asks to stop (TransFuser's brake_speed)
+STILL = 0.1                  # [m/s] below this an actor is standing
+FRONT, REAR = 45.0, 135.0    # [deg] |bearing| of the other's centre within FRONT: ahead; beyond REAR: behind
+COLLISIONS = "collisions.csv"   # the frame's name in a committed results folder
+KEYS = {"collisions_vehicle": "vehicle", "collisions_pedestrian": "pedestrian", "collisions_layout": "layout"}
+ID = re.compile(r"id=(\d+)")
+
+
+@dataclass(frozen=True)
+class Collision:
+    time: float                   # [s] of the route's simulation time
+    step: int                     # trace step
+    other: str                    # vehicle | pedestrian | layout
+    other_kind: str               # car, van, ..., pedestrian, pole, building, ...
+    ego_speed: float              # [m/s] the step before the collision (the impact slows the ego)
+    ego_speed_before: float       # [m/s] BEFORE seconds earlier
+    plan_speed_before: float | None   # [m/s] the plan's first-interval speed BEFORE seconds earlier
+    place: str                    # drivebench.reports.road_exit.PLACES
+    other_speed: float | None     # [m/s]; None: the trace predates the other's state
+    bearing: float | None         # [deg] of the other's centre in the ego frame (left +)
+    ego_closing: float | None     # [m/s] the ego's velocity toward the other's centre
+    other_closing: float | None   # [m/s] the other's velocity toward the ego's centre
+
+    @property
+    def where(self) -> str:
+        """front | rear | left | right: where the other's centre was around the ego; unknown."""
+        if self.bearing is None:
+            return "unknown"
+        b = abs(self.bearing)
+        return "front" if b <= FRONT else "rear" if b >= REAR else ("left" if self.bearing > 0 else "right")
+
+    @property
+    def by(self) -> str:
+        """ego: the ego closed the gap faster than the other; other: the other did; neither: both
+        still or moving apart (a slide along it); unknown: no state of the other."""
+        if self.ego_closing is None or self.other_closing is None:
+            return "unknown"
+        if max(self.ego_closing, 0.0) + max(self.other_closing, 0.0) < STILL:
+            return "neither"
+        return "ego" if self.ego_closing >= self.other_closing else "other"
+
+    @property
+    def plan(self) -> str:
+        """stop: the plan asked to stop BEFORE seconds earlier; go: it did not; none: no plan."""
+        if self.plan_speed_before is None:
+            return "none"
+        return "stop" if self.plan_speed_before < PLAN_STOP_SPEED else "go"
+
+
+def plan_speed(predicted: np.ndarray, step: int) -> float | None:
+    """The speed the agent's plan asks for at `step` as TransFuser's controller reads it: the first
+    two waypoints' distance over their 0.5 s (None where the trace holds no plan)."""
+    if not 0 <= step < len(predicted) or np.isnan(predicted[step, :2, 0]).any():
+        return None
+    return float(np.linalg.norm(predicted[step, 1] - predicted[step, 0]) / PLAN_DT)
+
+
+def closing_speeds(ego_xy: np.ndarray, ego_heading: float, ego_speed: float, other_xy: np.ndarray,
+                   other_heading: float | None, other_speed: float) -> tuple[float, float]:
+    """(the ego's velocity toward the other's centre, the other's toward the ego's centre) [m/s]."""
+    d = np.asarray(other_xy, float) - ego_xy
+    d = d / max(float(np.linalg.norm(d)), 1e-6)
+    ego_v = ego_speed * np.array([np.cos(ego_heading), np.sin(ego_heading)])
+    other_v = (np.zeros(2) if other_heading is None
+               else other_speed * np.array([np.cos(other_heading), np.sin(other_heading)]))
+    return float(ego_v @ d), float(-other_v @ d)
+
+
+def contact_of(trace: dict, step: int, other_id: int) -> dict | None:
+    """The contact with `other_id` in the trace's events at `step` (or the step after: a record's
+    time is the tick's), None when the trace has none."""
+    events = {e["step"]: e for e in trace["events"] if e["contacts"]}
+    for k in (step, step + 1, step - 1):
+        for c in events.get(k, {}).get("contacts", []):
+            if int(c["other_id"]) == other_id:
+                return c
+    return None
+
+
+def collisions(record: RouteRecord, trace: dict, town: Town, route: DenseRoute) -> list[Collision]:
+    """Every collision the record counts, with both sides' state from the trace."""
+    times = np.asarray(trace["time"], float)
+    xy = np.stack([trace["x"], trace["y"]], 1).astype(float)
+    heading, speed = np.asarray(trace["heading"], float), np.asarray(trace["speed"], float)
+    predicted = trace.get("predicted", np.full((len(xy), 2, 2), np.nan, np.float32))
+    options = None
+    out = []
+    for inf in record.infractions:
+        other = KEYS.get(inf["key"])
+        found = ID.search(inf["message"])
+        if other is None or found is None or not len(times):
+            continue
+        step = int(np.argmin(np.abs(times - float(inf["time"]))))
+        pre = max(step - 1, 0)          # the trace's step is after the impact, which takes 80 % of the speed
+        before = max(step - int(round(BEFORE / DT)), 0)
+        options = options if options is not None else road_options(route, town)
+        place = place_of(town, route, options, route_point(route, xy[step], float(trace["route_completion"][step])))
+        c = contact_of(trace, step, int(found.group(1)))
+        kind = c["other_kind"] if c else inf["message"].split("type=")[-1].split(" ")[0].split(".")[-1]
+        state = None
+        if c and c.get("other_position") is not None:
+            rel = to_local(np.asarray([c["other_position"]], float), xy[step], float(heading[step]))[0]
+            ego_closing, other_closing = closing_speeds(xy[step], float(heading[step]), float(speed[pre]),
+                                                        c["other_position"], c.get("other_heading"),
+                                                        float(c.get("other_speed") or 0.0))
+            state = (round(float(c.get("other_speed") or 0.0), 2), round(float(np.degrees(np.arctan2(rel[1], rel[0]))), 1),
+                     round(ego_closing, 2), round(other_closing, 2))
+        plan = plan_speed(predicted, before)
+        out.append(Collision(round(float(times[step]), 1), step, other, kind, round(float(speed[pre]), 2),
+                             round(float(speed[before]), 2), None if plan is None else round(plan, 2), place,
+                             *(state or (None, None, None, None))))
+    return out
+
+
+def collision_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -> pd.DataFrame:
+    """One row per collision of every route whose trace is in `folder`/traces (with the header when
+    there is none, so that a written CSV says "no collision" rather than nothing)."""
+    rows = []
+    for r, town, route, trace in route_traces(folder, run, records):
+        for c in collisions(r, trace, town, route):
+            rows.append({"route": r.route_id, "rep": r.repetition, **asdict(c), "where": c.where, "by": c.by,
+                         "plan": c.plan})
+    columns = ["route", "rep", *Collision.__dataclass_fields__, "where", "by", "plan"]
+    return pd.DataFrame(rows, columns=columns)
+
+
+def saved_collisions(folder: str | Path) -> pd.DataFrame | None:
+    """A results folder's committed `collisions.csv`, or None."""
+    saved = Path(folder) / COLLISIONS
+    return pd.read_csv(saved, dtype={"route": str}) if saved.exists() else None
+
+
+def collision_counts(frames: list[pd.DataFrame]) -> pd.DataFrame:
+    """Collisions per (other, where, by) summed over runs (seeds): how many, how many with the ego
+    standing, with its plan asking to stop a second before, and the median speeds."""
+    frame = pd.concat(frames)
+    columns = ["other", "where", "by", "collisions", "ego standing", "plan stop 1 s before", "ego speed (median)",
+               "other speed (median)"]
+    if frame.empty:
+        return pd.DataFrame(columns=columns)
+    frame = frame.assign(standing=frame["ego_speed"] < STILL, stop=frame["plan"] == "stop")
+    out = (frame.groupby(["other", "where", "by"])
+           .agg(collisions=("route", "size"), standing=("standing", "sum"), stop=("stop", "sum"),
+                ego=("ego_speed", "median"), speed=("other_speed", "median")).reset_index())
+    out.columns = columns
+    return out.sort_values(["other", "collisions"], ascending=[True, False]).round(2)
+
+
+def collision_text(frame: pd.DataFrame) -> str:
+    """The counts by other, side and who closed the gap, then every collision."""
+    return ("Collisions the leaderboard counted, with both sides' state (from the traces; `by`: who closed the gap, "
+            "`plan`: whether the agent's plan asked to stop 1 s before):\n"
+            + collision_counts([frame]).to_string(index=False) + "\n\n"
+            + frame.drop(columns=["step"]).to_string(index=False))

@@ -1,0 +1,113 @@
+"""Who ran into whom, from traces and records made by hand on a real route: the other's side, who
+closed the gap, and whether the agent's plan asked to stop a second before."""
+import numpy as np
+import pytest
+
+from drivebench.reports.collision import (Collision, closing_speeds, collision_counts, collisions, plan_speed)
+from drivebench.routing.planner import plan_route
+from drivebench.routing.suites import load_suite
+from drivebench.scoring.records import RouteRecord
+from drivebench.world.towns import load_town
+
+DT, HIT = 0.1, 40
+
+
+@pytest.fixture(scope="module")
+def route():
+    spec = load_suite("mini")[0]
+    town = load_town(spec.town)
+    return town, plan_route(town, spec.waypoints)
+
+
+def drive(dense, speed: float, plan_step: float) -> tuple[dict, np.ndarray, float]:
+    """A trace along the route from its 60th metre at `speed` (points every 0.1 s), its plan four
+    points `plan_step` metres apart along the ego's heading; also the ego's position and heading
+    at step HIT."""
+    n = 60
+    along = 60.0 + np.arange(n) * speed * DT
+    grid = np.arange(len(dense.points))
+    xy = np.stack([np.interp(along, grid, dense.points[:, k]) for k in (0, 1)], -1)
+    head = np.interp(along, grid, np.unwrap(dense.headings))
+    fwd = np.stack([np.cos(head), np.sin(head)], -1)
+    plan = xy[:, None] + fwd[:, None] * plan_step * np.arange(1, 5)[None, :, None]
+    trace = {"x": xy[:, 0], "y": xy[:, 1], "heading": head, "speed": np.full(n, speed), "time": np.arange(n) * DT,
+             "route_completion": along / (len(dense.points) - 1) * 100, "predicted": plan.astype(np.float32),
+             "events": []}
+    return trace, xy[HIT], float(head[HIT])
+
+
+def record(key: str, other_id: int, kind: str) -> RouteRecord:
+    msg = f"Agent collided against object with type={kind} and id={other_id} at (x=0.000, y=0.000, z=0.000)"
+    return RouteRecord(route_id="0", index=0, repetition=0, seed=0, town="Town01", weather="ClearNoon",
+                       daylight="Day", status="Failed", route_length=100.0, score_route=50.0, score_penalty=0.6,
+                       duration_game=10.0, duration_system=1.0, infractions=[{"key": key, "message": msg, "position": [0.0, 0.0], "time": HIT * DT}])
+
+
+def contact(trace: dict, other_id: int, other_type: str, position, heading, speed) -> None:
+    trace["events"].append({"step": HIT, "contacts": [{
+        "other_type": other_type, "other_id": other_id, "other_kind": "car", "position": [0.0, 0.0],
+        "map_geometry": False, "other_position": list(map(float, position)), "other_heading": heading,
+        "other_speed": speed}], "crossings": [], "stop_zones": []})
+
+
+def test_closing_speeds_are_each_side_s_velocity_toward_the_other():
+    ego, other = closing_speeds(np.zeros(2), 0.0, 5.0, np.array([3.0, 0.0]), np.pi, 2.0)
+    assert ego == pytest.approx(5.0) and other == pytest.approx(2.0)          # head on
+    ego, other = closing_speeds(np.zeros(2), 0.0, 0.0, np.array([-4.0, 0.0]), 0.0, 6.0)
+    assert ego == pytest.approx(0.0) and other == pytest.approx(6.0)          # rear-ended
+    ego, other = closing_speeds(np.zeros(2), 0.0, 5.0, np.array([0.0, 2.0]), None, 0.0)
+    assert ego == pytest.approx(0.0, abs=1e-9) and other == 0.0               # beside, parallel
+
+
+def test_the_plan_speed_is_what_transfuser_s_controller_reads_from_the_first_two_points():
+    plan = np.array([[[1.0, 0.0], [2.0, 0.0]], [[np.nan, np.nan], [np.nan, np.nan]]], np.float32)
+    assert plan_speed(plan, 0) == pytest.approx(2.0) and plan_speed(plan, 1) is None and plan_speed(plan, 5) is None
+
+
+def test_driving_into_a_standing_car_ahead_is_the_ego_s_with_a_plan_that_went_on(route):
+    town, dense = route
+    trace, xy, h = drive(dense, 5.0, 2.5)
+    contact(trace, 1001, "vehicle", xy + 3.0 * np.array([np.cos(h), np.sin(h)]), h, 0.0)
+    (c,) = collisions(record("collisions_vehicle", 1001, "vehicle.car"), trace, town, dense)
+    assert isinstance(c, Collision) and c.other == "vehicle" and c.other_kind == "car"
+    assert c.where == "front" and c.by == "ego" and c.plan == "go"
+    assert c.ego_speed == pytest.approx(5.0) and c.plan_speed_before == pytest.approx(5.0)
+
+
+def test_a_car_from_behind_into_a_crawling_ego_whose_plan_stopped_is_the_other_s(route):
+    town, dense = route
+    trace, xy, h = drive(dense, 0.05, 0.05)
+    contact(trace, 1002, "vehicle", xy - 4.0 * np.array([np.cos(h), np.sin(h)]), h, 6.0)
+    (c,) = collisions(record("collisions_vehicle", 1002, "vehicle.car"), trace, town, dense)
+    assert c.where == "rear" and c.by == "other" and c.plan == "stop" and c.other_speed == 6.0
+
+
+def test_a_trace_without_the_other_s_state_gives_the_ego_s_side_only(route):
+    town, dense = route
+    trace, _, _ = drive(dense, 5.0, 2.5)
+    (c,) = collisions(record("collisions_pedestrian", 5001, "walker.pedestrian"), trace, town, dense)
+    assert c.other == "pedestrian" and c.other_kind == "pedestrian" and c.where == "unknown" and c.by == "unknown"
+    assert c.plan == "go" and c.ego_speed == pytest.approx(5.0)
+
+
+def test_infractions_that_are_not_collisions_are_not_rows(route):
+    town, dense = route
+    trace, _, _ = drive(dense, 5.0, 2.5)
+    r = record("collisions_vehicle", 1, "vehicle.car")
+    r.infractions[0]["key"] = "red_light"
+    assert collisions(r, trace, town, dense) == []
+
+
+def test_counts_group_by_other_side_and_who(route):
+    town, dense = route
+    rows = []
+    for speed, offset, other_speed in ((5.0, 3.0, 0.0), (5.0, 3.0, 0.0), (0.05, -4.0, 6.0)):
+        trace, xy, h = drive(dense, speed, 2.5)
+        contact(trace, 7, "vehicle", xy + offset * np.array([np.cos(h), np.sin(h)]), h, other_speed)
+        (c,) = collisions(record("collisions_vehicle", 7, "vehicle.car"), trace, town, dense)
+        rows.append({"route": "0", "other": c.other, "where": c.where, "by": c.by, "plan": c.plan,
+                     "ego_speed": c.ego_speed, "other_speed": c.other_speed})
+    import pandas as pd
+    counts = collision_counts([pd.DataFrame(rows)]).set_index(["where", "by"])
+    assert counts.loc[("front", "ego"), "collisions"] == 2 and counts.loc[("rear", "other"), "collisions"] == 1
+    assert counts.loc[("rear", "other"), "ego standing"] == 1
