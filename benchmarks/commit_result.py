@@ -12,7 +12,7 @@ committed `--also` folders, e.g. a seed run in an earlier session), the table ro
 `--label` in the table whose title starts with `--table` (a "missing" row of that label is
 replaced; a measured one only with `--replace-row`, e.g. a one-seed row by its three-seed group,
 the old group staying on the page), and a bootstrap pair and a route-by-route comparison against
-other groups. Then
+other groups; the grid's parked copy of the unfinished run (docs/results/in_progress/JOB) goes. Then
 `python benchmarks/write_results_doc.py --spec docs/results/groups.json --out docs/results.md`
 redraws the page. A group title that exists already, or a run that has not finished, is refused.
 """
@@ -110,6 +110,10 @@ def main() -> None:
     for run, folder in zip(runs, folders):
         copy_run(run, REPO / folder)
         print(f"{REPO / folder}: copied")
+        parked = REPO / "docs" / "results" / "in_progress" / run.name   # benchmarks/run_grid.py --park
+        if parked.exists():
+            shutil.rmtree(parked)
+            print(f"{parked}: the parked copy of its unfinished part removed")
     tmp = SPEC.with_suffix(".tmp.json")
     tmp.write_text(json.dumps(spec, indent=2) + "\n")
     os.replace(tmp, SPEC)

@@ -1,7 +1,7 @@
 """The project's training and evaluation grid (issues 13 and 14), run in priority order, resumable.
 
     nohup python benchmarks/run_grid.py [--root DIR] [--only NAME,...] [--list] > runs/grid.log 2>&1 &
-    python benchmarks/run_grid.py --park     # before a session ends: keep unfinished training in git
+    python benchmarks/run_grid.py --park     # before a session ends: keep unfinished jobs in git
 
 Every job is a drivebench command with `--resume`, so a grid killed at any point (a session's
 end) continues where it stopped when started again; a finished job is skipped. Outputs go under
@@ -17,14 +17,15 @@ when its best checkpoint is committed: shipped in `agents/weights`, or kept for 
 records the run's name in the card), and the jobs that need it (a distillation's teacher, an
 evaluation) read the committed file. The data is re-collected (deterministic: same seed, same
 frames) when a training job needs it again; the evaluations waiting for no training run but only
-behind that collection go before it (`next_job`), since an evaluation cut off by a session's end is
-lost while a training run is parked.
+behind that collection go before it (`next_job`).
 
 A distillation here (about 2.5 h) plus the collection it reads (40-53 min) is longer than a session,
 so an unfinished training run is parked in git before the session ends (`--park`: its newest epoch's
 weights and optimizer state, best checkpoint and logs into `agents/weights/in_progress/RUN/`, about
 20 MB for a student), and the next session's grid puts it back into `checkpoints/RUN/` before the job
-resumes from that epoch (`--resume` checks that the settings are the same).
+resumes from that epoch (`--resume` checks that the settings are the same). An unfinished
+evaluation is parked likewise: its finished routes' records and traces into
+`docs/results/in_progress/JOB/` (about 0.3 MB a route), and the next machine drives the rest.
 
 Jobs run with the code of the checkout this script is in. The grid of the world before the
 directional lamps (sessions 4-10) made the figures quoted with `before_lamps` in docs/results.md;
@@ -56,6 +57,7 @@ LAMPS_DATA = "train_lamps_s0"   # collected on the world with directional lamps 
 SHIPPED = REPO / "agents" / "weights"
 COMMITTED_RESULTS = REPO / "docs" / "results"   # an evaluation committed as docs/results/JOB is done
 PARKED = SHIPPED / "in_progress"                # unfinished training runs kept in git across machines
+PARKED_RUNS = COMMITTED_RESULTS / "in_progress"  # unfinished evaluations' finished routes, likewise
 
 
 def committed_weights(run: str, shipped: Path = SHIPPED) -> Path | None:
@@ -209,30 +211,70 @@ def copy_run(run: Path, dest: Path, tries: int = 3) -> tuple[int, int]:
     raise AssertionError("unreachable")
 
 
-def park(todo: list[Job], root: Path, parked: Path = PARKED) -> list[str]:
-    """Keep each unfinished training run's resume files under `parked/RUN` (to be committed), and
-    drop the parked copy of a run that has finished since. Returns what it did, a line each."""
+def copy_evaluation(run: Path, dest: Path) -> int:
+    """Copy an evaluation's run.json and its finished routes (record and trace each) into `dest`,
+    whole or not at all, while it may still be driving: the records first, then only their traces
+    (a route's trace is flushed while it drives, its record written when it ends), and a record
+    whose trace is not there is left out, so that route drives again on resume. Returns the routes."""
+    tmp = dest.with_name(dest.name + ".tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    (tmp / "records").mkdir(parents=True)
+    (tmp / "traces").mkdir()
+    shutil.copy2(run / "run.json", tmp / "run.json")
+    for record in sorted((run / "records").glob("*.json")):
+        shutil.copy2(record, tmp / "records" / record.name)
+    kept = 0
+    for record in sorted((tmp / "records").glob("*.json")):
+        trace = run / "traces" / f"{record.stem}.npz"
+        if trace.exists():
+            shutil.copy2(trace, tmp / "traces" / trace.name)
+            kept += 1
+        else:
+            record.unlink()
+    shutil.rmtree(dest, ignore_errors=True)
+    tmp.rename(dest)
+    return kept
+
+
+def park(todo: list[Job], root: Path, parked: Path = PARKED, parked_runs: Path = PARKED_RUNS) -> list[str]:
+    """Keep each unfinished training run's resume files under `parked/RUN`, and each unfinished
+    evaluation's finished routes under `parked_runs/JOB` (to be committed), and drop the parked
+    copy of a job that has finished since. Returns what it did, a line each."""
     done = []
-    for job in (j for j in todo if j.kind == "train"):
-        run, kept = root / job.output, parked / job.name
+    for job in (j for j in todo if j.kind in ("train", "evaluate")):
+        run, kept = root / job.output, (parked if job.kind == "train" else parked_runs) / job.name
         if job.done(root):
             if kept.exists():
                 shutil.rmtree(kept)
                 done.append(f"{job.name}: finished, its parked copy removed")
-        elif (run / "last.json").exists():
+        elif job.kind == "train" and (run / "last.json").exists():
             epoch, size = copy_run(run, kept)
             done.append(f"{job.name}: epoch {epoch} parked in {kept} ({size / 1e6:.1f} MB)")
+        elif job.kind == "evaluate" and any((run / "records").glob("*.json")):
+            routes = copy_evaluation(run, kept)
+            size = sum(f.stat().st_size for f in kept.rglob("*") if f.is_file())
+            done.append(f"{job.name}: {routes} finished routes parked in {kept} ({size / 1e6:.1f} MB)")
     return done
 
 
-def unpark(job: Job, root: Path, parked: Path = PARKED) -> bool:
+def unpark(job: Job, root: Path, parked: Path = PARKED, parked_runs: Path = PARKED_RUNS) -> bool:
     """Put a parked run back where its job writes, unless that folder already holds a run (a run on
-    this machine is newer than any parked copy of it)."""
-    run, kept = root / job.output, parked / job.name
-    if job.kind != "train" or not (kept / "last.json").exists() or (run / "last.json").exists():
+    this machine is newer than any parked copy of it). An evaluation resumes on the parked routes'
+    records; the routes it drives here run on this machine's CPU (one route's outcome does not
+    depend on another's, as with seeds run in different sessions)."""
+    run = root / job.output
+    if job.kind == "train":
+        kept = parked / job.name
+        if not (kept / "last.json").exists() or (run / "last.json").exists():
+            return False
+        run.parent.mkdir(parents=True, exist_ok=True)
+        copy_run(kept, run)                 # what a run without a finished epoch wrote is replaced
+        return True
+    kept = parked_runs / job.name
+    if job.kind != "evaluate" or not (kept / "run.json").exists() or any((run / "records").glob("*.json")):
         return False
-    run.parent.mkdir(parents=True, exist_ok=True)
-    copy_run(kept, run)                     # what a run without a finished epoch wrote is replaced
+    shutil.rmtree(run, ignore_errors=True)
+    shutil.copytree(kept, run)
     return True
 
 
@@ -274,7 +316,8 @@ def main() -> None:
     p.add_argument("--only", default=None, help="comma-separated job names")
     p.add_argument("--list", action="store_true", help="print the jobs and whether each is done")
     p.add_argument("--park", action="store_true",
-                   help=f"copy each unfinished training run's resume files into {PARKED.relative_to(REPO)}/RUN to commit")
+                   help=f"copy each unfinished training run's resume files into {PARKED.relative_to(REPO)}/RUN, and "
+                        f"each unfinished evaluation's finished routes into {PARKED_RUNS.relative_to(REPO)}/JOB, to commit")
     args = p.parse_args()
     root = args.root.resolve()
     todo = jobs(root)
@@ -286,16 +329,17 @@ def main() -> None:
             print(f"{'done' if j.done(root) else 'todo':4}  {j.name:32} drivebench {' '.join(j.argv)}")
         return
     if args.park:
-        for line in park(todo, root) or ["no training run to park"]:
+        for line in park(todo, root) or ["no training run or evaluation to park"]:
             print(line)
-        print(f"commit them: git add {PARKED.relative_to(REPO)}")
+        print(f"commit them: git add {PARKED.relative_to(REPO)} {PARKED_RUNS.relative_to(REPO)}")
         return
     logs = root / "runs" / "grid_logs"
     logs.mkdir(parents=True, exist_ok=True)
     while (j := next_job(todo, root)) is not None:
         start = time.time()
         if unpark(j, root):
-            print(f"{time.strftime('%H:%M:%S')} {j.name}: resumes from its parked copy in {PARKED / j.name}", flush=True)
+            kept = (PARKED if j.kind == "train" else PARKED_RUNS) / j.name
+            print(f"{time.strftime('%H:%M:%S')} {j.name}: resumes from its parked copy in {kept}", flush=True)
         print(f"{time.strftime('%H:%M:%S')} start {j.name}", flush=True)
         with (logs / f"{j.name}.log").open("a") as log:
             rc = subprocess.call([sys.executable, "-m", "drivebench.cli", *j.argv], cwd=REPO, stdout=log,

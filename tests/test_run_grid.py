@@ -135,3 +135,35 @@ def test_evaluations_whose_weights_are_here_go_before_a_collection_but_not_past_
     (tmp_path / "checkpoints" / "t").mkdir(parents=True)
     (tmp_path / "checkpoints" / "t" / "last.json").write_text(json.dumps({"epoch": 30}))
     assert run_grid.next_job(todo, tmp_path) is waiting                     # no job needs the data any more
+
+
+def an_evaluation(folder: Path, finished: list[str], driving: list[str]) -> None:
+    """A run folder: records and traces of the `finished` routes, a flushed partial trace of the
+    `driving` ones (no record yet)."""
+    (folder / "records").mkdir(parents=True)
+    (folder / "traces").mkdir()
+    (folder / "run.json").write_text(json.dumps({"agent": "lightfuser"}))
+    for key in finished:
+        (folder / "records" / f"{key}.json").write_text(json.dumps({"route_id": key}))
+        (folder / "traces" / f"{key}.npz").write_bytes(b"trace")
+    for key in driving:
+        (folder / "traces" / f"{key}.npz").write_bytes(b"partial")
+
+
+def test_an_unfinished_evaluation_parks_its_finished_routes_and_the_next_machine_drives_the_rest(tmp_path):
+    job = run_grid.Job("lightfuser_x", ["evaluate"], "runs/lightfuser_x", "evaluate")
+    old, new, parked, runs = tmp_path / "old", tmp_path / "new", tmp_path / "parked", tmp_path / "runs_parked"
+    an_evaluation(old / job.output, ["route_0_rep0", "route_1_rep0"], ["route_2_rep0"])
+    (old / job.output / "records" / "route_3_rep0.json").write_text("{}")    # its trace not there: drives again
+    (line,) = run_grid.park([job], old, parked, runs)
+    assert line.startswith(f"lightfuser_x: 2 finished routes parked in {runs / 'lightfuser_x'}")
+    kept = runs / job.name
+    assert sorted(f.name for f in (kept / "records").iterdir()) == ["route_0_rep0.json", "route_1_rep0.json"]
+    assert sorted(f.name for f in (kept / "traces").iterdir()) == ["route_0_rep0.npz", "route_1_rep0.npz"]
+    assert run_grid.unpark(job, new, parked, runs)
+    restored = new / job.output
+    assert json.loads((restored / "run.json").read_text()) == {"agent": "lightfuser"}
+    assert (restored / "traces" / "route_1_rep0.npz").read_bytes() == b"trace"
+    (restored / "records" / "route_2_rep0.json").write_text("{}")       # this machine went on: never replaced
+    assert not run_grid.unpark(job, new, parked, runs)
+    assert (restored / "records" / "route_2_rep0.json").exists()
