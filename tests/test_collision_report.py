@@ -111,3 +111,27 @@ def test_counts_group_by_other_side_and_who(route):
     counts = collision_counts([pd.DataFrame(rows)]).set_index(["where", "by"])
     assert counts.loc[("front", "ego"), "collisions"] == 2 and counts.loc[("rear", "other"), "collisions"] == 1
     assert counts.loc[("rear", "other"), "ego standing"] == 1
+
+
+def test_a_world_contact_written_to_a_trace_is_read_back_with_the_others_state(route, tmp_path):
+    """The world's Contact, through TraceWriter's JSON events, into the run's collisions frame."""
+    from types import SimpleNamespace
+    from drivebench.reports.collision import collision_frame
+    from drivebench.runner.trace import COLUMNS, TraceWriter
+    from drivebench.world.world import Contact
+    town, dense = route
+    made, xy, h = drive(dense, 5.0, 2.5)
+    ahead = xy + 3.0 * np.array([np.cos(h), np.sin(h)])
+    hit = Contact("vehicle", 1001, "car", tuple(xy), other_position=tuple(ahead), other_heading=h, other_speed=0.5)
+    writer = TraceWriter()
+    for k in range(len(made["x"])):
+        row = {c: 0.0 for c in COLUMNS} | {c: float(made[c][k]) for c in made if c in COLUMNS}
+        writer.add(tuple(row[c] for c in COLUMNS),
+                   SimpleNamespace(contacts=[hit] if k == HIT else [], crossings=[], stop_zones=[]),
+                   made["predicted"][k])
+    (tmp_path / "traces").mkdir()
+    writer.save(tmp_path / "traces" / "route_0_rep0.npz")
+    frame = collision_frame(tmp_path, {"suite": "mini"}, [record("collisions_vehicle", 1001, "vehicle.car")])
+    assert frame[["route", "other", "other_kind", "where", "by", "plan"]].values.tolist() == [
+        ["0", "vehicle", "car", "front", "ego", "go"]]
+    assert frame["other_speed"].tolist() == [0.5] and frame["ego_closing"].iloc[0] == pytest.approx(5.0, abs=0.01)
