@@ -142,16 +142,24 @@ def jobs(root: Path) -> list[Job]:
     for regime in ARMS:
         grid += [distill(f"student_lamps_{regime}_s0", regime, "teacher_lamps_s0", 0),
                  evaluate(f"lightfuser_lamps_{regime}_l6_s0", "lightfuser", f"student_lamps_{regime}_s0", 0)]
-    # the corrected-world pair's other evaluation seeds (Table 4 asks for three), before the next training
-    # run (session 22): they need no data, so on a new machine they fill the session that would otherwise
+    # session 22: the teacher steered by pure pursuit on its own plan instead of TransFuser's angle PID
+    # (agents/driving/controller.py), against transfuser_lamps_l6_s0: how much of the wide turns is a
+    # slow plan through a steering that weakens with the plan's speed, rather than the plan's shape
+    grid += [evaluate("transfuser_lamps_pursuit_l6_s0", "transfuser", "teacher_lamps_s0", 0,
+                      extra=("--agent-option", "steering=pursuit"))]
+    # the corrected-world pair's evaluation seed 1 (Table 4 asks for three), before the next training run
+    # (session 22): they need no data, so on a new machine they fill the session that would otherwise
     # collect and start a 90-min training run that its end cuts off (one collection per training run)
-    grid += [evaluate(f"{agent}_lamps_l6_s{s}", agent, ckpt, s) for s in EVAL_SEEDS[1:] for agent, ckpt in LAMPS_PAIR]
+    grid += [evaluate(f"{agent}_lamps_l6_s1", agent, ckpt, 1) for agent, ckpt in LAMPS_PAIR]
     # session 20: open loop the networks make 0.5-0.7 of the expert's lateral offset in turns (on training
     # frames too), and in closed loop they leave the road on the outside of turns; the expert's own plan
     # through the same controller leaves it nowhere. The teacher's recipe with a third of every epoch drawn
     # from turning frames (about 0.11 as driven), against teacher_lamps_s0
     grid += [train("teacher_lamps_turns_s0", "transfuser", 0, LAMPS_DATA, ("--turn-share", "0.33")),
              evaluate("transfuser_lamps_turns_l6_s0", "transfuser", "teacher_lamps_turns_s0", 0)]
+    # the pair's seed 2, behind the turn-share teacher: listed after a training run, it waits for that
+    # session's collection and run rather than taking their place (next_job)
+    grid += [evaluate(f"{agent}_lamps_l6_s2", agent, ckpt, 2) for agent, ckpt in LAMPS_PAIR]
     grid += [train("teacher_lamps_s1", "transfuser", 1, LAMPS_DATA),   # the second training seed
              distill("student_lamps_curriculum_s1", "curriculum", "teacher_lamps_s1", 1),
              evaluate("transfuser_lamps_t1_l6_s0", "transfuser", "teacher_lamps_s1", 0),

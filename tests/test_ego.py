@@ -1,6 +1,7 @@
 """CARLA-style control on the bicycle model: signs and plausible limits."""
 
 import numpy as np
+import pytest
 
 from drivebench.world.ego import Control, EgoState, VehicleParams, step_ego
 
@@ -90,3 +91,11 @@ def test_the_expert_s_pursuit_asks_each_ego_model_for_the_curve_it_wants():
     for p in EGO_MODELS.values():
         steer = pure_pursuit_steer(point, p)
         assert np.isclose(p.curvature(-steer * p.max_steer), 2 * 1.0 / 101.0, rtol=0.01)
+
+
+def test_wheel_for_inverts_curvature_up_to_the_lock_for_both_ego_models():
+    from drivebench.world.ego import EGO_MODELS
+    for params in EGO_MODELS.values():
+        for wheel in (-0.3, -0.05, 0.0, 0.1, 0.3):
+            assert params.wheel_for(params.curvature(wheel)) == pytest.approx(wheel, abs=1e-9)
+        assert params.wheel_for(10.0) == pytest.approx(params.max_steer)

@@ -37,6 +37,38 @@ def test_controller_straight_stop_turn_and_creep():
     assert blocked.brake == 1.0
 
 
+def arc(curvature: float, step: float) -> np.ndarray:
+    """Four waypoints `step` metres apart along a circle of `curvature` (left +) from the ego."""
+    t = curvature * step * np.arange(1, 5)
+    return np.stack([np.sin(t), 1.0 - np.cos(t)], 1) / curvature
+
+
+def test_pursuit_steers_the_wheel_angle_that_drives_the_plans_circle_at_any_plan_speed():
+    from agents.driving.controller import pursuit_steer
+    cfg = ControllerConfig(steering="pursuit")
+    wheel = lambda steer: -steer * cfg.vehicle.max_steer            # noqa: E731  CARLA: negative steers left
+    for step in (0.5, 1.5, 3.0):                                    # 1, 3 and 6 m/s plans on one 0.08 1/m curve
+        steer = pursuit_steer(arc(0.08, step), cfg)
+        assert steer < 0 and cfg.vehicle.curvature(wheel(steer)) == pytest.approx(0.08, rel=0.02)
+    assert pursuit_steer(arc(-0.05, 2.0), cfg) > 0                  # a right curve steers right
+    assert pursuit_steer(arc(0.4, 2.0), cfg) == pytest.approx(-1.0)  # beyond the lock (0.23 1/m): full lock
+    assert pursuit_steer(np.zeros((4, 2)), cfg) == 0.0              # no plan ahead
+    assert pursuit_steer(np.full((4, 2), 0.05), cfg) == 0.0         # a standing plan's noise: no steer
+    # TransFuser's angle PID on the same curve steers less the slower the plan is
+    slow, fast = (abs(WaypointController().control(arc(0.08, s), speed=2 * s).steer) for s in (0.5, 3.0))
+    assert slow < 0.5 * fast
+
+
+def test_pursuit_is_an_agent_option_and_an_unknown_steering_is_refused_with_the_fix(tmp_path):
+    ckpt = str(random_checkpoint(tmp_path, "lightfuser"))
+    agent = LightFuserAgent()
+    agent.setup({"checkpoint": ckpt, "steering": "pursuit", "runtime": "torch"})
+    agent.reset(RoutePlan("0", "Town01", np.zeros((2, 3)), None))
+    assert agent.controller.cfg.steering == "pursuit"
+    with pytest.raises(ValueError, match="steering 'stanley': expected one of angle, pursuit"):
+        LightFuserAgent().setup({"checkpoint": ckpt, "steering": "stanley"})
+
+
 def test_training_and_the_agent_feed_the_network_identical_tensors(tmp_path):
     from agents.training.collect import CollectConfig, collect
     from agents.training.dataset import DrivingDataset

@@ -7,6 +7,9 @@ checkpoint's metadata, so the sensors match what the network was trained on. A c
 another model, or one that does not fit, is an error naming the file and the tensors. The network
 runs in onnxruntime (`--agent-option runtime=torch`: PyTorch's eager mode; agents/driving/runtime.py).
 
+`--agent-option steering=pursuit` steers by pure pursuit instead of TransFuser's steering PID (a
+diagnostic, agents/driving/controller.py); the default, `angle`, is TransFuser's.
+
 `--agent-option jitter_seed=K` adds Gaussian noise of JITTER_M to the predicted waypoints, seeded by K
 and the route: a difference of the size another CPU's float rounding makes. A closed loop amplifies
 such a difference into other routes, so runs jittered with a few seeds measure how far a driving
@@ -20,7 +23,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from agents.driving.controller import WaypointController
+from agents.driving.controller import ControllerConfig, WaypointController
 from agents.driving.inputs import network_inputs, sensor_specs
 from agents.driving.runtime import network_runtime
 from agents.models.builders import build_from_checkpoint
@@ -60,10 +63,15 @@ class LearnedAgent(Agent):
         self.predicted: np.ndarray | None = None   # world-frame waypoints of the last step (trace, video)
         self.jitter_seed: int | None = None
         self.jitter: np.random.Generator | None = None
+        self.controller_cfg = ControllerConfig()
 
     def setup(self, config: dict | None = None) -> None:
         config = config or {}
         self.jitter_seed = jitter_seed(config)
+        try:
+            self.controller_cfg = ControllerConfig(steering=config.get("steering", "angle"))
+        except ValueError as e:
+            raise ValueError(f"--agent-option {e}") from None
         path = Path(config.get("checkpoint") or shipped_weights(self.model_name))
         if not path.exists():
             raise FileNotFoundError(f"{path}: no weights for agent {self.model_name!r} (none shipped yet, see "
@@ -102,7 +110,7 @@ class LearnedAgent(Agent):
 
     def reset(self, route: RoutePlan) -> None:
         self._ready()
-        self.controller = WaypointController()
+        self.controller = WaypointController(self.controller_cfg)
         if self.jitter_seed is not None:     # per route, so a route's jitter does not depend on the worker
             self.jitter = np.random.default_rng([self.jitter_seed, zlib.crc32(route.route_id.encode())])
 

@@ -9,6 +9,16 @@ with its stuck detector and creeping (constants in ../shared/reference/models.md
 - stuck: after 55 s below 0.1 m/s, creep at 4 m/s for 1.5 s (the first creeping step with zero
   steer); while creeping, a LiDAR point in the safety box just ahead brakes instead;
 - steering is halved while braking or creeping (damped).
+
+`steering="pursuit"` (a diagnostic, not TransFuser's; `--agent-option steering=pursuit`) replaces the
+steering PID by pure pursuit on the same plan: the steer whose front-wheel angle drives the circle
+through the ego and the aim point (the first waypoint at least `pursuit_min_aim` metres away, else
+the last: a point on the plan itself, where TransFuser's mean of wp0 and wp1 lies inside a curve),
+for the default ego (`VehicleParams`), not halved. TransFuser's
+PID steers by the angle to its aim point, and a slow plan puts that point near, at a small angle for
+the same curve: session 20 measured the ego driving a fifth of its plan's curvature below 2 m/s. The
+circle's curvature does not shrink with the plan's speed, so this steering says how much of the
+learned drivers' wide turns is that, rather than the shape of their plans.
 """
 from __future__ import annotations
 
@@ -17,7 +27,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drivebench.world.ego import Control
+from drivebench.world.ego import Control, VehicleParams
+
+STEERINGS = ("angle", "pursuit")
+PURSUIT_NO_PLAN = 0.5   # [m] a plan whose aim point is nearer than this gives pursuit nothing to steer by
 
 
 @dataclass(frozen=True)
@@ -43,6 +56,15 @@ class ControllerConfig:
     box_y: float = 1.07
     box_z: tuple[float, float] = (0.5, 1.45)
     lidar_mount: tuple[float, float] = (1.3, 2.5)   # sensor x ahead of the centre, z above the ground
+    steering: str = "angle"           # angle: TransFuser's PID; pursuit: the diagnostic above
+    pursuit_min_aim: float = 2.5      # [m] pursuit aims at a waypoint at least this far (a near aim point
+                                      # turns waypoint noise into steering; about half the car's length)
+    vehicle: VehicleParams = VehicleParams()   # what pursuit converts a curvature to a wheel angle for
+
+    def __post_init__(self) -> None:
+        if self.steering not in STEERINGS:
+            raise ValueError(f"steering {self.steering!r}: expected one of {', '.join(STEERINGS)} "
+                             "(--agent-option steering=pursuit)")
 
 
 class PID:
@@ -95,13 +117,28 @@ class WaypointController:
             brake = True
         delta = float(np.clip(desired - speed, 0.0, c.clip_delta))
         throttle = float(np.clip(self.speed.step(delta), 0.0, c.clip_throttle))
-        aim = (wp[0] + wp[1]) / 2.0
-        angle = float(np.degrees(np.arctan2(aim[1], aim[0]))) / 90.0   # left positive
-        steer = float(np.clip(self.turn.step(-angle), -1.0, 1.0))       # CARLA: positive steers right
+        if c.steering == "pursuit":
+            steer = pursuit_steer(wp, c)
+        else:
+            aim = (wp[0] + wp[1]) / 2.0
+            angle = float(np.degrees(np.arctan2(aim[1], aim[0]))) / 90.0   # left positive
+            steer = float(np.clip(self.turn.step(-angle), -1.0, 1.0))       # CARLA: positive steers right
         if creeping and self.first_creep:
             steer, self.first_creep = 0.0, False
-        if brake or creeping:
+        if (brake or creeping) and c.steering == "angle":
             steer *= 0.5
         if brake:
             throttle = 0.0
         return Control(steer, throttle, 1.0 if brake else 0.0)
+
+
+def pursuit_steer(waypoints: np.ndarray, c: ControllerConfig) -> float:
+    """Pure pursuit's steer for a plan in the ego frame (x forward, y left): the circle through the
+    ego, tangent to its heading, and the aim point; CARLA's sign (positive steers right)."""
+    far = np.flatnonzero(np.linalg.norm(waypoints, axis=1) >= c.pursuit_min_aim)
+    aim = waypoints[far[0] if len(far) else -1]
+    d2 = float(aim @ aim)
+    if d2 < PURSUIT_NO_PLAN ** 2:
+        return 0.0                    # a standing plan: its points' noise would turn the wheels to the lock
+    curvature = 2.0 * float(aim[1]) / d2
+    return float(np.clip(-c.vehicle.wheel_for(curvature) / c.vehicle.max_steer, -1.0, 1.0))

@@ -54,6 +54,15 @@ class VehicleParams:
         """[1/m] of the path the reference point drives at a front-wheel angle (left +)."""
         return float(np.sin(self.slip(wheel)) / self.rear_arm)
 
+    def wheel_for(self, curvature: float) -> float:
+        """[rad] the front-wheel angle that drives a path of `curvature` [1/m] (left +): the inverse of
+        `curvature`, at the wheel lock where the curvature is beyond the vehicle's reach."""
+        reach = abs(self.curvature(self.max_steer))
+        k = float(np.clip(curvature, -reach, reach))
+        slip = np.arcsin(np.clip(k * self.rear_arm, -1.0, 1.0))
+        return float(np.clip(np.arctan(np.tan(slip) * (self.front_arm + self.rear_arm) / self.rear_arm),
+                             -self.max_steer, self.max_steer))
+
     @property
     def steering_base(self) -> float:
         """[m] the wheelbase the steering acts over: small angles drive a curvature of wheel / this."""
