@@ -175,7 +175,10 @@ def collision_counts(frames: list[pd.DataFrame]) -> pd.DataFrame:
            .agg(collisions=("route", "size"), standing=("standing", "sum"), stop=("stop", "sum"),
                 ego=("ego_speed", "median"), speed=("other_speed", "median")).reset_index())
     out.columns = columns
-    return out.sort_values(["other", "collisions"], ascending=[True, False]).round(2)
+    out = out.sort_values(["other", "collisions"], ascending=[True, False]).round(2)
+    speed = out["other speed (median)"]
+    out["other speed (median)"] = speed.astype(object).where(speed.notna(), "")   # unknown: blank, not nan
+    return out
 
 
 def collision_text(frame: pd.DataFrame) -> str:
