@@ -135,3 +135,24 @@ def test_a_world_contact_written_to_a_trace_is_read_back_with_the_others_state(r
     assert frame[["route", "other", "other_kind", "where", "by", "plan"]].values.tolist() == [
         ["0", "vehicle", "car", "front", "ego", "go"]]
     assert frame["other_speed"].tolist() == [0.5] and frame["ego_closing"].iloc[0] == pytest.approx(5.0, abs=0.01)
+
+
+def test_compare_counts_collisions_side_by_side_and_marks_a_run_without_them(tmp_path):
+    import shutil
+    from pathlib import Path
+    from drivebench.reports.collision import COLLISIONS, Collision
+    from drivebench.reports.compare import compare
+    mini = Path(__file__).resolve().parents[1] / "docs" / "results" / "lightfuser_compact_mini_seed0"
+    header = ",".join(["route", "rep", *Collision.__dataclass_fields__, "where", "by", "plan"]) + "\n"
+    row = "3,0,12.0,120,vehicle,car,2.0,2.0,1.5,road,0.0,{},2.0,0.0,{},{},go\n"
+    folders = []
+    for name, rows in (("a", [(5.0, "front", "ego"), (3.0, "front", "ego")]), ("b", [(170.0, "rear", "other")]),
+                       ("c", None)):
+        folder = tmp_path / name
+        shutil.copytree(mini, folder, ignore=shutil.ignore_patterns("traces", COLLISIONS))
+        if rows is not None:
+            (folder / COLLISIONS).write_text(header + "".join(row.format(*r) for r in rows))
+        folders.append(str(folder))
+    lines = compare(folders).split("who ran into whom")[1].splitlines()
+    table = {" ".join(line.split()[:-3]): line.split()[-3:] for line in lines[2:]}
+    assert table == {"vehicle front ego": ["2", "0", "-"], "vehicle rear other": ["0", "1", "-"]}

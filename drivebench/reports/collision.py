@@ -162,6 +162,13 @@ def saved_collisions(folder: str | Path) -> pd.DataFrame | None:
     return pd.read_csv(saved, dtype={"route": str}) if saved.exists() else None
 
 
+def collisions_of(folder: str | Path, run: dict, records: list[RouteRecord]) -> pd.DataFrame | None:
+    """From the run's traces where it has them, else from its committed `collisions.csv`, else None."""
+    if (Path(folder) / "traces").is_dir():
+        return collision_frame(folder, run, records)
+    return saved_collisions(folder)
+
+
 def collision_counts(frames: list[pd.DataFrame]) -> pd.DataFrame:
     """Collisions per (other, where, by) summed over runs (seeds): how many, how many with the ego
     standing, with its plan asking to stop a second before, and the median speeds."""

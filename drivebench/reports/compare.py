@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import pandas as pd
 
+from drivebench.reports.collision import collision_counts, collisions_of
 from drivebench.reports.road_exit import exit_counts, road_exits_of
 from drivebench.reports.route_end import cause_counts, route_ends_of
 from drivebench.reports.scenario_table import compare_scenarios
@@ -16,12 +17,13 @@ COUNTS = INFRACTION_SHORT
 def compare(folders: list[str], png: str | None = None) -> str:
     """The comparison as text; with `png` a folder, also the runs' scenario heat maps there."""
     names = [chr(ord("A") + k) for k in range(len(folders))]
-    frames, summaries, runs, ends, exits = [], [], {}, {}, {}
+    frames, summaries, runs, ends, exits, hits = [], [], {}, {}, {}, {}
     for name, folder in zip(names, folders):
         results, run, records = load_run(folder)
         runs[name] = records
         ends[name] = route_ends_of(folder, records)
         exits[name] = road_exits_of(folder, run, records)
+        hits[name] = collisions_of(folder, run, records)
         f = route_frame(records)
         if f.empty:
             f = pd.DataFrame(columns=["route", "repetition", "town", "DS", "RC", "IS"] + list(COUNTS))
@@ -42,7 +44,7 @@ def compare(folders: list[str], png: str | None = None) -> str:
         from drivebench.reports.plots import write_scenario_comparison
         out += "".join(f"\nwrote {p}" for p in write_scenario_comparison(runs, png))
     out += f"\n\nscenarios (infractions within 15 s of the trigger):\n{scenarios}" if scenarios else ""
-    return out + ends_side_by_side(ends) + exits_side_by_side(exits)
+    return out + ends_side_by_side(ends) + exits_side_by_side(exits) + collisions_side_by_side(hits)
 
 
 def side_by_side(counts: dict[str, pd.Series | None]) -> pd.DataFrame:
@@ -76,3 +78,15 @@ def exits_side_by_side(exits: dict[str, pd.DataFrame | None]) -> str:
                           for name, frame in exits.items()})
     return ("\n\nwhere the ego left the road (from the traces and the route's map; -: a run with neither traces "
             f"nor road_exits.csv):\n{table.to_string(index=False)}")
+
+
+def collisions_side_by_side(hits: dict[str, pd.DataFrame | None]) -> str:
+    """Collisions per (other, where, by), a column per run ("-": a run with neither traces nor a
+    collisions.csv; "" when no run has either)."""
+    if all(frame is None for frame in hits.values()):
+        return ""
+    table = side_by_side({name: None if frame is None else
+                          collision_counts([frame]).set_index(["other", "where", "by"])["collisions"]
+                          for name, frame in hits.items()})
+    return ("\n\nwho ran into whom (the counted collisions, from the traces; where: the other around the ego, by: who "
+            f"closed the gap; -: a run with neither traces nor collisions.csv):\n{table.to_string(index=False)}")
