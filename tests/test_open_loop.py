@@ -44,3 +44,10 @@ def test_frames_are_drawn_up_to_a_number_of_each_kind():
     kinds = np.array(["left"] * 5 + ["straight"] * 50 + [""] * 3)
     picked = pick_frames(kinds, 4, seed=0)
     assert len(picked) == 8 and (kinds[picked] != "").all() and np.array_equal(picked, pick_frames(kinds, 4, seed=0))
+
+
+def test_a_plan_that_creeps_where_the_expert_stood_does_not_make_the_controller_brake():
+    standing = np.zeros((4, 4, 2))
+    creeping = np.stack([arc(0.0, 1.2)] * 2 + [np.zeros((4, 2))] * 2)     # 0.3 m per 0.5 s: 0.6 m/s
+    row = turn_table(standing, creeping, np.array(["standing"] * 4)).iloc[0]
+    assert row.expert_brakes == 1.0 and row.network_brakes == 0.5

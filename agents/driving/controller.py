@@ -67,6 +67,13 @@ class ControllerConfig:
                              "(--agent-option steering=pursuit)")
 
 
+def desired_speed(waypoints: np.ndarray) -> np.ndarray:
+    """TransFuser's desired speed [m/s] of plans (..., 4, 2): the distance between the first two
+    waypoints over their 0.5 s."""
+    wp = np.asarray(waypoints, dtype=float)
+    return 2.0 * np.linalg.norm(wp[..., 0, :] - wp[..., 1, :], axis=-1)
+
+
 class PID:
     def __init__(self, kp: float, ki: float, kd: float, window: int) -> None:
         self.kp, self.ki, self.kd = kp, ki, kd
@@ -103,7 +110,7 @@ class WaypointController:
     def control(self, waypoints: np.ndarray, speed: float, lidar: np.ndarray | None = None) -> Control:
         c = self.cfg
         wp = np.asarray(waypoints, dtype=float)
-        desired = 2.0 * float(np.linalg.norm(wp[0] - wp[1]))
+        desired = float(desired_speed(wp))
         # stuck detection and creeping
         self.stuck_for = self.stuck_for + c.dt if speed < c.stuck_speed else 0.0
         if self.creep_left <= 0 and self.stuck_for > c.stuck_time:

@@ -7,7 +7,9 @@ closed loop it leaves the road on the outside of turns (`drivebench/reports/road
 splits the frames by what the expert did over the label's 2 s (turning left or right, going straight,
 standing) and reports, per kind, the network's lateral offset at its last waypoint against the
 expert's (the lateral gain), the same for the path's curvature (which does not shrink with a
-shorter, slower plan), and the forward distance (its speed).
+shorter, slower plan), the forward distance (its speed), and how often TransFuser's controller
+would brake on the plan (its desired speed below `brake_speed`): a plan between standing and going
+does not stop the car (Jaeger et al. 2023's averaging bias; docs/results.md, sessions 21-22).
 """
 from __future__ import annotations
 
@@ -18,6 +20,7 @@ import numpy as np
 import pandas as pd
 import torch
 
+from agents.driving.controller import ControllerConfig, desired_speed
 from agents.models.builders import build_from_checkpoint
 from agents.training.checkpoints import load_weights, read_meta
 from agents.training.dataset import DrivingDataset
@@ -42,8 +45,10 @@ def curvature(last: np.ndarray) -> np.ndarray:
 def turn_table(expert: np.ndarray, network: np.ndarray, kinds: np.ndarray) -> pd.DataFrame:
     """One row per kind: frames, the expert's and the network's mean lateral offset [m] and median
     curvature [1/m] at the last waypoint (a plan that ends near the ego makes the mean of curvature
-    meaningless), signed toward the turn, their ratios (gains), the mean forward distances [m] and
-    the mean L1 over every waypoint coordinate."""
+    meaningless), signed toward the turn, their ratios (gains), the mean forward distances [m], the
+    share of frames on which TransFuser's controller brakes for the expert's and for the network's
+    plan, and the mean L1 over every waypoint coordinate."""
+    brake_speed = ControllerConfig().brake_speed
     rows = []
     for kind in KINDS:
         m = kinds == kind
@@ -60,6 +65,8 @@ def turn_table(expert: np.ndarray, network: np.ndarray, kinds: np.ndarray) -> pd
                      "expert_curvature": round(float(cur_e), 4), "network_curvature": round(float(cur_n), 4),
                      "curvature_gain": round(float(cur_n / cur_e), 2) if turning else None,
                      "expert_forward": round(float(e[:, 0].mean()), 1), "network_forward": round(float(n[:, 0].mean()), 1),
+                     "expert_brakes": round(float((desired_speed(expert[m]) < brake_speed).mean()), 3),
+                     "network_brakes": round(float((desired_speed(network[m]) < brake_speed).mean()), 3),
                      "l1": round(float(np.abs(network[m] - expert[m]).mean()), 3)})
     return pd.DataFrame(rows)
 
