@@ -98,10 +98,9 @@ def closing_speeds(ego_xy: np.ndarray, ego_heading: float, ego_speed: float, oth
     return float(ego_v @ d), float(-other_v @ d)
 
 
-def contact_of(trace: dict, step: int, other_id: int) -> dict | None:
-    """The contact with `other_id` in the trace's events at `step` (or the step after: a record's
-    time is the tick's), None when the trace has none."""
-    events = {e["step"]: e for e in trace["events"] if e["contacts"]}
+def contact_of(events: dict[int, dict], step: int, other_id: int) -> dict | None:
+    """The contact with `other_id` among the trace's events by step (`{step: event}`) at `step`, or a
+    step beside it, None when there is none."""
     for k in (step, step + 1, step - 1):
         for c in events.get(k, {}).get("contacts", []):
             if int(c["other_id"]) == other_id:
@@ -115,6 +114,7 @@ def collisions(record: RouteRecord, trace: dict, town: Town, route: DenseRoute) 
     xy = np.stack([trace["x"], trace["y"]], 1).astype(float)
     heading, speed = np.asarray(trace["heading"], float), np.asarray(trace["speed"], float)
     predicted = trace.get("predicted", np.full((len(xy), 2, 2), np.nan, np.float32))
+    events = {e["step"]: e for e in trace["events"] if e["contacts"]}
     options = None
     out = []
     for inf in record.infractions:
@@ -127,21 +127,26 @@ def collisions(record: RouteRecord, trace: dict, town: Town, route: DenseRoute) 
         before = max(step - int(round(BEFORE / DT)), 0)
         options = options if options is not None else road_options(route, town)
         place = place_of(town, route, options, route_point(route, xy[step], float(trace["route_completion"][step])))
-        c = contact_of(trace, step, int(found.group(1)))
+        c = contact_of(events, step, int(found.group(1)))
         kind = c["other_kind"] if c else inf["message"].split("type=")[-1].split(" ")[0].split(".")[-1]
-        state = None
-        if c and c.get("other_position") is not None:
-            rel = to_local(np.asarray([c["other_position"]], float), xy[step], float(heading[step]))[0]
-            ego_closing, other_closing = closing_speeds(xy[step], float(heading[step]), float(speed[pre]),
-                                                        c["other_position"], c.get("other_heading"),
-                                                        float(c.get("other_speed") or 0.0))
-            state = (round(float(c.get("other_speed") or 0.0), 2), round(float(np.degrees(np.arctan2(rel[1], rel[0]))), 1),
-                     round(ego_closing, 2), round(other_closing, 2))
         plan = plan_speed(predicted, before)
         out.append(Collision(round(float(times[step]), 1), step, other, kind, round(float(speed[pre]), 2),
                              round(float(speed[before]), 2), None if plan is None else round(plan, 2), place,
-                             *(state or (None, None, None, None))))
+                             *other_state(c, xy[step], float(heading[step]), float(speed[pre]))))
     return out
+
+
+def other_state(contact: dict | None, ego_xy: np.ndarray, ego_heading: float, ego_speed: float) -> tuple:
+    """(other's speed, its bearing from the ego [deg], ego's and other's closing speeds), rounded;
+    Nones when the contact does not carry the other's state (a trace from before session 22)."""
+    if not contact or contact.get("other_position") is None:
+        return None, None, None, None
+    other_speed = float(contact.get("other_speed") or 0.0)
+    rel = to_local(np.asarray([contact["other_position"]], float), ego_xy, ego_heading)[0]
+    ego_closing, other_closing = closing_speeds(ego_xy, ego_heading, ego_speed, contact["other_position"],
+                                                contact.get("other_heading"), other_speed)
+    return (round(other_speed, 2), round(float(np.degrees(np.arctan2(rel[1], rel[0]))), 1), round(ego_closing, 2),
+            round(other_closing, 2))
 
 
 def collision_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -> pd.DataFrame:
