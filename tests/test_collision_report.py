@@ -72,6 +72,7 @@ def test_driving_into_a_standing_car_ahead_is_the_ego_s_with_a_plan_that_went_on
     assert isinstance(c, Collision) and c.other == "vehicle" and c.other_kind == "car"
     assert c.where == "front" and c.by == "ego" and c.plan == "go"
     assert c.ego_speed == pytest.approx(5.0) and c.plan_speed_before == pytest.approx(5.0)
+    assert abs(c.route_offset) < 0.05                                          # on its route
 
 
 def test_a_car_from_behind_into_a_crawling_ego_whose_plan_stopped_is_the_other_s(route):
@@ -144,7 +145,7 @@ def test_compare_counts_collisions_side_by_side_and_marks_a_run_without_them(tmp
     from drivebench.reports.compare import compare
     mini = Path(__file__).resolve().parents[1] / "docs" / "results" / "lightfuser_compact_mini_seed0"
     header = ",".join(["route", "rep", *Collision.__dataclass_fields__, "where", "by", "plan"]) + "\n"
-    row = "3,0,12.0,120,vehicle,car,2.0,2.0,1.5,road,0.0,{},2.0,0.0,{},{},go\n"
+    row = "3,0,12.0,120,vehicle,car,2.0,2.0,1.5,road,0.1,0.0,{},2.0,0.0,{},{},go\n"
     folders = []
     for name, rows in (("a", [(5.0, "front", "ego"), (3.0, "front", "ego")]), ("b", [(170.0, "rear", "other")]),
                        ("c", None)):

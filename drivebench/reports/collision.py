@@ -48,6 +48,7 @@ class Collision:
     ego_speed_before: float       # [m/s] BEFORE seconds earlier
     plan_speed_before: float | None   # [m/s] the plan's first-interval speed BEFORE seconds earlier
     place: str                    # drivebench.reports.road_exit.PLACES
+    route_offset: float           # [m] the ego's lateral offset from its route (left +): in its lane or not
     other_speed: float | None     # [m/s]; None: the trace predates the other's state
     bearing: float | None         # [deg] of the other's centre in the ego frame (left +)
     ego_closing: float | None     # [m/s] the ego's velocity toward the other's centre
@@ -126,12 +127,14 @@ def collisions(record: RouteRecord, trace: dict, town: Town, route: DenseRoute) 
         pre = max(step - 1, 0)          # the trace's step is after the impact, which takes 80 % of the speed
         before = max(step - int(round(BEFORE / DT)), 0)
         options = options if options is not None else road_options(route, town)
-        place = place_of(town, route, options, route_point(route, xy[step], float(trace["route_completion"][step])))
+        i = route_point(route, xy[step], float(trace["route_completion"][step]))
+        offset = to_local(xy[step][None], route.points[i], float(route.headings[i]))[0, 1]
         c = contact_of(events, step, int(found.group(1)))
         kind = c["other_kind"] if c else inf["message"].split("type=")[-1].split(" ")[0].split(".")[-1]
         plan = plan_speed(predicted, before)
         out.append(Collision(round(float(times[step]), 1), step, other, kind, round(float(speed[pre]), 2),
-                             round(float(speed[before]), 2), None if plan is None else round(plan, 2), place,
+                             round(float(speed[before]), 2), None if plan is None else round(plan, 2),
+                             place_of(town, route, options, i), round(float(offset), 2),
                              *other_state(c, xy[step], float(heading[step]), float(speed[pre]))))
     return out
 
