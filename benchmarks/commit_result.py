@@ -5,8 +5,8 @@
         [--pair-with GROUP] [--compare-with GROUP]
 
 Copies what the results page and later analyses read from each `runs/JOB` (records/, results.json,
-routes.csv, run.json) to `docs/results/JOB`, writes its `route_ends.csv`, `road_exits.csv` and
-`collisions.csv` from the run's traces (`drivebench report`; traces stay out of git), and adds to
+routes.csv, run.json) to `docs/results/JOB`, writes its `route_ends.csv`, `road_exits.csv`,
+`collisions.csv` and `lane_time.csv` from the run's traces (`drivebench report`; traces stay out of git), and adds to
 `docs/results/groups.json`: the group (its title, the command, its folders: the runs', after any
 committed `--also` folders, e.g. a seed run in an earlier session), the table row whose label is
 `--label` in the table whose title starts with `--table` (a "missing" row of that label is
@@ -48,7 +48,7 @@ def copy_run(run: Path, folder: Path) -> None:
             shutil.copy2(src, dst)
     subprocess.run([sys.executable, "-m", "drivebench.cli", "report", str(run), "--route-ends",
                     str(folder / "route_ends.csv"), "--road-exits", str(folder / "road_exits.csv"),
-                    "--collisions", str(folder / "collisions.csv")],
+                    "--collisions", str(folder / "collisions.csv"), "--lane-time", str(folder / "lane_time.csv")],
                    check=True, stdout=subprocess.DEVNULL)
 
 

@@ -31,7 +31,7 @@ import pandas as pd
 from agents.profiling import format_onnx, format_table, read_onnx_ms, read_profiles
 from drivebench.reports.bootstrap import ds_matrix, paired_bootstrap
 from drivebench.reports.road_exit import exit_counts, saved_road_exits
-from drivebench.reports.collision import collision_counts, saved_collisions
+from drivebench.reports.collision import LANE_TIME, collision_counts, off_route_text, saved_collisions
 from drivebench.reports.route_end import cause_counts, saved_route_ends
 from drivebench.reports.scenario_table import scenario_table, side_by_side, summed
 from drivebench.reports.tables import INFRACTION_SHORT, load_run, markdown_table
@@ -413,6 +413,13 @@ def main() -> None:
                       "closed the gap, `unknown` for traces written before session 22 kept the other's state; plan "
                       "stop: the agent's plan asked to stop 1 s before):", "",
                       markdown_table(hits) if not hits.empty else "No collisions.", ""]
+            lane_time = [Path(f) / LANE_TIME for f in folders]
+            if all(path.exists() for path in lane_time):
+                frames = [saved_collisions(f) for f in folders]
+                text = off_route_text(pd.concat(frames), pd.concat([pd.read_csv(path) for path in lane_time]))
+                lines += ["Off its route (`lane_time.csv`: moving seconds per route, and how many of them the ego's "
+                          "centre was more than 1.75 m off its route):", "", *[f"- {line.strip()}" for line in
+                                                                               text.splitlines()], ""]
         lines += ["DS per route and seed (`min`: the route's worst seed):", "", markdown_table(per_route), ""]
     path = Path(args.out)
     kept = path.read_text().split(MARKER, 1)[1] if path.exists() and MARKER in path.read_text() else "\n"

@@ -157,3 +157,25 @@ def test_compare_counts_collisions_side_by_side_and_marks_a_run_without_them(tmp
     lines = compare(folders).split("who ran into whom")[1].splitlines()
     table = {" ".join(line.split()[:-3]): line.split()[-3:] for line in lines[2:]}
     assert table == {"vehicle front ego": ["2", "0", "-"], "vehicle rear other": ["0", "1", "-"]}
+
+
+def test_lane_time_counts_moving_seconds_off_the_route_and_the_text_sets_collisions_against_it(route, tmp_path):
+    import pandas as pd
+    from types import SimpleNamespace
+    from drivebench.reports.collision import lane_time_frame, off_route_text
+    from drivebench.runner.trace import COLUMNS, TraceWriter
+    town, dense = route
+    made, _, h = drive(dense, 5.0, 2.5)
+    left = np.array([-np.sin(made["heading"]), np.cos(made["heading"])]).T
+    made["x"], made["y"] = (np.stack([made["x"], made["y"]], 1) + left * (np.arange(60) >= 30)[:, None] * 3.0).T
+    writer = TraceWriter()
+    for k in range(60):
+        row = {c: 0.0 for c in COLUMNS} | {c: float(made[c][k]) for c in made if c in COLUMNS}
+        writer.add(tuple(row[c] for c in COLUMNS), SimpleNamespace(contacts=[], crossings=[], stop_zones=[]))
+    (tmp_path / "traces").mkdir()
+    writer.save(tmp_path / "traces" / "route_0_rep0.npz")
+    lane = lane_time_frame(tmp_path, {"suite": "mini"}, [record("collisions_vehicle", 1, "vehicle.car")])
+    assert lane[["moving_s", "off_route_s"]].values.tolist() == [[6.0, 3.0]]     # 3 m to the left for half of it
+    hits = pd.DataFrame({"other": ["vehicle", "vehicle", "pedestrian"], "route_offset": [3.0, 0.2, -2.0]})
+    text = off_route_text(hits, lane)
+    assert "for 50.0% of its moving time" in text and "vehicle: 1 of 2" in text and "pedestrian: 1 of 1" in text

@@ -151,7 +151,7 @@ def _report(args: argparse.Namespace) -> int:
     from drivebench.reports.tables import load_run, per_route_text, summary_text
     from drivebench.reports.scenario_table import scenario_text
     from drivebench.reports.road_exit import road_exit_frame, road_exit_text
-    from drivebench.reports.collision import collision_frame, collision_text
+    from drivebench.reports.collision import collision_frame, collision_text, lane_time_frame, off_route_text
     from drivebench.reports.route_end import route_end_frame, route_end_text
     from drivebench.scoring.records import write_csv_atomic
     results, run, records = load_run(args.results)
@@ -160,14 +160,20 @@ def _report(args: argparse.Namespace) -> int:
     if any(r.scenarios for r in records):
         print(scenario_text(records))
     folder = Path(args.results).parent if Path(args.results).is_file() else Path(args.results)
+    hits = collision_frame(folder, run, records)
+    lane_time = lane_time_frame(folder, run, records) if args.lane_time or not hits.empty else None
     for frame, text, csv in ((route_end_frame(folder, records), route_end_text, args.route_ends),
                              (road_exit_frame(folder, run, records), road_exit_text, args.road_exits),
-                             (collision_frame(folder, run, records), collision_text, args.collisions)):
-        if not frame.empty:
+                             (hits, collision_text, args.collisions), (lane_time, None, args.lane_time)):
+        if frame is None:
+            continue
+        if text and not frame.empty:
             print(text(frame))
         if csv:                  # written even when empty: its header says "none" rather than nothing
             write_csv_atomic(csv, frame)
             print(f"wrote {csv}")
+    if not hits.empty:
+        print(off_route_text(hits, lane_time))
     if args.png:
         from drivebench.reports.plots import write_plots, write_scenario_plot
         for path in write_plots(records, args.png) + [write_scenario_plot(records, args.png)]:
@@ -413,6 +419,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="also write where the ego left the road (from the traces and the route's map) to this CSV")
     p.add_argument("--collisions", default=None, metavar="CSV",
                    help="also write each counted collision with both sides' state (who ran into whom) to this CSV")
+    p.add_argument("--lane-time", default=None, metavar="CSV",
+                   help="also write, per route, the seconds the ego moved and how many of them off its route")
     p.set_defaults(run=_report)
 
     p = sub.add_parser("compare", help="per-route DS/RC/IS and infractions of several runs side by side")

@@ -33,7 +33,11 @@ PLAN_DT = 0.5                # [s] between a learned agent's planned points (Tra
 PLAN_STOP_SPEED = 0.4        # [m/s] a plan slower than this asks to stop (TransFuser's brake_speed)
 STILL = 0.1                  # [m/s] below this an actor is standing
 FRONT, REAR = 45.0, 135.0    # [deg] |bearing| of the other's centre within FRONT: ahead; beyond REAR: behind
+OFF_ROUTE = 1.75             # [m] half a 3.5 m lane: farther from its route the ego is out of its lane
+MOVING = 0.5                 # [m/s] the ego's time above this speed is the exposure off and on its route
+SAMPLE_EVERY = 5             # trace steps between exposure samples (0.5 s)
 COLLISIONS = "collisions.csv"   # the frame's name in a committed results folder
+LANE_TIME = "lane_time.csv"     # per route: moving seconds, and how many of them off its route
 KEYS = {"collisions_vehicle": "vehicle", "collisions_pedestrian": "pedestrian", "collisions_layout": "layout"}
 ID = re.compile(r"id=(\d+)")
 
@@ -128,7 +132,7 @@ def collisions(record: RouteRecord, trace: dict, town: Town, route: DenseRoute) 
         before = max(step - int(round(BEFORE / DT)), 0)
         options = options if options is not None else road_options(route, town)
         i = route_point(route, xy[step], float(trace["route_completion"][step]))
-        offset = to_local(xy[step][None], route.points[i], float(route.headings[i]))[0, 1]
+        offset = route_offset(route, xy[step], float(trace["route_completion"][step]))
         c = contact_of(events, step, int(found.group(1)))
         kind = c["other_kind"] if c else inf["message"].split("type=")[-1].split(" ")[0].split(".")[-1]
         plan = plan_speed(predicted, before)
@@ -162,6 +166,37 @@ def collision_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -
                          "plan": c.plan})
     columns = ["route", "rep", *Collision.__dataclass_fields__, "where", "by", "plan"]
     return pd.DataFrame(rows, columns=columns)
+
+
+def route_offset(route: DenseRoute, xy: np.ndarray, completion: float) -> float:
+    """[m] the ego's lateral offset from its route near its progress (left +)."""
+    i = route_point(route, xy, completion)
+    return float(to_local(xy[None], route.points[i], float(route.headings[i]))[0, 1])
+
+
+def lane_time_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -> pd.DataFrame:
+    """Per route with a trace: the seconds the ego moved (above MOVING m/s) and how many of them it was
+    more than OFF_ROUTE metres off its route (sampled every SAMPLE_EVERY steps): the exposure that
+    says whether collisions off the route are more than the time spent there."""
+    rows = []
+    for r, _, route, trace in route_traces(folder, run, records):
+        xy = np.stack([trace["x"], trace["y"]], 1).astype(float)
+        moving = np.flatnonzero(np.asarray(trace["speed"], float) > MOVING)[::SAMPLE_EVERY]
+        off = sum(abs(route_offset(route, xy[k], float(trace["route_completion"][k]))) > OFF_ROUTE for k in moving)
+        rows.append({"route": r.route_id, "rep": r.repetition, "moving_s": round(len(moving) * SAMPLE_EVERY * DT, 1),
+                     "off_route_s": round(int(off) * SAMPLE_EVERY * DT, 1)})
+    return pd.DataFrame(rows, columns=["route", "rep", "moving_s", "off_route_s"])
+
+
+def off_route_text(hits: pd.DataFrame, lane_time: pd.DataFrame) -> str:
+    """Per kind of collision: the share with the ego off its route, against the share of its moving
+    time it spent there."""
+    moving = float(lane_time["moving_s"].sum())
+    exposure = float(lane_time["off_route_s"].sum()) / moving if moving else float("nan")
+    lines = [f"the ego was more than {OFF_ROUTE} m off its route for {exposure:.1%} of its moving time"]
+    for other, g in hits.groupby("other"):
+        lines.append(f"  {other}: {int((g['route_offset'].abs() > OFF_ROUTE).sum())} of {len(g)} collisions off its route")
+    return "\n".join(lines)
 
 
 def saved_collisions(folder: str | Path) -> pd.DataFrame | None:
