@@ -147,6 +147,10 @@ def jobs(root: Path) -> list[Job]:
     # slow plan through a steering that weakens with the plan's speed, rather than the plan's shape
     grid += [evaluate("transfuser_lamps_pursuit_l6_s0", "transfuser", "teacher_lamps_s0", 0,
                       extra=("--agent-option", "steering=pursuit"))]
+    # its control: the expert's own plan through the same pure pursuit (session 20: through TransFuser's
+    # PID it scores DS 93.61 with no road exit), so that what pursuit does to a right plan is known
+    grid += [evaluate("expert_waypoints_pursuit_l6_s0", "expert-waypoints", None, 0,
+                      extra=("--agent-option", "steering=pursuit"))]
     # the corrected-world pair's evaluation seed 1 (Table 4 asks for three), before the next training run
     # (session 22): they need no data, so on a new machine they fill the session that would otherwise
     # collect and start a 90-min training run that its end cuts off (one collection per training run)

@@ -28,3 +28,13 @@ def test_it_drives_a_mini_route_at_the_expert_speed():
     for _ in range(100):
         obs, *_ = env.step(agent.act(obs))
     assert float(obs["speed"][0]) > 3.0 and agent.predicted.shape == (4, 2)
+
+
+def test_the_expert_s_plan_can_be_steered_by_pursuit_and_an_unknown_steering_is_refused():
+    import pytest
+    from agents.driving.oracle import ExpertWaypointsAgent
+    agent = ExpertWaypointsAgent()
+    agent.setup({"steering": "pursuit"})
+    assert agent.controller_cfg.steering == "pursuit"
+    with pytest.raises(ValueError, match="steering 'stanley': expected one of angle, pursuit"):
+        ExpertWaypointsAgent().setup({"steering": "stanley"})

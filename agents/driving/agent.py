@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from agents.driving.controller import ControllerConfig, WaypointController
+from agents.driving.controller import ControllerConfig, WaypointController, controller_config
 from agents.driving.inputs import network_inputs, sensor_specs
 from agents.driving.runtime import network_runtime
 from agents.models.builders import build_from_checkpoint
@@ -68,10 +68,7 @@ class LearnedAgent(Agent):
     def setup(self, config: dict | None = None) -> None:
         config = config or {}
         self.jitter_seed = jitter_seed(config)
-        try:
-            self.controller_cfg = ControllerConfig(steering=config.get("steering", "angle"))
-        except ValueError as e:
-            raise ValueError(f"--agent-option {e}") from None
+        self.controller_cfg = controller_config(config)
         path = Path(config.get("checkpoint") or shipped_weights(self.model_name))
         if not path.exists():
             raise FileNotFoundError(f"{path}: no weights for agent {self.model_name!r} (none shipped yet, see "

@@ -67,6 +67,15 @@ class ControllerConfig:
                              "(--agent-option steering=pursuit)")
 
 
+def controller_config(options: dict) -> ControllerConfig:
+    """The controller an agent's options ask for (`--agent-option steering=pursuit`), refused with
+    the fix when unknown."""
+    try:
+        return ControllerConfig(steering=options.get("steering", "angle"))
+    except ValueError as e:
+        raise ValueError(f"--agent-option {e}") from None
+
+
 def desired_speed(waypoints: np.ndarray) -> np.ndarray:
     """TransFuser's desired speed [m/s] of plans (..., 4, 2): the distance between the first two
     waypoints over their 0.5 s."""

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from agents.driving.controller import ControllerConfig, WaypointController
+from agents.driving.controller import ControllerConfig, WaypointController, controller_config
 from agents.expert import ExpertAgent
 from agents.training.frames import WAYPOINT_DT, WAYPOINTS
 from drivebench.agent import Agent, RoutePlan, SensorSpec
@@ -45,6 +45,12 @@ class ExpertWaypointsAgent(Agent):
         super().__init__()
         self.expert, self.controller_cfg = ExpertAgent(), controller
         self.predicted: np.ndarray | None = None
+
+    def setup(self, config: dict | None = None) -> None:
+        """`--agent-option steering=pursuit`: the expert's plan through pure pursuit instead (the
+        control of the learned agents' pursuit diagnostic: what that steering does with a right plan)."""
+        if config and "steering" in config:
+            self.controller_cfg = controller_config(config)
 
     def sensors(self) -> list[SensorSpec]:
         return self.expert.sensors()
