@@ -370,3 +370,15 @@ def test_the_contact_model_is_recorded_and_a_resume_with_another_is_refused(shor
     assert res["_checkpoint"]["progress"] == [1, 1]
     with pytest.raises(RunError, match="contact_model"):
         run(short_suite, out, agent="tests.fake_agents:KerbAgent", routes="2", resume=True, contact_model="slide")
+
+
+def test_the_same_weights_in_another_checkout_resume_the_same_run_and_other_weights_do_not():
+    from drivebench.runner.evaluate import run_differences
+    def run(path: str, digest: str) -> dict:
+        return {"agent": "transfuser", "seed": 0, "checkpoint": path,
+                "agent_provenance": {"runtime": "onnxruntime", "weights": path, "weights_sha256": digest}}
+    here = run("/work/run/agents/weights/candidates/t.safetensors", "2665")
+    assert run_differences(here, run("/elsewhere/agents/weights/candidates/t.safetensors", "2665")) == []
+    assert run_differences(here, run("/work/run/agents/weights/candidates/t.safetensors", "9999")) == [
+        "checkpoint", "agent_provenance"]
+    assert run_differences({"agent": "expert"}, {"agent": "expert", "seed": 1}) == ["seed"]

@@ -146,6 +146,20 @@ SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "pena
                  "agent_provenance", "shard")
 
 
+def run_differences(old: dict, new: dict, keys: tuple[str, ...] = SAME_RUN_KEYS) -> list[str]:
+    """The settings in `keys` two runs differ in. Weights are compared by their digest, not their
+    path: the same file in another checkout (a parked run resumed on the next machine, a shard driven
+    on another host) is the same run."""
+    def comparable(run: dict, key: str):
+        provenance = run.get("agent_provenance") or {}
+        if key == "checkpoint" and run.get(key) and "weights_sha256" in provenance:
+            return provenance["weights_sha256"]
+        if key == "agent_provenance":
+            return {k: v for k, v in provenance.items() if k != "weights"}
+        return run.get(key)
+    return [k for k in keys if comparable(old, k) != comparable(new, k)]
+
+
 def run_world(run: dict) -> WorldConfig:
     """The world a run (its read run.json) drove in: traffic, contact model and ego model."""
     return WorldConfig.named(run["traffic"], run["contact_model"], run["ego_model"])
@@ -179,7 +193,7 @@ def prepare_out(cfg: RunConfig, run: dict) -> Path:
         if not cfg.resume:
             raise RunError(f"{out} already holds a run ({old.get('agent')} on {old.get('suite')}); "
                            "pass --resume to continue it or choose another --out")
-        diff = [k for k in SAME_RUN_KEYS if old.get(k) != run.get(k)]
+        diff = run_differences(old, run)
         if diff:
             raise RunError(f"{out}: --resume with different settings ({', '.join(diff)}) than the run there; "
                            "use the same options or another --out")

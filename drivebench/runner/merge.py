@@ -4,7 +4,7 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
-from drivebench.runner.evaluate import RUN_FILE, SAME_RUN_KEYS, RunError, read_run, write_results
+from drivebench.runner.evaluate import RUN_FILE, SAME_RUN_KEYS, RunError, read_run, run_differences, write_results
 from drivebench.scoring.records import RouteRecord, read_json, write_json_atomic
 
 
@@ -24,7 +24,7 @@ def merge(out: str | Path, folders: list[str | Path]) -> dict:
         runs.append(read_run(path))
     base = runs[0]
     for folder, run in zip(folders[1:], runs[1:]):
-        diff = [k for k in SAME_RUN_KEYS if k != "shard" and run.get(k) != base.get(k)]
+        diff = run_differences(base, run, tuple(k for k in SAME_RUN_KEYS if k != "shard"))
         if diff:
             raise RunError(f"{folder}: not a shard of the same run as {folders[0]} (differs in {', '.join(diff)})")
     shards = [run.get("shard") for run in runs]
