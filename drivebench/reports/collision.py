@@ -132,7 +132,7 @@ def collisions(record: RouteRecord, trace: dict, town: Town, route: DenseRoute) 
         before = max(step - int(round(BEFORE / DT)), 0)
         options = options if options is not None else road_options(route, town)
         i = route_point(route, xy[step], float(trace["route_completion"][step]))
-        offset = route_offset(route, xy[step], float(trace["route_completion"][step]))
+        offset = route_offset(route, xy[step], i)
         c = contact_of(events, step, int(found.group(1)))
         kind = c["other_kind"] if c else inf["message"].split("type=")[-1].split(" ")[0].split(".")[-1]
         plan = plan_speed(predicted, before)
@@ -168,10 +168,9 @@ def collision_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -
     return pd.DataFrame(rows, columns=columns)
 
 
-def route_offset(route: DenseRoute, xy: np.ndarray, completion: float) -> float:
-    """[m] the ego's lateral offset from its route near its progress (left +)."""
-    i = route_point(route, xy, completion)
-    return float(to_local(xy[None], route.points[i], float(route.headings[i]))[0, 1])
+def route_offset(route: DenseRoute, xy: np.ndarray, index: int) -> float:
+    """[m] the ego's lateral offset (left +) from its route at route point `index` (`route_point`)."""
+    return float(to_local(xy[None], route.points[index], float(route.headings[index]))[0, 1])
 
 
 def lane_time_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -> pd.DataFrame:
@@ -182,7 +181,9 @@ def lane_time_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -
     for r, _, route, trace in route_traces(folder, run, records):
         xy = np.stack([trace["x"], trace["y"]], 1).astype(float)
         moving = np.flatnonzero(np.asarray(trace["speed"], float) > MOVING)[::SAMPLE_EVERY]
-        off = sum(abs(route_offset(route, xy[k], float(trace["route_completion"][k]))) > OFF_ROUTE for k in moving)
+        completion = trace["route_completion"]
+        off = sum(abs(route_offset(route, xy[k], route_point(route, xy[k], float(completion[k])))) > OFF_ROUTE
+                  for k in moving)
         rows.append({"route": r.route_id, "rep": r.repetition, "moving_s": round(len(moving) * SAMPLE_EVERY * DT, 1),
                      "off_route_s": round(int(off) * SAMPLE_EVERY * DT, 1)})
     return pd.DataFrame(rows, columns=["route", "rep", "moving_s", "off_route_s"])

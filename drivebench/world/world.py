@@ -341,8 +341,9 @@ class World:
         out = []
         npcs = self.traffic.npcs
         near, boxes = self._npcs_near(e.position)
-        xy, hd = self.traffic.poses()
-        for i in near[boxes_overlap(box, boxes)]:
+        touched = near[boxes_overlap(box, boxes)]
+        xy, hd = self.traffic.poses() if len(touched) else (None, None)   # cached: _npcs_near read them
+        for i in touched:
             out.append(Contact("vehicle", npcs[i].id, npcs[i].kind, pos,
                                other_position=(float(xy[i, 0]), float(xy[i, 1])), other_heading=float(hd[i]),
                                other_speed=float(npcs[i].speed)))
