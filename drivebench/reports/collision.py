@@ -21,6 +21,7 @@ import numpy as np
 import pandas as pd
 
 from drivebench.reports.road_exit import place_of, route_point, route_traces
+from drivebench.reports.trace_tables import saved_table, table_of
 from drivebench.routing.global_plan import road_options
 from drivebench.routing.planner import DenseRoute
 from drivebench.scoring.records import RouteRecord
@@ -202,15 +203,12 @@ def off_route_text(hits: pd.DataFrame, lane_time: pd.DataFrame) -> str:
 
 def saved_collisions(folder: str | Path) -> pd.DataFrame | None:
     """A results folder's committed `collisions.csv`, or None."""
-    saved = Path(folder) / COLLISIONS
-    return pd.read_csv(saved, dtype={"route": str}) if saved.exists() else None
+    return saved_table(folder, COLLISIONS)
 
 
 def collisions_of(folder: str | Path, run: dict, records: list[RouteRecord]) -> pd.DataFrame | None:
     """From the run's traces where it has them, else from its committed `collisions.csv`, else None."""
-    if (Path(folder) / "traces").is_dir():
-        return collision_frame(folder, run, records)
-    return saved_collisions(folder)
+    return table_of(folder, COLLISIONS, lambda: collision_frame(folder, run, records))
 
 
 def collision_counts(frames: list[pd.DataFrame]) -> pd.DataFrame:

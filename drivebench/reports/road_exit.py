@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from drivebench.reports.trace_tables import saved_table, table_of
 from drivebench.routing.global_plan import JUNCTION_KINDS, road_options
 from drivebench.routing.planner import DenseRoute, plan_route
 from drivebench.routing.route_file import RouteSpec
@@ -199,15 +200,12 @@ def road_exit_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -
 
 def saved_road_exits(folder: str | Path) -> pd.DataFrame | None:
     """A results folder's committed `road_exits.csv`, or None."""
-    saved = Path(folder) / ROAD_EXITS
-    return pd.read_csv(saved, dtype={"route": str}) if saved.exists() else None
+    return saved_table(folder, ROAD_EXITS)
 
 
 def road_exits_of(folder: str | Path, run: dict, records: list[RouteRecord]) -> pd.DataFrame | None:
     """From the run's traces where it has them, else from its committed `road_exits.csv`, else None."""
-    if (Path(folder) / "traces").is_dir():
-        return road_exit_frame(folder, run, records)
-    return saved_road_exits(folder)
+    return table_of(folder, ROAD_EXITS, lambda: road_exit_frame(folder, run, records))
 
 
 def exit_counts(frames: list[pd.DataFrame]) -> pd.DataFrame:

@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from drivebench.reports.trace_tables import saved_table, table_of
 from drivebench.runner.trace import load_trace, trace_file
 from drivebench.scoring.criteria import AgentBlocked
 from drivebench.scoring.records import RouteRecord
@@ -96,15 +97,12 @@ def route_end_frame(folder: str | Path, records: list[RouteRecord]) -> pd.DataFr
 
 def saved_route_ends(folder: str | Path) -> pd.DataFrame | None:
     """A results folder's committed `route_ends.csv`, or None."""
-    saved = Path(folder) / ROUTE_ENDS
-    return pd.read_csv(saved, dtype={"route": str}) if saved.exists() else None
+    return saved_table(folder, ROUTE_ENDS)
 
 
 def route_ends_of(folder: str | Path, records: list[RouteRecord]) -> pd.DataFrame | None:
     """From the run's traces where it has them, else from its committed `route_ends.csv`, else None."""
-    if (Path(folder) / "traces").is_dir():
-        return route_end_frame(folder, records)
-    return saved_route_ends(folder)
+    return table_of(folder, ROUTE_ENDS, lambda: route_end_frame(folder, records))
 
 
 def cause_counts(frames: list[pd.DataFrame]) -> pd.DataFrame:
