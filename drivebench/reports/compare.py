@@ -1,6 +1,8 @@
 """`drivebench compare A B ...`: per-route DS/RC/IS and infraction counts side by side, then summaries."""
 from __future__ import annotations
 
+from typing import Callable
+
 import pandas as pd
 
 from drivebench.reports.collision import collision_counts, collisions_of
@@ -58,35 +60,33 @@ def side_by_side(counts: dict[str, pd.Series | None]) -> pd.DataFrame:
     return table[list(counts)].reset_index()
 
 
-def ends_side_by_side(ends: dict[str, pd.DataFrame | None]) -> str:
-    """Blocked and timed-out routes per cause of their last stand, a column per run ("-": a run with
-    neither traces nor a route_ends.csv; "" when no run has either)."""
-    if all(frame is None for frame in ends.values()):
+def counted_side_by_side(frames: dict[str, pd.DataFrame | None], count: Callable[[list[pd.DataFrame]], pd.DataFrame],
+                         keys: list[str], column: str, heading: str) -> str:
+    """One report table counted per `keys`, a column per run ("-": a run with neither traces nor the
+    committed CSV; "" when no run has either), under `heading`."""
+    if all(frame is None for frame in frames.values()):
         return ""
-    table = side_by_side({name: None if frame is None else cause_counts([frame]).set_index(["status", "cause"])["routes"]
-                          for name, frame in ends.items()})
-    return ("\n\nhow the blocked and timed-out routes ended (last stand, from the traces; -: a run with neither "
-            f"traces nor route_ends.csv):\n{table.to_string(index=False)}")
+    table = side_by_side({name: None if frame is None else count([frame]).set_index(keys)[column]
+                          for name, frame in frames.items()})
+    return f"\n\n{heading}:\n{table.to_string(index=False)}"
+
+
+def ends_side_by_side(ends: dict[str, pd.DataFrame | None]) -> str:
+    """Blocked and timed-out routes per cause of their last stand."""
+    return counted_side_by_side(ends, cause_counts, ["status", "cause"], "routes",
+                                "how the blocked and timed-out routes ended (last stand, from the traces; -: a run "
+                                "with neither traces nor route_ends.csv)")
 
 
 def exits_side_by_side(exits: dict[str, pd.DataFrame | None]) -> str:
-    """Road exits per (place, side), a column per run ("-": a run with neither traces nor a
-    road_exits.csv; "" when no run has either)."""
-    if all(frame is None for frame in exits.values()):
-        return ""
-    table = side_by_side({name: None if frame is None else exit_counts([frame]).set_index(["place", "side"])["exits"]
-                          for name, frame in exits.items()})
-    return ("\n\nwhere the ego left the road (from the traces and the route's map; -: a run with neither traces "
-            f"nor road_exits.csv):\n{table.to_string(index=False)}")
+    """Road exits per (place, side)."""
+    return counted_side_by_side(exits, exit_counts, ["place", "side"], "exits",
+                                "where the ego left the road (from the traces and the route's map; -: a run with "
+                                "neither traces nor road_exits.csv)")
 
 
 def collisions_side_by_side(hits: dict[str, pd.DataFrame | None]) -> str:
-    """Collisions per (other, where, by), a column per run ("-": a run with neither traces nor a
-    collisions.csv; "" when no run has either)."""
-    if all(frame is None for frame in hits.values()):
-        return ""
-    table = side_by_side({name: None if frame is None else
-                          collision_counts([frame]).set_index(["other", "where", "by"])["collisions"]
-                          for name, frame in hits.items()})
-    return ("\n\nwho ran into whom (the counted collisions, from the traces; where: the other around the ego, by: who "
-            f"closed the gap; -: a run with neither traces nor collisions.csv):\n{table.to_string(index=False)}")
+    """Collisions per (other, where, by)."""
+    return counted_side_by_side(hits, collision_counts, ["other", "where", "by"], "collisions",
+                                "who ran into whom (the counted collisions, from the traces; where: the other around "
+                                "the ego, by: who closed the gap; -: a run with neither traces nor collisions.csv)")
