@@ -20,6 +20,12 @@ from agents.profiling import example_inputs
 DRIVING_OUTPUTS = ("waypoints", "heatmap", "box_size", "box_offset", "yaw_class", "yaw_res", "velocity", "brake")
 OUTPUTS = {"driving": DRIVING_OUTPUTS, "all": DRIVING_OUTPUTS + ("semantics", "depth", "bev_semantics")}
 INPUTS = ("rgb", "bev", "target_point", "speed")
+PLAN_OUTPUTS = {"waypoints": (), "path": ("path", "target_speed")}   # what a plan adds (models/path_plan.py)
+
+
+def outputs(model: nn.Module, heads: str = "driving") -> tuple[str, ...]:
+    """The named outputs of a network's graph: the heads', then its plan's."""
+    return OUTPUTS[heads] + PLAN_OUTPUTS[getattr(model.cfg, "plan", "waypoints")]
 
 
 class ExportWrapper(nn.Module):
@@ -31,7 +37,7 @@ class ExportWrapper(nn.Module):
 
     def forward(self, rgb, bev, target_point, speed):
         out = self.model(rgb, bev, target_point, speed, heads=self.heads)
-        return tuple(out[k] for k in OUTPUTS[self.heads])
+        return tuple(out[k] for k in outputs(self.model, self.heads))
 
 
 def export(model: nn.Module, path: str | Path, heads: str = "driving") -> Path:
@@ -41,7 +47,7 @@ def export(model: nn.Module, path: str | Path, heads: str = "driving") -> Path:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")   # the tracer's notes on shapes taken as constants: the graph is per preset
         torch.onnx.export(wrapper, example_inputs(model.cfg), str(path), input_names=list(INPUTS),
-                          output_names=list(OUTPUTS[heads]), opset_version=17, dynamo=False)
+                          output_names=list(outputs(model, heads)), opset_version=17, dynamo=False)
     return path
 
 
@@ -67,8 +73,9 @@ def parity(model: nn.Module, sess, heads: str = "driving") -> dict[str, float]:
     inputs = example_inputs(model.cfg)
     with torch.no_grad():
         ref = ExportWrapper(model.eval(), heads)(*inputs)
-    got = sess.run(list(OUTPUTS[heads]), feed(sess, inputs))
-    return {k: float(np.abs(r.numpy() - g).max()) for k, r, g in zip(OUTPUTS[heads], ref, got)}
+    names = outputs(model, heads)
+    got = sess.run(list(names), feed(sess, inputs))
+    return {k: float(np.abs(r.numpy() - g).max()) for k, r, g in zip(names, ref, got)}
 
 
 def export_onnx(name: str, preset: str, path: str | Path, tolerance: float = 1e-3, heads: str = "driving") -> str:

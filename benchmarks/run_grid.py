@@ -161,6 +161,11 @@ def jobs(root: Path) -> list[Job]:
     # from turning frames (about 0.11 as driven), against teacher_lamps_s0
     grid += [train("teacher_lamps_turns_s0", "transfuser", 0, LAMPS_DATA, ("--turn-share", "0.33")),
              evaluate("transfuser_lamps_turns_l6_s0", "transfuser", "teacher_lamps_turns_s0", 0)]
+    # session 23: the path-and-speed arm (`--plan path`, agents/models/path_plan.py; TransFuser++'s split),
+    # against teacher_lamps_s0 with the same data, seed and budget: a path that does not shorten with the
+    # plan's speed, steered by pursuit at the expert's lookahead, and a classified target speed
+    grid += [train("teacher_lamps_path_s0", "transfuser", 0, LAMPS_DATA, ("--plan", "path")),
+             evaluate("transfuser_lamps_path_l6_s0", "transfuser", "teacher_lamps_path_s0", 0)]
     # the pair's seed 2, behind the turn-share teacher: listed after a training run, it waits for that
     # session's collection and run rather than taking their place (next_job)
     grid += [evaluate(f"{agent}_lamps_l6_s2", agent, ckpt, 2) for agent, ckpt in LAMPS_PAIR]

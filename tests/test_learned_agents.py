@@ -185,7 +185,7 @@ def test_onnxruntime_and_pytorch_drive_with_the_same_waypoints(tmp_path, cls):
     obs, _ = env.reset(seed=0)
     for _ in range(20):
         obs, *_ = env.step(np.array([0.0, 0.6, 0.0]))
-    a, b = onnx.predict(obs), eager.predict(obs)
+    a, b = onnx.predict(obs)["waypoints"], eager.predict(obs)["waypoints"]
     assert a.shape == (4, 2) and np.abs(a - b).max() < 1e-4
 
 
@@ -253,7 +253,7 @@ def test_jitter_moves_the_waypoints_by_a_float_rounding_the_same_on_every_run(tm
     for _ in range(2):
         plain.reset(route)
         jittered.reset(route)
-        runs.append([jittered.predict(obs) - plain.predict(obs) for _ in range(3)])
+        runs.append([jittered.predict(obs)["waypoints"] - plain.predict(obs)["waypoints"] for _ in range(3)])
     diff = np.array(runs)
     assert 0 < np.abs(diff).max() < 10 * JITTER_M
     assert np.array_equal(diff[0], diff[1]) and not np.array_equal(diff[0][0], diff[0][1])

@@ -10,6 +10,9 @@ runs in onnxruntime (`--agent-option runtime=torch`: PyTorch's eager mode; agent
 `--agent-option steering=pursuit` steers by pure pursuit instead of TransFuser's steering PID (a
 diagnostic, agents/driving/controller.py); the default, `angle`, is TransFuser's.
 
+A network trained with `--plan path` (agents/models/path_plan.py) is driven on its path and target
+speed (agents/driving/controller.py); its trace keeps the waypoints it derives from them.
+
 `--agent-option jitter_seed=K` adds Gaussian noise of JITTER_M to the predicted waypoints, seeded by K
 and the route: a difference of the size another CPU's float rounding makes. A closed loop amplifies
 such a difference into other routes, so runs jittered with a few seeds measure how far a driving
@@ -111,20 +114,31 @@ class LearnedAgent(Agent):
         if self.jitter_seed is not None:     # per route, so a route's jitter does not depend on the worker
             self.jitter = np.random.default_rng([self.jitter_seed, zlib.crc32(route.route_id.encode())])
 
-    def predict(self, obs: dict) -> np.ndarray:
-        """The network's waypoints (4, 2) in the ego frame for one observation."""
+    def predict(self, obs: dict) -> dict[str, np.ndarray]:
+        """The network's plan for one observation, in the ego frame: waypoints (4, 2), and for a path
+        plan its path (P, 2) and target speed [m/s] (the expectation over its speed bins)."""
         x = network_inputs(obs["rgb"], obs["bev"], obs["target_point"], float(obs["speed"][0]),
                            self.model.cfg.bev_channels)
-        wps = self.network.waypoints(x)
-        return wps if self.jitter is None else wps + self.jitter.normal(0.0, JITTER_M, wps.shape)
+        plan = self.network.plan(x)
+        if "target_speed" in plan:
+            logits = plan["target_speed"] - plan["target_speed"].max()
+            p = np.exp(logits) / np.exp(logits).sum()
+            plan["target_speed"] = float(p @ np.asarray(self.model.cfg.speed_bins, float))
+        if self.jitter is not None:
+            for key in ("waypoints", "path"):
+                if key in plan:
+                    plan[key] = plan[key] + self.jitter.normal(0.0, JITTER_M, plan[key].shape)
+        return plan
 
     def run_step(self, obs: dict) -> Control:
-        wps = self.predict(obs)
+        plan = self.predict(obs)
+        wps = plan["waypoints"]
         pos, h = np.asarray(obs["position"], float), float(obs["heading"][0])
         c, s = np.cos(h), np.sin(h)
         self.predicted = pos + wps @ np.array([[c, s], [-s, c]])
         lidar = obs["lidar"][: int(obs["lidar_count"][0])] if "lidar" in obs else None
-        return self.controller.control(wps, float(obs["speed"][0]), lidar)
+        return self.controller.control(wps, float(obs["speed"][0]), lidar, path=plan.get("path"),
+                                       target_speed=plan.get("target_speed"))
 
 
 class TransFuserAgent(LearnedAgent):

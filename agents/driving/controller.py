@@ -19,6 +19,12 @@ PID steers by the angle to its aim point, and a slow plan puts that point near, 
 the same curve: session 20 measured the ego driving a fifth of its plan's curvature below 2 m/s. The
 circle's curvature does not shrink with the plan's speed, so this steering says how much of the
 learned drivers' wide turns is that, rather than the shape of their plans.
+
+A network with the path-and-speed plan (`plan: path`, agents/models/path_plan.py) gives its path and
+target speed as well: the target speed replaces the desired speed read from the waypoints (the brake
+and throttle rules stay), and the car steers by pure pursuit on the path at the expert's own lookahead
+(`path_aim_base` + `path_aim_gain` x speed, at most `path_aim_max`), which does not move with the
+plan's speed. That is the arm's controller, whatever `steering` says.
 """
 from __future__ import annotations
 
@@ -60,6 +66,9 @@ class ControllerConfig:
     pursuit_min_aim: float = 2.5      # [m] pursuit aims at a waypoint at least this far (a near aim point
                                       # turns waypoint noise into steering; about half the car's length)
     vehicle: VehicleParams = VehicleParams()   # what pursuit converts a curvature to a wheel angle for
+    path_aim_base: float = 2.0        # [m] a path plan's pursuit aims this far ahead at a standstill ...
+    path_aim_gain: float = 0.35       # [s] ... and this much farther per m/s (the expert's lookahead) ...
+    path_aim_max: float = 12.0        # [m] ... at most
 
     def __post_init__(self) -> None:
         if self.steering not in STEERINGS:
@@ -116,10 +125,13 @@ class WaypointController:
         inside = (x > c.box_x[0]) & (x < c.box_x[1]) & (np.abs(lidar[:, 1]) < c.box_y) & (z > c.box_z[0]) & (z < c.box_z[1])
         return bool(inside.any())
 
-    def control(self, waypoints: np.ndarray, speed: float, lidar: np.ndarray | None = None) -> Control:
+    def control(self, waypoints: np.ndarray, speed: float, lidar: np.ndarray | None = None,
+                path: np.ndarray | None = None, target_speed: float | None = None) -> Control:
+        """Control for a plan: TransFuser's waypoints, or a path plan's path and target speed [m/s]
+        beside the waypoints it derives from them (the module docstring)."""
         c = self.cfg
         wp = np.asarray(waypoints, dtype=float)
-        desired = float(desired_speed(wp))
+        desired = float(desired_speed(wp)) if target_speed is None else float(target_speed)
         # stuck detection and creeping
         self.stuck_for = self.stuck_for + c.dt if speed < c.stuck_speed else 0.0
         if self.creep_left <= 0 and self.stuck_for > c.stuck_time:
@@ -133,7 +145,9 @@ class WaypointController:
             brake = True
         delta = float(np.clip(desired - speed, 0.0, c.clip_delta))
         throttle = float(np.clip(self.speed.step(delta), 0.0, c.clip_throttle))
-        if c.steering == "pursuit":
+        if path is not None:
+            steer = pursuit_steer(np.asarray(path, float), c, min(c.path_aim_base + c.path_aim_gain * speed, c.path_aim_max))
+        elif c.steering == "pursuit":
             steer = pursuit_steer(wp, c)
         else:
             aim = (wp[0] + wp[1]) / 2.0
@@ -141,17 +155,18 @@ class WaypointController:
             steer = float(np.clip(self.turn.step(-angle), -1.0, 1.0))       # CARLA: positive steers right
         if creeping and self.first_creep:
             steer, self.first_creep = 0.0, False
-        if (brake or creeping) and c.steering == "angle":
+        if (brake or creeping) and c.steering == "angle" and path is None:
             steer *= 0.5
         if brake:
             throttle = 0.0
         return Control(steer, throttle, 1.0 if brake else 0.0)
 
 
-def pursuit_steer(waypoints: np.ndarray, c: ControllerConfig) -> float:
+def pursuit_steer(waypoints: np.ndarray, c: ControllerConfig, aim: float | None = None) -> float:
     """Pure pursuit's steer for a plan in the ego frame (x forward, y left): the circle through the
-    ego, tangent to its heading, and the aim point; CARLA's sign (positive steers right)."""
-    far = np.flatnonzero(np.linalg.norm(waypoints, axis=1) >= c.pursuit_min_aim)
+    ego, tangent to its heading, and the aim point (the first point at least `aim` metres away,
+    default `pursuit_min_aim`, else the last); CARLA's sign (positive steers right)."""
+    far = np.flatnonzero(np.linalg.norm(waypoints, axis=1) >= (c.pursuit_min_aim if aim is None else aim))
     aim = waypoints[far[0] if len(far) else -1]
     d2 = float(aim @ aim)
     if d2 < PURSUIT_NO_PLAN ** 2:

@@ -17,9 +17,10 @@ import numpy as np
 import torch
 from torch import nn
 
-from agents.export import INPUTS, OUTPUTS, export, feed, parity, session
+from agents.export import INPUTS, export, feed, outputs, parity, session
 
 RUNTIMES = ("onnxruntime", "torch")
+PLAN_KEYS = ("waypoints", "path", "target_speed")   # what the controller reads
 PARITY_TOLERANCE = 1e-4       # max |PyTorch - onnxruntime| over the driving outputs on the example inputs
 
 
@@ -32,9 +33,10 @@ class TorchNetwork:
         self.model = model.eval()
 
     @torch.no_grad()
-    def waypoints(self, inputs: dict[str, torch.Tensor]) -> np.ndarray:
+    def plan(self, inputs: dict[str, torch.Tensor]) -> dict[str, np.ndarray]:
+        """The plan's outputs of one observation: waypoints (4, 2), and a path plan's path and target-speed logits."""
         out = self.model(*(inputs[k][None] for k in INPUTS), heads="driving")
-        return out["waypoints"][0].numpy().astype(float)
+        return {k: out[k][0].numpy().astype(float) for k in PLAN_KEYS if k in out}
 
 
 class OnnxNetwork:
@@ -51,12 +53,13 @@ class OnnxNetwork:
         if not worst <= PARITY_TOLERANCE:
             raise RuntimeError(f"{source}: onnxruntime differs from PyTorch by {worst:.2e} (> {PARITY_TOLERANCE:.0e}) "
                                f"on the example inputs ({diffs}); drive with --agent-option runtime=torch and report it")
-        self.index = OUTPUTS["driving"].index("waypoints")
+        self.names = [k for k in outputs(model) if k in PLAN_KEYS]
 
-    def waypoints(self, inputs: dict[str, torch.Tensor]) -> np.ndarray:
+    def plan(self, inputs: dict[str, torch.Tensor]) -> dict[str, np.ndarray]:
+        """As TorchNetwork.plan."""
         batch = tuple(inputs[k][None] for k in INPUTS)
-        out = self.session.run(None, feed(self.session, batch))
-        return out[self.index][0].astype(float)
+        out = self.session.run(self.names, feed(self.session, batch))
+        return {k: v[0].astype(float) for k, v in zip(self.names, out)}
 
 
 def network_runtime(name: str, model: nn.Module, source: str):

@@ -7,6 +7,7 @@ from pathlib import Path
 import yaml
 
 from agents.models.backbone import BackboneConfig
+from agents.models.path_plan import PATH_POINTS, PATH_SPACING, PLANS, SPEED_BINS
 
 PRESETS_DIR = Path(__file__).resolve().parent / "presets"
 
@@ -41,6 +42,10 @@ class ModelConfig:
     bev_fpn_channels: int = 64
     decoder_width: int = 64
     waypoints: int = 4
+    plan: str = "waypoints"                        # waypoints: TransFuser's; path: path + target speed (path_plan.py)
+    path_points: int = PATH_POINTS                 # plan path: points along the path, path_spacing metres apart
+    path_spacing: float = PATH_SPACING
+    speed_bins: tuple[float, ...] = SPEED_BINS     # plan path: the target-speed classes [m/s]
     semantic_classes: int = 7
     bev_classes: int = 3
     detection_classes: int = 2
@@ -101,4 +106,7 @@ def load_preset(preset: str, model: str, overrides: dict | None = None) -> Model
     if config.bev_channels not in (2, 3):
         raise ValueError(f"{path}:models.{model}: bev_channels {config.bev_channels}; expected 2 (below and above "
                          "the ground threshold) or 3 (with the target-point disc)")
+    if config.plan not in PLANS:
+        raise ValueError(f"{path}:models.{model}: plan {config.plan!r}; expected one of {', '.join(PLANS)} "
+                         "(drivebench train --plan)")
     return config

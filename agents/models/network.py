@@ -14,6 +14,7 @@ from agents.models.backbone import RegNetBackbone
 from agents.models.config import ModelConfig
 from agents.models.decoders import BevTopDown, DenseImageDecoder
 from agents.models.heads import BevHeads, WaypointGRU
+from agents.models.path_plan import PathSpeedPlan
 
 
 HEADS = ("all", "driving")  # every head (training), or what the driving agent reads (inference)
@@ -44,7 +45,10 @@ class DrivingNetwork(nn.Module):
         d = cfg.feature_dim
         self.image_proj, self.lidar_proj = nn.Conv2d(wi[3], d, 1), nn.Conv2d(wl[3], d, 1)
         self.late = nn.Linear(2 * d, d) if not fusion else None  # Late Fusion: concatenated pooled features
-        self.waypoints = WaypointGRU(d, 64, cfg.waypoints)
+        if cfg.plan == "path":   # an arm: the path and a target speed instead of timed waypoints (path_plan.py)
+            self.plan = PathSpeedPlan(d, cfg.path_points, cfg.path_spacing, cfg.speed_bins, cfg.waypoints)
+        else:
+            self.waypoints = WaypointGRU(d, 64, cfg.waypoints)
         self.semantics_decoder = DenseImageDecoder(d, cfg.semantic_classes, cfg.decoder_width)
         self.depth_decoder = DenseImageDecoder(d, 1, cfg.decoder_width)
         self.bev_decoder = BevTopDown(d, cfg.bev_fpn_channels)
@@ -72,7 +76,7 @@ class DrivingNetwork(nn.Module):
         pi, pl = self.image_proj(img), self.lidar_proj(lid)
         gi, gl = F.adaptive_avg_pool2d(pi, 1).flatten(1), F.adaptive_avg_pool2d(pl, 1).flatten(1)
         fused = self.late(torch.cat([gi, gl], 1)) if self.late is not None else gi + gl
-        out = {"waypoints": self.waypoints(fused, target_point)}
+        out = self.plan(fused, target_point) if self.cfg.plan == "path" else {"waypoints": self.waypoints(fused, target_point)}
         if heads == "all":
             size = tuple(rgb.shape[2:])
             out["semantics"] = self.semantics_decoder(pi, size)

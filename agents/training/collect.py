@@ -28,7 +28,7 @@ from agents.expert import ExpertAgent
 from agents.models.config import load_preset
 from agents.driving.inputs import sensor_specs
 from agents.training.frames import (COMMANDS, MEASUREMENTS, WAYPOINT_DT, WAYPOINTS, Frame, future_waypoints,
-                                    stack_frames, write_archive)
+                                    stack_frames, steps_between_frames, write_archive)
 from drivebench.agent import RoutePlan
 from drivebench.code_version import code_commit
 from drivebench.env import (TARGET_MIN_DISTANCE, TARGET_PLAN, DriveEnv, EnvOptions, recorded_target_plan,
@@ -141,7 +141,7 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
     agent = ExpertAgent()
     obs, _ = env.reset(seed=job.seed)
     agent.reset(RoutePlan(job.route.id, job.route.town, env.route.waypoints, env.dense, env.options.world.ego))
-    every = max(int(round(10.0 / cfg.hz)), 1)               # agent steps between kept frames
+    every = steps_between_frames(cfg.hz)
     per_label = int(round(WAYPOINT_DT / env.options.world.agent_dt))
     bursts = BurstSchedule(np.random.default_rng([job.seed, 0xB0257])) if cfg.recovery == "perturb" else None
     poses, perturbed, frames = [], [], []

@@ -9,6 +9,9 @@ the paper's reduced photometric jitter, and one geometric transform applied to e
 - Geometric (training only): a yaw of the ego frame by up to +-5 degrees. The panorama shifts by the
   matching number of columns (its columns are nearly uniform in azimuth), the BEV grids rotate about
   the ego, and waypoints, target point and boxes rotate with them, so every modality stays registered.
+- Path-and-speed labels (`path`, `path_mask`, `target_speed`) only for a network with that plan
+  (`PathLabels`, from its config): computed once per route from the route's own poses and waypoints
+  (path_labels.py), and rotated with the waypoints.
 - Archives are compressed; on first use each route is unpacked once into `cache/` (.npy files,
   written atomically) and then memory-mapped, so random access costs no decompression.
 """
@@ -26,10 +29,12 @@ import torch
 from torch.utils.data import Dataset
 
 from agents.driving.inputs import network_inputs
-from agents.training.frames import MEASUREMENTS, read_archive
+from agents.models.path_plan import two_hot
+from agents.training.frames import MEASUREMENTS, read_archive, steps_between_frames
+from agents.training.path_labels import route_paths, target_speeds
 
 ARRAYS = ("rgb", "depth", "semantics", "lidar_bev", "bev_semantics", "boxes", "box_count", "measurements",
-          "waypoints")
+          "waypoints", "step")
 DEPTH_SCALE = 50.0            # [m] depth targets are depth / 50, clipped to 1 (the decoder's sigmoid range)
 HEAD_STRIDE = 4               # BEV heads run at 1/4 of the BEV grid
 BOX_CLASSES = {1: 0, 4: 1}    # objects' class (vehicle, walker) -> detection channel
@@ -40,6 +45,19 @@ class Augment:
     brightness: float = 0.10      # +- fraction of 255 added
     contrast: float = 0.10        # +- fraction of scaling about the mean
     max_yaw: float = 5.0          # [deg] of the ego-frame rotation
+
+
+@dataclass(frozen=True)
+class PathLabels:
+    """What a path-and-speed network (`plan: path`) learns: its path's points and spacing, its speed bins."""
+    points: int
+    spacing: float
+    speed_bins: tuple[float, ...]
+
+
+def path_labels_for(cfg) -> PathLabels | None:
+    """The path labels a model config asks for (None: TransFuser's waypoints only)."""
+    return PathLabels(cfg.path_points, cfg.path_spacing, tuple(cfg.speed_bins)) if cfg.plan == "path" else None
 
 
 def route_split(routes: list[str], val_fraction: float) -> dict[str, str]:
@@ -54,7 +72,7 @@ def route_split(routes: list[str], val_fraction: float) -> dict[str, str]:
 def cached_route(root: Path, file: str) -> dict[str, np.ndarray]:
     """The route's arrays, memory-mapped from cache/ (unpacked from the archive on first use)."""
     folder = root / "cache" / Path(file).stem
-    if not (folder / "done").exists():
+    if not (folder / "done").exists() or not all((folder / f"{key}.npy").exists() for key in ARRAYS):
         folder.mkdir(parents=True, exist_ok=True)
         arrays = read_archive(root / "routes" / file)
         for key in ARRAYS:
@@ -129,7 +147,7 @@ class DrivingDataset(Dataset):
     """Frames of one split of a collected folder, as the training tensors of DrivingNetwork's heads."""
 
     def __init__(self, root: str | Path, split: str = "train", val_fraction: float = 0.15, bev_channels: int = 2,
-                 augment: Augment | None = Augment(), seed: int = 0) -> None:
+                 augment: Augment | None = Augment(), seed: int = 0, path: PathLabels | None = None) -> None:
         if split not in ("train", "val", "all"):
             raise ValueError(f"split {split!r}: expected train, val or all")
         self.root = Path(root)
@@ -144,7 +162,10 @@ class DrivingDataset(Dataset):
         meta = pd.read_json(self.root / "collect.json", typ="series")
         self.image_size, self.bev_size = tuple(meta["image_size"]), int(meta["bev_size"])
         self.pixels_per_meter = self.bev_size / 32.0
+        self.every = steps_between_frames(float(meta.get("hz", 2.0)))
+        self.path = path
         self.routes: dict[str, dict[str, np.ndarray]] = {}
+        self.paths: dict[str, tuple[np.ndarray, np.ndarray]] = {}
         self.epoch = 0
 
     def set_epoch(self, epoch: int) -> None:
@@ -164,6 +185,15 @@ class DrivingDataset(Dataset):
             self.routes[file] = cached_route(self.root, file)
         return self.routes[file]
 
+    def _paths(self, file: str) -> tuple[np.ndarray, np.ndarray]:
+        """The route's path labels and masks (computed on first use)."""
+        if file not in self.paths:
+            a = self._arrays(file)
+            poses = np.asarray(a["measurements"][:, 1:4], float)      # x, y, heading
+            self.paths[file] = route_paths(poses, np.asarray(a["waypoints"], float), np.asarray(a["step"]), self.every,
+                                           self.path.points, self.path.spacing)
+        return self.paths[file]
+
     def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
         row = self.index.iloc[i]
         a, k = self._arrays(row.file), int(row.frame)
@@ -174,6 +204,9 @@ class DrivingDataset(Dataset):
         m = np.asarray(a["measurements"][k])
         wps, target = np.array(a["waypoints"][k], np.float32), m[[4, 5]].astype(np.float32)
         boxes = np.asarray(a["boxes"][k][: int(a["box_count"][k])], np.float32)
+        if self.path is not None:
+            paths, masks = self._paths(row.file)
+            path, path_mask = paths[k].copy(), masks[k]
         if self.augment is not None:
             rng = np.random.default_rng([self.seed, self.epoch, i])
             aug = self.augment
@@ -185,6 +218,8 @@ class DrivingDataset(Dataset):
             rgb, depth, sem = shift_image(rgb, cols), shift_image(depth, cols), shift_image(sem, cols)
             bev, bev_sem = rotate_bev(bev, yaw, nearest=False), rotate_bev(bev_sem, yaw, nearest=True)
             wps, target = rotate_points(wps, yaw), rotate_points(target[None], yaw)[0]
+            if self.path is not None:
+                path = rotate_points(path, yaw)
             if len(boxes):
                 boxes = boxes.copy()
                 boxes[:, 1:3] = rotate_points(boxes[:, 1:3], yaw)
@@ -200,4 +235,9 @@ class DrivingDataset(Dataset):
                   "command": torch.tensor(int(m[MEASUREMENTS.index("command")])),
                   "brake_flag": torch.tensor(float(m[MEASUREMENTS.index("brake_flag")]))}
         sample.update({k: torch.from_numpy(v) for k, v in det.items()})
+        if self.path is not None:
+            speed = torch.from_numpy(target_speeds(wps[None]))
+            sample.update({"path": torch.from_numpy(np.ascontiguousarray(path, np.float32)),
+                           "path_mask": torch.from_numpy(path_mask.astype(np.float32)),
+                           "target_speed": two_hot(speed, torch.tensor(self.path.speed_bins))[0]})
         return sample

@@ -103,6 +103,11 @@ class Distiller(Trainer):
         if not cfg.teacher:
             raise TrainError("distill needs --teacher CHECKPOINT (a `drivebench train` checkpoint)")
         meta = read_meta(cfg.teacher)
+        teacher_plan = meta.get("model_config", {}).get("plan", "waypoints")
+        if "path" in (teacher_plan, cfg.plan):
+            raise TrainError(f"{cfg.teacher}: distillation of the path-and-speed plan (--plan path) is not built; "
+                             "its task KD has no path or speed term yet. Distil a waypoint teacher into a waypoint "
+                             "student (the paper's recipe)")
         if meta.get("preset") != cfg.preset:
             raise TrainError(f"{cfg.teacher}: the teacher was trained in preset {meta.get('preset')!r}, "
                              f"the student is {cfg.preset!r}; distil within one preset")
@@ -151,7 +156,7 @@ class Distiller(Trainer):
     def objective(self, batch: dict, net: nn.Module | None = None) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
         out = self._run(net or self.model, batch)
         sup = task_losses(out, batch)
-        total = weighted_total(sup, self.cfg.weights)
+        total = weighted_total(sup, self.weights)
         gammas = kd_weights(self.cfg.regime, self.epoch, self.cfg.epochs, self.cfg.kd)
         logs = {f"sup_{k}": v for k, v in sup.items()}
         logs["waypoints"] = sup["waypoints"]       # the driving loss the best checkpoint is chosen by

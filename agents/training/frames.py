@@ -33,6 +33,11 @@ MOVING_FORWARD = 3.0    # [m] a last waypoint nearer than this: a standing (or s
 FRAME_KINDS = ("left", "right", "straight", "standing")
 
 
+def steps_between_frames(hz: float) -> int:
+    """Agent steps (10 Hz) between two kept frames at `hz`."""
+    return max(int(round(10.0 / hz)), 1)
+
+
 @dataclass
 class Frame:
     """One kept frame before its waypoint labels are known (they need the next 2 s)."""

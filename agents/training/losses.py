@@ -3,10 +3,15 @@ Smooth L1 for waypoints and depth, weighted cross-entropy for image semantics (p
 vehicle 2.0, background 0.5), cross-entropy for BEV semantics, and the CenterNet composite for BEV
 detection (focal heatmap loss; L1 box size, offset, yaw residual, velocity; cross-entropy yaw bin
 and brake, at object centres). Weights: TransFuser's (models.md), in `LossWeights`.
+
+A network with the path-and-speed plan (`plan: path`, agents/models/path_plan.py) learns its path
+(Smooth L1 over the known points) and its target speed (cross-entropy on two-hot targets) instead of
+the waypoints: their loss, on the waypoints it derives, is still logged (and picks the best
+checkpoint) but weighs nothing (`plan_weights`).
 """
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 import torch
 import torch.nn.functional as F
@@ -15,7 +20,7 @@ from drivebench.sensors.scene import PEDESTRIAN, UNLABELED, VEHICLE
 
 SEMANTIC_WEIGHTS = {PEDESTRIAN: 2.5, VEHICLE: 2.0, UNLABELED: 0.5}   # others 1.0
 TASKS = ("waypoints", "depth", "semantics", "bev_semantics", "heatmap", "box_size", "box_offset", "yaw_class",
-         "yaw_res", "velocity", "brake")
+         "yaw_res", "velocity", "brake", "path", "target_speed")
 
 
 @dataclass(frozen=True)
@@ -31,6 +36,13 @@ class LossWeights:
     yaw_res: float = 0.2
     velocity: float = 0.0
     brake: float = 0.0
+    path: float = 1.0             # plan path only
+    target_speed: float = 1.0     # plan path only
+
+
+def plan_weights(weights: LossWeights, plan: str) -> LossWeights:
+    """The weights a network with `plan` trains on: a path plan's waypoints are derived, not learned."""
+    return replace(weights, waypoints=0.0) if plan == "path" else weights
 
 
 def semantic_class_weights(classes: int, device: torch.device) -> torch.Tensor:
@@ -49,6 +61,12 @@ def focal_heatmap_loss(pred: torch.Tensor, target: torch.Tensor, alpha: float = 
     return (pos_loss.sum() + neg_loss.sum()) / pos.sum().clamp(min=1.0)
 
 
+def masked_smooth_l1(pred: torch.Tensor, target: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    """Smooth L1 over the points (B, P, 2) whose mask (B, P) is set, per coordinate."""
+    m = mask.to(pred.dtype).unsqueeze(-1)
+    return (F.smooth_l1_loss(pred, target, reduction="none") * m).sum() / (2 * m.sum()).clamp(min=1.0)
+
+
 def _masked_l1(pred: torch.Tensor, target: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
     m = mask.unsqueeze(1)
     return (F.l1_loss(pred, target, reduction="none") * m).sum() / (m.sum() * pred.shape[1]).clamp(min=1.0)
@@ -61,6 +79,10 @@ def _masked_ce(logits: torch.Tensor, target: torch.Tensor, mask: torch.Tensor) -
 def task_losses(out: dict[str, torch.Tensor], batch: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
     """Every supervised task's loss (unweighted) for a batch; tasks whose head did not run are absent."""
     losses = {"waypoints": F.smooth_l1_loss(out["waypoints"], batch["waypoints"])}
+    if "path" in out:
+        losses["path"] = masked_smooth_l1(out["path"], batch["path"], batch["path_mask"])
+        soft = batch["target_speed"]          # two-hot over the network's speed bins (the dataset's PathLabels)
+        losses["target_speed"] = -(soft * F.log_softmax(out["target_speed"], dim=-1)).sum(-1).mean()
     if "depth" in out:
         losses["depth"] = F.smooth_l1_loss(out["depth"], batch["depth"])
     if "semantics" in out:

@@ -24,9 +24,9 @@ from torch.utils.data import DataLoader, DistributedSampler, Subset
 from agents.models.attention import redraw_favor_features
 from agents.models.builders import build_model
 from agents.training.checkpoints import (config_dict, load_state, load_weights, save_state, save_weights)
-from agents.training.dataset import DrivingDataset
+from agents.training.dataset import DrivingDataset, path_labels_for
 from agents.training.frames import frame_kind
-from agents.training.losses import LossWeights, task_losses, weighted_total
+from agents.training.losses import LossWeights, plan_weights, task_losses, weighted_total
 from drivebench.code_version import code_commit
 from drivebench.env import recorded_target_plan, recorded_target_rule
 from drivebench.runner.jobs import file_digest
@@ -59,6 +59,7 @@ class TrainConfig:
     val_samples: int | None = None           # validate on this many frames, evenly spaced (the same every epoch)
     max_steps_per_epoch: int | None = None   # smoke runs and tests
     turn_share: float | None = None   # share of each epoch's frames drawn from turning ones (None: as they come)
+    plan: str = "waypoints"           # waypoints: TransFuser's; path: the path-and-speed arm (models/path_plan.py)
     resume: bool = False
     freeze_norm: bool = False         # BatchNorm on running statistics while training (see distributed())
 
@@ -123,11 +124,14 @@ class Trainer:
             dist.init_process_group("nccl" if self.device.type == "cuda" else "gloo")
         self.dtype = autocast_dtype(cfg.precision, self.device)
         torch.manual_seed(cfg.seed)
-        self.model = build_model(cfg.model, cfg.preset).to(self.device)
+        self.model = build_model(cfg.model, cfg.preset, plan=cfg.plan).to(self.device)
         self.model_cfg = self.model.cfg
-        root = Path(cfg.data)
-        self.train_set = DrivingDataset(root, "train", cfg.val_fraction, self.model_cfg.bev_channels, seed=cfg.seed)
-        self.val_set = DrivingDataset(root, "val", cfg.val_fraction, self.model_cfg.bev_channels, augment=None)
+        self.weights = plan_weights(cfg.weights, self.model_cfg.plan)
+        root, path = Path(cfg.data), path_labels_for(self.model_cfg)
+        self.train_set = DrivingDataset(root, "train", cfg.val_fraction, self.model_cfg.bev_channels, seed=cfg.seed,
+                                        path=path)
+        self.val_set = DrivingDataset(root, "val", cfg.val_fraction, self.model_cfg.bev_channels, augment=None,
+                                      path=path)
         if not len(self.train_set) or not len(self.val_set):
             raise TrainError(f"{root}: the route-wise split (validation {cfg.val_fraction:.0%}) leaves "
                              f"{len(self.train_set)} training and {len(self.val_set)} validation frames; "
@@ -183,7 +187,7 @@ class Trainer:
             if not self.cfg.resume:
                 raise TrainError(f"{self.out} already holds a training run; pass --resume or choose another --out")
             state = json.loads(last.read_text())
-            old = state["train_config"]
+            old = with_defaults(state["train_config"], config_dict(type(self.cfg)()))   # a run from before a field existed
             same = {k: v for k, v in config_dict(self.cfg).items() if k not in ("resume", "epochs", "workers")}
             diff = [k for k, v in same.items() if old.get(k) != v]
             if diff:
@@ -221,7 +225,7 @@ class Trainer:
         """(total loss to minimise, every logged term); the distiller adds its terms here. `net`: the
         DDP-wrapped model when training, the plain one when validating."""
         losses = task_losses(self._run(net or self.model, batch), batch)
-        return weighted_total(losses, self.cfg.weights), losses
+        return weighted_total(losses, self.weights), losses
 
     def parameters(self):
         return self.model.parameters()
@@ -333,6 +337,16 @@ class Trainer:
             progress(f"epoch {self.epoch}/{self.cfg.epochs}: train {train['total']:.3f}, val {val['total']:.3f} "
                      f"(val wp {val['waypoints']:.3f}, best {self.best:.3f})")
         return {"epochs": self.epoch, "best_val_waypoints": self.best, "out": str(self.out)}
+
+
+def with_defaults(saved: dict, defaults: dict) -> dict:
+    """A saved config with the fields it predates filled in at their defaults (nested dicts too), so
+    that a run resumes under code that added a setting whose default is what the run did."""
+    out = dict(defaults)
+    for key, value in saved.items():
+        out[key] = with_defaults(value, defaults[key]) if isinstance(value, dict) and isinstance(defaults.get(key), dict) \
+            else value
+    return out
 
 
 def epoch_size(frames: int, samples: int | None) -> int:

@@ -107,7 +107,7 @@ def _training_settings(args: argparse.Namespace) -> dict:
                 device=args.device, precision=args.precision, resume=args.resume,
                 samples_per_epoch=args.samples_per_epoch, val_samples=args.val_samples,
                 max_steps_per_epoch=args.max_steps_per_epoch, freeze_norm=args.freeze_norm,
-                turn_share=args.turn_share)
+                turn_share=args.turn_share, plan=args.plan)
 
 
 def _train(args: argparse.Namespace) -> int:
@@ -303,6 +303,9 @@ def _add_training(p: argparse.ArgumentParser, model: str) -> None:
     p.add_argument("--turn-share", type=float, default=None,
                    help="draw this share of each epoch from frames where the expert turns (default: as driven, "
                         "about 0.11 here; see `drivebench open-loop`)")
+    p.add_argument("--plan", default="waypoints", choices=("waypoints", "path"),
+                   help="waypoints: TransFuser's four timed waypoints (the paper's); path: an arm that predicts the "
+                        "path and a target speed instead (TransFuser++'s split; agents/models/path_plan.py)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its last epoch")
     p.add_argument("--freeze-norm", action="store_true",
                    help="BatchNorm on running statistics (exact multi-process CPU training; see docs/training.md)")
