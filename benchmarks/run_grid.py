@@ -164,7 +164,8 @@ def jobs(root: Path) -> list[Job]:
     # session 23: the path-and-speed arm (`--plan path`, agents/models/path_plan.py; TransFuser++'s split),
     # against teacher_lamps_s0 with the same data, seed and budget: a path that does not shorten with the
     # plan's speed, steered by pursuit at the expert's lookahead, and a classified target speed
-    grid += [train("teacher_lamps_path_s0", "transfuser", 0, LAMPS_DATA, ("--plan", "path")),
+    grid += [evaluate("expert_path_l6_s0", "expert-waypoints", None, 0, extra=("--agent-option", "plan=path")),  # its control
+             train("teacher_lamps_path_s0", "transfuser", 0, LAMPS_DATA, ("--plan", "path")),
              evaluate("transfuser_lamps_path_l6_s0", "transfuser", "teacher_lamps_path_s0", 0)]
     # the pair's seed 2, behind the turn-share teacher: listed after a training run, it waits for that
     # session's collection and run rather than taking their place (next_job)

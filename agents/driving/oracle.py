@@ -5,13 +5,19 @@ controller's (`drivebench evaluate --agent expert-waypoints`).
 Each step the expert decides its acceleration from the privileged view; its plan becomes four
 waypoints 0.5 s apart on the route (constant acceleration, never reversing), in the ego frame, as the
 network predicts them; the same WaypointController as the learned agents turns them into control.
+
+`--agent-option plan=path`: the expert's plan as a path-and-speed network gives it (agents/models/
+path_plan.py): 12 points 1 m apart along its path and the target speed its waypoints ask for, through
+the controller that drives such a network. The control of the `--plan path` arm: what its controller
+does with a right plan.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from agents.driving.controller import ControllerConfig, WaypointController, controller_config
+from agents.driving.controller import ControllerConfig, WaypointController, controller_config, desired_speed
 from agents.expert import ExpertAgent
+from agents.models.path_plan import PATH_POINTS, PATH_SPACING, PLANS
 from agents.training.frames import WAYPOINT_DT, WAYPOINTS
 from drivebench.agent import Agent, RoutePlan, SensorSpec
 from drivebench.world.ego import Control
@@ -43,7 +49,7 @@ class ExpertWaypointsAgent(Agent):
 
     def __init__(self, controller: ControllerConfig = ControllerConfig()) -> None:
         super().__init__()
-        self.expert, self.controller_cfg = ExpertAgent(), controller
+        self.expert, self.controller_cfg, self.plan = ExpertAgent(), controller, "waypoints"
         self.predicted: np.ndarray | None = None
 
     def setup(self, config: dict | None = None) -> None:
@@ -51,6 +57,10 @@ class ExpertWaypointsAgent(Agent):
         control of the learned agents' pursuit diagnostic: what that steering does with a right plan)."""
         if config and "steering" in config:
             self.controller_cfg = controller_config(config)
+        if config and "plan" in config:
+            if config["plan"] not in PLANS:
+                raise ValueError(f"--agent-option plan={config['plan']!r}: expected one of {', '.join(PLANS)}")
+            self.plan = config["plan"]
 
     def sensors(self) -> list[SensorSpec]:
         return self.expert.sensors()
@@ -64,4 +74,10 @@ class ExpertWaypointsAgent(Agent):
         accel = self.expert.decide(obs)
         world = route_points_at(self.expert.path.points, self.expert.progress, planned_distances(speed, accel))
         self.predicted = world
-        return self.controller.control(to_local(world, pos, heading), speed)
+        wps = to_local(world, pos, heading)
+        if self.plan == "path":
+            ahead = route_points_at(self.expert.path.points, self.expert.progress,
+                                    PATH_SPACING * np.arange(1, PATH_POINTS + 1))
+            return self.controller.control(wps, speed, path=to_local(ahead, pos, heading),
+                                           target_speed=float(desired_speed(wps)))
+        return self.controller.control(wps, speed)
