@@ -101,7 +101,7 @@ def test_collected_frames_give_path_labels_that_start_on_their_own_waypoints(dat
     assert "path" not in DrivingDataset(data, "all", augment=None)[0]
 
 
-def test_a_path_network_trains_on_path_and_speed_and_logs_the_derived_waypoint_loss(data, tmp_path):
+def test_a_path_network_trains_on_path_and_speed_logs_the_derived_waypoint_loss_and_distils_within_its_plan(data, tmp_path):
     cfg = TrainConfig(data=str(data), out=str(tmp_path / "run"), epochs=1, batch_size=4, max_steps_per_epoch=2,
                       plan="path")
     train(cfg)
@@ -109,9 +109,14 @@ def test_a_path_network_trains_on_path_and_speed_and_logs_the_derived_waypoint_l
     assert {"train_path", "train_target_speed", "val_path", "val_waypoints"} <= set(row)
     meta = read_meta(tmp_path / "run" / "best.safetensors")
     assert meta["model_config"]["plan"] == "path" and meta["train_config"]["plan"] == "path"
-    with pytest.raises(TrainError, match="path-and-speed plan"):
-        distill(DistillConfig(data=str(data), out=str(tmp_path / "kd"), teacher=str(tmp_path / "run" / "best.safetensors"),
-                              epochs=1, batch_size=4, max_steps_per_epoch=1))
+    teacher = str(tmp_path / "run" / "best.safetensors")
+    with pytest.raises(TrainError, match="the teacher plans 'path', the student would plan 'waypoints'"):
+        distill(DistillConfig(data=str(data), out=str(tmp_path / "kd"), teacher=teacher, epochs=1, batch_size=4,
+                              max_steps_per_epoch=1))
+    distill(DistillConfig(data=str(data), out=str(tmp_path / "kd"), teacher=teacher, epochs=1, batch_size=4,
+                          max_steps_per_epoch=2, plan="path", regime="full"))
+    row = list(csv.DictReader((tmp_path / "kd" / "epochs.csv").open()))[0]
+    assert float(row["train_kd_waypoints"]) > 0 and read_meta(tmp_path / "kd" / "best.safetensors")["model_config"]["plan"] == "path"
 
 
 def test_a_path_transfuser_drives_a_mini_route_on_its_path(tmp_path):

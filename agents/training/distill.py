@@ -7,7 +7,9 @@ On every batch the frozen teacher (eval mode, no gradients) runs on the same inp
   phi_s(student feature) and the teacher's feature, phi_s a trainable 1x1 conv (bilinear
   interpolation to the teacher's grid where the sizes differ);
 - task KD: Smooth L1 to the teacher's waypoints and depth; KL(teacher || student) of the image
-  segmentation and of the BEV semantics (BEV occupancy) at temperature `temperature`;
+  segmentation and of the BEV semantics (BEV occupancy) at temperature `temperature`; between two
+  path-and-speed networks (`--plan path`, an arm) the waypoint term is Smooth L1 to the teacher's path
+  plus KL of its target-speed classes, on the waypoints' schedule;
 - Eq. 2: total = supervised (on from epoch 0, weights as in training) + sum_t gamma_t(e) KD_t +
   gamma_feat(e) L_feat;
 - Eq. 3: gamma_t(e) = gamma_bar_t * min(1, max(0, (e - e0_t) / T_r)) with e0 = 0 / 10 / 20 / 20
@@ -104,10 +106,9 @@ class Distiller(Trainer):
             raise TrainError("distill needs --teacher CHECKPOINT (a `drivebench train` checkpoint)")
         meta = read_meta(cfg.teacher)
         teacher_plan = meta.get("model_config", {}).get("plan", "waypoints")
-        if "path" in (teacher_plan, cfg.plan):
-            raise TrainError(f"{cfg.teacher}: distillation of the path-and-speed plan (--plan path) is not built; "
-                             "its task KD has no path or speed term yet. Distil a waypoint teacher into a waypoint "
-                             "student (the paper's recipe)")
+        if teacher_plan != cfg.plan:
+            raise TrainError(f"{cfg.teacher}: the teacher plans {teacher_plan!r}, the student would plan {cfg.plan!r}; "
+                             f"distil within one plan (--plan {teacher_plan})")
         if meta.get("preset") != cfg.preset:
             raise TrainError(f"{cfg.teacher}: the teacher was trained in preset {meta.get('preset')!r}, "
                              f"the student is {cfg.preset!r}; distil within one preset")
@@ -164,7 +165,9 @@ class Distiller(Trainer):
             with torch.no_grad():
                 teacher = self._run(self.teacher, batch)
             temp = self.cfg.kd.temperature
-            kd = {"waypoints": F.smooth_l1_loss(out["waypoints"], teacher["waypoints"]),
+            driving = (F.smooth_l1_loss(out["path"], teacher["path"]) + kl(out["target_speed"], teacher["target_speed"], temp)
+                       if "path" in out else F.smooth_l1_loss(out["waypoints"], teacher["waypoints"]))
+            kd = {"waypoints": driving,
                   "depth": F.smooth_l1_loss(out["depth"], teacher["depth"]),
                   "semantics": kl(out["semantics"], teacher["semantics"], temp),
                   "bev": kl(out["bev_semantics"], teacher["bev_semantics"], temp)}
