@@ -21,7 +21,7 @@ from drivebench.env import recorded_target_plan, recorded_target_rule
 
 MAX_MB = 25.0
 TRAIN_FLAGS = ("model", "preset", "data", "out", "epochs", "batch_size", "lr", "seed", "samples_per_epoch",
-               "val_samples", "precision")
+               "val_samples", "precision", "turn_share")
 
 
 def training_command(train_config: dict) -> str:
@@ -34,6 +34,8 @@ def training_command(train_config: dict) -> str:
         value = train_config.get(key)
         if value is not None:
             words += ["--" + key.replace("_", "-"), str(value)]
+    if train_config.get("plan", "waypoints") != "waypoints":
+        words += ["--plan", train_config["plan"]]
     if train_config.get("freeze_norm"):
         words.append("--freeze-norm")
     return " ".join(words)
