@@ -33,6 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from agents.expert.controller import ControllerParams as ExpertLookahead
 from drivebench.world.ego import Control, VehicleParams
 
 STEERINGS = ("angle", "pursuit")
@@ -66,9 +67,10 @@ class ControllerConfig:
     pursuit_min_aim: float = 2.5      # [m] pursuit aims at a waypoint at least this far (a near aim point
                                       # turns waypoint noise into steering; about half the car's length)
     vehicle: VehicleParams = VehicleParams()   # what pursuit converts a curvature to a wheel angle for
-    path_aim_base: float = 2.0        # [m] a path plan's pursuit aims this far ahead at a standstill ...
-    path_aim_gain: float = 0.35       # [s] ... and this much farther per m/s (the expert's lookahead) ...
-    path_aim_max: float = 12.0        # [m] ... at most
+    # a path plan's pursuit aims as far ahead as the expert's: base [m] + gain [s] x speed, at most max [m]
+    path_aim_base: float = ExpertLookahead.lookahead_base
+    path_aim_gain: float = ExpertLookahead.lookahead_gain
+    path_aim_max: float = ExpertLookahead.lookahead_max
 
     def __post_init__(self) -> None:
         if self.steering not in STEERINGS:
