@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from agents.driving.controller import desired_speed
 from agents.models.path_plan import PATH_POINTS, PATH_SPACING
 from drivebench.world.geometry import to_local, to_world
 
@@ -68,5 +69,5 @@ def route_paths(poses: np.ndarray, waypoints: np.ndarray, steps: np.ndarray, eve
 
 
 def target_speeds(waypoints: np.ndarray) -> np.ndarray:
-    """(N,) the expert's target speed [m/s] of each frame: 2 |wp1 - wp0|."""
-    return (2.0 * np.linalg.norm(waypoints[:, 1] - waypoints[:, 0], axis=-1)).astype(np.float32)
+    """(N,) the expert's target speed [m/s] of each frame: TransFuser's desired speed of its labels."""
+    return desired_speed(waypoints).astype(np.float32)
