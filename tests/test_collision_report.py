@@ -3,7 +3,8 @@ closed the gap, and whether the agent's plan asked to stop a second before."""
 import numpy as np
 import pytest
 
-from drivebench.reports.collision import (Collision, closing_speeds, collision_counts, collisions, plan_speed)
+from drivebench.reports import collision as report
+from drivebench.reports.collision import Collision, closing_speeds, collision_counts, collisions, legacy_plan_speed, plan_at
 from drivebench.routing.planner import plan_route
 from drivebench.routing.suites import load_suite
 from drivebench.scoring.records import RouteRecord
@@ -59,9 +60,25 @@ def test_closing_speeds_are_each_side_s_velocity_toward_the_other():
     assert ego == pytest.approx(0.0, abs=1e-9) and other == 0.0               # beside, parallel
 
 
-def test_the_plan_speed_is_what_transfuser_s_controller_reads_from_the_first_two_points():
+def test_a_legacy_trace_s_plan_speed_is_what_transfuser_s_controller_reads_from_the_first_two_points():
     plan = np.array([[[1.0, 0.0], [2.0, 0.0]], [[np.nan, np.nan], [np.nan, np.nan]]], np.float32)
-    assert plan_speed(plan, 0) == pytest.approx(2.0) and plan_speed(plan, 1) is None and plan_speed(plan, 5) is None
+    assert legacy_plan_speed(plan, 0) == pytest.approx(2.0)
+    assert legacy_plan_speed(plan, 1) is None and legacy_plan_speed(plan, 5) is None
+    assert plan_at({"predicted": plan}, 0) == (pytest.approx(2.0), False)
+
+
+def test_the_legacy_rule_is_the_learned_agents_controller_s_defaults():
+    """Traces before the agents' own plan reading are read with the rule their controller had."""
+    from agents.driving.controller import ControllerConfig, desired_speed
+    assert report.LEGACY_PLAN_STOP_SPEED == ControllerConfig().brake_speed
+    assert desired_speed(np.array([[1.0, 0.0], [2.0, 0.0]])) == pytest.approx(1.0 / report.LEGACY_PLAN_DT)
+
+
+def test_a_trace_s_own_plan_reading_wins_over_its_points():
+    """An agent's controller decides what a stop is: a plan read as a stop at 1 m/s is a stop."""
+    plan = np.array([[[1.0, 0.0], [2.0, 0.0]], [[1.0, 0.0], [2.0, 0.0]]], np.float32)
+    trace = {"predicted": plan, "plan_speed": np.array([1.0, np.nan]), "plan_stop": np.array([1.0, np.nan])}
+    assert plan_at(trace, 0) == (1.0, True) and plan_at(trace, 1) is None
 
 
 def test_driving_into_a_standing_car_ahead_is_the_ego_s_with_a_plan_that_went_on(route):
@@ -114,8 +131,10 @@ def test_counts_group_by_other_side_and_who(route):
     assert counts.loc[("rear", "other"), "ego standing"] == 1
 
 
-def test_a_world_contact_written_to_a_trace_is_read_back_with_the_others_state(route, tmp_path):
-    """The world's Contact, through TraceWriter's JSON events, into the run's collisions frame."""
+@pytest.mark.parametrize("no_reading", [False, True])
+def test_a_world_contact_written_to_a_trace_is_read_back_with_the_others_state(route, tmp_path, no_reading):
+    """The world's Contact, through TraceWriter's JSON events, into the run's collisions frame; an
+    agent without a plan reading has no plan there, whatever points it drew."""
     from types import SimpleNamespace
     from drivebench.reports.collision import collision_frame
     from drivebench.runner.trace import COLUMNS, TraceWriter
@@ -129,12 +148,12 @@ def test_a_world_contact_written_to_a_trace_is_read_back_with_the_others_state(r
         row = {c: 0.0 for c in COLUMNS} | {c: float(made[c][k]) for c in made if c in COLUMNS}
         writer.add(tuple(row[c] for c in COLUMNS),
                    SimpleNamespace(contacts=[hit] if k == HIT else [], crossings=[], stop_zones=[]),
-                   made["predicted"][k])
+                   made["predicted"][k], None if no_reading else (5.0, False))
     (tmp_path / "traces").mkdir()
     writer.save(tmp_path / "traces" / "route_0_rep0.npz")
     frame = collision_frame(tmp_path, {"suite": "mini"}, [record("collisions_vehicle", 1001, "vehicle.car")])
     assert frame[["route", "other", "other_kind", "where", "by", "plan"]].values.tolist() == [
-        ["0", "vehicle", "car", "front", "ego", "go"]]
+        ["0", "vehicle", "car", "front", "ego", "none" if no_reading else "go"]]
     assert frame["other_speed"].tolist() == [0.5] and frame["ego_closing"].iloc[0] == pytest.approx(5.0, abs=0.01)
 
 
@@ -145,7 +164,7 @@ def test_compare_counts_collisions_side_by_side_and_marks_a_run_without_them(tmp
     from drivebench.reports.compare import compare
     mini = Path(__file__).resolve().parents[1] / "docs" / "results" / "lightfuser_compact_mini_seed0"
     header = ",".join(["route", "rep", *Collision.__dataclass_fields__, "where", "by", "plan"]) + "\n"
-    row = "3,0,12.0,120,vehicle,car,2.0,2.0,1.5,road,0.1,0.0,{},2.0,0.0,{},{},go\n"
+    row = "3,0,12.0,120,vehicle,car,2.0,2.0,1.5,road,0.1,0.0,{},2.0,0.0,False,{},{},go\n"
     folders = []
     for name, rows in (("a", [(5.0, "front", "ego"), (3.0, "front", "ego")]), ("b", [(170.0, "rear", "other")]),
                        ("c", None)):

@@ -37,6 +37,19 @@ def test_controller_straight_stop_turn_and_creep():
     assert blocked.brake == 1.0
 
 
+def test_the_controller_s_plan_reading_is_its_desired_speed_and_brake_rule_not_the_creep():
+    c = WaypointController()
+    assert c.plan_reading() is None                        # before its first step
+    c.control(straight(6.0), speed=8.0)                    # braking for overspeed: the plan still goes
+    assert c.plan_reading() == (pytest.approx(6.0), False)
+    c.control(straight(6.0), speed=0.0, path=straight(6.0), target_speed=0.3)
+    assert c.plan_reading() == (pytest.approx(0.3), True)  # a path plan's target speed is its desired speed
+    cfg = ControllerConfig()
+    for _ in range(int(cfg.stuck_time / cfg.dt) + 2):      # creeping overrides the control, not the plan
+        c.control(np.zeros((4, 2)), speed=0.0)
+    assert c.creep_left > 0 and c.plan_reading() == (0.0, True)
+
+
 def arc(curvature: float, step: float) -> np.ndarray:
     """Four waypoints `step` metres apart along a circle of `curvature` (left +) from the ego."""
     t = curvature * step * np.arange(1, 5)
@@ -168,6 +181,7 @@ def test_each_learned_agent_drives_a_mini_route_with_random_weights(tmp_path, cl
         assert np.isfinite([control.steer, control.throttle, control.brake]).all()
         obs, *_ = env.step(control)
     assert agent.predicted.shape == (4, 2)
+    assert agent.plan_reading() == agent.controller.plan_reading() and agent.plan_reading() is not None
 
 
 @pytest.mark.parametrize("cls", [TransFuserAgent, LightFuserAgent, LateFusionAgent, GeometricFusionAgent])
@@ -213,12 +227,15 @@ def test_the_trace_keeps_the_predicted_waypoints_nan_padded(tmp_path):
     from drivebench.runner.trace import TraceWriter, load_trace
     quiet = SimpleNamespace(contacts=[], crossings=[], stop_zones=[])
     writer = TraceWriter()
-    writer.add(tuple(float(k) for k in range(11)), quiet, np.arange(8.0).reshape(4, 2))
+    writer.add(tuple(float(k) for k in range(11)), quiet, np.arange(8.0).reshape(4, 2), (0.25, True))
     writer.add(tuple(float(k) for k in range(11)), quiet, None)
     writer.save(tmp_path / "t.npz")
-    p = load_trace(tmp_path / "t.npz")["predicted"]
+    trace = load_trace(tmp_path / "t.npz")
+    p = trace["predicted"]
     assert p.shape == (2, 8, 2) and p[0, :4].tolist() == np.arange(8.0).reshape(4, 2).tolist()
     assert np.isnan(p[0, 4:]).all() and np.isnan(p[1]).all()
+    assert trace["plan_speed"][0] == 0.25 and trace["plan_stop"][0] == 1.0     # the agent's plan reading
+    assert np.isnan(trace["plan_speed"][1]) and np.isnan(trace["plan_stop"][1])
 
 
 @pytest.mark.parametrize("model", ["transfuser", "lightfuser"])

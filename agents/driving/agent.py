@@ -67,6 +67,7 @@ class LearnedAgent(Agent):
         self.jitter_seed: int | None = None
         self.jitter: np.random.Generator | None = None
         self.controller_cfg = ControllerConfig()
+        self.controller: WaypointController | None = None
 
     def setup(self, config: dict | None = None) -> None:
         config = config or {}
@@ -92,6 +93,9 @@ class LearnedAgent(Agent):
         self._ready()
         return {"weights": self.checkpoint, "weights_sha256": file_digest(Path(self.checkpoint)),
                 "runtime": self.network.name}
+
+    def plan_reading(self) -> tuple[float, bool] | None:
+        return None if self.controller is None else self.controller.plan_reading()
 
     def _ready(self) -> None:
         if self.model is None:

@@ -116,6 +116,12 @@ class WaypointController:
         self.stuck_for = 0.0          # [s] standing still
         self.creep_left = 0.0         # [s] of creeping left
         self.first_creep = False
+        self.plan_speed: float | None = None   # [m/s] the last plan's desired speed, before creeping
+        self.plan_stop: bool | None = None     # whether that is below brake_speed (the plan asks to stop)
+
+    def plan_reading(self) -> tuple[float, bool] | None:
+        """(the last plan's desired speed, whether it asked to stop), None before the first step."""
+        return None if self.plan_speed is None else (self.plan_speed, bool(self.plan_stop))
 
     def obstacle_ahead(self, lidar: np.ndarray | None) -> bool:
         """Any LiDAR point (sensor frame: x forward, y left, z up) in the safety box just ahead."""
@@ -134,6 +140,7 @@ class WaypointController:
         c = self.cfg
         wp = np.asarray(waypoints, dtype=float)
         desired = float(desired_speed(wp)) if target_speed is None else float(target_speed)
+        self.plan_speed, self.plan_stop = desired, desired < c.brake_speed
         # stuck detection and creeping
         self.stuck_for = self.stuck_for + c.dt if speed < c.stuck_speed else 0.0
         if self.creep_left <= 0 and self.stuck_for > c.stuck_time:

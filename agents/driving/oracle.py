@@ -51,6 +51,7 @@ class ExpertWaypointsAgent(Agent):
         super().__init__()
         self.expert, self.controller_cfg, self.plan = ExpertAgent(), controller, "waypoints"
         self.predicted: np.ndarray | None = None
+        self.controller: WaypointController | None = None
 
     def setup(self, config: dict | None = None) -> None:
         """`--agent-option steering=pursuit`: the expert's plan through pure pursuit instead (the
@@ -64,6 +65,9 @@ class ExpertWaypointsAgent(Agent):
 
     def sensors(self) -> list[SensorSpec]:
         return self.expert.sensors()
+
+    def plan_reading(self) -> tuple[float, bool] | None:
+        return None if self.controller is None else self.controller.plan_reading()
 
     def reset(self, route: RoutePlan) -> None:
         self.expert.reset(route)

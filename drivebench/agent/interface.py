@@ -65,6 +65,12 @@ class Agent(abc.ABC):
         written into run.json after `setup`, so that results say which weights drove."""
         return {}
 
+    def plan_reading(self) -> tuple[float, bool] | None:
+        """(the speed [m/s] the agent's own plan asked for on its last step, whether its controller read
+        that as a stop), or None for a driver without such a plan. The trace keeps it, so that reports
+        say whether a plan asked to stop by the agent's own rule, not one the harness copies."""
+        return None
+
     def act(self, obs: dict) -> Control:
         start = time.perf_counter()
         try:

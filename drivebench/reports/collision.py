@@ -6,7 +6,8 @@ route completion does. A count says nothing of the cause. This says, for each co
 leaderboard rules counted (the record's infractions), where the other was (ahead of the ego, behind,
 to a side), which of the two closed the gap, how fast each moved, and whether the agent's own plan
 asked to stop a second before (a plan that brakes and a car that does not stop in time, against a
-plan that never saw the hazard).
+plan that never saw the hazard), as the agent's own controller read it (`Agent.plan_reading`, kept in
+the trace).
 
 The other's state (centre, heading, speed) is in the trace's contact events from session 22 on
 (`world.Contact.other_position`...); an older trace gives the ego's side of each collision only.
@@ -30,8 +31,12 @@ from drivebench.world.town_model import Town
 
 DT = 0.1                     # [s] between trace steps
 BEFORE = 1.0                 # [s] before the collision at which the ego's speed and its plan are read
-PLAN_DT = 0.5                # [s] between a learned agent's planned points (TransFuser's waypoints)
-PLAN_STOP_SPEED = 0.4        # [m/s] a plan slower than this asks to stop (TransFuser's brake_speed)
+# Traces written before session 24 keep the plan's points but not the agent's own reading of them
+# (`Agent.plan_reading`). Every learned agent then read a stop as TransFuser's controller does: its
+# first two waypoints, 0.5 s apart, slower than 0.4 m/s. Those traces are read with that rule, and only
+# they (tests/test_collision_report.py checks it against the controller's defaults).
+LEGACY_PLAN_DT = 0.5         # [s] between a learned agent's planned points then
+LEGACY_PLAN_STOP_SPEED = 0.4  # [m/s] the controller's brake_speed then
 STILL = 0.1                  # [m/s] below this an actor is standing
 FRONT, REAR = 45.0, 135.0    # [deg] |bearing| of the other's centre within FRONT: ahead; beyond REAR: behind
 OFF_ROUTE = 1.75             # [m] half a 3.5 m lane: farther from its route the ego is out of its lane
@@ -51,13 +56,14 @@ class Collision:
     other_kind: str               # car, van, ..., pedestrian, pole, building, ...
     ego_speed: float              # [m/s] the step before the collision (the impact slows the ego)
     ego_speed_before: float       # [m/s] BEFORE seconds earlier
-    plan_speed_before: float | None   # [m/s] the plan's first-interval speed BEFORE seconds earlier
+    plan_speed_before: float | None   # [m/s] the speed the agent's plan asked for BEFORE seconds earlier
     place: str                    # drivebench.reports.road_exit.PLACES
     route_offset: float           # [m] the ego's lateral offset from its route (left +): in its lane or not
     other_speed: float | None     # [m/s]; None: the trace predates the other's state
     bearing: float | None         # [deg] of the other's centre in the ego frame (left +)
     ego_closing: float | None     # [m/s] the ego's velocity toward the other's centre
     other_closing: float | None   # [m/s] the other's velocity toward the ego's centre
+    plan_stop_before: bool | None = None   # whether the agent read that plan as a stop; None: no plan
 
     @property
     def where(self) -> str:
@@ -80,17 +86,30 @@ class Collision:
     @property
     def plan(self) -> str:
         """stop: the plan asked to stop BEFORE seconds earlier; go: it did not; none: no plan."""
-        if self.plan_speed_before is None:
+        if self.plan_stop_before is None:
             return "none"
-        return "stop" if self.plan_speed_before < PLAN_STOP_SPEED else "go"
+        return "stop" if self.plan_stop_before else "go"
 
 
-def plan_speed(predicted: np.ndarray, step: int) -> float | None:
-    """The speed the agent's plan asks for at `step` as TransFuser's controller reads it: the first
-    two waypoints' distance over their 0.5 s (None where the trace holds no plan)."""
+def plan_at(trace: dict, step: int) -> tuple[float, bool] | None:
+    """(the speed the agent's plan asked for at `step`, whether the agent read it as a stop), from the
+    trace's `plan_speed` and `plan_stop` (the agent's own `plan_reading`); for a trace that predates
+    them, from its planned points by the legacy rule; None where the trace holds no plan."""
+    if "plan_speed" in trace:
+        speed, stop = trace["plan_speed"], trace["plan_stop"]
+        if not 0 <= step < len(speed) or np.isnan(speed[step]):
+            return None
+        return float(speed[step]), bool(stop[step])
+    speed = legacy_plan_speed(trace.get("predicted", np.empty((0, 2, 2))), step)
+    return None if speed is None else (speed, speed < LEGACY_PLAN_STOP_SPEED)
+
+
+def legacy_plan_speed(predicted: np.ndarray, step: int) -> float | None:
+    """The speed at `step` of a plan kept only as points: the first two waypoints' distance over their
+    0.5 s, as TransFuser's controller reads it (None where the trace holds no plan)."""
     if not 0 <= step < len(predicted) or np.isnan(predicted[step, :2, 0]).any():
         return None
-    return float(np.linalg.norm(predicted[step, 1] - predicted[step, 0]) / PLAN_DT)
+    return float(np.linalg.norm(predicted[step, 1] - predicted[step, 0]) / LEGACY_PLAN_DT)
 
 
 def closing_speeds(ego_xy: np.ndarray, ego_heading: float, ego_speed: float, other_xy: np.ndarray,
@@ -119,7 +138,6 @@ def collisions(record: RouteRecord, trace: dict, town: Town, route: DenseRoute) 
     times = np.asarray(trace["time"], float)
     xy = np.stack([trace["x"], trace["y"]], 1).astype(float)
     heading, speed = np.asarray(trace["heading"], float), np.asarray(trace["speed"], float)
-    predicted = trace.get("predicted", np.full((len(xy), 2, 2), np.nan, np.float32))
     events = {e["step"]: e for e in trace["events"] if e["contacts"]}
     options = None
     out = []
@@ -136,11 +154,12 @@ def collisions(record: RouteRecord, trace: dict, town: Town, route: DenseRoute) 
         offset = route_offset(route, xy[step], i)
         c = contact_of(events, step, int(found.group(1)))
         kind = c["other_kind"] if c else inf["message"].split("type=")[-1].split(" ")[0].split(".")[-1]
-        plan = plan_speed(predicted, before)
+        plan = plan_at(trace, before)
         out.append(Collision(round(float(times[step]), 1), step, other, kind, round(float(speed[pre]), 2),
-                             round(float(speed[before]), 2), None if plan is None else round(plan, 2),
+                             round(float(speed[before]), 2), None if plan is None else round(plan[0], 2),
                              place_of(town, route, options, i), round(float(offset), 2),
-                             *other_state(c, xy[step], float(heading[step]), float(speed[pre]))))
+                             *other_state(c, xy[step], float(heading[step]), float(speed[pre])),
+                             None if plan is None else plan[1]))
     return out
 
 

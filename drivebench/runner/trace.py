@@ -17,10 +17,13 @@ class TraceWriter:
         self.rows: list[tuple] = []
         self.events: list[dict] = []
         self.predicted: list[np.ndarray] = []
+        self.plan: list[tuple[float, float]] = []
 
-    def add(self, row: tuple, events, predicted=None) -> None:
-        """One step; `predicted`: the agent's planned points (world x, y), e.g. a learned agent's waypoints."""
+    def add(self, row: tuple, events, predicted=None, plan: tuple[float, bool] | None = None) -> None:
+        """One step; `predicted`: the agent's planned points (world x, y), e.g. a learned agent's waypoints;
+        `plan`: its `Agent.plan_reading()` (the speed its plan asked for, whether that is a stop)."""
         self.rows.append(row)
+        self.plan.append((np.nan, np.nan) if plan is None else (float(plan[0]), float(plan[1])))
         points = np.full((PREDICTED_POINTS, 2), np.nan, np.float32)
         if predicted is not None and len(predicted):
             given = np.asarray(predicted, np.float32).reshape(-1, 2)[:PREDICTED_POINTS]
@@ -35,8 +38,9 @@ class TraceWriter:
         data = np.array(self.rows, dtype=np.float32).reshape(-1, len(COLUMNS))
         tmp = path.with_name(f".{path.name}.tmp.npz")
         predicted = np.array(self.predicted, np.float32).reshape(-1, PREDICTED_POINTS, 2)
+        plan = np.array(self.plan, np.float32).reshape(-1, 2)
         np.savez_compressed(tmp, columns=np.array(COLUMNS), data=data, events=np.array(json.dumps(self.events)),
-                            predicted=predicted)
+                            predicted=predicted, plan_speed=plan[:, 0], plan_stop=plan[:, 1])
         os.replace(tmp, path)
 
 
@@ -46,14 +50,16 @@ def trace_file(folder: str | Path, route_id: str, repetition: int) -> Path:
 
 
 def load_trace(path: str | Path) -> dict:
-    """Columns as arrays, the list of steps with events, and `predicted` (steps, 8, 2): the agent's
-    planned points in the world frame (NaN-padded; absent from traces written before it existed)."""
+    """Columns as arrays, the list of steps with events, `predicted` (steps, 8, 2): the agent's
+    planned points in the world frame (NaN-padded), and `plan_speed`, `plan_stop` (steps,): its
+    `Agent.plan_reading()` (NaN where it had none); each absent from traces written before it existed."""
     with np.load(path) as z:
         cols = [str(c) for c in z["columns"]]
         out = {c: z["data"][:, k] for k, c in enumerate(cols)}
         out["events"] = json.loads(str(z["events"]))
-        if "predicted" in z.files:
-            out["predicted"] = z["predicted"]
+        for key in ("predicted", "plan_speed", "plan_stop"):
+            if key in z.files:
+                out[key] = z[key]
     return out
 
 

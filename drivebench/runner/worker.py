@@ -113,7 +113,8 @@ def run_job(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord:
             ego = ev.ego
             clipped += int(info["clipped"])
             trace.add((ev.time, ego.x, ego.y, ego.heading, ego.speed, ego.accel, c.steer, c.throttle, c.brake,
-                       float(info["clipped"]), info["route_completion"]), ev, getattr(agent, "predicted", None))
+                       float(info["clipped"]), info["route_completion"]), ev, getattr(agent, "predicted", None),
+                      agent.plan_reading())
             if recorder is not None:
                 recorder.add(env, agent, criteria.infractions)
             sim_time, rc = ev.time, info["route_completion"]
