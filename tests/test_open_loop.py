@@ -51,3 +51,12 @@ def test_a_plan_that_creeps_where_the_expert_stood_does_not_make_the_controller_
     creeping = np.stack([arc(0.0, 1.2)] * 2 + [np.zeros((4, 2))] * 2)     # 0.3 m per 0.5 s: 0.6 m/s
     row = turn_table(standing, creeping, np.array(["standing"] * 4)).iloc[0]
     assert row.expert_brakes == 1.0 and row.network_brakes == 0.5
+
+
+def test_a_path_plan_s_own_speed_decides_its_brakes_not_its_derived_waypoints():
+    """A path plan derives creeping waypoints from its expectation; its agent's stop rule may still
+    stop it, and the table reads the speed the agent would ask for."""
+    standing = np.zeros((4, 4, 2))
+    creeping = np.stack([arc(0.0, 1.2)] * 4)                            # 0.6 m/s each
+    row = turn_table(standing, creeping, np.array(["standing"] * 4), np.array([0.0, 0.0, 0.0, 0.6])).iloc[0]
+    assert row.network_brakes == 0.75

@@ -8,7 +8,7 @@ import torch
 
 from agents.driving.controller import ControllerConfig, WaypointController
 from agents.models.builders import build_model
-from agents.models.path_plan import SPEED_BINS, expected_speed, two_hot, waypoints_along
+from agents.models.path_plan import SPEED_BINS, expected_speed, target_speed, two_hot, waypoints_along
 from agents.training.checkpoints import read_meta, save_weights
 from agents.training.collect import CollectConfig, collect
 from agents.training.dataset import DrivingDataset, path_labels_for
@@ -61,6 +61,17 @@ def test_two_hot_targets_average_back_to_the_speed_and_clip_to_the_bins():
     assert torch.allclose((soft * bins).sum(1), torch.tensor([0.0, 0.4, 3.0, 11.5, 23.0]))
     assert torch.allclose(expected_speed(torch.log(soft + 1e-9), bins), (soft * bins).sum(1), atol=1e-4)
     assert np.allclose(target_speeds(np.array([[[1.0, 0.0], [2.5, 0.0], [4.0, 0.0], [5.0, 0.0]]])), [3.0])
+
+
+def test_the_target_speed_is_the_expectation_unless_standing_is_likely_enough():
+    """Half stop, half 4.5 m/s: the expectation is 2.25 m/s; above TransFuser++'s 0.5 on the
+    standing bin, the plan stops; the default rule (1.0) never does."""
+    logits = np.log(np.array([0.55, 0, 0, 0.45, 0, 0, 0, 0, 0]) + 1e-12)
+    assert target_speed(logits, SPEED_BINS) == pytest.approx(0.45 * 4.5, abs=1e-6)
+    assert target_speed(logits, SPEED_BINS, 0.5) == 0.0
+    assert target_speed(logits, SPEED_BINS, 0.6) == pytest.approx(0.45 * 4.5, abs=1e-6)
+    assert target_speed(logits, SPEED_BINS) == pytest.approx(
+        float(expected_speed(torch.tensor(logits)[None], torch.tensor(SPEED_BINS, dtype=torch.float64))), abs=1e-9)
 
 
 def test_waypoints_are_read_along_the_path_at_the_speed_and_extrapolated_past_its_end():
@@ -117,6 +128,9 @@ def test_a_path_network_trains_on_path_and_speed_logs_the_derived_waypoint_loss_
                           max_steps_per_epoch=2, plan="path", regime="full"))
     row = list(csv.DictReader((tmp_path / "kd" / "epochs.csv").open()))[0]
     assert float(row["train_kd_waypoints"]) > 0 and read_meta(tmp_path / "kd" / "best.safetensors")["model_config"]["plan"] == "path"
+    from agents.training.open_loop import OpenLoopConfig, open_loop   # read with its agent's stop rule
+    stops = open_loop([teacher], OpenLoopConfig(str(data), "all", frames=3, brake_probability=1e-9))
+    assert (stops["network_brakes"] == 1.0).all()
 
 
 def test_a_path_transfuser_drives_a_mini_route_on_its_path(tmp_path):
@@ -138,6 +152,22 @@ def test_a_path_transfuser_drives_a_mini_route_on_its_path(tmp_path):
         assert plan["path"].shape == (12, 2) and 0.0 <= plan["target_speed"] <= SPEED_BINS[-1]
         obs, *_ = env.step(agent.act(obs))
     assert agent.predicted.shape == (4, 2)
+    stopping = TransFuserAgent()                            # TransFuser++'s rule: a likely stop stops
+    stopping.setup({"checkpoint": str(path), "runtime": "torch", "brake_probability": "1e-9"})
+    stopping.reset(RoutePlan(env.route.id, env.route.town, env.route.waypoints, env.dense))
+    assert stopping.predict(obs)["target_speed"] == 0.0
+    assert stopping.act(obs).brake == 1.0 and stopping.plan_reading() == (0.0, True)
+
+
+def test_brake_probability_is_refused_off_a_path_plan_or_outside_0_1(tmp_path):
+    from agents.driving.agent import TransFuserAgent
+    net = build_model("transfuser", "compact")
+    path = tmp_path / "wp.safetensors"
+    save_weights(path, net, {"model": "transfuser", "preset": "compact", "model_config": _config(net)})
+    with pytest.raises(ValueError, match="plan is 'waypoints'.*--plan path"):
+        TransFuserAgent().setup({"checkpoint": str(path), "brake_probability": "0.5"})
+    with pytest.raises(ValueError, match=r"probability in \(0, 1\]"):
+        TransFuserAgent().setup({"checkpoint": str(path), "brake_probability": "1.5"})
 
 
 def _config(net) -> dict:

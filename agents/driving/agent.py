@@ -13,6 +13,10 @@ diagnostic, agents/driving/controller.py); the default, `angle`, is TransFuser's
 A network trained with `--plan path` (agents/models/path_plan.py) is driven on its path and target
 speed (agents/driving/controller.py); its trace keeps the waypoints it derives from them.
 
+`--agent-option brake_probability=P` (a path plan only): the target speed is the standing bin's where
+that bin is more probable than P (TransFuser++'s agent: 0.5), else the expectation over the bins;
+the default, 1.0, is the expectation alone (agents/models/path_plan.py, `target_speed`).
+
 `--agent-option jitter_seed=K` adds Gaussian noise of JITTER_M to the predicted waypoints, seeded by K
 and the route: a difference of the size another CPU's float rounding makes. A closed loop amplifies
 such a difference into other routes, so runs jittered with a few seeds measure how far a driving
@@ -30,6 +34,7 @@ from agents.driving.controller import ControllerConfig, WaypointController, cont
 from agents.driving.inputs import network_inputs, sensor_specs
 from agents.driving.runtime import network_runtime
 from agents.models.builders import build_from_checkpoint
+from agents.models.path_plan import target_speed
 from agents.training.checkpoints import CheckpointError, load_weights, read_meta
 from drivebench.agent import Agent, RoutePlan, SensorSpec
 from drivebench.env import recorded_target_plan, recorded_target_rule
@@ -51,6 +56,25 @@ def jitter_seed(config: dict) -> int | None:
         raise ValueError(f"--agent-option jitter_seed={value!r}: expected an integer seed (e.g. jitter_seed=1)") from None
 
 
+def brake_probability(config: dict, plan: str) -> float:
+    """The `brake_probability` agent option (1.0: off), refused with the fix when it is not a
+    probability or the network has no speed classes to read it on."""
+    value = config.get("brake_probability")
+    if value is None:
+        return 1.0
+    try:
+        p = float(value)
+    except ValueError:
+        p = float("nan")
+    if not 0.0 < p <= 1.0:
+        raise ValueError(f"--agent-option brake_probability={value!r}: expected a probability in (0, 1], "
+                         "e.g. brake_probability=0.5 (TransFuser++'s)")
+    if plan != "path":
+        raise ValueError(f"--agent-option brake_probability={value}: the checkpoint's plan is {plan!r}; the "
+                         "option reads a path plan's speed classes (a network trained with --plan path)")
+    return p
+
+
 def shipped_weights(model: str) -> Path:
     return WEIGHTS_DIR / f"{model}_compact.safetensors"
 
@@ -66,6 +90,7 @@ class LearnedAgent(Agent):
         self.predicted: np.ndarray | None = None   # world-frame waypoints of the last step (trace, video)
         self.jitter_seed: int | None = None
         self.jitter: np.random.Generator | None = None
+        self.brake_probability = 1.0
         self.controller_cfg = ControllerConfig()
         self.controller: WaypointController | None = None
 
@@ -86,6 +111,7 @@ class LearnedAgent(Agent):
         self.model = build_from_checkpoint(meta, str(path))
         load_weights(path, self.model)
         self.model.eval()
+        self.brake_probability = brake_probability(config, self.model.cfg.plan)
         self.network = network_runtime(config.get("runtime", "onnxruntime"), self.model, str(path))
         self.checkpoint, self.meta = str(path), meta
 
@@ -125,9 +151,7 @@ class LearnedAgent(Agent):
                            self.model.cfg.bev_channels)
         plan = self.network.plan(x)
         if "target_speed" in plan:
-            logits = plan["target_speed"] - plan["target_speed"].max()
-            p = np.exp(logits) / np.exp(logits).sum()
-            plan["target_speed"] = float(p @ np.asarray(self.model.cfg.speed_bins, float))
+            plan["target_speed"] = target_speed(plan["target_speed"], self.model.cfg.speed_bins, self.brake_probability)
         if self.jitter is not None:
             for key in ("waypoints", "path"):
                 if key in plan:

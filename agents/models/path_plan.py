@@ -18,6 +18,7 @@ classified and then averaged by confidence. This module does that on the same fu
 """
 from __future__ import annotations
 
+import numpy as np
 import torch
 from torch import nn
 
@@ -42,6 +43,17 @@ class TargetSpeedHead(nn.Module):
 def expected_speed(logits: torch.Tensor, bins: torch.Tensor) -> torch.Tensor:
     """(B,) the confidence-weighted mean of the bins [m/s]."""
     return (torch.softmax(logits, dim=-1) * bins).sum(-1)
+
+
+def target_speed(logits: np.ndarray, bins: tuple[float, ...], brake_probability: float = 1.0) -> float:
+    """The speed one plan asks for [m/s], from its logits over `bins`: the expectation, except where the
+    lowest bin (standing) is more probable than `brake_probability`, which asks for that bin's speed.
+    TransFuser++'s agent brakes so above 0.5: an expectation over stop and go is a crawl, which
+    TransFuser's controller does not brake for; 1.0 (the default) is the expectation alone."""
+    z = np.asarray(logits, float)
+    p = np.exp(z - z.max())
+    p = p / p.sum()
+    return float(bins[0]) if p[0] > brake_probability else float(p @ np.asarray(bins, float))
 
 
 def two_hot(speed: torch.Tensor, bins: torch.Tensor) -> torch.Tensor:

@@ -9,7 +9,9 @@ standing) and reports, per kind, the network's lateral offset at its last waypoi
 expert's (the lateral gain), the same for the path's curvature (which does not shrink with a
 shorter, slower plan), the forward distance (its speed), and how often TransFuser's controller
 would brake on the plan (its desired speed below `brake_speed`): a plan between standing and going
-does not stop the car (Jaeger et al. 2023's averaging bias; docs/results.md, sessions 21-22).
+does not stop the car (Jaeger et al. 2023's averaging bias; docs/results.md, sessions 21-22). A path
+plan's desired speed is its target speed as its agent reads it (`brake_probability`, as
+`--agent-option brake_probability=P`; agents/models/path_plan.py, `target_speed`).
 """
 from __future__ import annotations
 
@@ -22,6 +24,7 @@ import torch
 
 from agents.driving.controller import ControllerConfig, desired_speed
 from agents.models.builders import build_from_checkpoint
+from agents.models.path_plan import target_speed
 from agents.training.checkpoints import load_weights, read_meta
 from agents.training.dataset import DrivingDataset
 from agents.training.frames import FRAME_KINDS as KINDS
@@ -35,6 +38,7 @@ class OpenLoopConfig:
     frames: int = 1000        # at most this many frames of each kind, drawn evenly with `seed`
     seed: int = 0
     batch_size: int = 64
+    brake_probability: float = 1.0   # a path plan's stop rule, as its agent's option (1.0: the expectation)
 
 
 def curvature(last: np.ndarray) -> np.ndarray:
@@ -42,13 +46,16 @@ def curvature(last: np.ndarray) -> np.ndarray:
     return 2.0 * last[:, 1] / np.maximum((last ** 2).sum(1), 1e-6)
 
 
-def turn_table(expert: np.ndarray, network: np.ndarray, kinds: np.ndarray) -> pd.DataFrame:
+def turn_table(expert: np.ndarray, network: np.ndarray, kinds: np.ndarray,
+               network_speed: np.ndarray | None = None) -> pd.DataFrame:
     """One row per kind: frames, the expert's and the network's mean lateral offset [m] and median
     curvature [1/m] at the last waypoint (a plan that ends near the ego makes the mean of curvature
     meaningless), signed toward the turn, their ratios (gains), the mean forward distances [m], the
     share of frames on which TransFuser's controller brakes for the expert's and for the network's
-    plan, and the mean L1 over every waypoint coordinate."""
+    plan (at `network_speed` [m/s] per frame where given, else the waypoints' desired speed), and the
+    mean L1 over every waypoint coordinate."""
     brake_speed = ControllerConfig().brake_speed
+    network_speed = desired_speed(network) if network_speed is None else np.asarray(network_speed, float)
     rows = []
     for kind in KINDS:
         m = kinds == kind
@@ -66,7 +73,7 @@ def turn_table(expert: np.ndarray, network: np.ndarray, kinds: np.ndarray) -> pd
                      "curvature_gain": round(float(cur_n / cur_e), 2) if turning else None,
                      "expert_forward": round(float(e[:, 0].mean()), 1), "network_forward": round(float(n[:, 0].mean()), 1),
                      "expert_brakes": round(float((desired_speed(expert[m]) < brake_speed).mean()), 3),
-                     "network_brakes": round(float((desired_speed(network[m]) < brake_speed).mean()), 3),
+                     "network_brakes": round(float((network_speed[m] < brake_speed).mean()), 3),
                      "l1": round(float(np.abs(network[m] - expert[m]).mean()), 3)})
     return pd.DataFrame(rows)
 
@@ -80,19 +87,26 @@ def pick_frames(kinds: np.ndarray, per_kind: int, seed: int) -> np.ndarray:
 
 
 def predict_waypoints(checkpoint: str | Path, meta: dict, dataset: DrivingDataset, indices: np.ndarray,
-                      batch_size: int) -> np.ndarray:
-    """The checkpoint's waypoints (N, 4, 2) on the dataset's frames, in eval mode, on the CPU;
-    `meta` is its metadata (`read_meta`)."""
+                      batch_size: int, brake_probability: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    """The checkpoint's waypoints (N, 4, 2) on the dataset's frames, in eval mode, on the CPU, and the
+    speed its agent would ask for (N,): the waypoints' desired speed, or a path plan's target speed by
+    `brake_probability`; `meta` is its metadata (`read_meta`)."""
     net = build_from_checkpoint(meta, str(checkpoint))
     load_weights(checkpoint, net)
     net.eval()
-    out = []
+    waypoints, speeds = [], []
     with torch.no_grad():
         for b in range(0, len(indices), batch_size):
             items = [dataset[int(i)] for i in indices[b:b + batch_size]]
             x = {k: torch.stack([it[k] for it in items]) for k in ("rgb", "bev", "target_point", "speed")}
-            out.append(net(x["rgb"], x["bev"], x["target_point"], x["speed"], heads="driving")["waypoints"].numpy())
-    return np.concatenate(out) if out else np.zeros((0, 4, 2), np.float32)
+            out = net(x["rgb"], x["bev"], x["target_point"], x["speed"], heads="driving")
+            wps = out["waypoints"].numpy()
+            waypoints.append(wps)
+            speeds.append(desired_speed(wps) if "target_speed" not in out else np.array(
+                [target_speed(z, net.cfg.speed_bins, brake_probability) for z in out["target_speed"].double().numpy()]))
+    if not waypoints:
+        return np.zeros((0, 4, 2), np.float32), np.zeros(0)
+    return np.concatenate(waypoints), np.concatenate(speeds)
 
 
 def open_loop(checkpoints: list[str], cfg: OpenLoopConfig) -> pd.DataFrame:
@@ -104,8 +118,9 @@ def open_loop(checkpoints: list[str], cfg: OpenLoopConfig) -> pd.DataFrame:
     indices = pick_frames(kinds, cfg.frames, cfg.seed)
     tables = []
     for checkpoint in checkpoints:
-        predicted = predict_waypoints(checkpoint, metas[checkpoint], dataset, indices, cfg.batch_size)
-        table = turn_table(labels[indices], predicted, kinds[indices])
+        predicted, speeds = predict_waypoints(checkpoint, metas[checkpoint], dataset, indices, cfg.batch_size,
+                                              cfg.brake_probability)
+        table = turn_table(labels[indices], predicted, kinds[indices], speeds)
         table.insert(0, "checkpoint", Path(checkpoint).name)
         tables.append(table)
     return pd.concat(tables, ignore_index=True)

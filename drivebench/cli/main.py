@@ -131,7 +131,8 @@ def _distill(args: argparse.Namespace) -> int:
 def _open_loop(args: argparse.Namespace) -> int:
     from agents.training.open_loop import OpenLoopConfig, open_loop
     from drivebench.scoring.records import write_csv_atomic
-    table = open_loop(args.checkpoints, OpenLoopConfig(args.data, args.split, args.frames, args.seed))
+    table = open_loop(args.checkpoints, OpenLoopConfig(args.data, args.split, args.frames, args.seed,
+                                                          brake_probability=args.brake_probability))
     print("The networks' last waypoint against the expert's, by what the expert did (gain: network / expert, "
           "signed toward the turn; curvature does not shrink with a slower plan):")
     print(table.to_string(index=False))
@@ -405,6 +406,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--split", default="val", choices=("val", "train", "all"), help="route-wise split, as training's")
     p.add_argument("--frames", type=int, default=1000, help="at most this many frames of each kind")
     p.add_argument("--seed", type=int, default=0, help="which frames are drawn")
+    p.add_argument("--brake-probability", type=float, default=1.0,
+                   help="a path plan's stop rule, as --agent-option brake_probability (1.0: the expectation)")
     p.add_argument("--csv", default=None, help="also write the table to this CSV")
     p.set_defaults(run=_open_loop)
 
