@@ -167,6 +167,10 @@ def jobs(root: Path) -> list[Job]:
     grid += [evaluate("expert_path_l6_s0", "expert-waypoints", None, 0, extra=("--agent-option", "plan=path")),  # its control
              train("teacher_lamps_path_s0", "transfuser", 0, LAMPS_DATA, ("--plan", "path")),
              evaluate("transfuser_lamps_path_l6_s0", "transfuser", "teacher_lamps_path_s0", 0)]
+    # session 24: the same weights with TransFuser++'s stop rule (the standing bin above 0.5 stops the
+    # plan): open loop the expectation braked on 56 % of the frames where the expert stood (expert 87 %)
+    grid += [evaluate("transfuser_lamps_path_stop_l6_s0", "transfuser", "teacher_lamps_path_s0", 0,
+                      extra=("--agent-option", "brake_probability=0.5"))]
     # the pair's seed 2, behind the turn-share teacher: listed after a training run, it waits for that
     # session's collection and run rather than taking their place (next_job)
     grid += [evaluate(f"{agent}_lamps_l6_s2", agent, ckpt, 2) for agent, ckpt in LAMPS_PAIR]
