@@ -53,6 +53,8 @@ EVAL_SEEDS = (0, 1, 2)
 # the corrected-world pair: each agent and the training run of its weights
 LAMPS_PAIR = (("transfuser", "teacher_lamps_s0"), ("lightfuser", "student_lamps_curriculum_s0"))
 ARMS = ("none", "full", "step", "ramp", "task", "feature")
+DAGGER_DATA = "train_lamps_dagger_t0"   # teacher_lamps_s0 driving, the expert labelling (agents/training/dagger.py)
+DAGGER_ROUTES = ",".join(str(1000 + k) for k in range(0, 144, 6))   # every 6th training route
 LAMPS_DATA = "train_lamps_s0"   # collected on the world with directional lamps and far signal heads
 SHIPPED = REPO / "agents" / "weights"
 COMMITTED_RESULTS = REPO / "docs" / "results"   # an evaluation committed as docs/results/JOB is done
@@ -103,6 +105,14 @@ def jobs(root: Path) -> list[Job]:
         return Job(name, ["collect", "--suite", "training", "--out", str(data / name), "--workers", "2",
                           "--seed", "0", "--recovery", recovery, "--target-min-distance", str(target),
                           "--contact-model", "pin", "--resume", "--quiet"], f"data/{name}", "collect")
+
+    def collect_dagger(name: str, driver: str, routes: str) -> Job:
+        # DAgger (agents/training/dagger.py): the driver in the evaluation's world (the default contact
+        # model), the expert labelling; no recovery bursts; the 4 m target rule of the driver's data
+        return Job(name, ["collect", "--suite", "training", "--out", str(data / name), "--workers", "2", "--seed", "0",
+                          "--recovery", "none", "--driver", str(weights(driver)), "--routes", routes,
+                          "--target-min-distance", str(TARGET_MIN_DISTANCE), "--resume", "--quiet"],
+                   f"data/{name}", "collect")
 
     def train(name: str, model: str, seed: int, dataset: str = LAMPS_DATA, extra: tuple[str, ...] = ()) -> Job:
         return Job(name, ["train", "--model", model, "--preset", "compact", "--data", str(data / dataset),
@@ -155,12 +165,6 @@ def jobs(root: Path) -> list[Job]:
     # (session 22): they need no data, so on a new machine they fill the session that would otherwise
     # collect and start a 90-min training run that its end cuts off (one collection per training run)
     grid += [evaluate(f"{agent}_lamps_l6_s1", agent, ckpt, 1) for agent, ckpt in LAMPS_PAIR]
-    # session 20: open loop the networks make 0.5-0.7 of the expert's lateral offset in turns (on training
-    # frames too), and in closed loop they leave the road on the outside of turns; the expert's own plan
-    # through the same controller leaves it nowhere. The teacher's recipe with a third of every epoch drawn
-    # from turning frames (about 0.11 as driven), against teacher_lamps_s0
-    grid += [train("teacher_lamps_turns_s0", "transfuser", 0, LAMPS_DATA, ("--turn-share", "0.33")),
-             evaluate("transfuser_lamps_turns_l6_s0", "transfuser", "teacher_lamps_turns_s0", 0)]
     # session 23: the path-and-speed arm (`--plan path`, agents/models/path_plan.py; TransFuser++'s split),
     # against teacher_lamps_s0 with the same data, seed and budget: a path that does not shorten with the
     # plan's speed, steered by pursuit at the expert's lookahead, and a classified target speed
@@ -171,6 +175,20 @@ def jobs(root: Path) -> list[Job]:
     # plan): open loop the expectation braked on 56 % of the frames where the expert stood (expert 87 %)
     grid += [evaluate("transfuser_lamps_path_stop_l6_s0", "transfuser", "teacher_lamps_path_s0", 0,
                       extra=("--agent-option", "brake_probability=0.5"))]
+    # session 24: off its line a learned plan does not steer back (benchmarks/on_policy_plans.py). One DAgger
+    # iteration: teacher_lamps_s0 drives a sixth of the training routes (24; a driver step costs about 2.7
+    # expert steps here) with the expert labelling its states, and the teacher's recipe is trained again on
+    # the expert's data plus these (same budget, seed and validation), against teacher_lamps_s0
+    grid += [collect_dagger(DAGGER_DATA, "teacher_lamps_s0", DAGGER_ROUTES),
+             train("teacher_lamps_dagger_s0", "transfuser", 0, LAMPS_DATA, ("--extra-data", str(data / DAGGER_DATA))),
+             evaluate("transfuser_lamps_dagger_l6_s0", "transfuser", "teacher_lamps_dagger_s0", 0)]
+    # (after DAgger since session 24, whose on-policy analysis names recovery over the turns' share)
+    # session 20: open loop the networks make 0.5-0.7 of the expert's lateral offset in turns (on training
+    # frames too), and in closed loop they leave the road on the outside of turns; the expert's own plan
+    # through the same controller leaves it nowhere. The teacher's recipe with a third of every epoch drawn
+    # from turning frames (about 0.11 as driven), against teacher_lamps_s0
+    grid += [train("teacher_lamps_turns_s0", "transfuser", 0, LAMPS_DATA, ("--turn-share", "0.33")),
+             evaluate("transfuser_lamps_turns_l6_s0", "transfuser", "teacher_lamps_turns_s0", 0)]
     # the pair's seed 2, behind the turn-share teacher: listed after a training run, it waits for that
     # session's collection and run rather than taking their place (next_job)
     grid += [evaluate(f"{agent}_lamps_l6_s2", agent, ckpt, 2) for agent, ckpt in LAMPS_PAIR]

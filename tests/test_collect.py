@@ -104,3 +104,47 @@ def test_a_folder_from_before_the_target_rule_option_is_not_resumed_with_the_new
         collect(CollectConfig(out=str(old), resume=True, **SHORT), progress=False)
     with pytest.raises(CollectError, match="--target-plan 'gps'"):
         CollectConfig(target_plan="gps")
+
+
+def test_a_learned_driver_drives_and_the_expert_labels_its_states_with_its_plan(tmp_path):
+    """DAgger (`--driver`): every kept frame's waypoints are the expert's plan on the driver's state,
+    on the expert's path (the route here), not where the driver went; takeovers are recorded."""
+    import torch
+    from agents.models.builders import build_model
+    from agents.training.checkpoints import save_weights
+    from agents.training.dataset import DrivingDataset, path_labels_for
+    from drivebench.routing.suites import load_suite
+    from drivebench.routing.planner import plan_route
+    from drivebench.world.geometry import to_world
+    from drivebench.world.towns import load_town
+    torch.manual_seed(0)
+    net = build_model("transfuser", "compact")
+    ckpt = tmp_path / "driver.safetensors"
+    save_weights(ckpt, net, {"model": "transfuser", "preset": "compact",
+                             "data": {"target_min_distance": 4.0, "target_plan": "leaderboard"}})
+    with pytest.raises(CollectError, match="--recovery none"):
+        CollectConfig(driver=str(ckpt))
+    out = tmp_path / "dagger"
+    collect(CollectConfig(out=str(out), driver=str(ckpt), recovery="none", takeover=1.0, **SHORT), progress=False)
+    meta = json.loads((out / "routes" / "route_0.json").read_text())
+    a = read_archive(out / "routes" / "route_0.npz")
+    assert len(a["step"]) == 52 and meta["bursts"] == []            # every 5th step of 260, none skipped
+    expert_steps = sum(b - a + 1 for a, b in meta["takeovers"])
+    assert 0 < expert_steps < 200                                   # both drove (the random driver leaves its lane)
+    spec = load_suite("mini")[0]
+    route = plan_route(load_town(spec.town), spec.waypoints)
+    m = a["measurements"]
+    on_route = [float(np.min(np.linalg.norm(route.points[:, None] - to_world(a["waypoints"][i], m[i, 1:3], float(m[i, 3])),
+                                            axis=-1), axis=0).max()) for i in range(len(m))]
+    assert max(on_route) < 0.6                                      # on the route sampled every metre
+    info = json.loads((out / "collect.json").read_text())
+    assert info["driver"] == str(ckpt) and info["driver_sha256"]
+    cfg = build_model("transfuser", "compact", plan="path").cfg
+    with pytest.raises(ValueError, match="learned driver"):
+        DrivingDataset(out, "all", augment=None, path=path_labels_for(cfg))
+    with pytest.raises(CollectError, match="driver_sha256"):     # other weights do not resume it
+        torch.manual_seed(1)
+        save_weights(ckpt, build_model("transfuser", "compact"), {"model": "transfuser", "preset": "compact",
+                                                                 "data": {"target_min_distance": 4.0}})
+        collect(CollectConfig(out=str(out), driver=str(ckpt), recovery="none", takeover=1.0, resume=True, **SHORT),
+                progress=False)

@@ -43,8 +43,10 @@ def test_the_grid_starts_with_the_shipped_pair_then_the_data_and_the_teacher_on_
     shipped = [job for job in grid if "_shipped_" in job.name]
     assert names[:len(shipped)] == [job.name for job in shipped] and len(shipped) == 2 * len(run_grid.EVAL_SEEDS)
     assert not any("--contact-model" in job.argv for job in shipped)      # the world's default, as users run it
-    collects = [job for job in grid if job.kind == "collect"]              # the frames train_lamps_s0 holds
+    collects = [job for job in grid if job.kind == "collect" and "--driver" not in job.argv]   # train_lamps_s0's frames
     assert collects and all(job.argv[job.argv.index("--contact-model") + 1] == "pin" for job in collects)
+    dagger = [job for job in grid if "--driver" in job.argv]                # a driver in the evaluation's world
+    assert dagger and not any("--contact-model" in job.argv for job in dagger)
     assert all("--checkpoint" not in job.argv for job in shipped)         # the shipped weights, as users run it
     assert names[len(shipped):len(shipped) + 2] == [run_grid.LAMPS_DATA, "teacher_lamps_s0"]
     assert len(names) == len(set(names))

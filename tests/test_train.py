@@ -126,3 +126,19 @@ def test_a_log_row_with_new_columns_keeps_the_csv_rectangular(tmp_path):
     assert list(log.columns) == ["epoch", "waypoints", "kd_waypoints"]
     assert log.waypoints.tolist() == [1.5, 1.2, 1.1] and log.kd_waypoints.isna().tolist() == [True, False, False]
     assert not path.with_name("epochs.csv.tmp").exists()
+
+
+def test_extra_data_joins_training_with_its_training_routes_only_and_is_recorded(data, tmp_path):
+    """`--extra-data` (DAgger data beside the expert's): its training routes join the epoch, its
+    validation routes stay out, and the checkpoint names both folders."""
+    from agents.training.dataset import DrivingDataset
+    from agents.training.train import Trainer
+    extra = tmp_path / "dagger"
+    collect(CollectConfig(suite="mini", routes="0-2", out=str(extra), max_steps=60, recovery="none"), progress=False)
+    trainer = Trainer(small(data, tmp_path / "run", extra_data=(str(extra),)))
+    own, more = DrivingDataset(data, "train"), DrivingDataset(extra, "train")
+    assert len(trainer.train_set) == len(own) + len(more) and len(more) > 0
+    assert len(trainer.val_set) == len(DrivingDataset(data, "val"))
+    assert trainer.train_set.waypoint_labels().shape == (len(own) + len(more), 4, 2)
+    assert [d["folder"] for d in trainer.meta["extra_data"]] == [str(extra)]
+    assert trainer.run()["epochs"] == 1                              # an epoch over both folders trains

@@ -42,6 +42,12 @@ def route_points_at(points: np.ndarray, start: int, distances: np.ndarray) -> np
     return points[lo] * (1 - frac) + points[hi] * frac
 
 
+def expert_plan(expert: ExpertAgent, speed: float) -> np.ndarray:
+    """The expert's plan after its last decision (world frame, (4, 2)): its waypoints 0.5 s apart
+    along the path it keeps to, at the acceleration it decided, as a network would predict them."""
+    return route_points_at(expert.path.points, expert.progress, planned_distances(speed, expert.last_accel))
+
+
 class ExpertWaypointsAgent(Agent):
     """Privileged: the expert's plan as waypoints, driven by TransFuser's controller."""
 
@@ -75,8 +81,8 @@ class ExpertWaypointsAgent(Agent):
 
     def run_step(self, obs: dict) -> Control:
         pos, heading, speed = np.asarray(obs["position"], float), float(obs["heading"][0]), float(obs["speed"][0])
-        accel = self.expert.decide(obs)
-        world = route_points_at(self.expert.path.points, self.expert.progress, planned_distances(speed, accel))
+        self.expert.decide(obs)
+        world = expert_plan(self.expert, speed)
         self.predicted = world
         wps = to_local(world, pos, heading)
         if self.plan == "path":

@@ -10,6 +10,10 @@ teaches a cloned policy nothing about coming back. So every 6-12 s of a route th
 control gets a 0.5-1.0 s burst of steering noise (a held offset, std 0.25 of full lock; the expert
 is not told), and the frames after it show the expert steering back. A frame is kept only if
 neither it nor its 2 s label window lies in a burst, so every label is the expert's own driving.
+
+DAgger data (`--driver CKPT`, agents/training/dagger.py): a learned agent drives instead, the expert
+rides along and labels every kept frame with its plan on that state, and takes over where the
+driver leaves its lane or stands stuck.
 """
 from __future__ import annotations
 
@@ -24,9 +28,11 @@ from typing import Iterator
 import numpy as np
 import pandas as pd
 
+from agents.driving.oracle import expert_plan
 from agents.expert import ExpertAgent
 from agents.models.config import load_preset
 from agents.driving.inputs import sensor_specs
+from agents.training.dagger import Takeover, check_driver_sensors, driver_agent
 from agents.training.frames import (COMMANDS, MEASUREMENTS, WAYPOINT_DT, WAYPOINTS, Frame, future_waypoints,
                                     stack_frames, steps_between_frames, write_archive)
 from drivebench.agent import RoutePlan
@@ -42,12 +48,15 @@ from drivebench.runner.progress import RunProgress
 from drivebench.world.ego import Control
 from drivebench.world.contact_models import BEFORE_CONTACT_MODELS, CONTACT_MODELS, DEFAULT_CONTACT_MODEL
 from drivebench.world.ego import BEFORE_EGO_MODELS, DEFAULT_EGO_MODEL, EGO_MODELS
+from drivebench.world.geometry import to_local
 from drivebench.world.world import WorldConfig
+from drivebench.reports.collision import route_offset
 
 SENSORS = ("rgb", "depth", "semantics", "bev", "bev_semantics", "objects")
+DRIVER_SENSORS = ("rgb", "bev", "lidar")   # what a learned driver observes every step (agents/driving/agent.py)
 CONFIG_FILE, INDEX_FILE = "collect.json", "index.parquet"
 SAME_DATASET_KEYS = ("suite_digest", "preset", "hz", "seed", "recovery", "scenarios", "traffic", "contact_model",
-                     "ego_model", "target_min_distance", "target_plan")
+                     "ego_model", "target_min_distance", "target_plan", "driver_sha256", "takeover")
 COMMAND_LOOKAHEAD = 30      # [m] a junction this close ahead sets the route command
 
 
@@ -75,6 +84,8 @@ class CollectConfig:
     target_plan: str = TARGET_PLAN    # leaderboard | route (older data): the points targets are taken from
     executor: str = "local"           # local (a process pool) | ray (a Ray task per route)
     address: str | None = None        # the Ray cluster to join; None: a local Ray with `workers` CPUs
+    driver: str | None = None         # a learned agent's checkpoint that drives (DAgger); the expert labels
+    takeover: float = 2.5             # [m] from its route beyond which the expert takes over from the driver
 
     def __post_init__(self) -> None:
         if self.recovery not in ("perturb", "none"):
@@ -93,6 +104,12 @@ class CollectConfig:
             raise CollectError(f"--contact-model {self.contact_model!r}: choose one of {', '.join(CONTACT_MODELS)}")
         if self.ego_model not in EGO_MODELS:
             raise CollectError(f"--ego-model {self.ego_model!r}: choose one of {', '.join(EGO_MODELS)}")
+        if self.driver is not None and self.recovery != "none":
+            raise CollectError("--driver: the driver makes its own errors; pass --recovery none (no bursts)")
+        if self.driver is not None and not Path(self.driver).exists():
+            raise CollectError(f"--driver {self.driver}: no such checkpoint (a .safetensors from drivebench train)")
+        if not self.takeover > 0:
+            raise CollectError(f"--takeover {self.takeover!r}: expected metres > 0")
 
 
 def preset_sensors(preset: str) -> dict:
@@ -133,18 +150,26 @@ def route_command(env: DriveEnv) -> int:
 def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
     """Drive one route with the expert and write its archive; returns its metadata."""
     wall0 = time.perf_counter()
+    sensors = preset_sensors(cfg.preset)
+    driver = driver_agent(cfg.driver) if cfg.driver else None
+    if driver is not None:
+        check_driver_sensors(driver, sensors["camera"], sensors["bev"], cfg)
     env = DriveEnv(job.route, job.seed, EnvOptions(privileged=True, scenarios=scenario_triggers(cfg.scenarios, cfg.suite),
                                                    world=WorldConfig.named(cfg.traffic, cfg.contact_model, cfg.ego_model),
                                                    target_min_distance=cfg.target_min_distance,
                                                    target_plan=cfg.target_plan,
-                                                   **preset_sensors(cfg.preset)))
+                                                   sensors=DRIVER_SENSORS if driver is not None else (), **sensors))
     agent = ExpertAgent()
     obs, _ = env.reset(seed=job.seed)
-    agent.reset(RoutePlan(job.route.id, job.route.town, env.route.waypoints, env.dense, env.options.world.ego))
+    plan = RoutePlan(job.route.id, job.route.town, env.route.waypoints, env.dense, env.options.world.ego)
+    agent.reset(plan)
+    if driver is not None:
+        driver.reset(plan)
+    takeover = Takeover(cfg.takeover)
     every = steps_between_frames(cfg.hz)
     per_label = int(round(WAYPOINT_DT / env.options.world.agent_dt))
     bursts = BurstSchedule(np.random.default_rng([job.seed, 0xB0257])) if cfg.recovery == "perturb" else None
-    poses, perturbed, frames = [], [], []
+    poses, perturbed, expert_drove, frames, plans = [], [], [], [], []
     step, done, truncated, infractions = 0, False, False, []
     while not (done or truncated) and (cfg.max_steps is None or step < cfg.max_steps):
         e = env.world.ego
@@ -156,7 +181,15 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
             m = [e.speed, e.x, e.y, e.heading, *obs["target_point"], route_command(env), control.steer,
                  control.throttle, control.brake, float(control.brake > 0.1)]
             frames.append(Frame(step, env.sensor_frame(SENSORS), np.array(m, np.float32)))
+            plans.append(to_local(expert_plan(agent, e.speed), np.array([e.x, e.y]), e.heading))
         executed = Control(float(np.clip(control.steer + offset, -1, 1)), control.throttle, control.brake)
+        if driver is not None:
+            own = driver.act(obs)
+            goes = control.brake == 0.0 and control.throttle > 0.0
+            expert_drove.append(takeover.expert_drives(env.world.time, route_offset(env.dense, np.array([e.x, e.y]),
+                                                                                    env.progress), e.speed, goes,
+                                                       env.options.world.agent_dt))
+            executed = executed if expert_drove[-1] else own
         obs, _, done, truncated, info = env.step(executed)
         infractions += [i.key for i in info["infractions"]]
         step += 1
@@ -164,7 +197,11 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
     poses.append((e.x, e.y, e.heading))
     poses_arr, burst = np.array(poses), np.array(perturbed + [False])
     kept, labels = [], []
-    for f in frames:
+    for f, planned in zip(frames, plans):
+        if driver is not None:              # the expert's plan labels the driver's states
+            kept.append(f)
+            labels.append(planned.astype(np.float32))
+            continue
         wps = future_waypoints(poses_arr, f.step, per_label)
         if wps is not None and not burst[f.step:f.step + WAYPOINTS * per_label + 1].any():
             kept.append(f)
@@ -174,6 +211,8 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
             "frames": len(kept), "steps": step, "driven_s": round(env.world.time, 2),
             "route_completion": round(env.criteria.completion.percentage, 3), "infractions": infractions,
             "bursts": burst_intervals(burst), "wall_s": round(time.perf_counter() - wall0, 2)}
+    if driver is not None:
+        meta["takeovers"] = burst_intervals(np.array(expert_drove, bool))
     if kept:
         write_archive(out / "routes" / f"route_{job.route.id}.npz", stack_frames(kept, labels), meta)
     else:
@@ -191,6 +230,7 @@ def describe(cfg: CollectConfig) -> dict:
     path = suite_path(cfg.suite)
     model = load_preset(cfg.preset, "transfuser")
     return {**asdict(cfg), "suite_file": str(path), "suite_digest": file_digest(path),
+            "driver_sha256": file_digest(Path(cfg.driver)) if cfg.driver else None,
             "image_size": list(model.image_size), "bev_size": model.bev_size, "sensors": list(SENSORS),
             "measurements": list(MEASUREMENTS), "waypoints": WAYPOINTS, "waypoint_dt": WAYPOINT_DT,
             "lidar": "BEV histogram at the preset's bev_size (points not kept)",
@@ -208,6 +248,8 @@ def prepare(cfg: CollectConfig, run: dict) -> Path:
         old["target_plan"] = recorded_target_plan(old)
         old.setdefault("contact_model", BEFORE_CONTACT_MODELS)   # folders from before the contact models
         old.setdefault("ego_model", BEFORE_EGO_MODELS)           # ... and before the ego models
+        old.setdefault("driver_sha256", None)                    # ... and before DAgger drivers
+        old.setdefault("takeover", CollectConfig.takeover)
         if not cfg.resume:
             raise CollectError(f"{out} already holds a collection ({old.get('suite')}, preset {old.get('preset')}); "
                                "pass --resume to continue it or choose another --out")

@@ -26,7 +26,7 @@ import cv2
 import numpy as np
 import pandas as pd
 import torch
-from torch.utils.data import Dataset
+from torch.utils.data import ConcatDataset, Dataset
 
 from agents.driving.inputs import network_inputs
 from agents.models.path_plan import two_hot
@@ -163,6 +163,10 @@ class DrivingDataset(Dataset):
         self.image_size, self.bev_size = tuple(meta["image_size"]), int(meta["bev_size"])
         self.pixels_per_meter = self.bev_size / 32.0
         self.every = steps_between_frames(float(meta.get("hz", 2.0)))
+        if path is not None and meta.get("driver"):
+            raise ValueError(f"{self.root}: collected with a learned driver (--driver {meta['driver']}); its driven "
+                             "trajectory is the driver's, so it gives no path labels (train --plan path on "
+                             "the expert's own data)")
         self.path = path
         self.routes: dict[str, dict[str, np.ndarray]] = {}
         self.paths: dict[str, tuple[np.ndarray, np.ndarray]] = {}
@@ -241,3 +245,20 @@ class DrivingDataset(Dataset):
                            "path_mask": torch.from_numpy(path_mask.astype(np.float32)),
                            "target_speed": two_hot(speed, torch.tensor(self.path.speed_bins))[0]})
         return sample
+
+
+class TrainingFrames(ConcatDataset):
+    """The training routes of several collected folders as one set (`--extra-data`: DAgger data beside
+    the expert's own); the first folder's sizes, which training checks every folder against."""
+
+    def __init__(self, parts: list[DrivingDataset]) -> None:
+        super().__init__(parts)
+        self.parts = parts
+        self.image_size, self.bev_size = parts[0].image_size, parts[0].bev_size
+
+    def set_epoch(self, epoch: int) -> None:
+        for part in self.parts:
+            part.set_epoch(epoch)
+
+    def waypoint_labels(self) -> np.ndarray:
+        return np.concatenate([part.waypoint_labels() for part in self.parts])

@@ -24,7 +24,7 @@ from torch.utils.data import DataLoader, DistributedSampler, Subset
 from agents.models.attention import redraw_favor_features
 from agents.models.builders import build_model
 from agents.training.checkpoints import (config_dict, load_state, load_weights, save_state, save_weights)
-from agents.training.dataset import DrivingDataset, path_labels_for
+from agents.training.dataset import DrivingDataset, TrainingFrames, path_labels_for
 from agents.training.frames import frame_kind
 from agents.training.losses import LossWeights, plan_weights, task_losses, weighted_total
 from drivebench.code_version import code_commit
@@ -44,6 +44,7 @@ class TrainConfig:
     model: str = "transfuser"
     preset: str = "compact"
     data: str = "data/training"
+    extra_data: tuple[str, ...] = ()  # folders whose training routes join --data's (DAgger data); validation stays --data's
     out: str = "checkpoints/transfuser"
     epochs: int = 30
     batch_size: int = 16
@@ -128,19 +129,20 @@ class Trainer:
         self.model_cfg = self.model.cfg
         self.weights = plan_weights(cfg.weights, self.model_cfg.plan)
         root, path = Path(cfg.data), path_labels_for(self.model_cfg)
-        self.train_set = DrivingDataset(root, "train", cfg.val_fraction, self.model_cfg.bev_channels, seed=cfg.seed,
-                                        path=path)
+        parts = [DrivingDataset(folder, "train", cfg.val_fraction, self.model_cfg.bev_channels, seed=cfg.seed, path=path)
+                 for folder in (root, *map(Path, cfg.extra_data))]
+        self.train_set = parts[0] if len(parts) == 1 else TrainingFrames(parts)
         self.val_set = DrivingDataset(root, "val", cfg.val_fraction, self.model_cfg.bev_channels, augment=None,
                                       path=path)
         if not len(self.train_set) or not len(self.val_set):
             raise TrainError(f"{root}: the route-wise split (validation {cfg.val_fraction:.0%}) leaves "
                              f"{len(self.train_set)} training and {len(self.val_set)} validation frames; "
                              "collect more routes (two at least)")
-        if tuple(self.train_set.image_size) != tuple(self.model_cfg.image_size) or \
-                self.train_set.bev_size != self.model_cfg.bev_size:
-            raise TrainError(f"{root}: frames are {self.train_set.image_size} / BEV {self.train_set.bev_size}, "
-                             f"the {cfg.preset} {cfg.model} reads {self.model_cfg.image_size} / BEV "
-                             f"{self.model_cfg.bev_size}; collect with --preset {cfg.preset}")
+        for part in parts:
+            if tuple(part.image_size) != tuple(self.model_cfg.image_size) or part.bev_size != self.model_cfg.bev_size:
+                raise TrainError(f"{part.root}: frames are {part.image_size} / BEV {part.bev_size}, "
+                                 f"the {cfg.preset} {cfg.model} reads {self.model_cfg.image_size} / BEV "
+                                 f"{self.model_cfg.bev_size}; collect with --preset {cfg.preset}")
         if cfg.turn_share is not None and not 0.0 < cfg.turn_share < 1.0:
             raise TrainError(f"--turn-share {cfg.turn_share}: expected a share between 0 and 1 (exclusive)")
         self.turning = turning_frames(self.train_set) if cfg.turn_share is not None else None
@@ -159,6 +161,8 @@ class Trainer:
         self.resumed_data: dict | None = None    # the data the checkpoint resumed from was trained on
         self.meta = {"model": cfg.model, "preset": cfg.preset, "model_config": config_dict(self.model_cfg),
                      "train_config": config_dict(cfg), "data": data_meta(root), "code": code_commit()}
+        if cfg.extra_data:
+            self.meta["extra_data"] = [data_meta(Path(folder)) for folder in cfg.extra_data]
         self._prepare()
 
     def setup(self) -> None:

@@ -76,7 +76,7 @@ def _collect(args: argparse.Namespace) -> int:
                         scenarios=args.scenarios, traffic=args.traffic, contact_model=args.contact_model,
                         ego_model=args.ego_model, executor=args.executor,
                         address=args.address, target_min_distance=args.target_min_distance,
-                        target_plan=args.target_plan)
+                        target_plan=args.target_plan, driver=args.driver, takeover=args.takeover)
     try:
         totals = collect(cfg, progress=not args.quiet)
     except KeyboardInterrupt:
@@ -107,7 +107,7 @@ def _training_settings(args: argparse.Namespace) -> dict:
                 device=args.device, precision=args.precision, resume=args.resume,
                 samples_per_epoch=args.samples_per_epoch, val_samples=args.val_samples,
                 max_steps_per_epoch=args.max_steps_per_epoch, freeze_norm=args.freeze_norm,
-                turn_share=args.turn_share, plan=args.plan)
+                turn_share=args.turn_share, plan=args.plan, extra_data=tuple(args.extra_data))
 
 
 def _train(args: argparse.Namespace) -> int:
@@ -301,6 +301,9 @@ def _add_training(p: argparse.ArgumentParser, model: str) -> None:
     p.add_argument("--val-samples", type=int, default=None,
                    help="validate on this many frames spread evenly over the validation routes (default: all)")
     p.add_argument("--max-steps-per-epoch", type=int, default=None, help="cap (smoke runs)")
+    p.add_argument("--extra-data", nargs="+", default=[], metavar="FOLDER",
+                   help="collected folders whose training routes join --data's (e.g. DAgger data from collect "
+                        "--driver); validation stays on --data's routes")
     p.add_argument("--turn-share", type=float, default=None,
                    help="draw this share of each epoch from frames where the expert turns (default: as driven, "
                         "about 0.11 here; see `drivebench open-loop`)")
@@ -382,6 +385,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="how far a steer command turns the ego (as evaluate's)")
     p.add_argument("--target-min-distance", type=float, default=4.0,  # env.TARGET_MIN_DISTANCE (lazy imports)
                    help="[m] route points closer are skipped for the target point (7.5: data before the option)")
+    p.add_argument("--driver", default=None,
+                   help="DAgger: this learned agent's checkpoint drives and the expert labels each frame with its plan "
+                        "(with --recovery none; agents/training/dagger.py)")
+    p.add_argument("--takeover", type=float, default=2.5,
+                   help="[m] with --driver: the expert drives where the ego is farther than this from its route")
     p.add_argument("--target-plan", default="leaderboard", choices=("leaderboard", "route"),
                    help="the points targets are taken from: the leaderboard's global plan (default) or the route "
                         "file's waypoints (data before the option)")
