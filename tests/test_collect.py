@@ -124,6 +124,11 @@ def test_a_learned_driver_drives_and_the_expert_labels_its_states_with_its_plan(
                              "data": {"target_min_distance": 4.0, "target_plan": "leaderboard"}})
     with pytest.raises(CollectError, match="--recovery none"):
         CollectConfig(driver=str(ckpt))
+    from agents.training.dagger import DriverError
+    with pytest.raises(DriverError, match="--target-min-distance 4.0"):     # before any route starts
+        collect(CollectConfig(out=str(tmp_path / "x"), driver=str(ckpt), recovery="none", target_min_distance=7.5,
+                              **SHORT), progress=False)
+    assert not (tmp_path / "x").exists()
     out = tmp_path / "dagger"
     collect(CollectConfig(out=str(out), driver=str(ckpt), recovery="none", takeover=1.0, **SHORT), progress=False)
     meta = json.loads((out / "routes" / "route_0.json").read_text())

@@ -309,6 +309,9 @@ def collected_routes(todo: list[Job], cfg: CollectConfig, out: Path) -> Iterator
 def collect(cfg: CollectConfig, progress: bool = True) -> dict:
     """Collect every selected route not yet written; returns the totals."""
     routes: list[RouteSpec] = select_routes(load_suite(cfg.suite), cfg.routes, source=cfg.suite)
+    if cfg.driver:          # a driver that cannot drive this collection fails before any route starts
+        sensors = preset_sensors(cfg.preset)
+        check_driver_sensors(driver_agent(cfg.driver), sensors["camera"], sensors["bev"], cfg)
     out = prepare(cfg, describe(cfg))
     jobs = make_jobs(routes, 1, cfg.seed)
     done = {p.stem for p in (out / "routes").glob("route_*.json") if not p.name.endswith(".tmp.json")}
