@@ -34,7 +34,6 @@ from agents.training.frames import frame_kind  # noqa: E402
 from agents.training.open_loop import turn_table  # noqa: E402
 from drivebench.agent import RoutePlan  # noqa: E402
 from drivebench.env import make_env  # noqa: E402
-from drivebench.reports.collision import route_offset  # noqa: E402
 from drivebench.reports.road_exit import route_point  # noqa: E402
 from drivebench.runner.evaluate import read_run, run_world  # noqa: E402
 from drivebench.runner.trace import load_trace, trace_file  # noqa: E402
@@ -68,7 +67,7 @@ def route_frames(results: Path, traces: Path, route: str, repetition: int = 0) -
         if k % EVERY == 0 and agent is not None and not np.isnan(agent).any():
             completion = float(trace["route_completion"][k - 1]) if k else 0.0
             frames.append({"expert": to_local(expert.predicted, pos, heading), "agent": to_local(agent, pos, heading),
-                           "offset": route_offset(env.dense, pos, route_point(env.dense, pos, completion))})
+                           "offset": env.dense.lateral_offset(pos, route_point(env.dense, pos, completion))})
         obs, *_ = env.step(Control(float(trace["steer"][k]), float(trace["throttle"][k]), float(trace["brake"][k])))
         worst = max(worst, float(np.hypot(env.world.ego.x - trace["x"][k], env.world.ego.y - trace["y"][k])))
         if worst > POSE_TOLERANCE:

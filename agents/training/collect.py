@@ -50,7 +50,6 @@ from drivebench.world.contact_models import BEFORE_CONTACT_MODELS, CONTACT_MODEL
 from drivebench.world.ego import BEFORE_EGO_MODELS, DEFAULT_EGO_MODEL, EGO_MODELS
 from drivebench.world.geometry import to_local
 from drivebench.world.world import WorldConfig
-from drivebench.reports.collision import route_offset
 
 SENSORS = ("rgb", "depth", "semantics", "bev", "bev_semantics", "objects")
 DRIVER_SENSORS = ("rgb", "bev", "lidar")   # what a learned driver observes every step (agents/driving/agent.py)
@@ -181,13 +180,14 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
             m = [e.speed, e.x, e.y, e.heading, *obs["target_point"], route_command(env), control.steer,
                  control.throttle, control.brake, float(control.brake > 0.1)]
             frames.append(Frame(step, env.sensor_frame(SENSORS), np.array(m, np.float32)))
-            plans.append(to_local(expert_plan(agent, e.speed), np.array([e.x, e.y]), e.heading))
+            if driver is not None:          # the label of a driver's state: the expert's plan on it
+                plans.append(to_local(expert_plan(agent, e.speed), np.array([e.x, e.y]), e.heading))
         executed = Control(float(np.clip(control.steer + offset, -1, 1)), control.throttle, control.brake)
         if driver is not None:
             own = driver.act(obs)
             goes = control.brake == 0.0 and control.throttle > 0.0
-            expert_drove.append(takeover.expert_drives(env.world.time, route_offset(env.dense, np.array([e.x, e.y]),
-                                                                                    env.progress), e.speed, goes,
+            offset_m = env.dense.lateral_offset(np.array([e.x, e.y]), env.progress)
+            expert_drove.append(takeover.expert_drives(env.world.time, offset_m, e.speed, goes,
                                                        env.options.world.agent_dt))
             executed = executed if expert_drove[-1] else own
         obs, _, done, truncated, info = env.step(executed)
@@ -196,16 +196,15 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
     e = env.world.ego
     poses.append((e.x, e.y, e.heading))
     poses_arr, burst = np.array(poses), np.array(perturbed + [False])
-    kept, labels = [], []
-    for f, planned in zip(frames, plans):
-        if driver is not None:              # the expert's plan labels the driver's states
-            kept.append(f)
-            labels.append(planned.astype(np.float32))
-            continue
-        wps = future_waypoints(poses_arr, f.step, per_label)
-        if wps is not None and not burst[f.step:f.step + WAYPOINTS * per_label + 1].any():
-            kept.append(f)
-            labels.append(wps)
+    if driver is not None:              # every frame is the driver's state, labelled by the expert's plan
+        kept, labels = frames, [planned.astype(np.float32) for planned in plans]
+    else:
+        kept, labels = [], []
+        for f in frames:
+            wps = future_waypoints(poses_arr, f.step, per_label)
+            if wps is not None and not burst[f.step:f.step + WAYPOINTS * per_label + 1].any():
+                kept.append(f)
+                labels.append(wps)
     meta = {"route": job.route.id, "town": job.route.town, "weather": job.route.weather.weather, "daylight": job.route.weather.daylight,
             "seed": job.seed,
             "frames": len(kept), "steps": step, "driven_s": round(env.world.time, 2),

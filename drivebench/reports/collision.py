@@ -151,7 +151,7 @@ def collisions(record: RouteRecord, trace: dict, town: Town, route: DenseRoute) 
         before = max(step - int(round(BEFORE / DT)), 0)
         options = options if options is not None else road_options(route, town)
         i = route_point(route, xy[step], float(trace["route_completion"][step]))
-        offset = route_offset(route, xy[step], i)
+        offset = route.lateral_offset(xy[step], i)
         c = contact_of(events, step, int(found.group(1)))
         kind = c["other_kind"] if c else inf["message"].split("type=")[-1].split(" ")[0].split(".")[-1]
         plan = plan_at(trace, before)
@@ -188,11 +188,6 @@ def collision_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -
     return pd.DataFrame(rows, columns=columns)
 
 
-def route_offset(route: DenseRoute, xy: np.ndarray, index: int) -> float:
-    """[m] the ego's lateral offset (left +) from its route at route point `index` (`route_point`)."""
-    return float(to_local(xy[None], route.points[index], float(route.headings[index]))[0, 1])
-
-
 def lane_time_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -> pd.DataFrame:
     """Per route with a trace: the seconds the ego moved (above MOVING m/s) and how many of them it was
     more than OFF_ROUTE metres off its route (sampled every SAMPLE_EVERY steps): the exposure that
@@ -202,7 +197,7 @@ def lane_time_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -
         xy = np.stack([trace["x"], trace["y"]], 1).astype(float)
         moving = np.flatnonzero(np.asarray(trace["speed"], float) > MOVING)[::SAMPLE_EVERY]
         completion = trace["route_completion"]
-        off = sum(abs(route_offset(route, xy[k], route_point(route, xy[k], float(completion[k])))) > OFF_ROUTE
+        off = sum(abs(route.lateral_offset(xy[k], route_point(route, xy[k], float(completion[k])))) > OFF_ROUTE
                   for k in moving)
         rows.append({"route": r.route_id, "rep": r.repetition, "moving_s": round(len(moving) * SAMPLE_EVERY * DT, 1),
                      "off_route_s": round(int(off) * SAMPLE_EVERY * DT, 1)})

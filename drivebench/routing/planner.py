@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drivebench.world.geometry import polyline_lengths, resample_polyline
+from drivebench.world.geometry import polyline_lengths, resample_polyline, to_local
 from drivebench.world.town_model import Town
 
 LANE_CHANGE_COST = 15.0     # [m] equivalent distance of one lane change
@@ -37,6 +37,10 @@ class DenseRoute:
     @property
     def length(self) -> float:
         return float(len(self.points) - 1)
+
+    def lateral_offset(self, xy: np.ndarray, index: int) -> float:
+        """[m] a position's lateral offset (left +) from the route at point `index`: in its lane or not."""
+        return float(to_local(np.asarray(xy, float)[None], self.points[index], float(self.headings[index]))[0, 1])
 
 
 def snap(town: Town, x: float, y: float, yaw_deg: float, where: str = "waypoint") -> tuple[int, float]:
