@@ -22,13 +22,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
-from agents.driving.agent import GeometricFusionAgent, LateFusionAgent, LearnedAgent, LightFuserAgent, TransFuserAgent
+from agents.driving.agent import LearnedAgent
 from agents.training.checkpoints import read_meta
+from drivebench.agent.registry import resolve
 
 STUCK_S = 10.0          # [s] the driver standing while the expert would go hands over
 TAKEOVER_HOLD_S = 3.0   # [s] the expert drives this long after the last reason to
 STILL = 0.1             # [m/s] below this the ego stands
-DRIVERS = {a.model_name: a for a in (TransFuserAgent, LightFuserAgent, LateFusionAgent, GeometricFusionAgent)}
 
 
 class DriverError(ValueError):
@@ -38,10 +38,11 @@ class DriverError(ValueError):
 @lru_cache(maxsize=2)
 def driver_agent(checkpoint: str) -> LearnedAgent:
     """The learned agent of a checkpoint, set up once per process (its network export takes seconds)."""
-    model = read_meta(checkpoint).get("model")
-    if model not in DRIVERS:
-        raise DriverError(f"--driver {checkpoint}: holds a {model!r} network; a driver is one of {', '.join(DRIVERS)}")
-    agent = DRIVERS[model]()
+    model = str(read_meta(checkpoint).get("model"))
+    cls = resolve(model)                            # the agent registered under the network's name
+    if not issubclass(cls, LearnedAgent):
+        raise DriverError(f"--driver {checkpoint}: holds a {model!r} network, not a learned agent's")
+    agent = cls()
     agent.setup({"checkpoint": checkpoint})
     return agent
 
