@@ -74,8 +74,8 @@ def register(spec: dict, title: str, command: str, folders: list[str], table: st
         if at and "missing" not in rows[at[0]] and not replace_row:
             raise SystemExit(f"{SPEC}: table {tables[0]['title']!r} has a measured row {row['label']!r} already "
                              f"(--replace-row puts this group in its place)")
-        if at:
-            rows[at[0]] = row
+        if at:   # the row's other settings (a target) stay; only what it shows changes
+            rows[at[0]] = {**{k: v for k, v in rows[at[0]].items() if k not in ("group", "missing")}, **row}
         else:
             rows.append(row)
     spec["pairs"] += [[other, title] for other in pair_with]

@@ -44,3 +44,12 @@ def test_a_three_seed_group_replaces_a_measured_one_seed_row_when_asked():
     assert spec["tables"][0]["rows"][0] == {"label": "task KD only", "group": "task, seeds 0-2"}
     assert spec["groups"][-1]["folders"] == ["docs/results/task", "docs/results/task_s1", "docs/results/task_s2"]
     assert [g["title"] for g in spec["groups"]][:2] == ["task", "curriculum"]      # the one-seed group stays
+
+
+def test_a_replaced_row_keeps_its_target():
+    spec = json.loads(json.dumps(SPEC))
+    spec["tables"][0]["rows"][0]["target"] = {"of": "feature KD only", "at_least": 0.9}
+    spec = commit_result.register(spec, "task, seeds 0-1", "c", ["a", "b"], "Table 5", "task KD only", [], [],
+                                  replace_row=True)
+    assert spec["tables"][0]["rows"][0] == {"label": "task KD only", "group": "task, seeds 0-1",
+                                            "target": {"of": "feature KD only", "at_least": 0.9}}
