@@ -11,6 +11,9 @@ drives into.
   apart along its path, at the acceleration it decides: `--agent expert-waypoints`'s plan), in the
   ego frame, and its control columns are the expert's control. The driven trajectory is the
   driver's, so it labels nothing (path labels, `--plan path`, are refused on such a folder).
+  The plan's points lie on the expert's path at the planned distances, so from an offset they ask
+  for the whole correction at once: a stronger correction than the expert's own driving back would
+  be (its pursuit looks 2 m + 0.35 s x speed ahead).
 - Takeover, as HG-DAgger gates its expert (Kelly et al., ICRA 2019): where the ego is more than
   `takeover` metres from its route, or the driver has stood still for STUCK_S where the expert would
   drive, the expert drives for TAKEOVER_HOLD_S. The states stay ones a good plan brings back from, and
