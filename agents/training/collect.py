@@ -150,9 +150,7 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
     """Drive one route with the expert and write its archive; returns its metadata."""
     wall0 = time.perf_counter()
     sensors = preset_sensors(cfg.preset)
-    driver = driver_agent(cfg.driver) if cfg.driver else None
-    if driver is not None:
-        check_driver_sensors(driver, sensors["camera"], sensors["bev"], cfg)
+    driver = driver_agent(cfg.driver) if cfg.driver else None   # checked once, by collect()
     env = DriveEnv(job.route, job.seed, EnvOptions(privileged=True, scenarios=scenario_triggers(cfg.scenarios, cfg.suite),
                                                    world=WorldConfig.named(cfg.traffic, cfg.contact_model, cfg.ego_model),
                                                    target_min_distance=cfg.target_min_distance,
