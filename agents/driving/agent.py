@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from agents.driving.controller import ControllerConfig, WaypointController, controller_config
+from agents.driving.controller import ControllerConfig, ReadsControllerPlan, WaypointController, controller_config
 from agents.driving.inputs import network_inputs, sensor_specs
 from agents.driving.runtime import network_runtime
 from agents.models.builders import build_from_checkpoint
@@ -79,7 +79,7 @@ def shipped_weights(model: str) -> Path:
     return WEIGHTS_DIR / f"{model}_compact.safetensors"
 
 
-class LearnedAgent(Agent):
+class LearnedAgent(ReadsControllerPlan, Agent):
     """Base of the four learned drivers; subclasses name their model."""
 
     model_name = "lightfuser"
@@ -119,9 +119,6 @@ class LearnedAgent(Agent):
         self._ready()
         return {"weights": self.checkpoint, "weights_sha256": file_digest(Path(self.checkpoint)),
                 "runtime": self.network.name}
-
-    def plan_reading(self) -> tuple[float, bool] | None:
-        return None if self.controller is None else self.controller.plan_reading()
 
     def _ready(self) -> None:
         if self.model is None:

@@ -94,6 +94,16 @@ def desired_speed(waypoints: np.ndarray) -> np.ndarray:
     return 2.0 * np.linalg.norm(wp[..., 0, :] - wp[..., 1, :], axis=-1)
 
 
+class ReadsControllerPlan:
+    """Mixin for an agent that drives through a WaypointController: `Agent.plan_reading()` is the
+    controller's reading of the last plan (None before the first step of a route)."""
+
+    controller: WaypointController | None = None
+
+    def plan_reading(self) -> tuple[float, bool] | None:
+        return None if self.controller is None else self.controller.plan_reading()
+
+
 class PID:
     def __init__(self, kp: float, ki: float, kd: float, window: int) -> None:
         self.kp, self.ki, self.kd = kp, ki, kd

@@ -15,7 +15,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from agents.driving.controller import ControllerConfig, WaypointController, controller_config, desired_speed
+from agents.driving.controller import (ControllerConfig, ReadsControllerPlan, WaypointController, controller_config,
+                                       desired_speed)
 from agents.expert import ExpertAgent
 from agents.models.path_plan import PATH_POINTS, PATH_SPACING, PLANS
 from agents.training.frames import WAYPOINT_DT, WAYPOINTS
@@ -48,7 +49,7 @@ def expert_plan(expert: ExpertAgent, speed: float) -> np.ndarray:
     return route_points_at(expert.path.points, expert.progress, planned_distances(speed, expert.last_accel))
 
 
-class ExpertWaypointsAgent(Agent):
+class ExpertWaypointsAgent(ReadsControllerPlan, Agent):
     """Privileged: the expert's plan as waypoints, driven by TransFuser's controller."""
 
     privileged = True
@@ -71,9 +72,6 @@ class ExpertWaypointsAgent(Agent):
 
     def sensors(self) -> list[SensorSpec]:
         return self.expert.sensors()
-
-    def plan_reading(self) -> tuple[float, bool] | None:
-        return None if self.controller is None else self.controller.plan_reading()
 
     def reset(self, route: RoutePlan) -> None:
         self.expert.reset(route)
