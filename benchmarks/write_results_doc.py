@@ -201,13 +201,42 @@ class PairRefused(ValueError):
 
 
 def bootstrap_pair(a: str, b: str, groups: dict[str, list[str]]):
-    """The paired bootstrap (over routes and seeds) of two groups' DS, refused (PairRefused) across
-    versions or where they cover different routes or seeds; computed once per pair of folder lists."""
+    """The paired bootstrap (over routes and seeds) of two groups' DS, seed by seed, refused
+    (PairRefused) across versions or where they cover different routes or seeds; computed once per
+    pair of folder lists."""
     return _bootstrap(a, b, tuple(groups[a]), tuple(groups[b]))
+
+
+def folder_seeds(folders: list[str] | tuple[str, ...]) -> list[int]:
+    """The evaluation seed of each result folder (its run.json), in the folders' order."""
+    return [int(load_folder(folder)[1]["seed"]) for folder in folders]
+
+
+def by_seed(folders: list[str] | tuple[str, ...]) -> list[str]:
+    """The folders in the order of their seeds (stable), so that two groups pair seed by seed."""
+    return [f for _, f in sorted(zip(folder_seeds(folders), folders), key=lambda x: x[0])]
+
+
+def on_common_seeds(a: str, b: str, groups: dict[str, list[str]]) -> tuple[dict[str, list[str]], list[int]]:
+    """The two groups cut to the seeds both drove, once each (a row of three seeds against one of two
+    so far is paired on those two), and those seeds; PairRefused where they share none or a group
+    drove a seed twice."""
+    seeds = {t: folder_seeds(groups[t]) for t in (a, b)}
+    if any(len(set(s)) != len(s) for s in seeds.values()):
+        raise PairRefused(f"--pair {a}|{b}: a group drove one seed twice ({seeds[a]} against {seeds[b]})")
+    common = sorted(set(seeds[a]) & set(seeds[b]))
+    if not common:
+        raise PairRefused(f"--pair {a}|{b}: the groups share no seed ({seeds[a]} against {seeds[b]})")
+    cut = {t: [f for f, seed in zip(groups[t], seeds[t]) if seed in common] for t in (a, b)}
+    return cut, common
 
 
 @functools.lru_cache(maxsize=None)
 def _bootstrap(a: str, b: str, folders_a: tuple[str, ...], folders_b: tuple[str, ...]):
+    if sorted(folder_seeds(folders_a)) != sorted(folder_seeds(folders_b)):
+        raise PairRefused(f"--pair {a}|{b}: the groups drove different seeds ({folder_seeds(folders_a)} against "
+                          f"{folder_seeds(folders_b)}); pair them on the seeds both drove")
+    folders_a, folders_b = by_seed(folders_a), by_seed(folders_b)
     runs = {a: [load_folder(f) for f in folders_a], b: [load_folder(f) for f in folders_b]}
     for key, default, differ, home in VERSIONS:
         seen = {t: {run.get(key, default) for _, run, _ in runs[t]} for t in (a, b)}
@@ -243,12 +272,15 @@ def target_verdict(fraction: float, at_least: float, of_group: str, group: str, 
     where the two groups drove the same routes and seeds: met when the whole interval is at or above
     it, missed when the whole interval is below, not shown when it straddles the target."""
     try:
-        res = bootstrap_pair(of_group, group, groups)
+        cut, common = on_common_seeds(of_group, group, groups)
+        res = bootstrap_pair(of_group, group, cut)
     except PairRefused:                  # other routes or seeds: only the point estimate can be given
         return f">= {at_least:g}: {'met' if fraction >= at_least else 'missed'} (point estimate, no paired interval)"
     low, high = res.ratio_interval
     verdict = "met" if low >= at_least else "missed" if high < at_least else "not shown"
-    return f">= {at_least:g}: {verdict} ({res.level:.0%} interval [{low:.3f}, {high:.3f}])"
+    where = "" if all(len(cut[t]) == len(groups[t]) for t in cut) else \
+        f" on seed{'s' if len(common) > 1 else ''} {', '.join(map(str, common))}, those both rows drove"
+    return f">= {at_least:g}: {verdict} ({res.level:.0%} interval [{low:.3f}, {high:.3f}]{where})"
 
 
 def compare_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:

@@ -92,6 +92,33 @@ def test_a_target_is_met_only_when_the_whole_bootstrap_interval_is_above_it():
     assert "point estimate" in doc.target_verdict(1.2, 1.0, "base", "other", two_seeds)
 
 
+def seed_copy(tmp_path: Path, source: Path, seed: int) -> Path:
+    """A result folder as if driven at evaluation seed `seed` (its run.json says so)."""
+    folder = tmp_path / f"{source.name}_seed{seed}"
+    shutil.copytree(source, folder)
+    run = json.loads((folder / "run.json").read_text())
+    run["seed"] = seed
+    (folder / "run.json").write_text(json.dumps(run))
+    return folder
+
+
+def test_a_target_is_read_on_the_seeds_both_rows_drove(tmp_path):
+    """A row of seeds 0-1 against one of seed 0 so far is paired on seed 0 and says so; rows of other
+    seeds are not paired at all (equal counts of runs are not the same seeds)."""
+    doc = load_benchmark("write_results_doc")
+    half = halved_copy(tmp_path)
+    groups = {"base": [str(seed_copy(tmp_path, SLIDE, 1)), str(SLIDE)], "half": [str(half)],
+              "half_seed1": [str(seed_copy(tmp_path, half, 1))]}
+    assert doc.target_verdict(0.5, 0.9, "base", "half", groups) == \
+        ">= 0.9: missed (95% interval [0.500, 0.500] on seed 0, those both rows drove)"
+    with pytest.raises(doc.PairRefused, match="different seeds"):
+        doc.bootstrap_pair("base", "half", groups)
+    only_seed0 = {"base": [str(SLIDE)], "half_seed1": groups["half_seed1"]}
+    with pytest.raises(doc.PairRefused, match="different seeds"):
+        doc.bootstrap_pair("base", "half_seed1", only_seed0)
+    assert "point estimate" in doc.target_verdict(0.5, 0.9, "base", "half_seed1", only_seed0)
+
+
 def test_a_table_of_two_worlds_is_refused():
     doc = load_benchmark("write_results_doc")
     groups = {"slide": [str(SLIDE)], "pin": [str(PIN)]}
