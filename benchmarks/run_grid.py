@@ -45,7 +45,10 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
+from agents.training.dataset import route_split  # noqa: E402
+from agents.training.train import TrainConfig  # noqa: E402
 from drivebench.env import TARGET_MIN_DISTANCE  # noqa: E402
+from drivebench.routing.suites import load_suite  # noqa: E402
 from drivebench.scoring.records import all_routes_done  # noqa: E402
 
 BUDGET = ["--epochs", "30", "--samples-per-epoch", "6500", "--val-samples", "1500"]
@@ -54,8 +57,19 @@ EVAL_SEEDS = (0, 1, 2)
 LAMPS_PAIR = (("transfuser", "teacher_lamps_s0"), ("lightfuser", "student_lamps_curriculum_s0"))
 ARMS = ("none", "full", "step", "ramp", "task", "feature")
 DAGGER_DATA = "train_lamps_dagger_t0"   # teacher_lamps_s0 driving, the expert labelling (agents/training/dagger.py)
-DAGGER_ROUTES = ",".join(str(1000 + k) for k in range(0, 144, 6))   # every 6th training route
 LAMPS_DATA = "train_lamps_s0"   # collected on the world with directional lamps and far signal heads
+
+
+def dagger_routes(every: int = 6, val_fraction: float = TrainConfig.val_fraction) -> list[str]:
+    """Every `every`-th training route that training keeps: the route-wise split drops a validation
+    route's frames from every folder (agents/training/dataset.py), so a driver sent there would drive
+    for nothing (4 of every 6th route before session 25)."""
+    routes = [str(route.id) for route in load_suite("training")]
+    split = route_split(routes, val_fraction)
+    return [route for route in routes if split[route] == "train"][::every]
+
+
+DAGGER_ROUTES = ",".join(dagger_routes())   # 21 routes
 SHIPPED = REPO / "agents" / "weights"
 COMMITTED_RESULTS = REPO / "docs" / "results"   # an evaluation committed as docs/results/JOB is done
 PARKED = SHIPPED / "in_progress"                # unfinished training runs kept in git across machines
@@ -176,7 +190,7 @@ def jobs(root: Path) -> list[Job]:
     grid += [evaluate("transfuser_lamps_path_stop_l6_s0", "transfuser", "teacher_lamps_path_s0", 0,
                       extra=("--agent-option", "brake_probability=0.5"))]
     # session 24: off its line a learned plan does not steer back (benchmarks/on_policy_plans.py). One DAgger
-    # iteration: teacher_lamps_s0 drives a sixth of the training routes (24; a driver step costs about 2.7
+    # iteration: teacher_lamps_s0 drives a sixth of the training routes (21; a driver step costs about 2.7
     # expert steps here) with the expert labelling its states, and the teacher's recipe is trained again on
     # the expert's data plus these (same budget, seed and validation), against teacher_lamps_s0
     grid += [collect_dagger(DAGGER_DATA, "teacher_lamps_s0", DAGGER_ROUTES),

@@ -56,6 +56,17 @@ def test_the_grid_starts_with_the_shipped_pair_then_the_data_and_the_teacher_on_
     assert teacher == str(run_grid.committed_weights("teacher_lamps_s0") or local)   # committed, else trained here
 
 
+def test_the_driver_collects_only_routes_that_training_keeps():
+    """The route-wise split drops a validation route's frames from every folder, DAgger's too."""
+    from agents.training.dataset import route_split
+    from drivebench.routing.suites import load_suite
+    routes = run_grid.dagger_routes()
+    dagger = next(job for job in run_grid.jobs(Path("/tmp")) if "--driver" in job.argv)
+    assert dagger.argv[dagger.argv.index("--routes") + 1] == ",".join(routes) and len(routes) == 21
+    split = route_split([str(route.id) for route in load_suite("training")], 0.15)   # --data's split
+    assert {split[route] for route in routes} == {"train"} and routes[:2] == ["1000", "1010"]
+
+
 def a_run_at_epoch(folder: Path, epoch: int) -> None:
     folder.mkdir(parents=True, exist_ok=True)
     for e in range(1, epoch + 1):

@@ -129,15 +129,19 @@ def test_a_log_row_with_new_columns_keeps_the_csv_rectangular(tmp_path):
 
 
 def test_extra_data_joins_training_with_its_training_routes_only_and_is_recorded(data, tmp_path):
-    """`--extra-data` (DAgger data beside the expert's): its training routes join the epoch, its
-    validation routes stay out, and the checkpoint names both folders."""
+    """`--extra-data` (DAgger data beside the expert's): its frames join the epoch on every route but
+    --data's validation routes (the fixture's route 0), whatever its own split would say (a folder of
+    training routes alone has one flipped to validation), and the checkpoint names both folders."""
     from agents.training.dataset import DrivingDataset
     from agents.training.train import Trainer
-    extra = tmp_path / "dagger"
-    collect(CollectConfig(suite="mini", routes="0-2", out=str(extra), max_steps=60, recovery="none"), progress=False)
+    assert set(DrivingDataset(data, "val").index.route.astype(str)) == {"0"}
+    extra = tmp_path / "dagger"                                   # the driver on training routes only
+    collect(CollectConfig(suite="mini", routes="1-2", out=str(extra), max_steps=60, recovery="none"), progress=False)
     trainer = Trainer(small(data, tmp_path / "run", extra_data=(str(extra),)))
-    own, more = DrivingDataset(data, "train"), DrivingDataset(extra, "train")
+    own, more = DrivingDataset(data, "train"), DrivingDataset(extra, "all")
+    assert len(DrivingDataset(extra, "train")) < len(more)          # its own split would drop a route
     assert len(trainer.train_set) == len(own) + len(more) and len(more) > 0
+    assert len(DrivingDataset(data, "train", held_out=frozenset({"0"}))) == len(own)   # held out: --data's val
     assert len(trainer.val_set) == len(DrivingDataset(data, "val"))
     assert trainer.train_set.waypoint_labels().shape == (len(own) + len(more), 4, 2)
     assert [d["folder"] for d in trainer.meta["extra_data"]] == [str(extra)]

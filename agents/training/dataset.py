@@ -147,7 +147,11 @@ class DrivingDataset(Dataset):
     """Frames of one split of a collected folder, as the training tensors of DrivingNetwork's heads."""
 
     def __init__(self, root: str | Path, split: str = "train", val_fraction: float = 0.15, bev_channels: int = 2,
-                 augment: Augment | None = Augment(), seed: int = 0, path: PathLabels | None = None) -> None:
+                 augment: Augment | None = Augment(), seed: int = 0, path: PathLabels | None = None,
+                 held_out: frozenset[str] | None = None) -> None:
+        """`held_out`: the validation routes, given instead of this folder's own split (`--extra-data`:
+        another folder's frames join training on every route but --data's validation routes; a folder of
+        training routes alone would otherwise have one route flipped to validation)."""
         if split not in ("train", "val", "all"):
             raise ValueError(f"split {split!r}: expected train, val or all")
         self.root = Path(root)
@@ -155,7 +159,9 @@ class DrivingDataset(Dataset):
         if not index_file.exists():
             raise FileNotFoundError(f"{index_file}: no dataset index; collect one with `drivebench collect --out {root}`")
         index = pd.read_parquet(index_file)
-        sides = route_split(sorted(index.route.unique()), val_fraction)
+        routes = sorted(index.route.unique())
+        sides = route_split(routes, val_fraction) if held_out is None else \
+            {r: "val" if str(r) in held_out else "train" for r in routes}
         self.index = index[index.route.map(sides) == split].reset_index(drop=True) if split != "all" else index
         self.split, self.bev_channels, self.seed = split, bev_channels, seed
         self.augment = augment if split == "train" else None

@@ -129,11 +129,13 @@ class Trainer:
         self.model_cfg = self.model.cfg
         self.weights = plan_weights(cfg.weights, self.model_cfg.plan)
         root, path = Path(cfg.data), path_labels_for(self.model_cfg)
-        parts = [DrivingDataset(folder, "train", cfg.val_fraction, self.model_cfg.bev_channels, seed=cfg.seed, path=path)
-                 for folder in (root, *map(Path, cfg.extra_data))]
-        self.train_set = parts[0] if len(parts) == 1 else TrainingFrames(parts)
         self.val_set = DrivingDataset(root, "val", cfg.val_fraction, self.model_cfg.bev_channels, augment=None,
                                       path=path)
+        held_out = frozenset(str(route) for route in self.val_set.index.route.unique())   # --data's validation
+        parts = [DrivingDataset(root, "train", cfg.val_fraction, self.model_cfg.bev_channels, seed=cfg.seed, path=path),
+                 *(DrivingDataset(folder, "train", cfg.val_fraction, self.model_cfg.bev_channels, seed=cfg.seed,
+                                  path=path, held_out=held_out) for folder in map(Path, cfg.extra_data))]
+        self.train_set = parts[0] if len(parts) == 1 else TrainingFrames(parts)
         if not len(self.train_set) or not len(self.val_set):
             raise TrainError(f"{root}: the route-wise split (validation {cfg.val_fraction:.0%}) leaves "
                              f"{len(self.train_set)} training and {len(self.val_set)} validation frames; "
