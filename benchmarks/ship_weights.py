@@ -17,6 +17,7 @@ import shutil
 from pathlib import Path
 
 from agents.training.checkpoints import read_meta
+from agents.training.train import COLLECTION_KEYS
 from drivebench.env import recorded_target_plan, recorded_target_rule
 
 MAX_MB = 25.0
@@ -38,13 +39,29 @@ def training_command(train_config: dict) -> str:
         words += ["--plan", train_config["plan"]]
     if train_config.get("freeze_norm"):
         words.append("--freeze-norm")
+    for folder in train_config.get("extra_data") or ():
+        words += ["--extra-data", folder]
     return " ".join(words)
 
 
+def recorded_collection(data: dict) -> dict:
+    """A checkpoint's record of its data, with what the folder's collect.json adds where the folder
+    is still on this machine (runs trained before the record kept the collection's routes, contact
+    model and driver)."""
+    settings = Path(str(data.get("folder"))) / "collect.json"
+    collect = json.loads(settings.read_text()) if settings.exists() else {}
+    return {**{key: collect[key] for key in COLLECTION_KEYS if collect.get(key) is not None}, **data}
+
+
 def collect_command(data: dict) -> str:
-    return (f"drivebench collect --suite {data.get('suite')} --out {data.get('folder')} --preset {data.get('preset')} "
-            f"--seed {data.get('seed')} --recovery {data.get('recovery')} --workers 2 "
-            f"--target-min-distance {recorded_target_rule(data)} --target-plan {recorded_target_plan(data)}")
+    data = recorded_collection(data)
+    words = (f"drivebench collect --suite {data.get('suite')} --out {data.get('folder')} --preset {data.get('preset')} "
+             f"--seed {data.get('seed')} --recovery {data.get('recovery')} --workers 2 "
+             f"--target-min-distance {recorded_target_rule(data)} --target-plan {recorded_target_plan(data)}").split()
+    for key in ("routes", "contact_model", "driver", "takeover"):
+        if data.get(key) is not None:
+            words += ["--" + key.replace("_", "-"), str(data[key])]
+    return " ".join(words)
 
 
 def ship(run: Path, out: Path, name: str | None = None) -> Path:
@@ -62,8 +79,10 @@ def ship(run: Path, out: Path, name: str | None = None) -> Path:
         shutil.copyfile(run / f"{log}.csv", out / f"{name}.{log}.csv")
     card = {"model": meta["model"], "preset": meta["preset"], "epoch": meta.get("epoch"), "val": meta.get("val"),
             "size_mb": round(size_mb, 2), "run": str(run),
-            "commands": [collect_command(meta["data"]), training_command(meta["train_config"])],
-            "code": meta.get("code"), "data": meta["data"], "train_config": meta["train_config"],
+            "commands": [collect_command(data) for data in (meta["data"], *meta.get("extra_data", ()))]
+            + [training_command(meta["train_config"])],
+            "code": meta.get("code"), "data": meta["data"],
+            **({"extra_data": meta["extra_data"]} if "extra_data" in meta else {}), "train_config": meta["train_config"],
             "model_config": meta["model_config"]}
     (out / f"{name}.json").write_text(json.dumps(card, indent=1) + "\n")
     return out / f"{name}.safetensors"

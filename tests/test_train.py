@@ -145,4 +145,5 @@ def test_extra_data_joins_training_with_its_training_routes_only_and_is_recorded
     assert len(trainer.val_set) == len(DrivingDataset(data, "val"))
     assert trainer.train_set.waypoint_labels().shape == (len(own) + len(more), 4, 2)
     assert [d["folder"] for d in trainer.meta["extra_data"]] == [str(extra)]
+    assert trainer.meta["extra_data"][0]["routes"] == "1-2"          # its card can collect it again
     assert trainer.run()["epochs"] == 1                              # an epoch over both folders trains

@@ -103,13 +103,18 @@ def to_device(batch: dict, device: torch.device) -> dict:
     return {k: v.to(device, non_blocking=True) for k, v in batch.items()}
 
 
+# what else of a collection its command needs to be given again (a DAgger folder's driver among them)
+COLLECTION_KEYS = ("routes", "contact_model", "driver", "driver_sha256", "takeover")
+
+
 def data_meta(root: Path) -> dict:
     """What the checkpoint records of its data: the folder, its index digest, its collection settings."""
     collect = json.loads((root / "collect.json").read_text())
     return {"folder": str(root), "index_digest": file_digest(root / "index.parquet"),
             "suite": collect.get("suite"), "seed": collect.get("seed"), "recovery": collect.get("recovery"),
             "preset": collect.get("preset"), "code": collect.get("code"),
-            "target_min_distance": recorded_target_rule(collect), "target_plan": recorded_target_plan(collect)}
+            "target_min_distance": recorded_target_rule(collect), "target_plan": recorded_target_plan(collect),
+            **{key: collect[key] for key in COLLECTION_KEYS if collect.get(key) is not None}}
 
 
 class Trainer:

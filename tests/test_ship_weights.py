@@ -1,0 +1,30 @@
+"""A shipped card's commands make its weights again: every folder it trained on, a DAgger folder's
+driver and routes among them, and the training command with its extra data."""
+import json
+
+from tests.benchmark_scripts import load_benchmark
+
+ship_weights = load_benchmark("ship_weights")
+
+
+def test_a_dagger_folder_is_collected_again_with_its_driver_routes_and_contact_model(tmp_path):
+    folder = tmp_path / "dagger"
+    folder.mkdir()
+    (folder / "collect.json").write_text(json.dumps({"routes": "1000,1010", "contact_model": "slide",
+                                                     "driver": "teacher.safetensors", "takeover": 2.5}))
+    recorded = {"folder": str(folder), "suite": "training", "preset": "compact", "seed": 0, "recovery": "none",
+                "target_min_distance": 4.0, "target_plan": "leaderboard"}   # a record from before the keys
+    command = ship_weights.collect_command(recorded).split()
+    for flag, value in (("--routes", "1000,1010"), ("--contact-model", "slide"), ("--driver", "teacher.safetensors"),
+                        ("--takeover", "2.5"), ("--recovery", "none"), ("--target-min-distance", "4.0")):
+        assert command[command.index(flag) + 1] == value
+    gone = {**recorded, "folder": str(tmp_path / "elsewhere"), "contact_model": "pin"}   # the record alone
+    command = ship_weights.collect_command(gone).split()
+    assert "--driver" not in command and command[command.index("--contact-model") + 1] == "pin"
+
+
+def test_the_training_command_names_its_extra_data():
+    config = {"model": "transfuser", "preset": "compact", "data": "data/a", "out": "checkpoints/t", "epochs": 30,
+              "seed": 0, "extra_data": ["data/dagger"]}
+    command = ship_weights.training_command(config).split()
+    assert command[:2] == ["drivebench", "train"] and command[command.index("--extra-data") + 1] == "data/dagger"
