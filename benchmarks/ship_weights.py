@@ -59,7 +59,7 @@ def collect_command(data: dict) -> str:
              f"--seed {data.get('seed')} --recovery {data.get('recovery')} --workers 2 "
              f"--target-min-distance {recorded_target_rule(data)} --target-plan {recorded_target_plan(data)}").split()
     for key in ("routes", "contact_model", "driver", "takeover"):
-        if data.get(key) is not None:
+        if data.get(key) is not None and (key != "takeover" or data.get("driver")):   # takeover: a driver's
             words += ["--" + key.replace("_", "-"), str(data[key])]
     return " ".join(words)
 

@@ -18,9 +18,10 @@ def test_a_dagger_folder_is_collected_again_with_its_driver_routes_and_contact_m
     for flag, value in (("--routes", "1000,1010"), ("--contact-model", "slide"), ("--driver", "teacher.safetensors"),
                         ("--takeover", "2.5"), ("--recovery", "none"), ("--target-min-distance", "4.0")):
         assert command[command.index(flag) + 1] == value
-    gone = {**recorded, "folder": str(tmp_path / "elsewhere"), "contact_model": "pin"}   # the record alone
+    gone = {**recorded, "folder": str(tmp_path / "elsewhere"), "contact_model": "pin", "takeover": 2.5}   # the record
     command = ship_weights.collect_command(gone).split()
-    assert "--driver" not in command and command[command.index("--contact-model") + 1] == "pin"
+    assert "--driver" not in command and "--takeover" not in command   # the expert's own data: no driver to take over
+    assert command[command.index("--contact-model") + 1] == "pin"
 
 
 def test_the_training_command_names_its_extra_data():
