@@ -17,7 +17,7 @@ import shutil
 from pathlib import Path
 
 from agents.training.checkpoints import read_meta
-from agents.training.train import COLLECTION_KEYS
+from agents.training.train import collection_settings
 from drivebench.env import recorded_target_plan, recorded_target_rule
 
 MAX_MB = 25.0
@@ -50,7 +50,7 @@ def recorded_collection(data: dict) -> dict:
     model and driver)."""
     settings = Path(str(data.get("folder"))) / "collect.json"
     collect = json.loads(settings.read_text()) if settings.exists() else {}
-    return {**{key: collect[key] for key in COLLECTION_KEYS if collect.get(key) is not None}, **data}
+    return {**collection_settings(collect), **data}
 
 
 def collect_command(data: dict) -> str:

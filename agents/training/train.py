@@ -107,6 +107,11 @@ def to_device(batch: dict, device: torch.device) -> dict:
 COLLECTION_KEYS = ("routes", "contact_model", "driver", "driver_sha256", "takeover")
 
 
+def collection_settings(collect: dict) -> dict:
+    """The COLLECTION_KEYS a collect.json sets."""
+    return {key: collect[key] for key in COLLECTION_KEYS if collect.get(key) is not None}
+
+
 def data_meta(root: Path) -> dict:
     """What the checkpoint records of its data: the folder, its index digest, its collection settings."""
     collect = json.loads((root / "collect.json").read_text())
@@ -114,7 +119,7 @@ def data_meta(root: Path) -> dict:
             "suite": collect.get("suite"), "seed": collect.get("seed"), "recovery": collect.get("recovery"),
             "preset": collect.get("preset"), "code": collect.get("code"),
             "target_min_distance": recorded_target_rule(collect), "target_plan": recorded_target_plan(collect),
-            **{key: collect[key] for key in COLLECTION_KEYS if collect.get(key) is not None}}
+            **collection_settings(collect)}
 
 
 class Trainer:
