@@ -60,16 +60,18 @@ DAGGER_DATA = "train_lamps_dagger_t0"   # teacher_lamps_s0 driving, the expert l
 LAMPS_DATA = "train_lamps_s0"   # collected on the world with directional lamps and far signal heads
 
 
-def dagger_routes(every: int = 6, val_fraction: float = TrainConfig.val_fraction) -> list[str]:
-    """Every `every`-th training route that training keeps: the route-wise split drops a validation
-    route's frames from every folder (agents/training/dataset.py), so a driver sent there would drive
-    for nothing (4 of every 6th route before session 25)."""
+def dagger_routes(every: int = 6, offset: int = 0, val_fraction: float = TrainConfig.val_fraction) -> list[str]:
+    """Every `every`-th training route that training keeps, from the `offset`-th: the route-wise split
+    drops a validation route's frames from every folder (agents/training/dataset.py), so a driver sent
+    there would drive for nothing (4 of every 6th route before session 25)."""
     routes = [str(route.id) for route in load_suite("training")]
     split = route_split(routes, val_fraction)
-    return [route for route in routes if split[route] == "train"][::every]
+    return [route for route in routes if split[route] == "train"][offset::every]
 
 
 DAGGER_ROUTES = ",".join(dagger_routes())   # 21 routes
+DAGGER2_DATA = "train_lamps_dagger_t1"      # the DAgger teacher driving other routes, the expert labelling
+DAGGER2_ROUTES = ",".join(dagger_routes(offset=3))   # 20 routes, none of DAGGER_ROUTES
 SHIPPED = REPO / "agents" / "weights"
 COMMITTED_RESULTS = REPO / "docs" / "results"   # an evaluation committed as docs/results/JOB is done
 PARKED = SHIPPED / "in_progress"                # unfinished training runs kept in git across machines
@@ -196,6 +198,14 @@ def jobs(root: Path) -> list[Job]:
     grid += [collect_dagger(DAGGER_DATA, "teacher_lamps_s0", DAGGER_ROUTES),
              train("teacher_lamps_dagger_s0", "transfuser", 0, LAMPS_DATA, ("--extra-data", str(data / DAGGER_DATA))),
              evaluate("transfuser_lamps_dagger_l6_s0", "transfuser", "teacher_lamps_dagger_s0", 0)]
+    # session 26, pre-registered before transfuser_lamps_dagger_l6_s0 was read: a second iteration, run
+    # if the first raises DS against teacher_lamps_s0's 7.63 (seed 0) with fewer road exits than its 70.
+    # The DAgger teacher drives the routes between the first iteration's (every 6th from the 3rd), and
+    # the recipe trains again on the expert's data plus both iterations' (same budget, seed, validation)
+    dagger_data = ("--extra-data", str(data / DAGGER_DATA), str(data / DAGGER2_DATA))
+    grid += [collect_dagger(DAGGER2_DATA, "teacher_lamps_dagger_s0", DAGGER2_ROUTES),
+             train("teacher_lamps_dagger2_s0", "transfuser", 0, LAMPS_DATA, dagger_data),
+             evaluate("transfuser_lamps_dagger2_l6_s0", "transfuser", "teacher_lamps_dagger2_s0", 0)]
     # (after DAgger since session 24, whose on-policy analysis names recovery over the turns' share)
     # session 20: open loop the networks make 0.5-0.7 of the expert's lateral offset in turns (on training
     # frames too), and in closed loop they leave the road on the outside of turns; the expert's own plan
