@@ -70,8 +70,6 @@ def dagger_routes(every: int = 6, offset: int = 0, val_fraction: float = TrainCo
 
 
 DAGGER_ROUTES = ",".join(dagger_routes())   # 21 routes
-DAGGER2_DATA = "train_lamps_dagger_t1"      # the DAgger teacher driving other routes, the expert labelling
-DAGGER2_ROUTES = ",".join(dagger_routes(offset=3))   # 20 routes, none of DAGGER_ROUTES
 SHIPPED = REPO / "agents" / "weights"
 COMMITTED_RESULTS = REPO / "docs" / "results"   # an evaluation committed as docs/results/JOB is done
 PARKED = SHIPPED / "in_progress"                # unfinished training runs kept in git across machines
@@ -198,14 +196,6 @@ def jobs(root: Path) -> list[Job]:
     grid += [collect_dagger(DAGGER_DATA, "teacher_lamps_s0", DAGGER_ROUTES),
              train("teacher_lamps_dagger_s0", "transfuser", 0, LAMPS_DATA, ("--extra-data", str(data / DAGGER_DATA))),
              evaluate("transfuser_lamps_dagger_l6_s0", "transfuser", "teacher_lamps_dagger_s0", 0)]
-    # session 26, pre-registered before transfuser_lamps_dagger_l6_s0 was read: a second iteration, run
-    # if the first raises DS against teacher_lamps_s0's 7.63 (seed 0) with fewer road exits than its 70.
-    # The DAgger teacher drives the routes between the first iteration's (every 6th from the 3rd), and
-    # the recipe trains again on the expert's data plus both iterations' (same budget, seed, validation)
-    dagger_data = ("--extra-data", str(data / DAGGER_DATA), str(data / DAGGER2_DATA))
-    grid += [collect_dagger(DAGGER2_DATA, "teacher_lamps_dagger_s0", DAGGER2_ROUTES),
-             train("teacher_lamps_dagger2_s0", "transfuser", 0, LAMPS_DATA, dagger_data),
-             evaluate("transfuser_lamps_dagger2_l6_s0", "transfuser", "teacher_lamps_dagger2_s0", 0)]
     # (after DAgger since session 24, whose on-policy analysis names recovery over the turns' share)
     # session 20: open loop the networks make 0.5-0.7 of the expert's lateral offset in turns (on training
     # frames too), and in closed loop they leave the road on the outside of turns; the expert's own plan
@@ -213,6 +203,11 @@ def jobs(root: Path) -> list[Job]:
     # from turning frames (about 0.11 as driven), against teacher_lamps_s0
     grid += [train("teacher_lamps_turns_s0", "transfuser", 0, LAMPS_DATA, ("--turn-share", "0.33")),
              evaluate("transfuser_lamps_turns_l6_s0", "transfuser", "teacher_lamps_turns_s0", 0)]
+    # session 26: the DAgger teacher raised DS at seed 0 (13.81 against 7.63) without separating from
+    # teacher_lamps_s0 (paired interval [-13.92, 0.19]); its other evaluation seeds would. The second
+    # DAgger iteration pre-registered in session 26 (every 6th route from the 3rd, `dagger_routes(offset=3)`)
+    # is not in the grid: its condition, fewer road exits than 70, failed (72)
+    grid += [evaluate(f"transfuser_lamps_dagger_l6_s{s}", "transfuser", "teacher_lamps_dagger_s0", s) for s in (1, 2)]
     # the pair's seed 2, behind the turn-share teacher: listed after a training run, it waits for that
     # session's collection and run rather than taking their place (next_job)
     grid += [evaluate(f"{agent}_lamps_l6_s2", agent, ckpt, 2) for agent, ckpt in LAMPS_PAIR]

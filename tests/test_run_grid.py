@@ -67,8 +67,6 @@ def test_the_driver_collects_only_routes_that_training_keeps():
     assert {split[route] for route in routes} == {"train"} and routes[:2] == ["1000", "1010"]
     second = run_grid.dagger_routes(offset=3)   # the second iteration drives other training routes
     assert {split[route] for route in second} == {"train"} and not set(second) & set(routes)
-    drivers = [job.argv[job.argv.index("--driver") + 1] for job in run_grid.jobs(Path("/tmp")) if "--driver" in job.argv]
-    assert [Path(d).stem for d in drivers] == ["teacher_lamps_s0", "teacher_lamps_dagger_s0"]
 
 
 def a_run_at_epoch(folder: Path, epoch: int) -> None:
