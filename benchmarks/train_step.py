@@ -1,10 +1,13 @@
 """Training-step throughput of a model preset on this machine, and the arithmetic for a full schedule.
 
     python benchmarks/train_step.py --preset compact [--batch 32] [--steps 10]
+    python benchmarks/train_step.py --preset compact --batch 16 --memory-format-ab   # NCHW against channels_last
 
 One step = forward, a multi-task loss over every head, backward, Adam. For the student the frozen
 teacher's forward (as in distillation) is timed too. Prints samples/s and the minutes that
-30 epochs of 10k frames would take.
+30 epochs of 10k frames would take. `--memory-format-ab` times the same model with NCHW and with
+channels_last tensors (oneDNN's preferred layout for convolutions on the CPU), the two steps
+alternating in one process so that the machine's noise falls on both alike, and prints their ratio.
 """
 from __future__ import annotations
 
@@ -30,14 +33,18 @@ def proxy_loss(out: dict) -> torch.Tensor:
                                                      "brake"))
 
 
-def step_time(name: str, preset: str, n: int, steps: int, teacher: torch.nn.Module | None) -> float:
+def step_runner(name: str, preset: str, n: int, teacher: torch.nn.Module | None,
+                channels_last: bool = False):
+    """One training step of a fresh model (seed 0) as a closure, optionally in channels_last layout."""
     torch.manual_seed(0)
     model = build_model(name, preset).train()
-    opt = torch.optim.Adam(model.parameters(), lr=1e-4)
     data = batch(model.cfg, n)
-    times = []
-    for i in range(steps + 2):
-        t0 = time.perf_counter()
+    if channels_last:
+        model = model.to(memory_format=torch.channels_last)
+        data = tuple(x.contiguous(memory_format=torch.channels_last) if x.dim() == 4 else x for x in data)
+    opt = torch.optim.Adam(model.parameters(), lr=1e-4)
+
+    def step() -> None:
         if teacher is not None:
             with torch.no_grad():
                 teacher(*data)
@@ -46,9 +53,31 @@ def step_time(name: str, preset: str, n: int, steps: int, teacher: torch.nn.Modu
         loss.backward()
         torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
         opt.step()
-        if i >= 2:
-            times.append(time.perf_counter() - t0)
-    return sorted(times)[len(times) // 2]
+    return step
+
+
+def median_times(steps: dict, rounds: int, warmup: int = 2) -> dict[str, float]:
+    """Median seconds per step of each runner, the runners taking turns step by step."""
+    times: dict[str, list[float]] = {k: [] for k in steps}
+    for i in range(rounds + warmup):
+        for key, step in steps.items():
+            t0 = time.perf_counter()
+            step()
+            if i >= warmup:
+                times[key].append(time.perf_counter() - t0)
+    return {k: sorted(v)[len(v) // 2] for k, v in times.items()}
+
+
+def step_time(name: str, preset: str, n: int, steps: int, teacher: torch.nn.Module | None) -> float:
+    return median_times({name: step_runner(name, preset, n, teacher)}, steps)[name]
+
+
+def memory_format_ab(preset: str, n: int, steps: int) -> None:
+    for name in ("transfuser", "lightfuser"):
+        t = median_times({"nchw": step_runner(name, preset, n, None),
+                          "channels_last": step_runner(name, preset, n, None, channels_last=True)}, steps)
+        print(f"{name:12s} NCHW {t['nchw'] * 1000:8.1f} ms/step  channels_last {t['channels_last'] * 1000:8.1f} "
+              f"ms/step  channels_last / NCHW {t['channels_last'] / t['nchw']:.3f}")
 
 
 def main() -> None:
@@ -58,8 +87,13 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=10)
     parser.add_argument("--frames", type=int, default=10_000)
     parser.add_argument("--epochs", type=int, default=30)
+    parser.add_argument("--memory-format-ab", action="store_true",
+                        help="time NCHW against channels_last, alternating, and print the ratio")
     args = parser.parse_args()
     print(f"preset {args.preset}, batch {args.batch}, {torch.get_num_threads()} threads, torch {torch.__version__}")
+    if args.memory_format_ab:
+        memory_format_ab(args.preset, args.batch, args.steps)
+        return
     teacher = build_model("transfuser", args.preset).eval()
     for name, t in (("transfuser", None), ("lightfuser", teacher), ("lightfuser (no teacher)", None)):
         s = step_time(name.split()[0], args.preset, args.batch, args.steps, t)
