@@ -133,10 +133,11 @@ def jobs(root: Path) -> list[Job]:
                           "--out", str(ck / name), *BUDGET, "--seed", str(seed), *extra, "--resume"],
                    f"checkpoints/{name}", "train")
 
-    def distill(name: str, regime: str, teacher: str, seed: int, dataset: str = LAMPS_DATA) -> Job:
+    def distill(name: str, regime: str, teacher: str, seed: int, dataset: str = LAMPS_DATA,
+                extra: tuple[str, ...] = ()) -> Job:
         return Job(name, ["distill", "--teacher", str(weights(teacher)), "--preset", "compact",
                           "--data", str(data / dataset), "--out", str(ck / name), "--regime", regime, *BUDGET,
-                          "--seed", str(seed), "--resume"], f"checkpoints/{name}", "train")
+                          "--seed", str(seed), *extra, "--resume"], f"checkpoints/{name}", "train")
 
     def evaluate(name: str, agent: str, checkpoint: str | None, seed: int, suite: str = "longest6-like",
                  extra: tuple[str, ...] = ()) -> Job:
@@ -211,6 +212,14 @@ def jobs(root: Path) -> list[Job]:
     # the pair's seed 2, behind the turn-share teacher: listed after a training run, it waits for that
     # session's collection and run rather than taking their place (next_job)
     grid += [evaluate(f"{agent}_lamps_l6_s2", agent, ckpt, 2) for agent, ckpt in LAMPS_PAIR]
+    # session 28: over seeds 0-2 the DAgger teacher is separated from teacher_lamps_s0 (DS 12.86 against
+    # 7.17, paired interval on the difference [-12.51, -0.73]); as pre-registered, a curriculum student
+    # distilled from it (the curriculum student's recipe, the DAgger frames added as its teacher had them)
+    # goes before the second training seed
+    dagger_extra = ("--extra-data", str(data / DAGGER_DATA))
+    grid += [distill("student_lamps_dagger_curriculum_s0", "curriculum", "teacher_lamps_dagger_s0", 0, LAMPS_DATA,
+                     dagger_extra),
+             evaluate("lightfuser_lamps_dagger_l6_s0", "lightfuser", "student_lamps_dagger_curriculum_s0", 0)]
     grid += [train("teacher_lamps_s1", "transfuser", 1, LAMPS_DATA),   # the second training seed
              distill("student_lamps_curriculum_s1", "curriculum", "teacher_lamps_s1", 1),
              evaluate("transfuser_lamps_t1_l6_s0", "transfuser", "teacher_lamps_s1", 0),
