@@ -1,7 +1,7 @@
 """Where a real training and distillation step's time goes, on collected frames with the real losses.
 
     python benchmarks/distill_step.py [--data data/train_lamps_s0] [--teacher CKPT] [--steps 12] [--batch 16]
-                                      [--precision fp32,bf16]
+                                      [--precision fp32,bf16] [--memory-format nchw,channels_last]
 
 `benchmarks/train_step.py` times forward + a proxy loss + backward + Adam on random tensors; the runs
 here took 1.7x (teacher) to 3x (student) longer per sample than it says (docs/training.md). This
@@ -13,7 +13,8 @@ pass with the optimizer step. The distiller is put at epoch 25 of 30, where ever
 Prints the median of each part and what an epoch of `--samples` frames costs at that rate. With
 several `--precision` values (the trainers' `precision` setting: fp32, or bf16 autocast on the CPU)
 each trainer runs under each in turn in the same process, and the step ratio to the first is printed,
-so that the comparison shares one machine's state.
+so that the comparison shares one machine's state; `--memory-format` likewise (the trainers'
+`memory_format`: NCHW, or channels_last tensors and weights), every precision with every layout.
 """
 from __future__ import annotations
 
@@ -76,8 +77,11 @@ def main() -> None:
     p.add_argument("--batch", type=int, default=16)
     p.add_argument("--samples", type=int, default=6500, help="training frames per epoch, for the epoch estimate")
     p.add_argument("--precision", default="fp32", help="comma-separated trainer precisions to compare (fp32, bf16)")
+    p.add_argument("--memory-format", default="nchw",
+                   help="comma-separated trainer layouts to compare (nchw, channels_last)")
     args = p.parse_args()
-    precisions = args.precision.split(",")
+    variants = [(precision, layout) for precision in args.precision.split(",")
+                for layout in args.memory_format.split(",")]
     with tempfile.TemporaryDirectory() as tmp:
         data = args.data
         if data is None:
@@ -89,18 +93,18 @@ def main() -> None:
         for name, build in (("TransFuser, supervised (drivebench train)", teacher_trainer),
                             ("LightFuser, curriculum distillation (drivebench distill)", student_trainer)):
             first = None
-            for precision in precisions:
-                common = dict(data=data, batch_size=args.batch, epochs=30, precision=precision)
+            for precision, layout in variants:
+                common = dict(data=data, batch_size=args.batch, epochs=30, precision=precision, memory_format=layout)
                 parts = step_parts(build(common, Path(tmp), args.teacher), args.steps)
                 per_step = parts["load a batch"] + parts["objective + backward + clip + Adam"]
                 first = first or per_step
-                print(f"\n{name}, {precision}")
+                print(f"\n{name}, {precision}, {layout}")
                 for part, ms in parts.items():
                     print(f"  {part:58s} {ms:8.1f} ms")
                 print(f"  {'a step (load + objective + backward + Adam)':58s} {per_step:8.1f} ms = "
                       f"{args.batch / per_step * 1000:.1f} samples/s; an epoch of {args.samples}: "
                       f"{args.samples / args.batch * per_step / 1000:.0f} s; {per_step / first:.2f}x the "
-                      f"{precisions[0]} step")
+                      f"{' '.join(variants[0])} step")
 
 
 def teacher_trainer(common: dict, tmp: Path, teacher: str) -> Trainer:

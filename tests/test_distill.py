@@ -102,3 +102,14 @@ def test_figure_5_marks_the_activation_epochs_of_the_ordered_runs_only(tmp_path)
     assert activation_epochs([str(tmp_path / "sup"), str(tmp_path / "full")]) == {}
     assert activation_epochs([str(tmp_path / "cur")]) == {11.0: ["depth"], 21.0: ["bev", "semantics"]}
     assert activation_epochs([str(tmp_path / "short")]) == {6.0: ["depth"], 11.0: ["bev", "semantics"]}
+
+
+def test_a_channels_last_distillation_gives_the_nchw_losses(teacher, tmp_path):
+    """The frozen teacher, the student and Eq. 1's projections all take the layout; the KD terms agree."""
+    rows = []
+    for name, layout in (("nchw", "nchw"), ("cl", "channels_last")):
+        distill(DistillConfig(data=str(teacher / "d"), out=str(tmp_path / name), teacher=str(teacher / "t" / "best.safetensors"),
+                              regime="full", epochs=1, batch_size=4, max_steps_per_epoch=2, memory_format=layout))
+        rows.append(list(csv.DictReader((tmp_path / name / "epochs.csv").open()))[0])
+    for key in ("train_total", "train_kd_feature", "train_kd_semantics", "val_waypoints"):
+        assert float(rows[1][key]) == pytest.approx(float(rows[0][key]), rel=1e-3), key

@@ -10,7 +10,7 @@ import torch
 from agents.models.builders import build_model
 from agents.training.checkpoints import CheckpointError, load_weights, read_meta
 from agents.training.collect import CollectConfig, collect
-from agents.training.train import TrainConfig, TrainError, train
+from agents.training.train import TrainConfig, TrainError, in_layout, train
 
 
 @pytest.fixture(scope="module")
@@ -147,3 +147,22 @@ def test_extra_data_joins_training_with_its_training_routes_only_and_is_recorded
     assert [d["folder"] for d in trainer.meta["extra_data"]] == [str(extra)]
     assert trainer.meta["extra_data"][0]["routes"] == "1-2"          # its card can collect it again
     assert trainer.run()["epochs"] == 1                              # an epoch over both folders trains
+
+
+def test_channels_last_trains_to_the_same_losses_and_saves_weights_an_nchw_model_loads(data, tmp_path):
+    """`--memory-format channels_last` reorders the convolutions' memory, not their arithmetic: the
+    losses agree with NCHW's to float rounding and the checkpoint is the same model's."""
+    train(small(data, tmp_path / "nchw"))
+    train(small(data, tmp_path / "cl", memory_format="channels_last"))
+    rows = [list(csv.DictReader((tmp_path / r / "epochs.csv").open()))[0] for r in ("nchw", "cl")]
+    for key in ("train_total", "val_waypoints", "val_semantics"):
+        assert float(rows[1][key]) == pytest.approx(float(rows[0][key]), rel=1e-3), key
+    assert read_meta(tmp_path / "cl" / "best.safetensors")["train_config"]["memory_format"] == "channels_last"
+    model = build_model("transfuser", "compact")
+    load_weights(tmp_path / "cl" / "best.safetensors", model)
+    conv = in_layout(torch.nn.Conv2d(3, 4, 3), "channels_last")
+    assert conv.weight.is_contiguous(memory_format=torch.channels_last)
+    assert in_layout(torch.zeros(2, 3, 8, 8), "channels_last").is_contiguous(memory_format=torch.channels_last)
+    assert in_layout(torch.zeros(2, 3), "channels_last").shape == (2, 3)
+    with pytest.raises(TrainError, match="--memory-format"):
+        train(small(data, tmp_path / "bad", memory_format="nhwc"))

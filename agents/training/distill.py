@@ -31,7 +31,7 @@ from torch import nn
 from agents.models.builders import build_from_checkpoint
 from agents.training.checkpoints import load_weights, read_meta
 from agents.training.losses import task_losses, weighted_total
-from agents.training.train import Trainer, TrainConfig, TrainError
+from agents.training.train import Trainer, TrainConfig, TrainError, in_layout
 
 REGIMES = ("none", "full", "curriculum", "step", "ramp", "task", "feature")
 KD_TASKS = ("waypoints", "depth", "semantics", "bev")
@@ -112,7 +112,7 @@ class Distiller(Trainer):
         if meta.get("preset") != cfg.preset:
             raise TrainError(f"{cfg.teacher}: the teacher was trained in preset {meta.get('preset')!r}, "
                              f"the student is {cfg.preset!r}; distil within one preset")
-        self.teacher = build_from_checkpoint(meta, cfg.teacher).to(self.device)
+        self.teacher = in_layout(build_from_checkpoint(meta, cfg.teacher).to(self.device), cfg.memory_format)
         load_weights(cfg.teacher, self.teacher)
         self.teacher.eval()
         for p in self.teacher.parameters():
@@ -126,6 +126,7 @@ class Distiller(Trainer):
             k: (nn.Linear(s_feat[k].shape[1], t_feat[k].shape[1]) if s_feat[k].dim() == 2 else
                 nn.Conv2d(s_feat[k].shape[1], t_feat[k].shape[1], 1))
             for k in cfg.kd.feature_scales}).to(self.device)
+        self.projections = in_layout(self.projections, cfg.memory_format)
 
     def _probe(self) -> dict:
         h, w = self.model_cfg.image_size

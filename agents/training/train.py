@@ -63,6 +63,7 @@ class TrainConfig:
     plan: str = "waypoints"           # waypoints: TransFuser's; path: the path-and-speed arm (models/path_plan.py)
     resume: bool = False
     freeze_norm: bool = False         # BatchNorm on running statistics while training (see distributed())
+    memory_format: str = "nchw"       # nchw | channels_last: the layout of the image tensors (in_layout())
 
 
 def distributed() -> tuple[int, int]:
@@ -97,6 +98,20 @@ def autocast_dtype(precision: str, device: torch.device) -> torch.dtype | None:
     if precision == "auto":
         return torch.float16 if device.type == "cuda" else None
     return {"fp32": None, "bf16": torch.bfloat16, "fp16": torch.float16}[precision]
+
+
+MEMORY_FORMATS = {"nchw": torch.contiguous_format, "channels_last": torch.channels_last}
+
+
+def in_layout(value, memory_format: str):
+    """A module, or a 4-D tensor, in the layout `memory_format` names (other tensors as they are).
+    channels_last is oneDNN's preferred layout for convolutions on the CPU: the same arithmetic in
+    another order, so the losses agree to float rounding (benchmarks/train_step.py --memory-format-ab)."""
+    if memory_format not in MEMORY_FORMATS:
+        raise TrainError(f"--memory-format {memory_format!r}: expected one of {', '.join(MEMORY_FORMATS)}")
+    if isinstance(value, nn.Module):
+        return value.to(memory_format=MEMORY_FORMATS[memory_format])
+    return value.contiguous(memory_format=MEMORY_FORMATS[memory_format]) if value.dim() == 4 else value
 
 
 def to_device(batch: dict, device: torch.device) -> dict:
@@ -135,7 +150,7 @@ class Trainer:
             dist.init_process_group("nccl" if self.device.type == "cuda" else "gloo")
         self.dtype = autocast_dtype(cfg.precision, self.device)
         torch.manual_seed(cfg.seed)
-        self.model = build_model(cfg.model, cfg.preset, plan=cfg.plan).to(self.device)
+        self.model = in_layout(build_model(cfg.model, cfg.preset, plan=cfg.plan).to(self.device), cfg.memory_format)
         self.model_cfg = self.model.cfg
         self.weights = plan_weights(cfg.weights, self.model_cfg.plan)
         root, path = Path(cfg.data), path_labels_for(self.model_cfg)
@@ -234,7 +249,8 @@ class Trainer:
 
     def _run(self, model, batch: dict) -> dict:
         with torch.autocast(self.device.type, dtype=self.dtype or torch.float32, enabled=self.dtype is not None):
-            out = model(batch["rgb"], batch["bev"], batch["target_point"], batch["speed"], heads="all")
+            out = model(in_layout(batch["rgb"], self.cfg.memory_format), in_layout(batch["bev"], self.cfg.memory_format),
+                        batch["target_point"], batch["speed"], heads="all")
         return as_float(out)
 
     def objective(self, batch: dict, net: nn.Module | None = None) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:

@@ -107,7 +107,8 @@ def _training_settings(args: argparse.Namespace) -> dict:
                 device=args.device, precision=args.precision, resume=args.resume,
                 samples_per_epoch=args.samples_per_epoch, val_samples=args.val_samples,
                 max_steps_per_epoch=args.max_steps_per_epoch, freeze_norm=args.freeze_norm,
-                turn_share=args.turn_share, plan=args.plan, extra_data=tuple(args.extra_data))
+                turn_share=args.turn_share, plan=args.plan, extra_data=tuple(args.extra_data),
+                memory_format=args.memory_format)
 
 
 def _train(args: argparse.Namespace) -> int:
@@ -310,6 +311,9 @@ def _add_training(p: argparse.ArgumentParser, model: str) -> None:
     p.add_argument("--plan", default="waypoints", choices=("waypoints", "path"),
                    help="waypoints: TransFuser's four timed waypoints (the paper's); path: an arm that predicts the "
                         "path and a target speed instead (TransFuser++'s split; agents/models/path_plan.py)")
+    p.add_argument("--memory-format", default="nchw", choices=("nchw", "channels_last"),
+                   help="layout of the image tensors; channels_last is oneDNN's for CPU convolutions (faster "
+                        "steps here, the same losses to float rounding; docs/performance.md)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its last epoch")
     p.add_argument("--freeze-norm", action="store_true",
                    help="BatchNorm on running statistics (exact multi-process CPU training; see docs/training.md)")
