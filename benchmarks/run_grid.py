@@ -52,6 +52,10 @@ from drivebench.routing.suites import load_suite  # noqa: E402
 from drivebench.scoring.records import all_routes_done  # noqa: E402
 
 BUDGET = ["--epochs", "30", "--samples-per-epoch", "6500", "--val-samples", "1500"]
+# session 28: the trainers' steps in channels_last took 0.84x (teacher) and 0.83x (student) of NCHW's
+# (benchmarks/distill_step.py, docs/performance.md); the same losses to float rounding. Runs trained before
+# it were NCHW (their committed weights make them done, so their argv here is not run again)
+LAYOUT = ["--memory-format", "channels_last"]
 EVAL_SEEDS = (0, 1, 2)
 # the corrected-world pair: each agent and the training run of its weights
 LAMPS_PAIR = (("transfuser", "teacher_lamps_s0"), ("lightfuser", "student_lamps_curriculum_s0"))
@@ -130,14 +134,14 @@ def jobs(root: Path) -> list[Job]:
 
     def train(name: str, model: str, seed: int, dataset: str = LAMPS_DATA, extra: tuple[str, ...] = ()) -> Job:
         return Job(name, ["train", "--model", model, "--preset", "compact", "--data", str(data / dataset),
-                          "--out", str(ck / name), *BUDGET, "--seed", str(seed), *extra, "--resume"],
+                          "--out", str(ck / name), *BUDGET, *LAYOUT, "--seed", str(seed), *extra, "--resume"],
                    f"checkpoints/{name}", "train")
 
     def distill(name: str, regime: str, teacher: str, seed: int, dataset: str = LAMPS_DATA,
                 extra: tuple[str, ...] = ()) -> Job:
         return Job(name, ["distill", "--teacher", str(weights(teacher)), "--preset", "compact",
                           "--data", str(data / dataset), "--out", str(ck / name), "--regime", regime, *BUDGET,
-                          "--seed", str(seed), *extra, "--resume"], f"checkpoints/{name}", "train")
+                          *LAYOUT, "--seed", str(seed), *extra, "--resume"], f"checkpoints/{name}", "train")
 
     def evaluate(name: str, agent: str, checkpoint: str | None, seed: int, suite: str = "longest6-like",
                  extra: tuple[str, ...] = ()) -> Job:
