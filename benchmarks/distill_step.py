@@ -55,7 +55,7 @@ def step_parts(trainer: Trainer, steps: int) -> dict[str, float]:
             batches.append(next(loader))
     loader = iter(())
     parts = {"load a batch": median_ms(draw, steps)}
-    batch = to_device(batches[-1], trainer.device)
+    batch = to_device(batches[-1], trainer.device, trainer.cfg.memory_format)
     trainer.model.train()
     with torch.no_grad():
         if isinstance(trainer, Distiller):

@@ -198,8 +198,9 @@ def jobs(root: Path) -> list[Job]:
     # iteration: teacher_lamps_s0 drives a sixth of the training routes (21; a driver step costs about 2.7
     # expert steps here) with the expert labelling its states, and the teacher's recipe is trained again on
     # the expert's data plus these (same budget, seed and validation), against teacher_lamps_s0
+    dagger_extra = ("--extra-data", str(data / DAGGER_DATA))
     grid += [collect_dagger(DAGGER_DATA, "teacher_lamps_s0", DAGGER_ROUTES),
-             train("teacher_lamps_dagger_s0", "transfuser", 0, LAMPS_DATA, ("--extra-data", str(data / DAGGER_DATA))),
+             train("teacher_lamps_dagger_s0", "transfuser", 0, LAMPS_DATA, dagger_extra),
              evaluate("transfuser_lamps_dagger_l6_s0", "transfuser", "teacher_lamps_dagger_s0", 0)]
     # (after DAgger since session 24, whose on-policy analysis names recovery over the turns' share)
     # session 20: open loop the networks make 0.5-0.7 of the expert's lateral offset in turns (on training
@@ -220,7 +221,6 @@ def jobs(root: Path) -> list[Job]:
     # 7.17, paired interval on the difference [-12.51, -0.73]); as pre-registered, a curriculum student
     # distilled from it (the curriculum student's recipe, the DAgger frames added as its teacher had them)
     # goes before the second training seed
-    dagger_extra = ("--extra-data", str(data / DAGGER_DATA))
     grid += [distill("student_lamps_dagger_curriculum_s0", "curriculum", "teacher_lamps_dagger_s0", 0, LAMPS_DATA,
                      dagger_extra),
              evaluate("lightfuser_lamps_dagger_l6_s0", "lightfuser", "student_lamps_dagger_curriculum_s0", 0)]

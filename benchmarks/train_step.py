@@ -17,6 +17,7 @@ import time
 import torch
 
 from agents.models.builders import build_model
+from agents.training.train import in_layout
 
 
 def batch(cfg, n: int):
@@ -40,8 +41,8 @@ def step_runner(name: str, preset: str, n: int, teacher: torch.nn.Module | None,
     model = build_model(name, preset).train()
     data = batch(model.cfg, n)
     if channels_last:
-        model = model.to(memory_format=torch.channels_last)
-        data = tuple(x.contiguous(memory_format=torch.channels_last) if x.dim() == 4 else x for x in data)
+        model = in_layout(model, "channels_last")
+        data = tuple(in_layout(x, "channels_last") for x in data)
     opt = torch.optim.Adam(model.parameters(), lr=1e-4)
 
     def step() -> None:

@@ -63,7 +63,7 @@ class TrainConfig:
     plan: str = "waypoints"           # waypoints: TransFuser's; path: the path-and-speed arm (models/path_plan.py)
     resume: bool = False
     freeze_norm: bool = False         # BatchNorm on running statistics while training (see distributed())
-    memory_format: str = "nchw"       # nchw | channels_last: the layout of the image tensors (in_layout())
+    memory_format: str = "nchw"       # nchw | channels_last: the layout of the weights and image tensors (in_layout())
 
 
 def distributed() -> tuple[int, int]:
@@ -114,8 +114,10 @@ def in_layout(value, memory_format: str):
     return value.contiguous(memory_format=MEMORY_FORMATS[memory_format]) if value.dim() == 4 else value
 
 
-def to_device(batch: dict, device: torch.device) -> dict:
-    return {k: v.to(device, non_blocking=True) for k, v in batch.items()}
+def to_device(batch: dict, device: torch.device, memory_format: str = "nchw") -> dict:
+    """A batch on the device, its image tensors in the trainer's layout: converted once here, not at
+    every forward (the distiller runs the teacher and the student on the same batch)."""
+    return {k: in_layout(v.to(device, non_blocking=True), memory_format) for k, v in batch.items()}
 
 
 # what else of a collection its command needs to be given again (a DAgger folder's driver among them)
@@ -249,8 +251,7 @@ class Trainer:
 
     def _run(self, model, batch: dict) -> dict:
         with torch.autocast(self.device.type, dtype=self.dtype or torch.float32, enabled=self.dtype is not None):
-            out = model(in_layout(batch["rgb"], self.cfg.memory_format), in_layout(batch["bev"], self.cfg.memory_format),
-                        batch["target_point"], batch["speed"], heads="all")
+            out = model(batch["rgb"], batch["bev"], batch["target_point"], batch["speed"], heads="all")
         return as_float(out)
 
     def objective(self, batch: dict, net: nn.Module | None = None) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
@@ -287,7 +288,7 @@ class Trainer:
         for i, batch in enumerate(self._loader(self.train_set, shuffle=True)):
             if self.cfg.max_steps_per_epoch is not None and i >= self.cfg.max_steps_per_epoch:
                 break
-            total, losses, grad_norm = self.optimizer_step(to_device(batch, self.device))
+            total, losses, grad_norm = self.optimizer_step(to_device(batch, self.device, self.cfg.memory_format))
             self.step += 1
             if redraw and self.step % redraw == 0:
                 redraw_favor_features(self.model)
@@ -309,7 +310,7 @@ class Trainer:
         for i, batch in enumerate(self._loader(self.val_set, shuffle=False)):
             if self.cfg.max_steps_per_epoch is not None and i >= self.cfg.max_steps_per_epoch:
                 break
-            total, losses = self.objective(to_device(batch, self.device))
+            total, losses = self.objective(to_device(batch, self.device, self.cfg.memory_format))
             for k, v in {**losses, "total": total}.items():
                 sums[k] = sums.get(k, 0.0) + float(v)
             count += 1
