@@ -117,12 +117,13 @@ def jobs(root: Path) -> list[Job]:
         local = ck / run / "best.safetensors"
         return local if local.exists() else (committed_weights(run) or local)
 
-    def collect(name: str, recovery: str, target: float = TARGET_MIN_DISTANCE) -> Job:
+    def collect(name: str, recovery: str, target: float = TARGET_MIN_DISTANCE, views: bool = False) -> Job:
         # `pin`: the contact model train_lamps_s0 was collected in (session 11), so that a re-collection
         # gives its frames again (benchmarks/data_manifest.py) and the 7.5 m A/B differs in the rule only
         return Job(name, ["collect", "--suite", "training", "--out", str(data / name), "--workers", "2",
                           "--seed", "0", "--recovery", recovery, "--target-min-distance", str(target),
-                          "--contact-model", "pin", "--resume", "--quiet"], f"data/{name}", "collect")
+                          "--contact-model", "pin", *(["--view-shift"] if views else []), "--resume", "--quiet"],
+                   f"data/{name}", "collect")
 
     def collect_dagger(name: str, driver: str, routes: str) -> Job:
         # DAgger (agents/training/dagger.py): the driver in the evaluation's world (the default contact
@@ -157,7 +158,9 @@ def jobs(root: Path) -> list[Job]:
             for agent in ("lightfuser", "transfuser")]
     # directional lamps and far signal heads (docs/world.md): the world the ego's camera sees changed,
     # so the data, the teacher and everything distilled from it are made again on it (4 m target rule)
-    grid += [collect(LAMPS_DATA, "perturb", TARGET_MIN_DISTANCE),
+    # (with its shifted views since session 29: the same frames, bit for bit, and each frame's view beside
+    # them, which only a run with --view-shift reads; one collection serves both)
+    grid += [collect(LAMPS_DATA, "perturb", TARGET_MIN_DISTANCE, views=True),
              train("teacher_lamps_s0", "transfuser", 0, LAMPS_DATA),
              evaluate("transfuser_lamps_mini_s0", "transfuser", "teacher_lamps_s0", 0, "mini"),
              distill("student_lamps_curriculum_s0", "curriculum", "teacher_lamps_s0", 0),
@@ -224,6 +227,11 @@ def jobs(root: Path) -> list[Job]:
     grid += [distill("student_lamps_dagger_curriculum_s0", "curriculum", "teacher_lamps_dagger_s0", 0, LAMPS_DATA,
                      dagger_extra),
              evaluate("lightfuser_lamps_dagger_l6_s0", "lightfuser", "student_lamps_dagger_curriculum_s0", 0)]
+    # session 29: label-corrected view shifts (agents/training/view_shift.py), the recovery data session 28's
+    # on-policy replay asks for: teacher_lamps_s0's recipe, data, seed and budget, each training frame read
+    # from its view beside the driven line with probability 0.5, against teacher_lamps_s0
+    grid += [train("teacher_lamps_views_s0", "transfuser", 0, LAMPS_DATA, ("--view-shift", "0.5")),
+             evaluate("transfuser_lamps_views_l6_s0", "transfuser", "teacher_lamps_views_s0", 0)]
     grid += [train("teacher_lamps_s1", "transfuser", 1, LAMPS_DATA),   # the second training seed
              distill("student_lamps_curriculum_s1", "curriculum", "teacher_lamps_s1", 1),
              evaluate("transfuser_lamps_t1_l6_s0", "transfuser", "teacher_lamps_s1", 0),

@@ -39,6 +39,10 @@ def training_command(train_config: dict) -> str:
         words += ["--plan", train_config["plan"]]
     if train_config.get("freeze_norm"):
         words.append("--freeze-norm")
+    if train_config.get("memory_format", "nchw") != "nchw":
+        words += ["--memory-format", train_config["memory_format"]]
+    if train_config.get("view_shift"):
+        words += ["--view-shift", str(train_config["view_shift"])]
     for folder in train_config.get("extra_data") or ():
         words += ["--extra-data", folder]
     return " ".join(words)
@@ -61,6 +65,8 @@ def collect_command(data: dict) -> str:
     for key in ("routes", "contact_model", "driver", "takeover"):
         if data.get(key) is not None and (key != "takeover" or data.get("driver")):   # takeover: a driver's
             words += ["--" + key.replace("_", "-"), str(data[key])]
+    if data.get("views"):
+        words.append("--view-shift")
     return " ".join(words)
 
 

@@ -24,7 +24,7 @@ from drivebench.routing.scenario_match import match_scenarios
 from drivebench.scoring.criteria import RouteCriteria
 from drivebench.sensors.bev import BevSpec, histogram
 from drivebench.sensors.camera import SKY_DEPTH, CameraSpec, render
-from drivebench.sensors.labels import OBJECT_COLUMNS, bev_semantics, object_list
+from drivebench.sensors.labels import OBJECT_COLUMNS, Pose, bev_semantics, ego_pose, object_list
 from drivebench.sensors.lidar import LidarSpec, cast
 from drivebench.sensors.rig import SENSORS
 from drivebench.sensors.scene import scene_boxes
@@ -203,41 +203,43 @@ class DriveEnv(gym.Env):
         return self.criteria.completion.progress
 
     # -- helpers ---------------------------------------------------------------------------
-    def sensor_frame(self, names: tuple[str, ...]) -> dict:
+    def sensor_frame(self, names: tuple[str, ...], pose: Pose | None = None) -> dict:
         """Sensors (any of SENSORS, at this env's camera, LiDAR and BEV options) for the current state,
-        whatever the env observes each step: a data collector renders only the frames it keeps."""
+        whatever the env observes each step: a data collector renders only the frames it keeps. With
+        `pose` ((x, y), heading in the world), every sensor, label and the target point are taken as if
+        the ego stood there (a view shift: the world unchanged, the ego's own box not in it)."""
         unknown = set(names) - set(SENSORS)
         if unknown:
             raise ValueError(f"unknown sensor(s) {sorted(unknown)}; expected some of {SENSORS}")
-        return self._sensors(self.target_point().astype(np.float32), set(names))
+        return self._sensors(self.target_point(pose).astype(np.float32), set(names), pose)
 
-    def _sensors(self, target_point: np.ndarray, want: set[str] | None = None) -> dict:
+    def _sensors(self, target_point: np.ndarray, want: set[str] | None = None, pose: Pose | None = None) -> dict:
         """Only the sensors asked for are computed; the scene is gathered once for all of them."""
         want = set(self.options.sensors) if want is None else want
         world, out = self.world, {}
-        ego = world.ego
+        position, heading = ego_pose(world, pose)
         scene = scene_boxes(world) if want & {"rgb", "depth", "semantics", "lidar", "bev"} else None
         if want & {"rgb", "depth", "semantics"}:
-            frame = render(self.options.camera, scene, self.town.name, ego.position, ego.heading, self.route.weather,
+            frame = render(self.options.camera, scene, self.town.name, position, heading, self.route.weather,
                            seed=self.base_seed * 100_003 + self.steps)
             out.update({k: getattr(frame, k) for k in ("rgb", "depth", "semantics") if k in want})
         if want & {"lidar", "bev"}:
-            points = cast(self.options.lidar, scene, ego.position, ego.heading)
+            points = cast(self.options.lidar, scene, position, heading)
             if "lidar" in want:
                 out["lidar"], out["lidar_count"] = _padded(points, self.max_lidar_points)
             if "bev" in want:
                 out["bev"] = histogram(self.options.bev, points, target_point)
         if "bev_semantics" in want:
-            out["bev_semantics"] = bev_semantics(world, self.options.bev)
+            out["bev_semantics"] = bev_semantics(world, self.options.bev, pose)
         if "objects" in want:
-            out["objects"], out["objects_count"] = _padded(object_list(world), MAX_VEHICLES + MAX_WALKERS)
+            out["objects"], out["objects_count"] = _padded(object_list(world, pose=pose), MAX_VEHICLES + MAX_WALKERS)
         return out
 
-    def target_point(self) -> np.ndarray:
-        """The next point of the agent's global plan ahead (ego frame, metres), skipping those closer
-        than the target rule's distance."""
-        ego = self.world.ego
-        return target_point_at(self.dense.points, self.plan_index, self.progress, ego.position, ego.heading,
+    def target_point(self, pose: Pose | None = None) -> np.ndarray:
+        """The next point of the agent's global plan ahead (ego frame, or `pose`'s; metres), skipping
+        those closer than the target rule's distance."""
+        position, heading = ego_pose(self.world, pose)
+        return target_point_at(self.dense.points, self.plan_index, self.progress, position, heading,
                                self.options.target_min_distance)
 
     def _observe(self) -> dict:

@@ -11,6 +11,10 @@ control gets a 0.5-1.0 s burst of steering noise (a held offset, std 0.25 of ful
 is not told), and the frames after it show the expert steering back. A frame is kept only if
 neither it nor its 2 s label window lies in a burst, so every label is the expert's own driving.
 
+View shifts (`--view-shift`, view_shift.py): beside each kept frame, every sensor and label again
+from a pose up to 1.5 m to a side and 10 degrees turned, its waypoints the driven ones seen from
+there; the frames themselves are those of a collection without views.
+
 DAgger data (`--driver CKPT`, agents/training/dagger.py): a learned agent drives instead, the expert
 rides along and labels every kept frame with its plan on that state, and takes over where the
 driver leaves its lane or stands stuck.
@@ -33,8 +37,9 @@ from agents.expert import ExpertAgent
 from agents.models.config import load_preset
 from agents.driving.inputs import sensor_specs
 from agents.training.dagger import Takeover, check_driver_sensors, driver_agent
-from agents.training.frames import (COMMANDS, MEASUREMENTS, WAYPOINT_DT, WAYPOINTS, Frame, future_waypoints,
-                                    stack_frames, steps_between_frames, write_archive)
+from agents.training.frames import (COMMANDS, MEASUREMENTS, WAYPOINT_DT, WAYPOINTS, Frame, future_positions,
+                                    future_waypoints, stack_frames, steps_between_frames, write_archive)
+from agents.training.view_shift import ViewShift, shift_rng, shifted_pose, waypoints_seen_from
 from drivebench.agent import RoutePlan
 from drivebench.code_version import code_commit
 from drivebench.env import (TARGET_MIN_DISTANCE, TARGET_PLAN, DriveEnv, EnvOptions, recorded_target_plan,
@@ -55,7 +60,7 @@ SENSORS = ("rgb", "depth", "semantics", "bev", "bev_semantics", "objects")
 DRIVER_SENSORS = ("rgb", "bev", "lidar")   # what a learned driver observes every step (agents/driving/agent.py)
 CONFIG_FILE, INDEX_FILE = "collect.json", "index.parquet"
 SAME_DATASET_KEYS = ("suite_digest", "preset", "hz", "seed", "recovery", "scenarios", "traffic", "contact_model",
-                     "ego_model", "target_min_distance", "target_plan", "driver_sha256", "takeover")
+                     "ego_model", "target_min_distance", "target_plan", "driver_sha256", "takeover", "view_shift")
 COMMAND_LOOKAHEAD = 30      # [m] a junction this close ahead sets the route command
 
 
@@ -85,6 +90,7 @@ class CollectConfig:
     address: str | None = None        # the Ray cluster to join; None: a local Ray with `workers` CPUs
     driver: str | None = None         # a learned agent's checkpoint that drives (DAgger); the expert labels
     takeover: float = 2.5             # [m] from its route beyond which the expert takes over from the driver
+    view_shift: bool = False          # also keep each frame's view from a shifted pose (view_shift.py)
 
     def __post_init__(self) -> None:
         if self.recovery not in ("perturb", "none"):
@@ -107,6 +113,9 @@ class CollectConfig:
             raise CollectError("--driver: the driver makes its own errors; pass --recovery none (no bursts)")
         if self.driver is not None and not Path(self.driver).exists():
             raise CollectError(f"--driver {self.driver}: no such checkpoint (a .safetensors from drivebench train)")
+        if self.view_shift and self.driver is not None:
+            raise CollectError("--view-shift with --driver: a driver's labels are the expert's plan on the driver's "
+                               "state, which a shifted view does not have; collect views with the expert driving")
         if not self.takeover > 0:
             raise CollectError(f"--takeover {self.takeover!r}: expected metres > 0")
 
@@ -166,6 +175,7 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
     every = steps_between_frames(cfg.hz)
     per_label = int(round(WAYPOINT_DT / env.options.world.agent_dt))
     bursts = BurstSchedule(np.random.default_rng([job.seed, 0xB0257])) if cfg.recovery == "perturb" else None
+    views = (ViewShift(), shift_rng(job.seed)) if cfg.view_shift else None
     poses, perturbed, expert_drove, frames, plans = [], [], [], [], []
     step, done, truncated, infractions = 0, False, False, []
     while not (done or truncated) and (cfg.max_steps is None or step < cfg.max_steps):
@@ -178,6 +188,11 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
             m = [e.speed, e.x, e.y, e.heading, *obs["target_point"], route_command(env), control.steer,
                  control.throttle, control.brake, float(control.brake > 0.1)]
             frames.append(Frame(step, env.sensor_frame(SENSORS), np.array(m, np.float32)))
+            if views is not None:
+                shift = views[0].draw(views[1])
+                pose = shifted_pose(e.x, e.y, e.heading, shift)
+                frames[-1].view = {**env.sensor_frame(SENSORS, pose), "target": env.target_point(pose)}
+                frames[-1].shift = shift
             if driver is not None:          # the label of a driver's state: the expert's plan on it
                 plans.append(to_local(expert_plan(agent, e.speed), np.array([e.x, e.y]), e.heading))
         executed = Control(float(np.clip(control.steer + offset, -1, 1)), control.throttle, control.brake)
@@ -197,12 +212,16 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
     if driver is not None:              # every frame is the driver's state, labelled by the expert's plan
         kept, labels = frames, [planned.astype(np.float32) for planned in plans]
     else:
-        kept, labels = [], []
+        kept, labels, view_labels = [], [], []
         for f in frames:
             wps = future_waypoints(poses_arr, f.step, per_label)
             if wps is not None and not burst[f.step:f.step + WAYPOINTS * per_label + 1].any():
                 kept.append(f)
                 labels.append(wps)
+                if f.view is not None:      # the same driven positions, seen from the shifted pose
+                    x, y, h = poses_arr[f.step]
+                    view_labels.append(waypoints_seen_from(future_positions(poses_arr, f.step, per_label),
+                                                           shifted_pose(x, y, h, f.shift)))
     meta = {"route": job.route.id, "town": job.route.town, "weather": job.route.weather.weather, "daylight": job.route.weather.daylight,
             "seed": job.seed,
             "frames": len(kept), "steps": step, "driven_s": round(env.world.time, 2),
@@ -211,7 +230,8 @@ def collect_route(job: Job, cfg: CollectConfig, out: Path) -> dict:
     if driver is not None:
         meta["takeovers"] = burst_intervals(np.array(expert_drove, bool))
     if kept:
-        write_archive(out / "routes" / f"route_{job.route.id}.npz", stack_frames(kept, labels), meta)
+        write_archive(out / "routes" / f"route_{job.route.id}.npz",
+                      stack_frames(kept, labels, view_labels if cfg.view_shift else None), meta)
     else:
         write_archive(out / "routes" / f"route_{job.route.id}.npz", {"step": np.zeros(0, np.int32)}, meta)
     return meta
@@ -231,6 +251,7 @@ def describe(cfg: CollectConfig) -> dict:
             "image_size": list(model.image_size), "bev_size": model.bev_size, "sensors": list(SENSORS),
             "measurements": list(MEASUREMENTS), "waypoints": WAYPOINTS, "waypoint_dt": WAYPOINT_DT,
             "lidar": "BEV histogram at the preset's bev_size (points not kept)",
+            "views": asdict(ViewShift()) if cfg.view_shift else None,
             "code": [code_commit()]}   # every commit that wrote to the folder (a resume may add one)
 
 
@@ -247,6 +268,7 @@ def prepare(cfg: CollectConfig, run: dict) -> Path:
         old.setdefault("ego_model", BEFORE_EGO_MODELS)           # ... and before the ego models
         old.setdefault("driver_sha256", None)                    # ... and before DAgger drivers
         old.setdefault("takeover", CollectConfig.takeover)
+        old.setdefault("view_shift", False)                      # ... and before view shifts
         if not cfg.resume:
             raise CollectError(f"{out} already holds a collection ({old.get('suite')}, preset {old.get('preset')}); "
                                "pass --resume to continue it or choose another --out")

@@ -9,6 +9,10 @@ the paper's reduced photometric jitter, and one geometric transform applied to e
 - Geometric (training only): a yaw of the ego frame by up to +-5 degrees. The panorama shifts by the
   matching number of columns (its columns are nearly uniform in azimuth), the BEV grids rotate about
   the ego, and waypoints, target point and boxes rotate with them, so every modality stays registered.
+- View shifts (`view_shift` P > 0, a folder collected with `--view-shift`; training's parts only, and
+  `drivebench open-loop --views`): with
+  probability P a frame is read from its shifted view (view_shift.py): sensors, boxes, target point
+  and waypoints as seen from a pose beside the ego, the speed and command the frame's own.
 - Path-and-speed labels (`path`, `path_mask`, `target_speed`) only for a network with that plan
   (`PathLabels`, from its config): computed once per route from the route's own poses and waypoints
   (path_labels.py), and rotated with the waypoints.
@@ -32,12 +36,15 @@ from agents.driving.inputs import network_inputs
 from agents.models.path_plan import two_hot
 from agents.training.frames import MEASUREMENTS, read_archive, steps_between_frames
 from agents.training.path_labels import route_paths, target_speeds
+from agents.training.view_shift import PREFIX
 
 ARRAYS = ("rgb", "depth", "semantics", "lidar_bev", "bev_semantics", "boxes", "box_count", "measurements",
           "waypoints", "step")
 DEPTH_SCALE = 50.0            # [m] depth targets are depth / 50, clipped to 1 (the decoder's sigmoid range)
 HEAD_STRIDE = 4               # BEV heads run at 1/4 of the BEV grid
 BOX_CLASSES = {1: 0, 4: 1}    # objects' class (vehicle, walker) -> detection channel
+VIEW_ARRAYS = tuple(PREFIX + k for k in ("rgb", "depth", "semantics", "lidar_bev", "bev_semantics", "boxes",
+                                         "box_count", "target", "waypoints"))   # a frame's shifted view
 
 
 @dataclass(frozen=True)
@@ -69,18 +76,18 @@ def route_split(routes: list[str], val_fraction: float) -> dict[str, str]:
     return split
 
 
-def cached_route(root: Path, file: str) -> dict[str, np.ndarray]:
-    """The route's arrays, memory-mapped from cache/ (unpacked from the archive on first use)."""
+def cached_route(root: Path, file: str, keys: tuple[str, ...] = ARRAYS) -> dict[str, np.ndarray]:
+    """The route's arrays `keys`, memory-mapped from cache/ (unpacked from the archive on first use)."""
     folder = root / "cache" / Path(file).stem
-    if not (folder / "done").exists() or not all((folder / f"{key}.npy").exists() for key in ARRAYS):
+    if not (folder / "done").exists() or not all((folder / f"{key}.npy").exists() for key in keys):
         folder.mkdir(parents=True, exist_ok=True)
         arrays = read_archive(root / "routes" / file)
-        for key in ARRAYS:
+        for key in keys:
             tmp = folder / f"{key}.tmp.npy"
             np.save(tmp, arrays[key])
             os.replace(tmp, folder / f"{key}.npy")
         (folder / "done").write_text("ok")
-    return {key: np.load(folder / f"{key}.npy", mmap_mode="r") for key in ARRAYS}
+    return {key: np.load(folder / f"{key}.npy", mmap_mode="r") for key in keys}
 
 
 def rotate_points(xy: np.ndarray, yaw: float) -> np.ndarray:
@@ -148,10 +155,11 @@ class DrivingDataset(Dataset):
 
     def __init__(self, root: str | Path, split: str = "train", val_fraction: float = 0.15, bev_channels: int = 2,
                  augment: Augment | None = Augment(), seed: int = 0, path: PathLabels | None = None,
-                 held_out: frozenset[str] | None = None) -> None:
+                 held_out: frozenset[str] | None = None, view_shift: float = 0.0) -> None:
         """`held_out`: the validation routes, given instead of this folder's own split (`--extra-data`:
         another folder's frames join training on every route but --data's validation routes; a folder of
-        training routes alone would otherwise have one route flipped to validation)."""
+        training routes alone would otherwise have one route flipped to validation). `view_shift`: the
+        probability of reading a training frame's shifted view."""
         if split not in ("train", "val", "all"):
             raise ValueError(f"split {split!r}: expected train, val or all")
         self.root = Path(root)
@@ -174,6 +182,16 @@ class DrivingDataset(Dataset):
                              "trajectory is the driver's, so it gives no path labels (train --plan path on "
                              "the expert's own data)")
         self.path = path
+        if not 0.0 <= view_shift <= 1.0:
+            raise ValueError(f"--view-shift {view_shift}: expected a probability in [0, 1]")
+        if view_shift > 0 and not meta.get("views"):
+            raise ValueError(f"{self.root}: no shifted views in this collection (collect.json has no 'views'); "
+                             "collect it with `drivebench collect --view-shift`, or train with --view-shift 0")
+        if view_shift > 0 and path is not None:
+            raise ValueError(f"{self.root}: --view-shift with --plan path: the path labels are the driven poses' "
+                             "own, not re-expressed in the shifted views; use --plan waypoints")
+        self.view_shift = view_shift    # the trainer gives it to its training parts only
+        self.keys = ARRAYS + VIEW_ARRAYS if self.view_shift > 0 else ARRAYS
         self.routes: dict[str, dict[str, np.ndarray]] = {}
         self.paths: dict[str, tuple[np.ndarray, np.ndarray]] = {}
         self.epoch = 0
@@ -192,7 +210,7 @@ class DrivingDataset(Dataset):
 
     def _arrays(self, file: str) -> dict[str, np.ndarray]:
         if file not in self.routes:
-            self.routes[file] = cached_route(self.root, file)
+            self.routes[file] = cached_route(self.root, file, self.keys)
         return self.routes[file]
 
     def _paths(self, file: str) -> tuple[np.ndarray, np.ndarray]:
@@ -207,13 +225,17 @@ class DrivingDataset(Dataset):
     def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
         row = self.index.iloc[i]
         a, k = self._arrays(row.file), int(row.frame)
-        rgb = np.asarray(a["rgb"][k], np.float32)
-        depth, sem = np.asarray(a["depth"][k], np.float32), np.asarray(a["semantics"][k])
-        bev = np.asarray(a["lidar_bev"][k][: self.bev_channels], np.float32)
-        bev_sem = np.asarray(a["bev_semantics"][k])
+        # a shifted view's draw has its own stream, so the other augmentations are those of view_shift 0
+        v = PREFIX if self.view_shift > 0 and np.random.default_rng([self.seed, self.epoch, i, 1]).uniform() \
+            < self.view_shift else ""
+        rgb = np.asarray(a[v + "rgb"][k], np.float32)
+        depth, sem = np.asarray(a[v + "depth"][k], np.float32), np.asarray(a[v + "semantics"][k])
+        bev = np.asarray(a[v + "lidar_bev"][k][: self.bev_channels], np.float32)
+        bev_sem = np.asarray(a[v + "bev_semantics"][k])
         m = np.asarray(a["measurements"][k])
-        wps, target = np.array(a["waypoints"][k], np.float32), m[[4, 5]].astype(np.float32)
-        boxes = np.asarray(a["boxes"][k][: int(a["box_count"][k])], np.float32)
+        target = np.asarray(a[v + "target"][k] if v else m[[4, 5]], np.float32)
+        wps = np.array(a[v + "waypoints"][k], np.float32)
+        boxes = np.asarray(a[v + "boxes"][k][: int(a[v + "box_count"][k])], np.float32)
         if self.path is not None:
             paths, masks = self._paths(row.file)
             path, path_mask = paths[k].copy(), masks[k]

@@ -10,6 +10,10 @@ A route's archive `routes/route_<id>.npz` stacks its frames (N) per key:
   expert's control and brake flag);
 - waypoints (N, WAYPOINTS, 2) float32: where the ego actually was 0.5, 1.0, 1.5 and 2.0 s later,
   in the frame's ego frame (x forward, y left) - TransFuser's labels.
+- with `--view-shift` (view_shift.py), each frame's shifted view: shifted_rgb, shifted_depth,
+  shifted_semantics, shifted_lidar_bev, shifted_bev_semantics, shifted_boxes, shifted_box_count as
+  above, shifted_target (N, 2) and shifted_waypoints (N, WAYPOINTS, 2) in the shifted pose's frame,
+  and view_shift (N, 2): the shift (lateral [m], yaw [rad]).
 """
 from __future__ import annotations
 
@@ -20,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from agents.training.view_shift import PREFIX, SHIFT_KEY
 from drivebench.world.geometry import to_local
 
 MEASUREMENTS = ("speed", "x", "y", "heading", "target_x", "target_y", "command", "steer", "throttle", "brake",
@@ -44,6 +49,8 @@ class Frame:
     step: int                       # agent step of the frame
     sensors: dict                   # rgb, depth, semantics, bev, bev_semantics, objects, objects_count
     measurements: np.ndarray        # MEASUREMENTS
+    view: dict | None = None        # the shifted view's sensors and its "target" point (--view-shift)
+    shift: np.ndarray | None = None  # that view's (lateral [m], yaw [rad])
 
 
 def frame_kind(last: np.ndarray) -> np.ndarray:
@@ -59,32 +66,52 @@ def frame_kind(last: np.ndarray) -> np.ndarray:
     return kind
 
 
-def future_waypoints(poses: np.ndarray, step: int, steps_per_label: int) -> np.ndarray | None:
-    """(WAYPOINTS, 2) ego-frame positions of `poses` (x, y, heading per agent step) at the label times
+def future_positions(poses: np.ndarray, step: int, steps_per_label: int) -> np.ndarray | None:
+    """(WAYPOINTS, 2) world positions of `poses` (x, y, heading per agent step) at the label times
     after `step`, or None when the route ended before the last of them."""
     last = step + WAYPOINTS * steps_per_label
     if last >= len(poses):
         return None
+    return poses[step + steps_per_label:last + 1:steps_per_label, :2]
+
+
+def future_waypoints(poses: np.ndarray, step: int, steps_per_label: int) -> np.ndarray | None:
+    """future_positions in the ego frame of `step` (TransFuser's waypoint labels)."""
+    ahead = future_positions(poses, step, steps_per_label)
+    if ahead is None:
+        return None
     x, y, h = poses[step]
-    ahead = poses[step + steps_per_label:last + 1:steps_per_label, :2]
     return to_local(ahead, np.array([x, y]), float(h)).astype(np.float32)
 
 
-def stack_frames(frames: list[Frame], waypoints: list[np.ndarray]) -> dict[str, np.ndarray]:
-    """The archive arrays of a route's kept frames."""
+def sensor_arrays(sensors: list[dict]) -> dict[str, np.ndarray]:
+    """The archive arrays of frames' sensors (rgb ... box_count)."""
     def col(key):
-        return np.stack([f.sensors[key] for f in frames])
-    boxes = np.zeros((len(frames), MAX_BOXES, 9), np.float32)
-    counts = np.zeros(len(frames), np.int16)
-    for i, f in enumerate(frames):
-        n = min(int(f.sensors["objects_count"][0]), MAX_BOXES)
-        boxes[i, :n], counts[i] = f.sensors["objects"][:n], n
+        return np.stack([f[key] for f in sensors])
+    boxes = np.zeros((len(sensors), MAX_BOXES, 9), np.float32)
+    counts = np.zeros(len(sensors), np.int16)
+    for i, f in enumerate(sensors):
+        n = min(int(f["objects_count"][0]), MAX_BOXES)
+        boxes[i, :n], counts[i] = f["objects"][:n], n
     return {"rgb": col("rgb"), "depth": col("depth").astype(np.float16), "semantics": col("semantics"),
             "lidar_bev": col("bev").astype(np.float16), "bev_semantics": col("bev_semantics"),
-            "boxes": boxes, "box_count": counts,
-            "measurements": np.stack([f.measurements for f in frames]).astype(np.float32),
-            "waypoints": np.stack(waypoints).astype(np.float32),
-            "step": np.array([f.step for f in frames], np.int32)}
+            "boxes": boxes, "box_count": counts}
+
+
+def stack_frames(frames: list[Frame], waypoints: list[np.ndarray],
+                 view_waypoints: list[np.ndarray] | None = None) -> dict[str, np.ndarray]:
+    """The archive arrays of a route's kept frames (and of their shifted views, when they have them)."""
+    out = {**sensor_arrays([f.sensors for f in frames]),
+           "measurements": np.stack([f.measurements for f in frames]).astype(np.float32),
+           "waypoints": np.stack(waypoints).astype(np.float32),
+           "step": np.array([f.step for f in frames], np.int32)}
+    if view_waypoints is not None:
+        views = [f.view for f in frames]
+        out.update({PREFIX + k: v for k, v in sensor_arrays(views).items()})
+        out[PREFIX + "target"] = np.stack([v["target"] for v in views]).astype(np.float32)
+        out[PREFIX + "waypoints"] = np.stack(view_waypoints).astype(np.float32)
+        out[SHIFT_KEY] = np.stack([f.shift for f in frames]).astype(np.float32)
+    return out
 
 
 def write_archive(path: Path, arrays: dict[str, np.ndarray], meta: dict) -> None:

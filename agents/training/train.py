@@ -60,6 +60,7 @@ class TrainConfig:
     val_samples: int | None = None           # validate on this many frames, evenly spaced (the same every epoch)
     max_steps_per_epoch: int | None = None   # smoke runs and tests
     turn_share: float | None = None   # share of each epoch's frames drawn from turning ones (None: as they come)
+    view_shift: float = 0.0           # probability of a training frame's shifted view (--data collected with views)
     plan: str = "waypoints"           # waypoints: TransFuser's; path: the path-and-speed arm (models/path_plan.py)
     resume: bool = False
     freeze_norm: bool = False         # BatchNorm on running statistics while training (see distributed())
@@ -129,6 +130,12 @@ def collection_settings(collect: dict) -> dict:
     return {key: collect[key] for key in COLLECTION_KEYS if collect.get(key) is not None}
 
 
+def has_views(root: Path) -> bool:
+    """Whether a collected folder holds shifted views (`--view-shift` reads them where they exist:
+    --data must have them, an --extra-data folder without them, DAgger's, is read as driven)."""
+    return bool(json.loads((root / "collect.json").read_text()).get("views"))
+
+
 def data_meta(root: Path) -> dict:
     """What the checkpoint records of its data: the folder, its index digest, its collection settings."""
     collect = json.loads((root / "collect.json").read_text())
@@ -136,7 +143,7 @@ def data_meta(root: Path) -> dict:
             "suite": collect.get("suite"), "seed": collect.get("seed"), "recovery": collect.get("recovery"),
             "preset": collect.get("preset"), "code": collect.get("code"),
             "target_min_distance": recorded_target_rule(collect), "target_plan": recorded_target_plan(collect),
-            **collection_settings(collect)}
+            "views": collect.get("views"), **collection_settings(collect)}
 
 
 class Trainer:
@@ -159,9 +166,11 @@ class Trainer:
         self.val_set = DrivingDataset(root, "val", cfg.val_fraction, self.model_cfg.bev_channels, augment=None,
                                       path=path)
         held_out = frozenset(str(route) for route in self.val_set.index.route.unique())   # --data's validation
-        parts = [DrivingDataset(root, "train", cfg.val_fraction, self.model_cfg.bev_channels, seed=cfg.seed, path=path),
+        parts = [DrivingDataset(root, "train", cfg.val_fraction, self.model_cfg.bev_channels, seed=cfg.seed, path=path,
+                                view_shift=cfg.view_shift),
                  *(DrivingDataset(folder, "train", cfg.val_fraction, self.model_cfg.bev_channels, seed=cfg.seed,
-                                  path=path, held_out=held_out) for folder in map(Path, cfg.extra_data))]
+                                  path=path, held_out=held_out, view_shift=cfg.view_shift if has_views(folder) else 0.0)
+                   for folder in map(Path, cfg.extra_data))]
         self.train_set = parts[0] if len(parts) == 1 else TrainingFrames(parts)
         if not len(self.train_set) or not len(self.val_set):
             raise TrainError(f"{root}: the route-wise split (validation {cfg.val_fraction:.0%}) leaves "

@@ -76,7 +76,8 @@ def _collect(args: argparse.Namespace) -> int:
                         scenarios=args.scenarios, traffic=args.traffic, contact_model=args.contact_model,
                         ego_model=args.ego_model, executor=args.executor,
                         address=args.address, target_min_distance=args.target_min_distance,
-                        target_plan=args.target_plan, driver=args.driver, takeover=args.takeover)
+                        target_plan=args.target_plan, driver=args.driver, takeover=args.takeover,
+                        view_shift=args.view_shift)
     try:
         totals = collect(cfg, progress=not args.quiet)
     except KeyboardInterrupt:
@@ -108,7 +109,7 @@ def _training_settings(args: argparse.Namespace) -> dict:
                 samples_per_epoch=args.samples_per_epoch, val_samples=args.val_samples,
                 max_steps_per_epoch=args.max_steps_per_epoch, freeze_norm=args.freeze_norm,
                 turn_share=args.turn_share, plan=args.plan, extra_data=tuple(args.extra_data),
-                memory_format=args.memory_format)
+                memory_format=args.memory_format, view_shift=args.view_shift)
 
 
 def _train(args: argparse.Namespace) -> int:
@@ -308,6 +309,9 @@ def _add_training(p: argparse.ArgumentParser, model: str) -> None:
     p.add_argument("--turn-share", type=float, default=None,
                    help="draw this share of each epoch from frames where the expert turns (default: as driven, "
                         "about 0.11 here; see `drivebench open-loop`)")
+    p.add_argument("--view-shift", type=float, default=0.0, metavar="P",
+                   help="draw a training frame's shifted view (collect --view-shift) with probability P: recovery "
+                        "labels from poses beside the driven line (default 0: the frames as driven)")
     p.add_argument("--plan", default="waypoints", choices=("waypoints", "path"),
                    help="waypoints: TransFuser's four timed waypoints (the paper's); path: an arm that predicts the "
                         "path and a target speed instead (TransFuser++'s split; agents/models/path_plan.py)")
@@ -397,6 +401,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--target-plan", default="leaderboard", choices=("leaderboard", "route"),
                    help="the points targets are taken from: the leaderboard's global plan (default) or the route "
                         "file's waypoints (data before the option)")
+    p.add_argument("--view-shift", action="store_true",
+                   help="also keep each frame's view from a pose up to 1.5 m aside and 10 degrees turned, its labels "
+                        "seen from there (recovery data; agents/training/view_shift.py)")
     _add_executor(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(run=_collect)
