@@ -125,3 +125,35 @@ def test_views_are_refused_with_a_learned_driver(tmp_path):
     ckpt.write_bytes(b"")
     with pytest.raises(CollectError, match="--view-shift with --driver"):
         CollectConfig(driver=str(ckpt), recovery="none", view_shift=True)
+
+
+def test_the_recovery_table_gives_a_network_that_ignores_the_offset_gain_zero_and_the_label_one():
+    from agents.training.open_loop import recovery_table
+    labels = np.zeros((4, 4, 2), np.float32)
+    labels[:, :, 0] = [3.0, 6.0, 9.0, 12.0]
+    labels[:2, :, 1] = [0.8, 1.0, 1.0, 1.0]              # shifted right of the line: it lies left
+    labels[2:, :, 1] = [-0.5, -0.6, -0.6, -0.6]          # and the other way
+    shifts = np.array([[-1.0, 0.0], [-1.2, 0.0], [0.6, 0.0], [0.7, 0.0]])
+    straight = labels.copy()
+    straight[:, :, 1] = 0.0
+    half = labels.copy()
+    half[:, :, 1] *= 0.5
+    assert recovery_table(labels, straight, shifts).gain.tolist() == [0.0, 0.0]
+    assert recovery_table(labels, labels, shifts).gain.tolist() == [1.0, 1.0]
+    table = recovery_table(labels, half, shifts)
+    assert table.gain.tolist() == [0.5, 0.5] and table.line_on.tolist() == ["left", "right"]
+    assert table.shift_m.tolist() == ["0.75-1.50", "0.00-0.75"] and table.views.tolist() == [2, 2]
+
+
+def test_open_loop_on_views_reads_the_views_of_straight_frames(folders, tmp_path):
+    import torch
+    from agents.models.builders import build_model
+    from agents.training.checkpoints import save_weights
+    from agents.training.open_loop import OpenLoopConfig, open_loop
+    _, views = folders
+    torch.manual_seed(0)
+    ckpt = tmp_path / "net.safetensors"
+    save_weights(ckpt, build_model("transfuser", "compact"), {"model": "transfuser", "preset": "compact"})
+    table = open_loop([str(ckpt)], OpenLoopConfig(str(views), split="all", frames=20, views=True))
+    assert set(table.line_on) <= {"left", "right"} and table.views.sum() > 0
+    assert (table.label_lateral > 0.3).all()

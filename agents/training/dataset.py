@@ -36,15 +36,15 @@ from agents.driving.inputs import network_inputs
 from agents.models.path_plan import two_hot
 from agents.training.frames import MEASUREMENTS, read_archive, steps_between_frames
 from agents.training.path_labels import route_paths, target_speeds
-from agents.training.view_shift import PREFIX
+from agents.training.view_shift import PREFIX, SHIFT_KEY
 
 ARRAYS = ("rgb", "depth", "semantics", "lidar_bev", "bev_semantics", "boxes", "box_count", "measurements",
           "waypoints", "step")
 DEPTH_SCALE = 50.0            # [m] depth targets are depth / 50, clipped to 1 (the decoder's sigmoid range)
 HEAD_STRIDE = 4               # BEV heads run at 1/4 of the BEV grid
 BOX_CLASSES = {1: 0, 4: 1}    # objects' class (vehicle, walker) -> detection channel
-VIEW_ARRAYS = tuple(PREFIX + k for k in ("rgb", "depth", "semantics", "lidar_bev", "bev_semantics", "boxes",
-                                         "box_count", "target", "waypoints"))   # a frame's shifted view
+VIEW_ARRAYS = (*(PREFIX + k for k in ("rgb", "depth", "semantics", "lidar_bev", "bev_semantics", "boxes", "box_count",
+                                      "target", "waypoints")), SHIFT_KEY)   # a frame's shifted view and its shift
 
 
 @dataclass(frozen=True)
@@ -203,9 +203,10 @@ class DrivingDataset(Dataset):
     def __len__(self) -> int:
         return len(self.index)
 
-    def waypoint_labels(self) -> np.ndarray:
-        """The expert's waypoints (N, 4, 2) of every frame, unaugmented, without loading the rest."""
-        return np.stack([np.asarray(self._arrays(r.file)["waypoints"][int(r.frame)], np.float32)
+    def waypoint_labels(self, key: str = "waypoints") -> np.ndarray:
+        """The expert's waypoints (N, 4, 2) of every frame, unaugmented, without loading the rest (`key`:
+        another per-frame array, e.g. a view's waypoints or its shift, with view_shift > 0)."""
+        return np.stack([np.asarray(self._arrays(r.file)[key][int(r.frame)], np.float32)
                          for r in self.index.itertuples()])
 
     def _arrays(self, file: str) -> dict[str, np.ndarray]:

@@ -12,6 +12,12 @@ would brake on the plan (its desired speed below `brake_speed`): a plan between 
 does not stop the car (Jaeger et al. 2023's averaging bias; docs/results.md, sessions 21-22). A path
 plan's desired speed is its target speed as its agent reads it (`brake_probability`, as
 `--agent-option brake_probability=P`; agents/models/path_plan.py, `target_speed`).
+
+With `--views` (a folder collected with `--view-shift`) the frames are read from their shifted
+views instead, and the table is one of recovery: on views of frames where the expert drove
+straight, how far the network's plan leads back toward the driven line against the label's, by the
+side the line lies on and the size of the shift (`recovery_table`). A network that ignores the
+offset plans straight ahead (gain 0); one that has learned the correction matches the label (1).
 """
 from __future__ import annotations
 
@@ -29,6 +35,11 @@ from agents.training.checkpoints import load_weights, read_meta
 from agents.training.dataset import DrivingDataset
 from agents.training.frames import FRAME_KINDS as KINDS
 from agents.training.frames import frame_kind
+from agents.training.view_shift import PREFIX, SHIFT_KEY
+
+RECOVERY_WAYPOINT = 1      # the label's second waypoint (1.0 s ahead) measures the correction
+MIN_CORRECTION = 0.3       # [m] views whose label leads less than this to a side are not counted
+SHIFT_BINS = (0.0, 0.75, 1.5)   # [m] of the view's lateral shift
 
 
 @dataclass(frozen=True)
@@ -39,6 +50,7 @@ class OpenLoopConfig:
     seed: int = 0
     batch_size: int = 64
     brake_probability: float = 1.0   # a path plan's stop rule, as its agent's option (1.0: the expectation)
+    views: bool = False       # read the frames' shifted views: the recovery table (recovery_table)
 
 
 def curvature(last: np.ndarray) -> np.ndarray:
@@ -78,6 +90,32 @@ def turn_table(expert: np.ndarray, network: np.ndarray, kinds: np.ndarray,
     return pd.DataFrame(rows)
 
 
+def recovery_table(labels: np.ndarray, network: np.ndarray, shifts: np.ndarray) -> pd.DataFrame:
+    """One row per side the driven line lies on (left: the view was shifted right of it) and per bin of
+    the shift's size: views, the mean shift [m], the label's and the network's lateral offset at
+    RECOVERY_WAYPOINT and at the last waypoint, signed toward the line, their ratio (gain) at
+    RECOVERY_WAYPOINT, and the mean L1 over every waypoint coordinate."""
+    toward = labels[:, RECOVERY_WAYPOINT, 1]
+    rows = []
+    for side, sign in (("left", 1.0), ("right", -1.0)):
+        for low, high in zip(SHIFT_BINS[:-1], SHIFT_BINS[1:]):
+            size = np.abs(shifts[:, 0])
+            m = (sign * toward > MIN_CORRECTION) & (size >= low) & (size <= high)
+            if not m.any():
+                continue
+            lab, net = sign * labels[m, :, 1], sign * network[m, :, 1]
+            k = RECOVERY_WAYPOINT
+            rows.append({"line_on": side, "shift_m": f"{low:.2f}-{high:.2f}", "views": int(m.sum()),
+                         "mean_shift": round(float(size[m].mean()), 2),
+                         "label_lateral": round(float(lab[:, k].mean()), 2),
+                         "network_lateral": round(float(net[:, k].mean()), 2),
+                         "gain": round(float(net[:, k].mean() / lab[:, k].mean()), 2),
+                         "label_last": round(float(lab[:, -1].mean()), 2),
+                         "network_last": round(float(net[:, -1].mean()), 2),
+                         "l1": round(float(np.abs(network[m] - labels[m]).mean()), 3)})
+    return pd.DataFrame(rows)
+
+
 def pick_frames(kinds: np.ndarray, per_kind: int, seed: int) -> np.ndarray:
     """Indices: up to `per_kind` of each kind, drawn without replacement, sorted."""
     rng = np.random.default_rng(seed)
@@ -112,6 +150,8 @@ def predict_waypoints(checkpoint: str | Path, meta: dict, dataset: DrivingDatase
 def open_loop(checkpoints: list[str], cfg: OpenLoopConfig) -> pd.DataFrame:
     """The turn table of each checkpoint on the same frames, one block of rows per checkpoint."""
     metas = {checkpoint: read_meta(checkpoint) for checkpoint in checkpoints}   # a bad path fails first
+    if cfg.views:
+        return open_loop_views(checkpoints, metas, cfg)
     dataset = DrivingDataset(cfg.data, split=cfg.split, augment=None)
     labels = dataset.waypoint_labels()
     kinds = frame_kind(labels[:, -1])
@@ -121,6 +161,27 @@ def open_loop(checkpoints: list[str], cfg: OpenLoopConfig) -> pd.DataFrame:
         predicted, speeds = predict_waypoints(checkpoint, metas[checkpoint], dataset, indices, cfg.batch_size,
                                               cfg.brake_probability)
         table = turn_table(labels[indices], predicted, kinds[indices], speeds)
+        table.insert(0, "checkpoint", Path(checkpoint).name)
+        tables.append(table)
+    return pd.concat(tables, ignore_index=True)
+
+
+def open_loop_views(checkpoints: list[str], metas: dict, cfg: OpenLoopConfig) -> pd.DataFrame:
+    """The recovery table of each checkpoint on the same views: of frames where the expert drove
+    straight, up to `cfg.frames` a side the driven line lies on."""
+    dataset = DrivingDataset(cfg.data, split=cfg.split, augment=None, view_shift=1.0)
+    straight = frame_kind(dataset.waypoint_labels()[:, -1]) == "straight"
+    labels = dataset.waypoint_labels(PREFIX + "waypoints")
+    shifts = dataset.waypoint_labels(SHIFT_KEY)
+    toward = labels[:, RECOVERY_WAYPOINT, 1]
+    sides = np.where(~straight, "", np.where(toward > MIN_CORRECTION, "left",
+                                             np.where(toward < -MIN_CORRECTION, "right", "")))
+    indices = pick_frames(sides, cfg.frames, cfg.seed)     # "" (turns, small corrections) is no kind: not drawn
+    tables = []
+    for checkpoint in checkpoints:
+        predicted, _ = predict_waypoints(checkpoint, metas[checkpoint], dataset, indices, cfg.batch_size,
+                                         cfg.brake_probability)
+        table = recovery_table(labels[indices], predicted, shifts[indices])
         table.insert(0, "checkpoint", Path(checkpoint).name)
         tables.append(table)
     return pd.concat(tables, ignore_index=True)

@@ -134,9 +134,13 @@ def _open_loop(args: argparse.Namespace) -> int:
     from agents.training.open_loop import OpenLoopConfig, open_loop
     from drivebench.scoring.records import write_csv_atomic
     table = open_loop(args.checkpoints, OpenLoopConfig(args.data, args.split, args.frames, args.seed,
-                                                          brake_probability=args.brake_probability))
-    print("The networks' last waypoint against the expert's, by what the expert did (gain: network / expert, "
-          "signed toward the turn; curvature does not shrink with a slower plan):")
+                                                          brake_probability=args.brake_probability, views=args.views))
+    if args.views:
+        print("Recovery on shifted views of straight driving: the plan's lateral offset 1 s ahead toward the driven "
+              "line against the label's (gain: network / label; 0: the offset ignored):")
+    else:
+        print("The networks' last waypoint against the expert's, by what the expert did (gain: network / expert, "
+              "signed toward the turn; curvature does not shrink with a slower plan):")
     print(table.to_string(index=False))
     if args.csv:
         write_csv_atomic(args.csv, table)
@@ -427,6 +431,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="which frames are drawn")
     p.add_argument("--brake-probability", type=float, default=1.0,
                    help="a path plan's stop rule, as --agent-option brake_probability (1.0: the expectation)")
+    p.add_argument("--views", action="store_true",
+                   help="read the frames' shifted views (a folder from collect --view-shift): the recovery table")
     p.add_argument("--csv", default=None, help="also write the table to this CSV")
     p.set_defaults(run=_open_loop)
 
