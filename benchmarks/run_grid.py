@@ -220,6 +220,12 @@ def jobs(root: Path) -> list[Job]:
     # the pair's seed 2, behind the turn-share teacher: listed after a training run, it waits for that
     # session's collection and run rather than taking their place (next_job)
     grid += [evaluate(f"{agent}_lamps_l6_s2", agent, ckpt, 2) for agent, ckpt in LAMPS_PAIR]
+    # session 29: label-corrected view shifts (agents/training/view_shift.py), the recovery data session 28's
+    # on-policy replay asks for: teacher_lamps_s0's recipe, data, seed and budget, each training frame read
+    # from its view beside the driven line with probability 0.5, against teacher_lamps_s0;
+    # before the DAgger student: it needs no data but train_lamps_s0, so it fits the session that collects that
+    grid += [train("teacher_lamps_views_s0", "transfuser", 0, LAMPS_DATA, ("--view-shift", "0.5")),
+             evaluate("transfuser_lamps_views_l6_s0", "transfuser", "teacher_lamps_views_s0", 0)]
     # session 28: over seeds 0-2 the DAgger teacher is separated from teacher_lamps_s0 (DS 12.86 against
     # 7.17, paired interval on the difference [-12.51, -0.73]); as pre-registered, a curriculum student
     # distilled from it (the curriculum student's recipe, the DAgger frames added as its teacher had them)
@@ -227,11 +233,9 @@ def jobs(root: Path) -> list[Job]:
     grid += [distill("student_lamps_dagger_curriculum_s0", "curriculum", "teacher_lamps_dagger_s0", 0, LAMPS_DATA,
                      dagger_extra),
              evaluate("lightfuser_lamps_dagger_l6_s0", "lightfuser", "student_lamps_dagger_curriculum_s0", 0)]
-    # session 29: label-corrected view shifts (agents/training/view_shift.py), the recovery data session 28's
-    # on-policy replay asks for: teacher_lamps_s0's recipe, data, seed and budget, each training frame read
-    # from its view beside the driven line with probability 0.5, against teacher_lamps_s0
-    grid += [train("teacher_lamps_views_s0", "transfuser", 0, LAMPS_DATA, ("--view-shift", "0.5")),
-             evaluate("transfuser_lamps_views_l6_s0", "transfuser", "teacher_lamps_views_s0", 0)]
+    # its evaluation seeds 1 and 2, as pre-registered in session 29 (the 0.9 target is judged over three)
+    grid += [evaluate(f"lightfuser_lamps_dagger_l6_s{s}", "lightfuser", "student_lamps_dagger_curriculum_s0", s)
+             for s in (1, 2)]
     grid += [train("teacher_lamps_s1", "transfuser", 1, LAMPS_DATA),   # the second training seed
              distill("student_lamps_curriculum_s1", "curriculum", "teacher_lamps_s1", 1),
              evaluate("transfuser_lamps_t1_l6_s0", "transfuser", "teacher_lamps_s1", 0),
