@@ -2,9 +2,12 @@
 building included) against samples/s of a training step, side by side in one run.
 
     python benchmarks/loader_throughput.py --data data/NAME [--preset compact] [--batch 16] [--batches 20]
+                                           [--view-shift P]
 
 Prints loader samples/s with 0, 1 and 2 worker processes and the teacher's and the student's training
-samples/s (forward with every head, the multi-task loss, backward, Adam), and their ratio.
+samples/s (forward with every head, the multi-task loss, backward, Adam), and their ratio. With
+`--view-shift P` (a folder collected with views) the loader in the training process is also timed
+reading views with probability P, alternating with the frames as driven, and their ratio printed.
 """
 from __future__ import annotations
 
@@ -60,9 +63,18 @@ def main() -> None:
     p.add_argument("--batch", type=int, default=16)
     p.add_argument("--batches", type=int, default=20)
     p.add_argument("--steps", type=int, default=5, help="timed training steps per model")
+    p.add_argument("--view-shift", type=float, default=None, metavar="P",
+                   help="also time the loader reading views with probability P (0 workers, side by side)")
     args = p.parse_args()
     torch.set_num_threads(2)
     ds = DrivingDataset(args.data, "train")
+    if args.view_shift is not None:
+        views = DrivingDataset(args.data, "train", view_shift=args.view_shift)
+        pairs = [(loader_rate(ds, args.batch, 0, args.batches), loader_rate(views, args.batch, 0, args.batches))
+                 for _ in range(3)]
+        for plain, shifted in pairs:
+            print(f"loader, 0 workers: as driven {plain:8.1f} samples/s, views with p {args.view_shift} "
+                  f"{shifted:8.1f} samples/s, ratio {shifted / plain:.2f}")
     rates = {w: loader_rate(ds, args.batch, w, args.batches) for w in (0, 1, 2)}
     for w, r in rates.items():
         print(f"loader, {w} workers: {r:8.1f} samples/s")
