@@ -203,9 +203,12 @@ class DrivingDataset(Dataset):
     def __len__(self) -> int:
         return len(self.index)
 
-    def waypoint_labels(self, key: str = "waypoints") -> np.ndarray:
-        """The expert's waypoints (N, 4, 2) of every frame, unaugmented, without loading the rest (`key`:
-        another per-frame array, e.g. a view's waypoints or its shift, with view_shift > 0)."""
+    def waypoint_labels(self) -> np.ndarray:
+        """The expert's waypoints (N, 4, 2) of every frame, unaugmented, without loading the rest."""
+        return self.per_frame("waypoints")
+
+    def per_frame(self, key: str) -> np.ndarray:
+        """One cached array's row of every frame (e.g. a view's waypoints or its shift, view_shift > 0)."""
         return np.stack([np.asarray(self._arrays(r.file)[key][int(r.frame)], np.float32)
                          for r in self.index.itertuples()])
 

@@ -171,8 +171,8 @@ def open_loop_views(checkpoints: list[str], metas: dict, cfg: OpenLoopConfig) ->
     straight, up to `cfg.frames` a side the driven line lies on."""
     dataset = DrivingDataset(cfg.data, split=cfg.split, augment=None, view_shift=1.0)
     straight = frame_kind(dataset.waypoint_labels()[:, -1]) == "straight"
-    labels = dataset.waypoint_labels(PREFIX + "waypoints")
-    shifts = dataset.waypoint_labels(SHIFT_KEY)
+    labels = dataset.per_frame(PREFIX + "waypoints")
+    shifts = dataset.per_frame(SHIFT_KEY)
     toward = labels[:, RECOVERY_WAYPOINT, 1]
     sides = np.where(~straight, "", np.where(toward > MIN_CORRECTION, "left",
                                              np.where(toward < -MIN_CORRECTION, "right", "")))
