@@ -1,6 +1,6 @@
 """How much of its plan's curve the ego drives in turns, by speed: from the traces of finished runs.
 
-    python benchmarks/turn_tracking.py runs/expert_waypoints_l6_s0 runs/lightfuser_lamps_l6_s0 ...
+    python benchmarks/turn_tracking.py runs/expert_waypoints_l6_s0 runs/lightfuser_lamps_l6_s0 ... [--routes 0 4 8]
 
 In every step inside a junction turn or a bend (the route's own curvature above 0.02 1/m), with the
 ego moving above 0.5 m/s within 1.5 m of the route: the curvature of the circle from the ego through
@@ -8,9 +8,14 @@ its plan's 1-s point, the curvature the ego drove (heading change over distance,
 step) and their ratio. Prints the medians per speed bin. TransFuser's controller steers in
 proportion to the angle to a point 0.75 s of plan ahead, so at a lower speed the same curve asks
 for less steering.
+
+A second table, per place (junction turn or bend) and direction, gives the ego's median offset
+from the route toward the turn's inside: a positive offset cuts the corner, which in a right turn
+(right-hand traffic, the tight one) leads over the inside kerb.
 """
 from __future__ import annotations
 
+import argparse
 import sys
 from pathlib import Path
 
@@ -30,10 +35,13 @@ NEAR_ROUTE = 1.5                        # [m]
 STRIDE = 3                              # steps between samples
 
 
-def turn_samples(folder: str) -> pd.DataFrame:
-    """One row per sampled step in a turn: speed, the route's, the plan's and the ego's curvature
-    (signed toward the turn)."""
+def turn_samples(folder: str, routes: set[str] | None = None) -> pd.DataFrame:
+    """One row per sampled step in a turn: where (turn or bend, left or right), speed, the distance
+    from the route and the offset toward the turn's inside, the route's, the plan's and the ego's
+    curvature (signed toward the turn). `routes`: only these route ids (runs with traces of
+    different routes compared on the same ones)."""
     _, run, records = load_run(folder)
+    records = [r for r in records if routes is None or r.route_id in routes]
     rows = []
     for _, town, route, t in route_traces(folder, run, records):
         options, headings = road_options(route, town), np.unwrap(route.headings)
@@ -44,9 +52,10 @@ def turn_samples(folder: str) -> pd.DataFrame:
                 continue
             i = route_point(route, xy[k], float(t["route_completion"][k]))
             place = place_of(town, route, options, i)
-            if np.linalg.norm(route.points[i] - xy[k]) > NEAR_ROUTE or not ("turn" in place or "bend" in place):
+            if not ("turn" in place or "bend" in place):
                 continue
             sign = 1.0 if place.startswith("left") else -1.0
+            offset = to_local(xy[k:k + 1], route.points[i], float(route.headings[i]))[0]
             lo, hi = max(i - 3, 0), min(i + 3, len(headings) - 1)
             k_route = sign * (headings[hi] - headings[lo]) / max(hi - lo, 1)
             if k_route < MIN_ROUTE_CURVATURE:
@@ -55,8 +64,9 @@ def turn_samples(folder: str) -> pd.DataFrame:
             k_plan = sign * 2.0 * aim[1] / max(float(aim @ aim), 1e-6)
             travelled = float(np.linalg.norm(np.diff(xy[k - 2:k + 3], axis=0), axis=1).sum())
             k_ego = sign * (yaw[k + 2] - yaw[k - 2]) / max(travelled, 1e-3)
-            rows.append((float(t["speed"][k]), k_route, k_plan, k_ego))
-    return pd.DataFrame(rows, columns=["speed", "route", "plan", "ego"])
+            rows.append((place, float(t["speed"][k]), float(np.hypot(*offset)), sign * float(offset[1]),
+                         k_route, k_plan, k_ego))
+    return pd.DataFrame(rows, columns=["place", "speed", "distance", "inside", "route", "plan", "ego"])
 
 
 def by_speed(samples: pd.DataFrame) -> pd.DataFrame:
@@ -67,11 +77,27 @@ def by_speed(samples: pd.DataFrame) -> pd.DataFrame:
                                                      ego=("ego", "median"), ego_over_plan=("ratio", "median")).round(3)
 
 
+def by_place(samples: pd.DataFrame) -> pd.DataFrame:
+    """Per place: samples, the median offset toward the inside, the share of samples more than 1 m
+    inside, and the median plan / route curvature."""
+    s = samples.assign(cut=samples.inside > 1.0, over=samples.plan / samples.route.clip(lower=1e-3))
+    return s.groupby("place").agg(samples=("speed", "size"), inside=("inside", "median"),
+                                  beyond_1m_inside=("cut", "mean"), plan_over_route=("over", "median")).round(3)
+
+
 def main() -> None:
-    for folder in sys.argv[1:]:
-        samples = turn_samples(folder)
-        print(f"{folder}: {len(samples)} steps in turns, median speed {samples.speed.median():.2f} m/s")
-        print(by_speed(samples).to_string(), "\n")
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("folders", nargs="+", help="run folders with traces/")
+    parser.add_argument("--routes", nargs="+", help="only these route ids")
+    args = parser.parse_args()
+    for folder in args.folders:
+        samples = turn_samples(folder, set(args.routes) if args.routes else None)
+        near = samples[samples.distance <= NEAR_ROUTE]
+        print(f"{folder}: {len(near)} steps in turns within {NEAR_ROUTE} m of the route, "
+              f"median speed {near.speed.median():.2f} m/s")
+        print(by_speed(near).to_string(), "\n")
+        print(f"offset toward the inside, all {len(samples)} steps in turns:")
+        print(by_place(samples).to_string(), "\n")
 
 
 if __name__ == "__main__":

@@ -158,3 +158,15 @@ def test_turn_tracking_bins_the_share_of_the_plan_s_curve_the_ego_drove_by_speed
                             "ego": [0.04, 0.04, 0.05, 0.05]})
     table = tracking.by_speed(samples)
     assert table["samples"].tolist() == [2, 2] and table["ego_over_plan"].tolist() == [0.2, 0.5]
+
+
+def test_turn_tracking_by_place_reports_the_offset_toward_the_inside():
+    import pandas as pd
+    from tests.benchmark_scripts import load_benchmark
+    tracking = load_benchmark("turn_tracking")
+    samples = pd.DataFrame({"place": ["right turn"] * 3 + ["left bend"], "speed": 2.0,
+                            "inside": [1.5, 1.2, -0.2, -0.8], "route": 0.05, "plan": [0.1, 0.15, 0.2, 0.05]})
+    table = tracking.by_place(samples)
+    assert table.loc["right turn", "inside"] == 1.2 and table.loc["left bend", "inside"] == -0.8
+    assert table.loc["right turn", "beyond_1m_inside"] == round(2 / 3, 3)
+    assert table.loc["right turn", "plan_over_route"] == 3.0
