@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -436,7 +437,8 @@ def main() -> None:
             for manifest in committed_manifests(j.name):
                 print(f"against {manifest.relative_to(REPO)}:", flush=True)
                 subprocess.call([sys.executable, str(REPO / "benchmarks" / "data_manifest.py"),
-                                 str(root / j.output), "--check", str(manifest)], cwd=REPO)
+                                 str(root / j.output), "--check", str(manifest)], cwd=REPO,
+                                env={**os.environ, "PYTHONPATH": str(REPO)})   # this checkout's code, as the jobs'
 
 
 if __name__ == "__main__":
