@@ -60,3 +60,25 @@ def test_a_path_plan_s_own_speed_decides_its_brakes_not_its_derived_waypoints():
     creeping = np.stack([arc(0.0, 1.2)] * 4)                            # 0.6 m/s each
     row = turn_table(standing, creeping, np.array(["standing"] * 4), np.array([0.0, 0.0, 0.0, 0.6])).iloc[0]
     assert row.network_brakes == 0.75
+
+
+def test_red_lamps_groups_and_rows_read_braking_and_reach():
+    from tests.benchmark_scripts import load_benchmark
+    lamps = load_benchmark("red_lamps")
+    standing = np.zeros((4, 2))                                   # every waypoint at the car: standing
+    keeping = np.stack([np.arange(1, 5) * 2.5, np.zeros(4)], 1)   # 10 m in 2 s at 5 m/s: reach 1
+    slowing = np.stack([np.array([1.0, 1.8, 2.4, 3.0]), np.zeros(4)], 1)   # reach 0.3 at 5 m/s
+    labels = np.stack([standing, standing, slowing, slowing, keeping])
+    speed = np.array([0.0, 0.0, 5.0, 5.0, 5.0])
+    red = np.array([4, 0, 12, 0, 3])
+    groups = lamps.frame_groups(labels, speed, red)
+    assert [np.flatnonzero(m).tolist() for m in groups.values()] == [[0], [1], [2], [3]]
+    assert np.allclose(lamps.reach(labels[2:], speed[2:]), [0.3, 0.3, 1.0])
+    row = lamps.group_row("standing, red lamp in view", labels[[0, 0]], np.stack([standing, keeping]),
+                          np.array([0.0, 5.0]), speed[[0, 0]], np.array([2, 4]))
+    assert row["expert_brakes"] == 1.0 and row["network_brakes"] == 0.5
+    assert row["1-2 px"] == "1.00 / 1.00 (1)" and row["3-4 px"] == "0.00 / 1.00 (1)" and row["5-8 px"] == ""
+    row = lamps.group_row("slowing, no red lamp", labels[[2, 3]], np.stack([slowing, keeping]),
+                          np.zeros(2), speed[[2, 3]], red[[2, 3]])
+    assert row["expert_reach"] == 0.3 and row["network_reach"] == 0.65 and row["network_slows"] == 0.5
+    assert "1-2 px" not in row
