@@ -39,9 +39,14 @@ HORIZON = WAYPOINTS * WAYPOINT_DT   # [s] the last waypoint's time
 
 
 def red_pixels(dataset: DrivingDataset) -> np.ndarray:
-    """Per frame, the number of pixels of class RED_LIGHT (a lit red or yellow lamp) in its semantics."""
-    return np.array([int((np.asarray(cached_route(dataset.root, r.file, ("semantics",))["semantics"][int(r.frame)])
-                          == RED_LIGHT).sum()) for r in dataset.index.itertuples()])
+    """Per frame, the number of pixels of class RED_LIGHT (a lit red or yellow lamp) in its semantics
+    (each route's cached semantics opened once)."""
+    counts = np.zeros(len(dataset.index), int)
+    for file, rows in dataset.index.groupby("file").indices.items():
+        semantics = cached_route(dataset.root, file, ("semantics",))["semantics"]
+        frames = dataset.index.frame.to_numpy()[rows].astype(int)
+        counts[rows] = (np.asarray(semantics[frames]) == RED_LIGHT).sum(axis=(1, 2))
+    return counts
 
 
 def reach(waypoints: np.ndarray, speed: np.ndarray) -> np.ndarray:
@@ -99,7 +104,7 @@ def main() -> None:
     seen = red[red > 0]
     print(f"{args.data} ({args.split}): {len(red)} frames, {len(seen)} with a red or yellow lamp in view; its pixels: "
           f"median {np.median(seen):.0f}, 10 % at most {np.percentile(seen, 10):.0f}, 90 % at most "
-          f"{np.percentile(seen, 90):.0f} (images {np.asarray(cached_route(dataset.root, dataset.index.file[0], ('semantics',))['semantics'][0]).shape})")
+          f"{np.percentile(seen, 90):.0f} (images {tuple(dataset.image_size)})")
     rng = np.random.default_rng(args.seed)
     picked = {g: np.sort(rng.choice(np.flatnonzero(m), min(args.frames, int(m.sum())), replace=False))
               for g, m in frame_groups(labels, speed, red).items()}
