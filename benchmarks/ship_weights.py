@@ -1,6 +1,7 @@
 """Ship a trained run's best checkpoint as an agent's default weights, with its provenance.
 
     python benchmarks/ship_weights.py checkpoints/teacher_s0 [--out agents/weights]
+    python benchmarks/ship_weights.py agents/weights/candidates/RUN.safetensors   # promote a candidate
 
 writes, for the run's model M (transfuser, lightfuser, ...):
 - `M_compact.safetensors`: the run's `best.safetensors` (at most 25 MB);
@@ -8,6 +9,10 @@ writes, for the run's model M (transfuser, lightfuser, ...):
   validation losses of the checkpoint, and the commands that made it (collect, train or distill,
   rebuilt from the recorded settings);
 - `M_compact.epochs.csv`, `M_compact.steps.csv`: the run's loss logs.
+
+A candidate (a run shipped with `--out agents/weights/candidates --name RUN`, committed because the run's
+folder does not outlive its machine) is promoted from its committed files: the same weights and logs,
+its card with the candidate it came from.
 """
 from __future__ import annotations
 
@@ -94,14 +99,35 @@ def ship(run: Path, out: Path, name: str | None = None) -> Path:
     return out / f"{name}.safetensors"
 
 
+def promote(candidate: Path, out: Path) -> Path:
+    """Copy a committed candidate (RUN.safetensors with RUN.json and its logs) to OUT/MODEL_PRESET.*."""
+    card_path = candidate.with_suffix(".json")
+    if not card_path.exists():
+        raise SystemExit(f"{candidate}: no card {card_path.name} beside it; a candidate is written by "
+                         f"`ship_weights.py checkpoints/RUN --out {candidate.parent} --name {candidate.stem}`")
+    card = json.loads(card_path.read_text())
+    name = f"{card['model']}_{card['preset']}"
+    out.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(candidate, out / f"{name}.safetensors")
+    for log in ("epochs", "steps"):
+        shutil.copyfile(candidate.with_suffix(f".{log}.csv"), out / f"{name}.{log}.csv")
+    card["promoted_from"] = candidate.name
+    (out / f"{name}.json").write_text(json.dumps(card, indent=1) + "\n")
+    return out / f"{name}.safetensors"
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("run", type=Path, help="a `drivebench train` or `distill` output folder")
+    p.add_argument("run", type=Path, help="a `drivebench train` or `distill` output folder, or a candidate's "
+                                          ".safetensors file (promoted with its card and logs)")
     p.add_argument("--out", type=Path, default=Path(__file__).resolve().parents[1] / "agents" / "weights")
     p.add_argument("--name", default=None, help="file name without suffix (default MODEL_PRESET, what an agent "
                                                 "loads; a candidate: the run's name)")
     args = p.parse_args()
-    print(f"shipped {ship(args.run, args.out, args.name)}")
+    if args.run.suffix == ".safetensors":
+        print(f"shipped {promote(args.run, args.out)}")
+    else:
+        print(f"shipped {ship(args.run, args.out, args.name)}")
 
 
 if __name__ == "__main__":

@@ -12,6 +12,11 @@ for less steering.
 A second table, per place (junction turn or bend) and direction, gives the ego's median offset
 from the route toward the turn's inside: a positive offset cuts the corner, which in a right turn
 (right-hand traffic, the tight one) leads over the inside kerb.
+
+A third table (`--lateral`), per place including straight road, gives the ego's signed offset from
+the route (left positive) and its plan's 1-s point's, whatever the turn: a driver that sits right of
+its route everywhere (right-hand traffic: the kerb and the buildings are on the right) shows it on
+straight road, where the turn's inside does not enter.
 """
 from __future__ import annotations
 
@@ -33,6 +38,8 @@ SPEED_BINS = [0.5, 1, 2, 3, 4, 6, 12]   # [m/s]
 MIN_ROUTE_CURVATURE = 0.02              # [1/m] inside the curved part of a turn or bend
 NEAR_ROUTE = 1.5                        # [m]
 STRIDE = 3                              # steps between samples
+LATERAL_MIN_SPEED = 2.0                 # [m/s] the lateral table: driving, not creeping or queueing
+LATERAL_REACH = (1.0, 3.0)              # [m] along, across: matched to the route, not off the road
 
 
 def turn_samples(folder: str, routes: set[str] | None = None) -> pd.DataFrame:
@@ -69,6 +76,42 @@ def turn_samples(folder: str, routes: set[str] | None = None) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["place", "speed", "distance", "inside", "route", "plan", "ego"])
 
 
+def lateral_samples(folder: str, routes: set[str] | None = None) -> pd.DataFrame:
+    """One row per sampled step above LATERAL_MIN_SPEED within LATERAL_REACH of the route: the place,
+    the ego's signed offset from the route (left +) and its plan's 1-s point's from the route where
+    that point lies (NaN for a driver that records no plan)."""
+    _, run, records = load_run(folder)
+    records = [r for r in records if routes is None or r.route_id in routes]
+    rows = []
+    for _, town, route, t in route_traces(folder, run, records):
+        options = road_options(route, town)
+        xy = np.stack([t["x"], t["y"]], 1).astype(float)
+        for k in range(0, len(xy), STRIDE):
+            if t["speed"][k] < LATERAL_MIN_SPEED:
+                continue
+            completion = float(t["route_completion"][k])
+            i = route_point(route, xy[k], completion)
+            along, left = to_local(xy[k:k + 1], route.points[i], float(route.headings[i]))[0]
+            if abs(along) > LATERAL_REACH[0] or abs(left) > LATERAL_REACH[1]:
+                continue
+            aim = t["predicted"][k, 1:2].astype(float)
+            plan_left = np.nan
+            if not np.isnan(aim).any():
+                j = route_point(route, aim[0], completion)
+                plan_left = float(to_local(aim, route.points[j], float(route.headings[j]))[0][1])
+            rows.append((place_of(town, route, options, i), float(left), plan_left))
+    return pd.DataFrame(rows, columns=["place", "ego_left", "plan_left"])
+
+
+def by_place_signed(samples: pd.DataFrame, beyond: float = 0.5) -> pd.DataFrame:
+    """Per place: samples, the ego's median signed offset (left +), the shares more than `beyond` m
+    right and left of the route, and the plan's 1-s point's median signed offset."""
+    s = samples.assign(right=samples.ego_left < -beyond, left=samples.ego_left > beyond)
+    return s.groupby("place").agg(samples=("ego_left", "size"), ego_left=("ego_left", "median"),
+                                  beyond_right=("right", "mean"), beyond_left=("left", "mean"),
+                                  plan_left=("plan_left", "median")).round(3)
+
+
 def by_speed(samples: pd.DataFrame) -> pd.DataFrame:
     """Medians per speed bin: samples, the plan's and the ego's curvature, and ego / plan."""
     s = samples.assign(ratio=samples.ego / samples.plan.clip(lower=1e-3),
@@ -89,8 +132,15 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("folders", nargs="+", help="run folders with traces/")
     parser.add_argument("--routes", nargs="+", help="only these route ids")
+    parser.add_argument("--lateral", action="store_true", help="only the signed lateral table, every place")
     args = parser.parse_args()
     for folder in args.folders:
+        if args.lateral:
+            samples = lateral_samples(folder, set(args.routes) if args.routes else None)
+            print(f"{folder}: signed offset from the route (left +), {len(samples)} steps above "
+                  f"{LATERAL_MIN_SPEED} m/s:")
+            print(by_place_signed(samples).to_string(), "\n")
+            continue
         samples = turn_samples(folder, set(args.routes) if args.routes else None)
         near = samples[samples.distance <= NEAR_ROUTE]
         print(f"{folder}: {len(near)} steps in turns within {NEAR_ROUTE} m of the route, "

@@ -162,7 +162,7 @@ def test_compare_counts_collisions_side_by_side_and_marks_a_run_without_them(tmp
     from pathlib import Path
     from drivebench.reports.collision import COLLISIONS, Collision
     from drivebench.reports.compare import compare
-    mini = Path(__file__).resolve().parents[1] / "docs" / "results" / "lightfuser_compact_mini_seed0"
+    mini = Path(__file__).resolve().parents[1] / "docs" / "results" / "lightfuser_compact_mini_seed0_session13"
     header = ",".join(["route", "rep", *Collision.__dataclass_fields__, "where", "by", "plan"]) + "\n"
     row = "3,0,12.0,120,vehicle,car,2.0,2.0,1.5,road,0.1,0.0,{},2.0,0.0,False,{},{},go\n"
     folders = []

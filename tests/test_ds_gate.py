@@ -8,13 +8,14 @@ by a float rounding): the same weights and code on another CPU drive other route
 collision rule mini DS 14.03 on one machine, 10.81 on an AMD EPYC with AVX2 only), so a new run is gated
 against the mean over those runs with allowed drops at least the one-sided prediction bound (alpha
 0.001) of a new run from their scores; the route completion is gated the same way (`--max-rc-drop`),
-since routes 1, 3 and 5 are finished in every committed run while their DS moves. Shipping new weights means committing a new
+since routes 2 and 5 are finished in every committed run (route 2 at DS 0.1-5.3). Shipping new weights means committing a new
 baseline and noise runs with them, which the first test checks so that a stale baseline fails loudly
 instead of gating the wrong thing.
 """
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -33,6 +34,7 @@ MAX_DS_DROP = 2.0       # [DS points] on the suite's driving score, at least
 MAX_ROUTE_DROP = 20.0   # [DS points] on any one route, at least
 MAX_RC_DROP = 20.0      # [RC points] on the suite and on any one route, at least
 NOISE_ALPHA = 0.001     # probability that a run with nothing changed falls below the allowed drop
+FINISHED_ROUTE = 2      # a `mini` route the shipped LightFuser finishes in the baseline and every noise run
 REMAKE = (f"rm -r {BASELINE.relative_to(ROOT)} {BASELINE.relative_to(ROOT)}_jitter* && "
           f"python benchmarks/make_ds_gate_baseline.py --agent {AGENT}")
 
@@ -71,16 +73,16 @@ def test_the_committed_gate_fails_a_lightfuser_that_stops_driving(tmp_path):
 
 
 def test_the_committed_gate_fails_a_lightfuser_newly_stuck_on_a_route_it_always_finished(tmp_path):
-    """Route 1 of `mini` is finished in the baseline and every jittered run, at DS 1.7-3.4: a
-    LightFuser stuck half-way there loses about 1.3 DS, which no DS bound can see, and the
+    """Route 2 of `mini` is finished in the baseline and every jittered run (session 31's weights), at DS
+    0.1-5.3: a LightFuser stuck half-way there loses next to no DS, which no DS bound can see, and the
     completion gate fails it."""
     import shutil
     from drivebench.reports.regress import regress
     stuck = tmp_path / "stuck"
     shutil.copytree(BASELINE, stuck)
-    record = stuck / "records" / "route_1_rep0.json"
+    record = stuck / "records" / f"route_{FINISHED_ROUTE}_rep0.json"
     rec = json.loads(record.read_text())
-    assert rec["score_route"] == 100.0, "route 1 is no longer finished in the baseline: pick another route"
+    assert rec["score_route"] == 100.0, f"route {FINISHED_ROUTE} is no longer finished in the baseline: pick another route"
     rec["score_route"] = 50.0
     record.write_text(json.dumps(rec))
     results = json.loads((stuck / "results.json").read_text())
@@ -93,7 +95,8 @@ def test_the_committed_gate_fails_a_lightfuser_newly_stuck_on_a_route_it_always_
                 noise_alpha=NOISE_ALPHA)
     assert regress(str(BASELINE), str(stuck), **gate).ok          # the DS gate alone lets it through
     result = regress(str(BASELINE), str(stuck), **gate, max_rc_drop=MAX_RC_DROP)
-    assert not result.ok and "route 1 (rep 0" in result.report and "RC 100.0 -> 50.0" in result.report
+    assert not result.ok and f"route {FINISHED_ROUTE} (rep 0" in result.report
+    assert re.search(r"RC (99\.\d|100\.0) -> 50\.0", result.report), result.report   # the runs' mean, to rounding
 
 
 def test_the_shipped_lightfuser_drives_mini_no_worse_than_its_baseline(tmp_path):

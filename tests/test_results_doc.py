@@ -9,11 +9,11 @@ import pytest
 from tests.benchmark_scripts import load_benchmark
 
 RESULTS = Path(__file__).resolve().parents[1] / "docs" / "results"
-SLIDE = RESULTS / "lightfuser_compact_mini_seed0"        # scoring rules 2, contact model slide
+SLIDE = RESULTS / "lightfuser_compact_mini_seed0_session13"        # scoring rules 2, contact model slide
 PIN = RESULTS / "lightfuser_compact_mini_seed0_pin"      # scoring rules 2, contact model pin
 
 
-JITTER = RESULTS / "lightfuser_compact_mini_seed0_jitter1"  # the same weights, other routes' DS
+JITTER = RESULTS / "lightfuser_compact_mini_seed0_session13_jitter1"  # the same weights, other routes' DS
 
 
 def halved_copy(tmp_path: Path) -> Path:
@@ -65,7 +65,8 @@ def test_a_row_shows_the_open_loop_loss_of_the_weights_it_drove(tmp_path):
     """Found by the weights' digest in run.json, not by their path: the card's validation waypoint
     loss; blank for weights not committed or a group of two weights, and no column without any."""
     doc = load_benchmark("write_results_doc")
-    card = json.loads((RESULTS.parents[1] / "agents" / "weights" / "lightfuser_compact.json").read_text())
+    # SLIDE was driven by the session-10 student, shipped until session 31 and a candidate since
+    card = json.loads((RESULTS.parents[1] / "agents" / "weights" / "candidates" / "student_curriculum_s0.json").read_text())
     other = str(with_weights_digest(tmp_path, "0123456789abcdef"))
     assert doc.open_loop_waypoints([str(SLIDE)]) == f"{card['val']['waypoints']:.3f}"
     assert doc.open_loop_waypoints([other]) == ""

@@ -135,7 +135,7 @@ def test_compare_counts_road_exits_side_by_side_and_marks_a_run_without_them(tmp
     import shutil
     from pathlib import Path
     from drivebench.reports.compare import compare
-    mini = Path(__file__).resolve().parents[1] / "docs" / "results" / "lightfuser_compact_mini_seed0"
+    mini = Path(__file__).resolve().parents[1] / "docs" / "results" / "lightfuser_compact_mini_seed0_session13"
     header = "route,rep,status,step,time,speed,place,side,route_offset,heading_error,plan_lead,tracking,final,by\n"
     exit_row = "3,0,got blocked,10,1.0,3.0,{},-1.9,-20.0,1.5,0.4,True,plan\n"
     folders = []
@@ -170,3 +170,15 @@ def test_turn_tracking_by_place_reports_the_offset_toward_the_inside():
     assert table.loc["right turn", "inside"] == 1.2 and table.loc["left bend", "inside"] == -0.8
     assert table.loc["right turn", "beyond_1m_inside"] == round(2 / 3, 3)
     assert table.loc["right turn", "plan_over_route"] == 3.0
+
+
+def test_the_signed_lateral_table_tells_a_driver_right_of_its_route_from_one_left_of_it():
+    import pandas as pd
+    from tests.benchmark_scripts import load_benchmark
+    tracking = load_benchmark("turn_tracking")
+    samples = pd.DataFrame({"place": ["road"] * 4 + ["left turn"] * 2,
+                            "ego_left": [-0.6, -0.7, -0.2, 0.1, 0.8, 0.2], "plan_left": [-0.5, -0.5, -0.1, 0.0, 1.0, 0.6]})
+    table = tracking.by_place_signed(samples)
+    assert table.loc["road", "samples"] == 4 and table.loc["road", "ego_left"] == -0.4
+    assert table.loc["road", "beyond_right"] == 0.5 and table.loc["road", "beyond_left"] == 0.0
+    assert table.loc["left turn", "beyond_left"] == 0.5 and table.loc["left turn", "plan_left"] == 0.8

@@ -70,7 +70,7 @@ def test_the_frame_reads_the_traces_of_blocked_and_timed_out_routes_only(tmp_pat
 def test_compare_counts_the_causes_side_by_side_and_marks_a_run_without_them(tmp_path):
     import shutil
     from drivebench.reports.compare import compare
-    mini = Path(__file__).resolve().parents[1] / "docs" / "results" / "lightfuser_compact_mini_seed0"
+    mini = Path(__file__).resolve().parents[1] / "docs" / "results" / "lightfuser_compact_mini_seed0_session13"
     header = "route,rep,status,stood,stood_pushing,last_stand_s,asked,touching,cause\n"
     folders = []
     for name, rows in (("a", ["3,0,got blocked,0.8,0.5,180.1,1.0,1.0,braking"]),

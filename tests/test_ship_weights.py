@@ -2,6 +2,8 @@
 driver and routes among them, and the training command with its extra data."""
 import json
 
+import pytest
+
 from tests.benchmark_scripts import load_benchmark
 
 ship_weights = load_benchmark("ship_weights")
@@ -43,3 +45,19 @@ def test_a_card_names_the_layout_and_the_views_its_run_and_data_had():
             "target_min_distance": 4.0, "target_plan": "leaderboard"}
     assert "--view-shift" in ship_weights.collect_command({**data, "views": {"max_lateral": 1.5}}).split()
     assert "--view-shift" not in ship_weights.collect_command(data).split()
+
+
+def test_a_candidate_is_promoted_with_its_weights_logs_and_card(tmp_path):
+    candidates = tmp_path / "candidates"
+    candidates.mkdir()
+    for suffix, text in ((".safetensors", "weights"), (".epochs.csv", "epoch\n1\n"), (".steps.csv", "step\n10\n")):
+        (candidates / f"teacher_x_s0{suffix}").write_text(text)
+    (candidates / "teacher_x_s0.json").write_text(json.dumps({"model": "transfuser", "preset": "compact", "run": "r"}))
+    shipped = ship_weights.promote(candidates / "teacher_x_s0.safetensors", tmp_path)
+    assert shipped == tmp_path / "transfuser_compact.safetensors" and shipped.read_text() == "weights"
+    assert (tmp_path / "transfuser_compact.steps.csv").read_text() == "step\n10\n"
+    card = json.loads((tmp_path / "transfuser_compact.json").read_text())
+    assert card["promoted_from"] == "teacher_x_s0.safetensors" and card["run"] == "r"
+    (candidates / "teacher_x_s0.json").unlink()
+    with pytest.raises(SystemExit, match="no card teacher_x_s0.json"):
+        ship_weights.promote(candidates / "teacher_x_s0.safetensors", tmp_path)
