@@ -64,6 +64,7 @@ LAMPS_PAIR = (("transfuser", "teacher_lamps_s0"), ("lightfuser", "student_lamps_
 SESSION10_PAIR = (("lightfuser", "student_curriculum_s0"), ("transfuser", "teacher_s0"))
 ARMS = ("none", "full", "step", "ramp", "task", "feature")
 DAGGER_DATA = "train_lamps_dagger_t0"   # teacher_lamps_s0 driving, the expert labelling (agents/training/dagger.py)
+DAGGER2_DATA = "train_lamps_dagger_t1"  # the second iteration: teacher_lamps_dagger_s0 driving other routes
 LAMPS_DATA = "train_lamps_s0"   # collected on the world with directional lamps and far signal heads
 
 
@@ -243,6 +244,16 @@ def jobs(root: Path) -> list[Job]:
              distill("student_lamps_curriculum_s1", "curriculum", "teacher_lamps_s1", 1),
              evaluate("transfuser_lamps_t1_l6_s0", "transfuser", "teacher_lamps_s1", 0),
              evaluate("lightfuser_lamps_t1_l6_s0", "lightfuser", "student_lamps_curriculum_s1", 0)]
+    # session 31: over seeds 0-2 the shipped pair ends about half its routes pushing against a building, pole
+    # or barrier after a road exit on the right it never comes back from, and once beside its line its plan
+    # leads 0.06-0.19 of the expert's way back (benchmarks/on_policy_plans.py): one DAgger iteration left
+    # that as it was. A second iteration, the shipped teacher driving 21 other training routes (every 6th
+    # from the 3rd), both DAgger folders beside the expert's frames; teacher_lamps_dagger_s0's recipe, seed
+    # and budget, read against it at evaluation seed 0 as pre-registered in docs/results.md ("Analysis: session 31")
+    grid += [collect_dagger(DAGGER2_DATA, "teacher_lamps_dagger_s0", ",".join(dagger_routes(offset=3))),
+             train("teacher_lamps_dagger2_s0", "transfuser", 0, LAMPS_DATA,
+                   ("--extra-data", str(data / DAGGER_DATA), str(data / DAGGER2_DATA))),
+             evaluate("transfuser_lamps_dagger2_l6_s0", "transfuser", "teacher_lamps_dagger2_s0", 0)]
     for model in ("latefusion", "geometricfusion"):
         grid += [train(f"{model}_lamps_s0", model, 0, LAMPS_DATA)]
         grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s) for s in EVAL_SEEDS]
@@ -372,12 +383,14 @@ def ready(job: Job) -> bool:
 
 
 def next_job(todo: list[Job], root: Path) -> Job | None:
-    """The first unfinished job in the grid's order, skipping a collection no later job needs. When that
+    """The first unfinished job in the grid's order, skipping a collection no later job needs or one
+    `deferred` behind a training run that does not read it. When that
     is a collection, the evaluations listed after it, before the next unfinished training run, whose
     weights are already here go first: they need no data, and an evaluation cannot be parked, so one left
     behind a 40-60 min collection and a training run is the one a session's end cuts off."""
     pending = [(i, j) for i, j in enumerate(todo) if not j.done(root)]
     pending = [(i, j) for i, j in pending if j.kind != "collect" or needed_later(j, todo[i + 1:], root)]
+    pending = [(i, j) for i, j in pending if j.kind != "collect" or not deferred(j, todo[i + 1:], root)]
     if not pending:
         return None
     first = pending[0][1]
@@ -388,6 +401,21 @@ def next_job(todo: list[Job], root: Path) -> Job | None:
             if j.kind == "evaluate" and ready(j):
                 return j
     return first
+
+
+def deferred(collect: Job, later: list[Job], root: Path) -> bool:
+    """Whether an unfinished training run that does not read this data comes before the first job that
+    does: the data waits for it, so that a collection listed early for a run far down the grid (a DAgger
+    folder a later recipe reads again) is not made on a machine that will not live to that run."""
+    folder = str(root / collect.output)
+    for job in later:
+        if job.done(root):
+            continue
+        if folder in job.argv:
+            return False
+        if job.kind == "train":
+            return True
+    return False
 
 
 def needed_later(collect: Job, later: list[Job], root: Path) -> bool:

@@ -183,3 +183,17 @@ def test_an_unfinished_evaluation_parks_its_finished_routes_and_the_next_machine
     (restored / "records" / "route_2_rep0.json").write_text("{}")       # this machine went on: never replaced
     assert not run_grid.unpark(job, new, parked, runs)
     assert (restored / "records" / "route_2_rep0.json").exists()
+
+
+def test_a_collection_waits_behind_a_training_run_that_does_not_read_it(tmp_path):
+    first, later = (str(tmp_path / "data" / name) for name in ("a", "b"))
+    collect_b = run_grid.Job("b", ["collect", "--out", later], "data/b", "collect")
+    own = run_grid.Job("t", ["train", "--data", first], "checkpoints/t", "train")     # reads a only
+    reader = run_grid.Job("u", ["train", "--data", first, "--extra-data", later], "checkpoints/u", "train")
+    todo = [collect_b, own, reader]
+    assert run_grid.deferred(collect_b, todo[1:], tmp_path)
+    assert run_grid.next_job(todo, tmp_path) is own                         # b is not collected before t
+    (tmp_path / "checkpoints" / "t").mkdir(parents=True)
+    (tmp_path / "checkpoints" / "t" / "last.json").write_text(json.dumps({"epoch": 30}))
+    assert not run_grid.deferred(collect_b, todo[1:], tmp_path)
+    assert run_grid.next_job(todo, tmp_path) is collect_b                   # its reader is next: collect it now
