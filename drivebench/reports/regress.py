@@ -13,8 +13,8 @@ give a wide bound, as they should.
 
 With `--max-rc-drop` the route completion is gated the same way, for the suite and each route. A
 learned driver's DS moves with every collision a float rounding adds or removes, while whether it
-finishes a route often does not move at all (the shipped LightFuser on `mini`: DS std 5.6 across its
-jittered runs, RC 100 on three routes in every one), so a driver that newly gets stuck on such a
+finishes a route often does not move at all (the shipped LightFuser on `mini`: DS std 5.4 across its
+baseline and jittered runs, the same RC on four routes in every one), so a driver that newly gets stuck on such a
 route fails the gate even where its DS is too chaotic to tell.
 """
 from __future__ import annotations
