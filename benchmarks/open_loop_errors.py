@@ -9,6 +9,8 @@ turn entry point was skipped and the target is the turn's exit), expert state an
 Prints, per checkpoint, mean absolute errors [m] of the last waypoint (2 s ahead) split into
 longitudinal (along the expert's path) and lateral, and the error of the speed the controller would
 derive from the first two waypoints, for each group; the same frames for every checkpoint.
+`left` is the mean signed lateral error (ego frame y, left +): a plan biased to one side shows there,
+where the absolute `across` mixes both sides.
 """
 from __future__ import annotations
 
@@ -84,17 +86,17 @@ def frame_table(loader: DataLoader) -> tuple[pd.DataFrame, np.ndarray]:
 
 def error_table(frames: pd.DataFrame, truth: np.ndarray, pred: np.ndarray) -> pd.DataFrame:
     along, across = along_and_across(pred, truth)
-    f = frames.assign(along=np.abs(along), across=np.abs(across),
+    f = frames.assign(along=np.abs(along), across=np.abs(across), left=across,
                       overshoot=along > 1.0, speed_err=np.abs(controller_speed(pred) - controller_speed(truth)),
                       l1=np.abs(pred - truth).mean((1, 2)))
     groups = []
     for key in ("command", "target", "expert", "speed_bin"):
         g = f.groupby(key).agg(frames=("l1", "size"), l1=("l1", "mean"), along=("along", "mean"),
-                               across=("across", "mean"), speed_err=("speed_err", "mean"),
+                               across=("across", "mean"), left=("left", "mean"), speed_err=("speed_err", "mean"),
                                too_far=("overshoot", "mean"))
         g.index = [f"{key}={k}" for k in g.index]
         groups.append(g)
-    total = f[["l1", "along", "across", "speed_err", "overshoot"]].mean().rename({"overshoot": "too_far"})
+    total = f[["l1", "along", "across", "left", "speed_err", "overshoot"]].mean().rename({"overshoot": "too_far"})
     groups.append(pd.DataFrame([{"frames": len(f), **total}], index=["all"]))
     return pd.concat(groups).round(3)
 

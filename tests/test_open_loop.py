@@ -82,3 +82,20 @@ def test_red_lamps_groups_and_rows_read_braking_and_reach():
                           np.zeros(2), speed[[2, 3]], red[[2, 3]])
     assert row["expert_reach"] == 0.3 and row["network_reach"] == 0.65 and row["network_slows"] == 0.5
     assert "1-2 px" not in row
+
+
+def test_open_loop_errors_keep_the_side_of_a_lateral_error():
+    """A plan 1 m left of the expert's on one frame and 1 m right on another: the absolute error is 1 m
+    on both, the signed mean 0; two frames left of it give +1."""
+    import numpy as np
+    import pandas as pd
+    from tests.benchmark_scripts import load_benchmark
+    errors = load_benchmark("open_loop_errors")
+    truth = np.tile(np.array([[2.0, 0.0], [4.0, 0.0], [6.0, 0.0], [8.0, 0.0]]), (2, 1, 1))
+    frames = pd.DataFrame({"command": ["follow"] * 2, "target": ["ahead"] * 2, "expert": ["driving"] * 2,
+                           "speed_bin": ["5-10"] * 2})
+    both = truth + np.array([[[0.0, 1.0]], [[0.0, -1.0]]])
+    table = errors.error_table(frames, truth, both)
+    assert table.loc["all", "across"] == 1.0 and table.loc["all", "left"] == 0.0
+    table = errors.error_table(frames, truth, truth + np.array([0.0, 1.0]))
+    assert table.loc["command=follow", "left"] == 1.0
