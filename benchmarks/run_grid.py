@@ -61,7 +61,7 @@ EVAL_SEEDS = (0, 1, 2)
 # the corrected-world pair: each agent and the training run of its weights
 LAMPS_PAIR = (("transfuser", "teacher_lamps_s0"), ("lightfuser", "student_lamps_curriculum_s0"))
 # the pair shipped from session 10 to 31 (on the world before directional lamps; agents/weights/candidates)
-SESSION10_PAIR = (("lightfuser", "student_curriculum_s0"), ("transfuser", "teacher_s0"))
+FIRST_PAIR = (("lightfuser", "student_curriculum_s0"), ("transfuser", "teacher_s0"))
 ARMS = ("none", "full", "step", "ramp", "task", "feature")
 DAGGER_DATA = "train_lamps_dagger_t0"   # teacher_lamps_s0 driving, the expert labelling (agents/training/dagger.py)
 DAGGER2_DATA = "train_lamps_dagger_t1"  # the second iteration: teacher_lamps_dagger_s0 driving other routes
@@ -155,11 +155,11 @@ def jobs(root: Path) -> list[Job]:
                           "--workers", "2", "--out", str(runs / name), "--resume", "--quiet"], f"runs/{name}",
                    "evaluate")
 
-    # the session-10 pair (shipped in agents/weights until session 31, now the candidates of its runs'
+    # the first shipped pair (shipped in agents/weights until session 31, now the candidates of its runs'
     # names) on longest6-like over the evaluation seeds: Table 4's learned rows for what `drivebench
     # evaluate --agent lightfuser` drove then (about 40 min each here), in the default `slide` contact
     # model (the `pin` runs of session 12 are docs/results/*_shipped_pin_l6_s0)
-    grid = [evaluate(f"{agent}_shipped_l6_s{s}", agent, run, s) for s in EVAL_SEEDS for agent, run in SESSION10_PAIR]
+    grid = [evaluate(f"{agent}_shipped_l6_s{s}", agent, run, s) for s in EVAL_SEEDS for agent, run in FIRST_PAIR]
     # directional lamps and far signal heads (docs/world.md): the world the ego's camera sees changed,
     # so the data, the teacher and everything distilled from it are made again on it (4 m target rule)
     # (with its shifted views since session 29: the same frames, bit for bit, and each frame's view beside

@@ -65,7 +65,7 @@ def test_a_row_shows_the_open_loop_loss_of_the_weights_it_drove(tmp_path):
     """Found by the weights' digest in run.json, not by their path: the card's validation waypoint
     loss; blank for weights not committed or a group of two weights, and no column without any."""
     doc = load_benchmark("write_results_doc")
-    # SLIDE was driven by the session-10 student, shipped until session 31 and a candidate since
+    # SLIDE was driven by the first shipped student, shipped until session 31 and a candidate since
     card = json.loads((RESULTS.parents[1] / "agents" / "weights" / "candidates" / "student_curriculum_s0.json").read_text())
     other = str(with_weights_digest(tmp_path, "0123456789abcdef"))
     assert doc.open_loop_waypoints([str(SLIDE)]) == f"{card['val']['waypoints']:.3f}"

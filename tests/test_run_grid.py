@@ -37,7 +37,7 @@ def test_data_is_collected_again_only_for_an_unfinished_job(tmp_path):
     assert not run_grid.needed_later(collect, [], tmp_path)
 
 
-def test_the_grid_starts_with_the_session10_pair_then_the_data_and_the_teacher_on_todays_world(tmp_path):
+def test_the_grid_starts_with_the_first_pair_then_the_data_and_the_teacher_on_todays_world(tmp_path):
     grid = run_grid.jobs(tmp_path)
     names = [job.name for job in grid]
     shipped = [job for job in grid if "_shipped_" in job.name]
@@ -47,7 +47,7 @@ def test_the_grid_starts_with_the_session10_pair_then_the_data_and_the_teacher_o
     assert collects and all(job.argv[job.argv.index("--contact-model") + 1] == "pin" for job in collects)
     dagger = [job for job in grid if "--driver" in job.argv]                # a driver in the evaluation's world
     assert dagger and not any("--contact-model" in job.argv for job in dagger)
-    pinned = [Path(job.argv[job.argv.index("--checkpoint") + 1]).name for job in shipped]   # the session-10 pair
+    pinned = [Path(job.argv[job.argv.index("--checkpoint") + 1]).name for job in shipped]   # the first shipped pair
     assert set(pinned) == {"teacher_s0.safetensors", "student_curriculum_s0.safetensors"}
     assert names[len(shipped):len(shipped) + 2] == [run_grid.LAMPS_DATA, "teacher_lamps_s0"]
     assert len(names) == len(set(names))
