@@ -75,6 +75,16 @@ def collect_command(data: dict) -> str:
     return " ".join(words)
 
 
+LOGS = ("epochs", "steps")
+
+
+def copy_files(weights: Path, logs: dict[str, Path], out: Path, name: str) -> None:
+    """The weights and loss logs as OUT/NAME.safetensors and OUT/NAME.LOG.csv (the card is written apart)."""
+    shutil.copyfile(weights, out / f"{name}.safetensors")
+    for log, path in logs.items():
+        shutil.copyfile(path, out / f"{name}.{log}.csv")
+
+
 def ship(run: Path, out: Path, name: str | None = None) -> Path:
     """Copy the run's best checkpoint to OUT/NAME.safetensors (NAME: the agent's default file name,
     MODEL_PRESET) with its card and logs."""
@@ -85,9 +95,7 @@ def ship(run: Path, out: Path, name: str | None = None) -> Path:
         raise SystemExit(f"{best}: {size_mb:.1f} MB, over the {MAX_MB:.0f} MB limit for shipped weights")
     name = name or f"{meta['model']}_{meta['preset']}"
     out.mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(best, out / f"{name}.safetensors")
-    for log in ("epochs", "steps"):
-        shutil.copyfile(run / f"{log}.csv", out / f"{name}.{log}.csv")
+    copy_files(best, {log: run / f"{log}.csv" for log in LOGS}, out, name)
     card = {"model": meta["model"], "preset": meta["preset"], "epoch": meta.get("epoch"), "val": meta.get("val"),
             "size_mb": round(size_mb, 2), "run": str(run),
             "commands": [collect_command(data) for data in (meta["data"], *meta.get("extra_data", ()))]
@@ -108,9 +116,7 @@ def promote(candidate: Path, out: Path) -> Path:
     card = json.loads(card_path.read_text())
     name = f"{card['model']}_{card['preset']}"
     out.mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(candidate, out / f"{name}.safetensors")
-    for log in ("epochs", "steps"):
-        shutil.copyfile(candidate.with_suffix(f".{log}.csv"), out / f"{name}.{log}.csv")
+    copy_files(candidate, {log: candidate.with_suffix(f".{log}.csv") for log in LOGS}, out, name)
     card["promoted_from"] = candidate.name
     (out / f"{name}.json").write_text(json.dumps(card, indent=1) + "\n")
     return out / f"{name}.safetensors"

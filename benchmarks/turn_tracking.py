@@ -42,17 +42,23 @@ LATERAL_MIN_SPEED = 2.0                 # [m/s] the lateral table: driving, not 
 LATERAL_REACH = (1.0, 3.0)              # [m] along, across: matched to the route, not off the road
 
 
+def traced_routes(folder: str, routes: set[str] | None = None):
+    """(town, planned route, its road options, trace, the ego's xy) of every traced route of the run,
+    only `routes` if given (runs with traces of different routes compared on the same ones)."""
+    _, run, records = load_run(folder)
+    records = [r for r in records if routes is None or r.route_id in routes]
+    for _, town, route, t in route_traces(folder, run, records):
+        yield town, route, road_options(route, town), t, np.stack([t["x"], t["y"]], 1).astype(float)
+
+
 def turn_samples(folder: str, routes: set[str] | None = None) -> pd.DataFrame:
     """One row per sampled step in a turn: where (turn or bend, left or right), speed, the distance
     from the route and the offset toward the turn's inside, the route's, the plan's and the ego's
     curvature (signed toward the turn). `routes`: only these route ids (runs with traces of
     different routes compared on the same ones)."""
-    _, run, records = load_run(folder)
-    records = [r for r in records if routes is None or r.route_id in routes]
     rows = []
-    for _, town, route, t in route_traces(folder, run, records):
-        options, headings = road_options(route, town), np.unwrap(route.headings)
-        xy = np.stack([t["x"], t["y"]], 1).astype(float)
+    for town, route, options, t, xy in traced_routes(folder, routes):
+        headings = np.unwrap(route.headings)
         yaw = np.unwrap(np.asarray(t["heading"], float))
         for k in range(2, len(xy) - 2, STRIDE):
             if t["speed"][k] < 0.5 or np.isnan(t["predicted"][k, 1, 0]):
@@ -80,12 +86,8 @@ def lateral_samples(folder: str, routes: set[str] | None = None) -> pd.DataFrame
     """One row per sampled step above LATERAL_MIN_SPEED within LATERAL_REACH of the route: the place,
     the ego's signed offset from the route (left +) and its plan's 1-s point's from the route where
     that point lies (NaN for a driver that records no plan)."""
-    _, run, records = load_run(folder)
-    records = [r for r in records if routes is None or r.route_id in routes]
     rows = []
-    for _, town, route, t in route_traces(folder, run, records):
-        options = road_options(route, town)
-        xy = np.stack([t["x"], t["y"]], 1).astype(float)
+    for town, route, options, t, xy in traced_routes(folder, routes):
         for k in range(0, len(xy), STRIDE):
             if t["speed"][k] < LATERAL_MIN_SPEED:
                 continue
