@@ -143,6 +143,8 @@ def test_the_recovery_table_gives_a_network_that_ignores_the_offset_gain_zero_an
     table = recovery_table(labels, half, shifts)
     assert table.gain.tolist() == [0.5, 0.5] and table.line_on.tolist() == ["left", "right"]
     assert table.shift_m.tolist() == ["0.75-1.50", "0.00-0.75"] and table.views.tolist() == [2, 2]
+    parts = recovery_table(labels, half, shifts, {"sensors": straight, "target": labels})
+    assert parts.gain_sensors.tolist() == [0.0, 0.0] and parts.gain_target.tolist() == [1.0, 1.0]
 
 
 def test_open_loop_on_views_reads_the_views_of_straight_frames(folders, tmp_path):
@@ -157,3 +159,9 @@ def test_open_loop_on_views_reads_the_views_of_straight_frames(folders, tmp_path
     table = open_loop([str(ckpt)], OpenLoopConfig(str(views), split="all", frames=20, views=True))
     assert set(table.line_on) <= {"left", "right"} and table.views.sum() > 0
     assert (table.label_lateral > 0.3).all()
+    by_input = open_loop([str(ckpt)], OpenLoopConfig(str(views), split="all", frames=20, views=True, by_input=True))
+    assert by_input.gain.tolist() == table.gain.tolist()       # the same views, driven as before
+    assert {"gain_sensors", "gain_target"} <= set(by_input.columns)
+    assert (by_input.gain_sensors != by_input.gain).any() or (by_input.gain_target != by_input.gain).any()
+    with pytest.raises(ValueError, match="--by-input"):
+        open_loop([str(ckpt)], OpenLoopConfig(str(views), split="all", frames=20, by_input=True))

@@ -18,6 +18,11 @@ views instead, and the table is one of recovery: on views of frames where the ex
 straight, how far the network's plan leads back toward the driven line against the label's, by the
 side the line lies on and the size of the shift (`recovery_table`). A network that ignores the
 offset plans straight ahead (gain 0); one that has learned the correction matches the label (1).
+With `--by-input` the same views are also driven with one input moved at a time: the view's sensors
+with the driven frame's own target point (`gain_sensors`: what the images and LiDAR alone bring back)
+and the driven frame's sensors with the view's target point (`gain_target`: what the target point
+alone brings back). TransFuser reads the target point only in its waypoint GRU, after the pooled
+features; the two columns tell which input the recovery that there is comes from.
 """
 from __future__ import annotations
 
@@ -34,12 +39,13 @@ from agents.models.path_plan import target_speed
 from agents.training.checkpoints import load_weights, read_meta
 from agents.training.dataset import DrivingDataset
 from agents.training.frames import FRAME_KINDS as KINDS
-from agents.training.frames import frame_kind
+from agents.training.frames import MEASUREMENTS, frame_kind
 from agents.training.view_shift import PREFIX, SHIFT_KEY
 
 RECOVERY_WAYPOINT = 1      # the label's second waypoint (1.0 s ahead) measures the correction
 MIN_CORRECTION = 0.3       # [m] views whose label leads less than this to a side are not counted
 SHIFT_BINS = (0.0, 0.75, 1.5)   # [m] of the view's lateral shift
+TARGET_COLUMNS = [MEASUREMENTS.index("target_x"), MEASUREMENTS.index("target_y")]
 
 
 @dataclass(frozen=True)
@@ -51,6 +57,7 @@ class OpenLoopConfig:
     batch_size: int = 64
     brake_probability: float = 1.0   # a path plan's stop rule, as its agent's option (1.0: the expectation)
     views: bool = False       # read the frames' shifted views: the recovery table (recovery_table)
+    by_input: bool = False    # with views: also the gains from the view's sensors alone and its target alone
 
 
 def curvature(last: np.ndarray) -> np.ndarray:
@@ -90,11 +97,13 @@ def turn_table(expert: np.ndarray, network: np.ndarray, kinds: np.ndarray,
     return pd.DataFrame(rows)
 
 
-def recovery_table(labels: np.ndarray, network: np.ndarray, shifts: np.ndarray) -> pd.DataFrame:
+def recovery_table(labels: np.ndarray, network: np.ndarray, shifts: np.ndarray,
+                   parts: dict[str, np.ndarray] | None = None) -> pd.DataFrame:
     """One row per side the driven line lies on (left: the view was shifted right of it) and per bin of
     the shift's size: views, the mean shift [m], the label's and the network's lateral offset at
     RECOVERY_WAYPOINT and at the last waypoint, signed toward the line, their ratio (gain) at
-    RECOVERY_WAYPOINT, and the mean L1 over every waypoint coordinate."""
+    RECOVERY_WAYPOINT, and the mean L1 over every waypoint coordinate. `parts`: other predictions on
+    the same views (name -> (N, 4, 2)), each giving a column `gain_NAME`."""
     toward = labels[:, RECOVERY_WAYPOINT, 1]
     rows = []
     for side, sign in (("left", 1.0), ("right", -1.0)):
@@ -110,6 +119,8 @@ def recovery_table(labels: np.ndarray, network: np.ndarray, shifts: np.ndarray) 
                          "label_lateral": round(float(lab[:, k].mean()), 2),
                          "network_lateral": round(float(net[:, k].mean()), 2),
                          "gain": round(float(net[:, k].mean() / lab[:, k].mean()), 2),
+                         **{f"gain_{name}": round(float(sign * part[m, k, 1].mean() / lab[:, k].mean()), 2)
+                            for name, part in (parts or {}).items()},
                          "label_last": round(float(lab[:, -1].mean()), 2),
                          "network_last": round(float(net[:, -1].mean()), 2),
                          "l1": round(float(np.abs(network[m] - labels[m]).mean()), 3)})
@@ -125,10 +136,12 @@ def pick_frames(kinds: np.ndarray, per_kind: int, seed: int) -> np.ndarray:
 
 
 def predict_waypoints(checkpoint: str | Path, meta: dict, dataset: DrivingDataset, indices: np.ndarray,
-                      batch_size: int, brake_probability: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+                      batch_size: int, brake_probability: float = 1.0,
+                      targets: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """The checkpoint's waypoints (N, 4, 2) on the dataset's frames, in eval mode, on the CPU, and the
     speed its agent would ask for (N,): the waypoints' desired speed, or a path plan's target speed by
-    `brake_probability`; `meta` is its metadata (`read_meta`)."""
+    `brake_probability`; `meta` is its metadata (`read_meta`). `targets` (N, 2): target points given
+    instead of the frames' own, one per index (an input moved alone)."""
     net = build_from_checkpoint(meta, str(checkpoint))
     load_weights(checkpoint, net)
     net.eval()
@@ -137,6 +150,8 @@ def predict_waypoints(checkpoint: str | Path, meta: dict, dataset: DrivingDatase
         for b in range(0, len(indices), batch_size):
             items = [dataset[int(i)] for i in indices[b:b + batch_size]]
             x = {k: torch.stack([it[k] for it in items]) for k in ("rgb", "bev", "target_point", "speed")}
+            if targets is not None:
+                x["target_point"] = torch.as_tensor(targets[b:b + batch_size], dtype=torch.float32)
             out = net(x["rgb"], x["bev"], x["target_point"], x["speed"], heads="driving")
             wps = out["waypoints"].numpy()
             waypoints.append(wps)
@@ -149,6 +164,8 @@ def predict_waypoints(checkpoint: str | Path, meta: dict, dataset: DrivingDatase
 
 def open_loop(checkpoints: list[str], cfg: OpenLoopConfig) -> pd.DataFrame:
     """The turn table of each checkpoint on the same frames, one block of rows per checkpoint."""
+    if cfg.by_input and not cfg.views:
+        raise ValueError("--by-input moves a shifted view's inputs one at a time: give it with --views")
     metas = {checkpoint: read_meta(checkpoint) for checkpoint in checkpoints}   # a bad path fails first
     if cfg.views:
         return open_loop_views(checkpoints, metas, cfg)
@@ -177,11 +194,17 @@ def open_loop_views(checkpoints: list[str], metas: dict, cfg: OpenLoopConfig) ->
     sides = np.where(~straight, "", np.where(toward > MIN_CORRECTION, "left",
                                              np.where(toward < -MIN_CORRECTION, "right", "")))
     indices = pick_frames(sides, cfg.frames, cfg.seed)     # "" (turns, small corrections) is no kind: not drawn
+    driven = DrivingDataset(cfg.data, split=cfg.split, augment=None) if cfg.by_input else None
     tables = []
     for checkpoint in checkpoints:
-        predicted, _ = predict_waypoints(checkpoint, metas[checkpoint], dataset, indices, cfg.batch_size,
-                                         cfg.brake_probability)
-        table = recovery_table(labels[indices], predicted, shifts[indices])
+        def predict(frames: DrivingDataset, targets: np.ndarray | None = None) -> np.ndarray:
+            return predict_waypoints(checkpoint, metas[checkpoint], frames, indices, cfg.batch_size,
+                                     cfg.brake_probability, targets)[0]
+        predicted = predict(dataset)
+        parts = {} if driven is None else {
+            "sensors": predict(dataset, driven.per_frame("measurements")[indices][:, TARGET_COLUMNS]),
+            "target": predict(driven, dataset.per_frame(PREFIX + "target")[indices])}
+        table = recovery_table(labels[indices], predicted, shifts[indices], parts)
         table.insert(0, "checkpoint", Path(checkpoint).name)
         tables.append(table)
     return pd.concat(tables, ignore_index=True)

@@ -134,7 +134,8 @@ def _open_loop(args: argparse.Namespace) -> int:
     from agents.training.open_loop import OpenLoopConfig, open_loop
     from drivebench.scoring.records import write_csv_atomic
     table = open_loop(args.checkpoints, OpenLoopConfig(args.data, args.split, args.frames, args.seed,
-                                                          brake_probability=args.brake_probability, views=args.views))
+                                                          brake_probability=args.brake_probability, views=args.views,
+                                                          by_input=args.by_input))
     if args.views:
         print("Recovery on shifted views of straight driving: the plan's lateral offset 1 s ahead toward the driven "
               "line against the label's (gain: network / label; 0: the offset ignored):")
@@ -433,6 +434,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="a path plan's stop rule, as --agent-option brake_probability (1.0: the expectation)")
     p.add_argument("--views", action="store_true",
                    help="read the frames' shifted views (a folder from collect --view-shift): the recovery table")
+    p.add_argument("--by-input", action="store_true",
+                   help="with --views: also the gain from the view's sensors alone (the driven frame's target point) "
+                        "and from its target point alone (the driven frame's sensors)")
     p.add_argument("--csv", default=None, help="also write the table to this CSV")
     p.set_defaults(run=_open_loop)
 
