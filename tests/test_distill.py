@@ -4,6 +4,7 @@ import csv
 
 import pytest
 
+from agents.training.checkpoints import read_meta
 from agents.training.collect import CollectConfig, collect
 from agents.training.distill import KDConfig, DistillConfig, distill, kd_weights
 from agents.training.train import TrainConfig, TrainError, train
@@ -69,6 +70,18 @@ def test_a_teacher_from_another_preset_is_refused(teacher, tmp_path):
                         teacher=str(teacher / "t" / "best.safetensors"), epochs=1)
     with pytest.raises(TrainError, match="preset"):
         distill(cfg)
+
+
+def test_a_teacher_with_the_target_disc_distils_only_into_a_student_that_reads_it(teacher, tmp_path):
+    disc = tmp_path / "t3"
+    train(TrainConfig(data=str(teacher / "d"), out=str(disc), epochs=1, batch_size=4, max_steps_per_epoch=1,
+                      val_samples=4, bev_channels=3))
+    kw = dict(data=str(teacher / "d"), teacher=str(disc / "best.safetensors"), epochs=1, batch_size=4,
+              max_steps_per_epoch=1, val_samples=4)
+    with pytest.raises(TrainError, match="--bev-channels 3"):
+        distill(DistillConfig(out=str(tmp_path / "s2"), **kw))
+    distill(DistillConfig(out=str(tmp_path / "s3"), bev_channels=3, **kw))
+    assert read_meta(tmp_path / "s3" / "best.safetensors")["model_config"]["bev_channels"] == 3
 
 
 def test_figure_5_is_drawn_from_the_archived_logs(teacher, tmp_path):

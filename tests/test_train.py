@@ -35,6 +35,19 @@ def test_training_logs_every_task_and_keeps_checkpoints_with_their_config(data, 
     load_weights(tmp_path / "run" / "best.safetensors", model)
 
 
+def test_bev_channels_3_trains_a_network_that_reads_the_target_disc(data, tmp_path):
+    from agents.models.builders import build_from_checkpoint
+    train(small(data, tmp_path / "disc", bev_channels=3, val_samples=4))
+    best = tmp_path / "disc" / "best.safetensors"
+    meta = read_meta(best)
+    assert meta["model_config"]["bev_channels"] == 3 and meta["train_config"]["bev_channels"] == 3
+    net = build_from_checkpoint(meta, str(best))
+    load_weights(best, net)                       # the agent's way: the checkpoint's own config
+    assert net.lidar_backbone.stem[0].in_channels == 3
+    rows = list(csv.DictReader((tmp_path / "disc" / "epochs.csv").open()))
+    assert np.isfinite(float(rows[0]["val_waypoints"]))
+
+
 def test_same_seed_same_losses_and_resume_continues_from_the_last_epoch(data, tmp_path):
     train(small(data, tmp_path / "a"))
     train(small(data, tmp_path / "b"))

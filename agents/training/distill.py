@@ -112,6 +112,10 @@ class Distiller(Trainer):
         if meta.get("preset") != cfg.preset:
             raise TrainError(f"{cfg.teacher}: the teacher was trained in preset {meta.get('preset')!r}, "
                              f"the student is {cfg.preset!r}; distil within one preset")
+        teacher_bev = meta.get("model_config", {}).get("bev_channels", 2)
+        if teacher_bev != self.model_cfg.bev_channels:
+            raise TrainError(f"{cfg.teacher}: the teacher reads {teacher_bev} LiDAR BEV channels, the student would read "
+                             f"{self.model_cfg.bev_channels}; distil with --bev-channels {teacher_bev}")
         self.teacher = in_layout(build_from_checkpoint(meta, cfg.teacher).to(self.device), cfg.memory_format)
         load_weights(cfg.teacher, self.teacher)
         self.teacher.eval()

@@ -62,6 +62,7 @@ class TrainConfig:
     turn_share: float | None = None   # share of each epoch's frames drawn from turning ones (None: as they come)
     view_shift: float = 0.0           # probability of a training frame's shifted view (--data collected with views)
     plan: str = "waypoints"           # waypoints: TransFuser's; path: the path-and-speed arm (models/path_plan.py)
+    bev_channels: int | None = None   # None: the preset's; 3 adds TransFuser's target-point disc to the LiDAR BEV
     resume: bool = False
     freeze_norm: bool = False         # BatchNorm on running statistics while training (see distributed())
     memory_format: str = "nchw"       # nchw | channels_last: the layout of the weights and image tensors (in_layout())
@@ -159,7 +160,8 @@ class Trainer:
             dist.init_process_group("nccl" if self.device.type == "cuda" else "gloo")
         self.dtype = autocast_dtype(cfg.precision, self.device)
         torch.manual_seed(cfg.seed)
-        self.model = in_layout(build_model(cfg.model, cfg.preset, plan=cfg.plan).to(self.device), cfg.memory_format)
+        overrides = {"plan": cfg.plan, **({} if cfg.bev_channels is None else {"bev_channels": cfg.bev_channels})}
+        self.model = in_layout(build_model(cfg.model, cfg.preset, **overrides).to(self.device), cfg.memory_format)
         self.model_cfg = self.model.cfg
         self.weights = plan_weights(cfg.weights, self.model_cfg.plan)
         root, path = Path(cfg.data), path_labels_for(self.model_cfg)

@@ -109,7 +109,7 @@ def _training_settings(args: argparse.Namespace) -> dict:
                 samples_per_epoch=args.samples_per_epoch, val_samples=args.val_samples,
                 max_steps_per_epoch=args.max_steps_per_epoch, freeze_norm=args.freeze_norm,
                 turn_share=args.turn_share, plan=args.plan, extra_data=tuple(args.extra_data),
-                memory_format=args.memory_format, view_shift=args.view_shift)
+                memory_format=args.memory_format, view_shift=args.view_shift, bev_channels=args.bev_channels)
 
 
 def _train(args: argparse.Namespace) -> int:
@@ -323,6 +323,9 @@ def _add_training(p: argparse.ArgumentParser, model: str) -> None:
     p.add_argument("--memory-format", default="nchw", choices=("nchw", "channels_last"),
                    help="layout of the image tensors; channels_last is oneDNN's for CPU convolutions (faster "
                         "steps here, the same losses to float rounding; docs/performance.md)")
+    p.add_argument("--bev-channels", type=int, default=None, choices=(2, 3),
+                   help="LiDAR BEV channels the network reads (default: the preset's, 2); 3 adds TransFuser's "
+                        "target-point disc (collected in every folder)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its last epoch")
     p.add_argument("--freeze-norm", action="store_true",
                    help="BatchNorm on running statistics (exact multi-process CPU training; see docs/training.md)")
