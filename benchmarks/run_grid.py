@@ -254,6 +254,12 @@ def jobs(root: Path) -> list[Job]:
              train("teacher_lamps_dagger2_s0", "transfuser", 0, LAMPS_DATA,
                    ("--extra-data", str(data / DAGGER_DATA), str(data / DAGGER2_DATA))),
              evaluate("transfuser_lamps_dagger2_l6_s0", "transfuser", "teacher_lamps_dagger2_s0", 0)]
+    # session 32: the target point is the next route point at least 4 m ahead (median 20 m while moving, 28 %
+    # beyond the BEV's 32 m) and TransFuser reads it only in the waypoint GRU. TransFuser's own option draws
+    # it into the LiDAR BEV as a disc (a third channel, in every collected folder): teacher_lamps_s0's recipe,
+    # data, seed and budget with --bev-channels 3, read as pre-registered in docs/results.md ("Analysis: session 32")
+    grid += [train("teacher_lamps_disc_s0", "transfuser", 0, LAMPS_DATA, ("--bev-channels", "3")),
+             evaluate("transfuser_lamps_disc_l6_s0", "transfuser", "teacher_lamps_disc_s0", 0)]
     for model in ("latefusion", "geometricfusion"):
         grid += [train(f"{model}_lamps_s0", model, 0, LAMPS_DATA)]
         grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s) for s in EVAL_SEEDS]
