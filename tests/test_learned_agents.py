@@ -8,7 +8,7 @@ from agents.driving.agent import GeometricFusionAgent, LateFusionAgent, LightFus
 from agents.driving.controller import ControllerConfig, WaypointController
 from agents.driving.inputs import network_inputs
 from agents.models.builders import build_model
-from agents.training.checkpoints import CheckpointError, save_weights
+from agents.training.checkpoints import CheckpointError, config_dict, save_weights
 from drivebench.agent import RoutePlan
 from drivebench.sensors.rig import sensor_options
 
@@ -182,6 +182,26 @@ def test_each_learned_agent_drives_a_mini_route_with_random_weights(tmp_path, cl
         obs, *_ = env.step(control)
     assert agent.predicted.shape == (4, 2)
     assert agent.plan_reading() == agent.controller.plan_reading() and agent.plan_reading() is not None
+
+
+def test_a_network_trained_with_the_target_disc_reads_the_disc_the_agent_draws(tmp_path):
+    import drivebench
+    path = tmp_path / "disc.safetensors"
+    torch.manual_seed(0)
+    net = build_model("transfuser", "compact", bev_channels=3)
+    save_weights(path, net, {"model": "transfuser", "preset": "compact", "model_config": config_dict(net.cfg)})
+    agent = TransFuserAgent()
+    agent.setup({"checkpoint": str(path)})
+    rig = sensor_options((s.id, s.options) for s in agent.sensors())
+    env = drivebench.make_env("mini", 0, seed=0, privileged=False, **rig)
+    obs, _ = env.reset(seed=0)
+    for _ in range(200):             # until the target point is inside the BEV's 32 m
+        if np.hypot(*obs["target_point"]) < 28:
+            break
+        obs, *_ = env.step(np.array([0.0, 0.6, 0.0]))
+    assert obs["bev"].shape[0] == 3 and obs["bev"][2].sum() > 0
+    without = {**obs, "bev": obs["bev"] * np.array([1, 1, 0], np.float32)[:, None, None]}
+    assert np.abs(agent.predict(obs)["waypoints"] - agent.predict(without)["waypoints"]).max() > 1e-5
 
 
 @pytest.mark.parametrize("cls", [TransFuserAgent, LightFuserAgent, LateFusionAgent, GeometricFusionAgent])
