@@ -84,6 +84,27 @@ def test_a_teacher_with_the_target_disc_distils_only_into_a_student_that_reads_i
     assert read_meta(tmp_path / "s3" / "best.safetensors")["model_config"]["bev_channels"] == 3
 
 
+def test_a_resume_with_the_teacher_at_another_path_goes_on_if_it_is_the_same_file(teacher, tmp_path):
+    """On the next machine the teacher is read from its committed copy, not the run folder it came from."""
+    import shutil
+    first = tmp_path / "teacher.safetensors"
+    shutil.copy(teacher / "t" / "best.safetensors", first)
+    kw = dict(data=str(teacher / "d"), out=str(tmp_path / "s"), batch_size=4, max_steps_per_epoch=1, val_samples=4)
+    distill(DistillConfig(teacher=str(first), epochs=1, **kw))
+    copy = tmp_path / "committed" / "teacher.safetensors"
+    copy.parent.mkdir()
+    shutil.copy(first, copy)
+    first.unlink()
+    result = distill(DistillConfig(teacher=str(copy), epochs=2, resume=True, **kw))
+    assert result["epochs"] == 2
+    other = tmp_path / "other.safetensors"           # another teacher at that path is another run
+    train(TrainConfig(data=str(teacher / "d"), out=str(tmp_path / "t2"), epochs=1, batch_size=4,
+                      max_steps_per_epoch=1, val_samples=4, seed=5))
+    shutil.copy(tmp_path / "t2" / "best.safetensors", other)
+    with pytest.raises(TrainError, match="teacher"):
+        distill(DistillConfig(teacher=str(other), epochs=3, resume=True, **kw))
+
+
 def test_figure_5_is_drawn_from_the_archived_logs(teacher, tmp_path):
     from agents.training.figures import plot_training
     path = plot_training([str(teacher / "t")], str(tmp_path / "fig5.png"))

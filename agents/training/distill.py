@@ -23,6 +23,7 @@ without ordering: every task ramps from epoch 0), `task` (curriculum task KD, no
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import torch
 import torch.nn.functional as F
@@ -32,6 +33,7 @@ from agents.models.builders import build_from_checkpoint
 from agents.training.checkpoints import load_weights, read_meta
 from agents.training.losses import task_losses, weighted_total
 from agents.training.train import Trainer, TrainConfig, TrainError, in_layout
+from drivebench.runner.jobs import file_digest
 
 REGIMES = ("none", "full", "curriculum", "step", "ramp", "task", "feature")
 KD_TASKS = ("waypoints", "depth", "semantics", "bev")
@@ -121,7 +123,8 @@ class Distiller(Trainer):
         self.teacher.eval()
         for p in self.teacher.parameters():
             p.requires_grad_(False)
-        self.teacher_meta = {"checkpoint": cfg.teacher, "model": meta["model"], "epoch": meta.get("epoch")}
+        self.teacher_meta = {"checkpoint": cfg.teacher, "model": meta["model"], "epoch": meta.get("epoch"),
+                             "sha256": file_digest(Path(cfg.teacher))}
         with torch.no_grad():  # one probe to size the 1x1 projections
             probe = self._probe()
             s_feat = self._run(self.model, probe)["features"]
@@ -131,6 +134,9 @@ class Distiller(Trainer):
                 nn.Conv2d(s_feat[k].shape[1], t_feat[k].shape[1], 1))
             for k in cfg.kd.feature_scales}).to(self.device)
         self.projections = in_layout(self.projections, cfg.memory_format)
+
+    def input_digests(self) -> dict[str, str]:
+        return {"teacher": self.teacher_meta["sha256"]}
 
     def _probe(self) -> dict:
         h, w = self.model_cfg.image_size

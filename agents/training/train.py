@@ -218,6 +218,16 @@ class Trainer:
                 dist.all_reduce(p.grad)
                 p.grad /= self.world
 
+    def input_digests(self) -> dict[str, str]:
+        """Digests of the files a setting names (the distiller's teacher), saved with each epoch so that a
+        resume that names the same file at another path (a committed copy on the next machine) goes on."""
+        return {}
+
+    def same_input(self, key: str, state: dict) -> bool:
+        """Whether setting `key`, changed since the run was saved, still names the same file by content."""
+        digest = self.input_digests().get(key)
+        return digest is not None and state.get("inputs", {}).get(key) == digest
+
     def extra_state(self) -> dict:
         """Trainable state beyond the model's weights, saved with the optimizer (the distiller's projections)."""
         return {}
@@ -233,7 +243,7 @@ class Trainer:
             state = json.loads(last.read_text())
             old = with_defaults(state["train_config"], config_dict(type(self.cfg)()))   # a run from before a field existed
             same = {k: v for k, v in config_dict(self.cfg).items() if k not in ("resume", "epochs", "workers")}
-            diff = [k for k, v in same.items() if old.get(k) != v]
+            diff = [k for k, v in same.items() if old.get(k) != v and not self.same_input(k, state)]
             if diff:
                 raise TrainError(f"{self.out}: --resume with other settings: " +
                                  ", ".join(f"{k} {old.get(k)!r} -> {same[k]!r}" for k in diff))
@@ -345,7 +355,8 @@ class Trainer:
             self.best = val["waypoints"]
             save_weights(self.out / BEST, self.model, meta)
         last = {"epoch": self.epoch, "step": self.step, "best": self.best, "weights": name,
-                "optimizer": f"epoch_{self.epoch:03d}.state.pt", "train_config": self.meta["train_config"]}
+                "optimizer": f"epoch_{self.epoch:03d}.state.pt", "train_config": self.meta["train_config"],
+                "inputs": self.input_digests()}
         tmp = self.out / (LAST + ".tmp")
         tmp.write_text(json.dumps(last, indent=1))
         tmp.replace(self.out / LAST)
