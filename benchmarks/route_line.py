@@ -21,11 +21,8 @@ from agents.training.dataset import DrivingDataset
 from agents.training.frames import MEASUREMENTS, frame_kind
 from agents.training.view_shift import PREFIX, SHIFT_KEY
 from drivebench.env import TARGET_PLAN, load_town, plan_route
-from drivebench.routing.global_plan import plan_indices
+from drivebench.routing.global_plan import plan_indices, previous_plan_point
 from drivebench.routing.suites import load_suite
-
-MATCH = 0.05   # [m] a target point is a plan point to within float rounding
-
 
 def to_world(pose: tuple[float, float, float], local: np.ndarray) -> np.ndarray:
     """An ego-frame point (x forward, y left) in the world frame of `pose` (x, y, heading [rad])."""
@@ -72,11 +69,11 @@ def main() -> None:
         shift = np.asarray(arrays[SHIFT_KEY][k], float)
         pose = view_pose(tuple(m[ix:ix + 3]), shift)
         target = to_world(pose, np.asarray(arrays[PREFIX + "target"][k], float))
-        j = int(np.argmin(np.linalg.norm(points - target, axis=1)))
-        if np.linalg.norm(points[j] - target) > MATCH or j == 0:
-            continue      # the route's last point, or its first (no point before it)
-        offset, heading = place_from_line(pose, points[j - 1], points[j])
-        rows.append((shift[0], shift[1], offset, heading, np.linalg.norm(points[j] - points[j - 1])))
+        previous = previous_plan_point(points, target)
+        if previous is None:
+            continue      # a target beside the plan, or its first point (no plan point before it)
+        offset, heading = place_from_line(pose, previous, target)
+        rows.append((shift[0], shift[1], offset, heading, np.linalg.norm(target - previous)))
     r = np.array(rows)
     miss, turn = np.abs(r[:, 2] - r[:, 0]), np.abs(r[:, 3] - r[:, 1])
     print(f"{len(r)} views of straight driving (every {args.every}th validation frame)")

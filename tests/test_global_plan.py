@@ -5,7 +5,7 @@ import pytest
 
 import drivebench
 from drivebench.env import target_point_at
-from drivebench.routing.global_plan import downsample, plan_indices, road_options
+from drivebench.routing.global_plan import downsample, plan_indices, previous_plan_point, road_options
 from drivebench.routing.planner import plan_route
 from drivebench.routing.suites import load_suite
 from drivebench.world.towns import load_town
@@ -52,3 +52,11 @@ def test_the_plan_is_a_measurements_option_and_old_data_keeps_the_route_files_po
     assert env.options.target_plan == "leaderboard" and len(env.plan_index) > len(legacy.plan_index)
     with pytest.raises(ValueError, match="target_plan 'gps'"):
         drivebench.make_env("mini", 0, seed=0, target_plan="gps")
+
+
+def test_the_plan_point_before_a_target_is_found_by_the_target_s_place_and_none_off_the_plan():
+    plan = np.array([[0.0, 0.0], [40.0, 0.0], [60.0, 20.0], [110.0, 20.0]])
+    assert previous_plan_point(plan, np.array([60.0, 20.01])).tolist() == [40.0, 0.0]   # float rounding
+    assert previous_plan_point(plan, np.array([110.0, 20.0, 0.0])).tolist() == [60.0, 20.0]
+    assert previous_plan_point(plan, np.array([0.0, 0.0])) is None                      # the start
+    assert previous_plan_point(plan, np.array([60.0, 21.0])) is None                    # not a plan point

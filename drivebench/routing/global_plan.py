@@ -68,3 +68,16 @@ def plan_indices(route: DenseRoute, town: Town, plan: str, route_waypoints: np.n
     if plan == "route":
         return np.array([int(np.argmin(np.linalg.norm(route.points - wp[:2], axis=1))) for wp in route_waypoints])
     raise ValueError(f"target plan {plan!r}: expected one of {', '.join(PLANS)}")
+
+
+MATCH_DISTANCE = 0.05   # [m] a target point is one of the plan's points to within float rounding
+
+
+def previous_plan_point(plan_points: np.ndarray, target: np.ndarray) -> np.ndarray | None:
+    """The plan point before `target` (world frame; a target point is one of `plan_points`): with the
+    target, the line of route the ego should be on, which one point alone does not give (it moves by
+    the ego's offset plus its distance times the heading error). None when `target` is none of the
+    plan's points, or its first (the route's start, which the target rule has always passed)."""
+    gaps = np.linalg.norm(np.asarray(plan_points, float) - np.asarray(target, float)[:2], axis=1)
+    j = int(np.argmin(gaps))
+    return None if gaps[j] > MATCH_DISTANCE or j == 0 else np.asarray(plan_points[j - 1], float)
