@@ -52,28 +52,26 @@ def main() -> None:
     specs = {str(r.id): r for r in load_suite("training")}
     dataset = DrivingDataset(args.data, split="val", augment=None, view_shift=1.0)
     straight = frame_kind(dataset.waypoint_labels()[:, -1]) == "straight"
+    picked = np.flatnonzero(straight & (np.arange(len(dataset)) % args.every == 0))
+    measurements = dataset.per_frame("measurements", picked).astype(float)
+    shifts = dataset.per_frame(SHIFT_KEY, picked).astype(float)
+    view_targets = dataset.per_frame(PREFIX + "target", picked).astype(float)
+    ix = MEASUREMENTS.index("x")        # x, y, heading follow it
     plans: dict[str, np.ndarray] = {}
     rows = []
-    ix = MEASUREMENTS.index("x")        # x, y, heading follow it
-    for n, frame in enumerate(dataset.index.itertuples()):
-        if n % args.every or not straight[n]:
-            continue
-        route = str(frame.route)
+    for n, route in enumerate(dataset.index.route.iloc[picked].astype(str)):
         if route not in plans:
             spec = specs[route]
             town = load_town(spec.town)
             dense = plan_route(town, spec.waypoints, name=f"route {route}")
             plans[route] = dense.points[plan_indices(dense, town, TARGET_PLAN, np.asarray(spec.waypoints))]
-        points, arrays, k = plans[route], dataset._arrays(frame.file), int(frame.frame)
-        m = np.asarray(arrays["measurements"][k], float)
-        shift = np.asarray(arrays[SHIFT_KEY][k], float)
-        pose = view_pose(tuple(m[ix:ix + 3]), shift)
-        target = to_world(pose, np.asarray(arrays[PREFIX + "target"][k], float))
-        previous = previous_plan_point(points, target)
+        pose = view_pose(tuple(measurements[n, ix:ix + 3]), shifts[n])
+        target = to_world(pose, view_targets[n])
+        previous = previous_plan_point(plans[route], target)
         if previous is None:
             continue      # a target beside the plan, or its first point (no plan point before it)
         offset, heading = place_from_line(pose, previous, target)
-        rows.append((shift[0], shift[1], offset, heading, np.linalg.norm(target - previous)))
+        rows.append((*shifts[n], offset, heading, np.linalg.norm(target - previous)))
     r = np.array(rows)
     miss, turn = np.abs(r[:, 2] - r[:, 0]), np.abs(r[:, 3] - r[:, 1])
     print(f"{len(r)} views of straight driving (every {args.every}th validation frame)")

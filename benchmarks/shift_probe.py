@@ -78,9 +78,8 @@ def features_of(checkpoint: str, dataset: DrivingDataset, indices: np.ndarray, b
 def reference_inputs(dataset: DrivingDataset, indices: np.ndarray) -> dict[str, np.ndarray]:
     """Flattened maps that hold the road's place by construction (labels) or as sensed (inputs)."""
     def pooled(key: str, size: tuple[int, int], pick) -> np.ndarray:
-        rows = dataset.index.iloc[indices]
-        return np.stack([cv2.resize(pick(np.asarray(dataset._arrays(r.file)[PREFIX + key][int(r.frame)])).astype(np.float32),
-                                    size, interpolation=cv2.INTER_AREA).ravel() for r in rows.itertuples()])
+        return np.stack([cv2.resize(pick(m).astype(np.float32), size, interpolation=cv2.INTER_AREA).ravel()
+                         for m in dataset.per_frame(PREFIX + key, indices)])
     return {"label: BEV road": pooled("bev_semantics", (16, 16), lambda m: m == BEV_ROAD),
             "input: LiDAR below": pooled("lidar_bev", (16, 16), lambda m: m[0]),
             "input: LiDAR above": pooled("lidar_bev", (16, 16), lambda m: m[1]),
@@ -99,7 +98,7 @@ def main() -> None:
     dataset = DrivingDataset(args.data, split="val", augment=None, view_shift=1.0)
     rng = np.random.default_rng(0)
     indices = np.sort(rng.choice(len(dataset), min(args.views, len(dataset)), replace=False))
-    shifts = dataset.per_frame(SHIFT_KEY)[indices]
+    shifts = dataset.per_frame(SHIFT_KEY, indices)
     part = route_thirds(dataset.index.route.iloc[indices])
     rows = []
     for checkpoint in args.checkpoints:

@@ -34,7 +34,7 @@ from torch.utils.data import ConcatDataset, Dataset
 
 from agents.driving.inputs import network_inputs
 from agents.models.path_plan import two_hot
-from agents.training.frames import MEASUREMENTS, read_archive, steps_between_frames
+from agents.training.frames import MEASUREMENTS, TARGET_COLUMNS, read_archive, steps_between_frames
 from agents.training.path_labels import route_paths, target_speeds
 from agents.training.view_shift import PREFIX, SHIFT_KEY
 
@@ -207,10 +207,11 @@ class DrivingDataset(Dataset):
         """The expert's waypoints (N, 4, 2) of every frame, unaugmented, without loading the rest."""
         return self.per_frame("waypoints")
 
-    def per_frame(self, key: str) -> np.ndarray:
-        """One cached array's row of every frame (e.g. a view's waypoints or its shift, view_shift > 0)."""
-        return np.stack([np.asarray(self._arrays(r.file)[key][int(r.frame)], np.float32)
-                         for r in self.index.itertuples()])
+    def per_frame(self, key: str, indices: np.ndarray | None = None) -> np.ndarray:
+        """One cached array's row of every frame, or of the frames `indices` (e.g. a view's waypoints or
+        its shift, view_shift > 0), as float32."""
+        rows = self.index if indices is None else self.index.iloc[np.asarray(indices, int)]
+        return np.stack([np.asarray(self._arrays(r.file)[key][int(r.frame)], np.float32) for r in rows.itertuples()])
 
     def _arrays(self, file: str) -> dict[str, np.ndarray]:
         if file not in self.routes:
@@ -237,7 +238,7 @@ class DrivingDataset(Dataset):
         bev = np.asarray(a[v + "lidar_bev"][k][: self.bev_channels], np.float32)
         bev_sem = np.asarray(a[v + "bev_semantics"][k])
         m = np.asarray(a["measurements"][k])
-        target = np.asarray(a[v + "target"][k] if v else m[[4, 5]], np.float32)
+        target = np.asarray(a[v + "target"][k] if v else m[TARGET_COLUMNS], np.float32)
         wps = np.array(a[v + "waypoints"][k], np.float32)
         boxes = np.asarray(a[v + "boxes"][k][: int(a[v + "box_count"][k])], np.float32)
         if self.path is not None:

@@ -29,6 +29,7 @@ from drivebench.world.geometry import to_local
 
 MEASUREMENTS = ("speed", "x", "y", "heading", "target_x", "target_y", "command", "steer", "throttle", "brake",
                 "brake_flag")
+TARGET_COLUMNS = [MEASUREMENTS.index("target_x"), MEASUREMENTS.index("target_y")]  # the target point, ego frame
 COMMANDS = {"left": 1, "right": 2, "straight": 3, "follow": 4}  # CARLA RoadOption values
 WAYPOINTS, WAYPOINT_DT = 4, 0.5   # [s] between label waypoints
 MAX_BOXES = 64

@@ -39,13 +39,12 @@ from agents.models.path_plan import target_speed
 from agents.training.checkpoints import load_weights, read_meta
 from agents.training.dataset import DrivingDataset
 from agents.training.frames import FRAME_KINDS as KINDS
-from agents.training.frames import MEASUREMENTS, frame_kind
+from agents.training.frames import TARGET_COLUMNS, frame_kind
 from agents.training.view_shift import PREFIX, SHIFT_KEY
 
 RECOVERY_WAYPOINT = 1      # the label's second waypoint (1.0 s ahead) measures the correction
 MIN_CORRECTION = 0.3       # [m] views whose label leads less than this to a side are not counted
 SHIFT_BINS = (0.0, 0.75, 1.5)   # [m] of the view's lateral shift
-TARGET_COLUMNS = [MEASUREMENTS.index("target_x"), MEASUREMENTS.index("target_y")]
 
 
 @dataclass(frozen=True)
@@ -202,8 +201,8 @@ def open_loop_views(checkpoints: list[str], metas: dict, cfg: OpenLoopConfig) ->
                                      cfg.brake_probability, targets)[0]
         predicted = predict(dataset)
         parts = {} if driven is None else {
-            "sensors": predict(dataset, driven.per_frame("measurements")[indices][:, TARGET_COLUMNS]),
-            "target": predict(driven, dataset.per_frame(PREFIX + "target")[indices])}
+            "sensors": predict(dataset, driven.per_frame("measurements", indices)[:, TARGET_COLUMNS]),
+            "target": predict(driven, dataset.per_frame(PREFIX + "target", indices))}
         table = recovery_table(labels[indices], predicted, shifts[indices], parts)
         table.insert(0, "checkpoint", Path(checkpoint).name)
         tables.append(table)
