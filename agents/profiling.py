@@ -72,7 +72,7 @@ def example_inputs(cfg, batch: int = 1, device: str = "cpu"):
     g = torch.Generator().manual_seed(0)
     rgb = torch.rand(batch, 3, *cfg.image_size, generator=g) * 255  # camera pixels, as the agent feeds them
     bev = torch.rand(batch, cfg.bev_channels, cfg.bev_size, cfg.bev_size, generator=g)
-    tp = torch.tensor([[10.0, 0.0]]).repeat(batch, 1)
+    tp = torch.tensor([[10.0, 0.0, -20.0, 0.0][: 2 * cfg.target_points]]).repeat(batch, 1)
     speed = torch.full((batch, 1), 5.0)
     return tuple(t.to(device) for t in (rgb, bev, tp, speed))
 

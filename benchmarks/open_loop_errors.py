@@ -26,6 +26,7 @@ from torch.utils.data import DataLoader
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from agents.models.builders import build_from_checkpoint  # noqa: E402
+from agents.models.config import network_reads  # noqa: E402
 from agents.training.checkpoints import load_weights, read_meta  # noqa: E402
 from agents.training.dataset import DrivingDataset  # noqa: E402
 from agents.training.frames import COMMANDS, WAYPOINT_DT  # noqa: E402
@@ -110,8 +111,7 @@ def main() -> None:
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     meta = read_meta(args.checkpoints[0])
-    bev_channels = build_from_checkpoint(meta, args.checkpoints[0]).cfg.bev_channels
-    data = DrivingDataset(args.data, "val", bev_channels=bev_channels, augment=None)
+    data = DrivingDataset(args.data, "val", augment=None, **network_reads(meta.get("model_config", {})))
     loader = DataLoader(evenly_spaced(data, args.samples), batch_size=32, shuffle=False)
     frames, truth = frame_table(loader)
     print(f"{len(frames)} validation frames of {args.data}; errors [m] of the waypoint 2 s ahead "

@@ -28,7 +28,7 @@ from agents.driving.controller import ControllerConfig, desired_speed
 from agents.training.checkpoints import read_meta
 from agents.training.dataset import DrivingDataset, cached_route
 from agents.training.frames import MEASUREMENTS, MOVING_FORWARD, WAYPOINT_DT, WAYPOINTS
-from agents.training.open_loop import predict_waypoints
+from agents.training.open_loop import FramesFor, predict_waypoints
 from drivebench.scoring.records import write_csv_atomic
 from drivebench.sensors.scene import RED_LIGHT
 
@@ -97,7 +97,8 @@ def main() -> None:
     parser.add_argument("--csv", help="write the table here too")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
-    dataset = DrivingDataset(args.data, split=args.split, augment=None)
+    frames = FramesFor(args.data, args.split)
+    dataset = frames.any
     red = red_pixels(dataset)
     labels = dataset.waypoint_labels()
     speed = dataset.per_frame("measurements")[:, MEASUREMENTS.index("speed")]
@@ -111,7 +112,8 @@ def main() -> None:
     every = np.unique(np.concatenate(list(picked.values())))
     rows = []
     for checkpoint in args.checkpoints:
-        waypoints, speeds = predict_waypoints(checkpoint, read_meta(checkpoint), dataset, every, 32)
+        meta = read_meta(checkpoint)
+        waypoints, speeds = predict_waypoints(checkpoint, meta, frames.of(meta), every, 32)
         at = {int(i): j for j, i in enumerate(every)}
         for group, idx in picked.items():
             j = np.array([at[int(i)] for i in idx], int)

@@ -254,6 +254,13 @@ def jobs(root: Path) -> list[Job]:
              train("teacher_lamps_dagger2_s0", "transfuser", 0, LAMPS_DATA,
                    ("--extra-data", str(data / DAGGER_DATA), str(data / DAGGER2_DATA))),
              evaluate("transfuser_lamps_dagger2_l6_s0", "transfuser", "teacher_lamps_dagger2_s0", 0)]
+    # session 33: moved alone, the target point gives every network its way back (open-loop --by-input), and one
+    # point cannot tell a shift from a turn; the line through it and the plan point before it gives a view's
+    # shift within 0.1 m in 83 % of straight views (benchmarks/route_line.py). teacher_lamps_s0's recipe, data,
+    # seed and budget with --target-points 2; before the disc arm (measured, where the disc is not), read as
+    # pre-registered in docs/results.md ("Analysis: session 33")
+    grid += [train("teacher_lamps_tp2_s0", "transfuser", 0, LAMPS_DATA, ("--target-points", "2")),
+             evaluate("transfuser_lamps_tp2_l6_s0", "transfuser", "teacher_lamps_tp2_s0", 0)]
     # session 32: the target point is the next route point at least 4 m ahead (median 20 m while moving, 28 %
     # beyond the BEV's 32 m) and TransFuser reads it only in the waypoint GRU. TransFuser's own option draws
     # it into the LiDAR BEV as a disc (a third channel, in every collected folder): teacher_lamps_s0's recipe,

@@ -26,6 +26,7 @@ import torch
 from agents.models.builders import build_from_checkpoint
 from agents.training.checkpoints import load_weights, read_meta
 from agents.training.dataset import DrivingDataset
+from agents.training.open_loop import FramesFor
 from agents.training.view_shift import PREFIX, SHIFT_KEY
 from drivebench.sensors.labels import ROAD as BEV_ROAD
 from drivebench.sensors.scene import ROAD
@@ -95,14 +96,15 @@ def main() -> None:
     ap.add_argument("--csv", default=None)
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
-    dataset = DrivingDataset(args.data, split="val", augment=None, view_shift=1.0)
+    frames = FramesFor(args.data, "val", view_shift=1.0)
+    dataset = frames.any
     rng = np.random.default_rng(0)
     indices = np.sort(rng.choice(len(dataset), min(args.views, len(dataset)), replace=False))
     shifts = dataset.per_frame(SHIFT_KEY, indices)
     part = route_thirds(dataset.index.route.iloc[indices])
     rows = []
     for checkpoint in args.checkpoints:
-        feats = features_of(checkpoint, dataset, indices)
+        feats = features_of(checkpoint, frames.of(read_meta(checkpoint)), indices)
         for name, x in feats.items():
             rows.append({"checkpoint": checkpoint.rsplit("/", 1)[-1], "feature": name, "dims": x.shape[1],
                          "r2_shift": round(ridge_r2(x, shifts[:, 0], part), 3),

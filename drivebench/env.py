@@ -1,7 +1,7 @@
 """DriveEnv: one route of a suite as a gymnasium environment.
 
 Observations: measurements (speed, position, heading), the next route target
-in the ego frame and, for privileged agents, a world view (nearby vehicles and
+in the ego frame and the plan point before it (`previous_target_point`) and, for privileged agents, a world view (nearby vehicles and
 walkers, every light's state). Sensors plug into the same dict. `info["events"]`
 carries the step's raw world events; the env scores them with the route's
 `RouteCriteria` (`env.criteria`), which own progress, completion and timeout:
@@ -15,7 +15,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from drivebench.routing.global_plan import PLANS, plan_indices
+from drivebench.routing.global_plan import PLANS, plan_indices, previous_target_point
 from drivebench.routing.planner import DenseRoute, plan_route
 from drivebench.routing.route_file import RouteSpec
 from drivebench.routing.suites import load_suite, scenario_file, select_routes
@@ -96,7 +96,8 @@ class DriveEnv(gym.Env):
         self.plan_index = plan_indices(self.dense, self.town, options.target_plan, np.asarray(route.waypoints))
         self.action_space = spaces.Box(np.array([-1, 0, 0], np.float32), np.array([1, 1, 1], np.float32))
         obs = {"speed": _box((1,), 0.0, 100.0), "position": _box((2,)),
-               "heading": _box((1,), -np.pi, np.pi), "target_point": _box((2,))}
+               "heading": _box((1,), -np.pi, np.pi), "target_point": _box((2,)),
+               "previous_target_point": _box((2,))}
         if options.privileged:
             obs["privileged"] = spaces.Dict({
                 "vehicles": _box((MAX_VEHICLES, len(VEHICLE_COLUMNS))),
@@ -242,11 +243,18 @@ class DriveEnv(gym.Env):
         return target_point_at(self.dense.points, self.plan_index, self.progress, position, heading,
                                self.options.target_min_distance)
 
+    def previous_target_point(self, pose: Pose | None = None) -> np.ndarray:
+        """The plan point before the target point (ego frame, or `pose`'s; the ego itself when none):
+        with the target, the line of route the ego should be on (routing/global_plan.py)."""
+        position, heading = ego_pose(self.world, pose)
+        return previous_target_point(self.dense.points[self.plan_index], self.target_point(pose), position, heading)
+
     def _observe(self) -> dict:
         ego = self.world.ego
         obs = {"speed": np.array([ego.speed], np.float32), "position": ego.position.astype(np.float32),
                "heading": np.array([ego.heading], np.float32),
-               "target_point": self.target_point().astype(np.float32)}
+               "target_point": self.target_point().astype(np.float32),
+               "previous_target_point": self.previous_target_point().astype(np.float32)}
         if self.options.sensors:
             obs.update(self._sensors(obs["target_point"]))
         if self.options.privileged:

@@ -145,7 +145,8 @@ class LearnedAgent(ReadsControllerPlan, Agent):
         """The network's plan for one observation, in the ego frame: waypoints (4, 2), and for a path
         plan its path (P, 2) and target speed [m/s] (the expectation over its speed bins)."""
         x = network_inputs(obs["rgb"], obs["bev"], obs["target_point"], float(obs["speed"][0]),
-                           self.model.cfg.bev_channels)
+                           self.model.cfg.bev_channels,
+                           obs["previous_target_point"] if self.model.cfg.target_points == 2 else None)
         plan = self.network.plan(x)
         if "target_speed" in plan:
             plan["target_speed"] = target_speed(plan["target_speed"], self.model.cfg.speed_bins, self.brake_probability)

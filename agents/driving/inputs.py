@@ -20,10 +20,12 @@ def sensor_specs(cfg: ModelConfig) -> tuple[CameraSpec, BevSpec]:
 
 
 def network_inputs(rgb: np.ndarray, bev: np.ndarray, target_point: np.ndarray, speed: float,
-                   bev_channels: int) -> dict[str, torch.Tensor]:
+                   bev_channels: int, previous_target: np.ndarray | None = None) -> dict[str, torch.Tensor]:
     """Unbatched inputs: rgb (H, W, 3) 0..255 -> (3, H, W) float (the network normalises it); the BEV
-    histogram's first `bev_channels` channels; target point (2,) in the ego frame [m]; speed (1,) [m/s]."""
+    histogram's first `bev_channels` channels; target point (2,) in the ego frame [m], followed by
+    `previous_target` (the plan point before it, for a network with two target points: (4,)); speed (1,) [m/s]."""
+    points = [target_point] if previous_target is None else [target_point, previous_target]
     return {"rgb": torch.from_numpy(np.ascontiguousarray(np.asarray(rgb, np.float32).transpose(2, 0, 1))),
             "bev": torch.from_numpy(np.ascontiguousarray(np.asarray(bev, np.float32)[:bev_channels])),
-            "target_point": torch.from_numpy(np.asarray(target_point, np.float32).reshape(2).copy()),
+            "target_point": torch.from_numpy(np.concatenate([np.asarray(p, np.float32).reshape(2) for p in points])),
             "speed": torch.tensor([float(speed)], dtype=torch.float32)}

@@ -35,6 +35,7 @@ class ModelConfig:
     image_size: tuple[int, int] = (160, 704)
     bev_size: int = 256
     bev_channels: int = 2
+    target_points: int = 1                         # 2: the plan point before the target point too (the GRU reads both)
     image_backbone: BackboneConfig = field(default_factory=BackboneConfig)
     lidar_backbone: BackboneConfig = field(default_factory=BackboneConfig)
     fusion: FusionConfig | None = field(default_factory=FusionConfig)
@@ -50,6 +51,16 @@ class ModelConfig:
     bev_classes: int = 3
     detection_classes: int = 2
     yaw_bins: int = 12
+
+
+INPUT_FIELDS = ("bev_channels", "target_points")   # what a network reads besides the preset's input sizes
+
+
+def network_reads(model_config: dict) -> dict[str, int]:
+    """A checkpoint's `model_config` input fields (INPUT_FIELDS; ModelConfig's defaults where an older
+    one lacks them): the DrivingDataset arguments that feed that network."""
+    defaults = {f.name: f.default for f in fields(ModelConfig)}
+    return {k: int(model_config.get(k, defaults[k])) for k in INPUT_FIELDS}
 
 
 def _build(cls, data: dict, where: str):
@@ -106,6 +117,9 @@ def load_preset(preset: str, model: str, overrides: dict | None = None) -> Model
     if config.bev_channels not in (2, 3):
         raise ValueError(f"{path}:models.{model}: bev_channels {config.bev_channels}; expected 2 (below and above "
                          "the ground threshold) or 3 (with the target-point disc)")
+    if config.target_points not in (1, 2):
+        raise ValueError(f"{path}:models.{model}: target_points {config.target_points}; expected 1 (TransFuser's "
+                         "target point) or 2 (with the plan point before it)")
     if config.plan not in PLANS:
         raise ValueError(f"{path}:models.{model}: plan {config.plan!r}; expected one of {', '.join(PLANS)} "
                          "(drivebench train --plan)")

@@ -11,19 +11,21 @@ def conv_block(cin: int, cout: int) -> nn.Sequential:
 
 class WaypointGRU(nn.Module):
     """MLP (512 -> 256 -> 128 -> 64) gives the GRU's initial state; each step is fed the current
-    waypoint and the target point and adds a 2-d delta (TransFuser's auto-regressive decoder)."""
+    waypoint and the target point and adds a 2-d delta (TransFuser's auto-regressive decoder).
+    `target_points` 2: the target input is (B, 4), the target point and the plan point before it, the
+    line of route that one point alone does not give (ModelConfig.target_points)."""
 
-    def __init__(self, feature_dim: int = 512, hidden: int = 64, steps: int = 4) -> None:
+    def __init__(self, feature_dim: int = 512, hidden: int = 64, steps: int = 4, target_points: int = 1) -> None:
         super().__init__()
         self.steps = steps
         self.mlp = nn.Sequential(nn.Linear(feature_dim, 256), nn.ReLU(inplace=True), nn.Linear(256, 128),
                                  nn.ReLU(inplace=True), nn.Linear(128, hidden), nn.ReLU(inplace=True))
-        self.gru = nn.GRUCell(4, hidden)
+        self.gru = nn.GRUCell(2 + 2 * target_points, hidden)
         self.delta = nn.Linear(hidden, 2)
 
     def forward(self, fused: torch.Tensor, target_point: torch.Tensor) -> torch.Tensor:
         h = self.mlp(fused)
-        wp = torch.zeros_like(target_point)
+        wp = torch.zeros_like(target_point[:, :2])
         out = []
         for _ in range(self.steps):
             h = self.gru(torch.cat([wp, target_point], 1), h)

@@ -23,7 +23,8 @@ IMAGENET_MEAN, IMAGENET_STD = (0.485, 0.456, 0.406), (0.229, 0.224, 0.225)
 
 class DrivingNetwork(nn.Module):
     """forward(rgb, bev, target_point, speed) -> dict of head outputs, plus named "features"
-    (image_s*, lidar_s*, fused) that distillation aligns. `rgb` is the camera image as it comes,
+    (image_s*, lidar_s*, fused) that distillation aligns. `target_point` (B, 2 x cfg.target_points): the
+    target point, then with two target points the plan point before it. `rgb` is the camera image as it comes,
     0..255 (B, 3, H, W); the network normalises it (ImageNet mean and std after /255), as TransFuser.
 
     heads="driving" runs the deployed pipeline, as TransFuser's agent does at test time: waypoints
@@ -46,9 +47,10 @@ class DrivingNetwork(nn.Module):
         self.image_proj, self.lidar_proj = nn.Conv2d(wi[3], d, 1), nn.Conv2d(wl[3], d, 1)
         self.late = nn.Linear(2 * d, d) if not fusion else None  # Late Fusion: concatenated pooled features
         if cfg.plan == "path":   # an arm: the path and a target speed instead of timed waypoints (path_plan.py)
-            self.plan = PathSpeedPlan(d, cfg.path_points, cfg.path_spacing, cfg.speed_bins, cfg.waypoints)
+            self.plan = PathSpeedPlan(d, cfg.path_points, cfg.path_spacing, cfg.speed_bins, cfg.waypoints,
+                                      target_points=cfg.target_points)
         else:
-            self.waypoints = WaypointGRU(d, 64, cfg.waypoints)
+            self.waypoints = WaypointGRU(d, 64, cfg.waypoints, cfg.target_points)
         self.semantics_decoder = DenseImageDecoder(d, cfg.semantic_classes, cfg.decoder_width)
         self.depth_decoder = DenseImageDecoder(d, 1, cfg.decoder_width)
         self.bev_decoder = BevTopDown(d, cfg.bev_fpn_channels)

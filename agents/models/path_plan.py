@@ -85,13 +85,13 @@ def waypoints_along(path: torch.Tensor, distances: torch.Tensor, spacing: float)
 
 
 class PathSpeedPlan(nn.Module):
-    """fused (B, D), target point (B, 2) -> {"path", "target_speed" (logits), "waypoints"}."""
+    """fused (B, D), target input (B, 2 x target_points) -> {"path", "target_speed" (logits), "waypoints"}."""
 
     def __init__(self, feature_dim: int, points: int, spacing: float, bins: tuple[float, ...],
-                 waypoints: int = 4, waypoint_dt: float = 0.5) -> None:
+                 waypoints: int = 4, waypoint_dt: float = 0.5, target_points: int = 1) -> None:
         super().__init__()
         self.spacing = spacing
-        self.path = WaypointGRU(feature_dim, 64, points)
+        self.path = WaypointGRU(feature_dim, 64, points, target_points)
         self.speed = TargetSpeedHead(feature_dim, len(bins))
         self.register_buffer("bins", torch.tensor(bins, dtype=torch.float32), persistent=False)
         self.register_buffer("times", waypoint_dt * torch.arange(1, waypoints + 1, dtype=torch.float32),

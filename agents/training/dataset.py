@@ -13,6 +13,10 @@ the paper's reduced photometric jitter, and one geometric transform applied to e
   `drivebench open-loop --views`): with
   probability P a frame is read from its shifted view (view_shift.py): sensors, boxes, target point
   and waypoints as seen from a pose beside the ego, the speed and command the frame's own.
+- Two target points (`target_points` 2, ModelConfig.target_points): the frame's target point and the
+  plan point before it, from its route's target plan rebuilt as the world builds it (the collection's
+  suite and recorded target plan; routing/global_plan.py, `previous_target_point`), in the frame's
+  ego frame or its shifted view's, and rotated with the target by the augmentation.
 - Path-and-speed labels (`path`, `path_mask`, `target_speed`) only for a network with that plan
   (`PathLabels`, from its config): computed once per route from the route's own poses and waypoints
   (path_labels.py), and rotated with the waypoints.
@@ -36,7 +40,10 @@ from agents.driving.inputs import network_inputs
 from agents.models.path_plan import two_hot
 from agents.training.frames import MEASUREMENTS, TARGET_COLUMNS, read_archive, steps_between_frames
 from agents.training.path_labels import route_paths, target_speeds
-from agents.training.view_shift import PREFIX, SHIFT_KEY
+from agents.training.view_shift import PREFIX, SHIFT_KEY, shifted_pose
+from drivebench.env import recorded_target_plan
+from drivebench.routing.global_plan import previous_target_point, target_plan_points
+from drivebench.routing.suites import load_suite
 
 ARRAYS = ("rgb", "depth", "semantics", "lidar_bev", "bev_semantics", "boxes", "box_count", "measurements",
           "waypoints", "step")
@@ -155,11 +162,12 @@ class DrivingDataset(Dataset):
 
     def __init__(self, root: str | Path, split: str = "train", val_fraction: float = 0.15, bev_channels: int = 2,
                  augment: Augment | None = Augment(), seed: int = 0, path: PathLabels | None = None,
-                 held_out: frozenset[str] | None = None, view_shift: float = 0.0) -> None:
+                 held_out: frozenset[str] | None = None, view_shift: float = 0.0, target_points: int = 1) -> None:
         """`held_out`: the validation routes, given instead of this folder's own split (`--extra-data`:
         another folder's frames join training on every route but --data's validation routes; a folder of
         training routes alone would otherwise have one route flipped to validation). `view_shift`: the
-        probability of reading a training frame's shifted view."""
+        probability of reading a training frame's shifted view. `target_points` 2: the network's target
+        input is the target point and the plan point before it (4,)."""
         if split not in ("train", "val", "all"):
             raise ValueError(f"split {split!r}: expected train, val or all")
         self.root = Path(root)
@@ -192,6 +200,10 @@ class DrivingDataset(Dataset):
                              "own, not re-expressed in the shifted views; use --plan waypoints")
         self.view_shift = view_shift    # the trainer gives it to its training parts only
         self.keys = ARRAYS + VIEW_ARRAYS if self.view_shift > 0 else ARRAYS
+        if target_points not in (1, 2):
+            raise ValueError(f"target_points {target_points}: expected 1 or 2")
+        self.target_points, self.suite, self.target_plan = target_points, str(meta["suite"]), recorded_target_plan(meta)
+        self.plans: dict[str, np.ndarray] = {}       # route id -> its target plan's world points (two target points)
         self.routes: dict[str, dict[str, np.ndarray]] = {}
         self.paths: dict[str, tuple[np.ndarray, np.ndarray]] = {}
         self.epoch = 0
@@ -218,6 +230,39 @@ class DrivingDataset(Dataset):
             self.routes[file] = cached_route(self.root, file, self.keys)
         return self.routes[file]
 
+    def plan_points(self, route: str) -> np.ndarray:
+        """The route's target plan (world points), rebuilt once from the collection's suite."""
+        if route not in self.plans:
+            specs = {str(r.id): r for r in load_suite(self.suite)}
+            if route not in specs:
+                raise ValueError(f"{self.root / 'collect.json'}: suite {self.suite!r} has no route {route}; the "
+                                 "two target points rebuild each route's plan from it: re-collect the folder")
+            self.plans[route] = target_plan_points(specs[route], self.target_plan)
+        return self.plans[route]
+
+    def previous_target(self, route: str, measurements: np.ndarray, target: np.ndarray,
+                        shift: np.ndarray | None = None) -> np.ndarray:
+        """The plan point before a frame's target point, in the frame's ego frame, or in its shifted
+        view's (`shift`, the view's lateral offset and yaw; `target` then the view's own)."""
+        x, y, heading = (float(v) for v in measurements[MEASUREMENTS.index("x"):MEASUREMENTS.index("heading") + 1])
+        position, heading = (np.array([x, y]), heading) if shift is None else shifted_pose(x, y, heading, shift)
+        return previous_target_point(self.plan_points(str(route)), target, position, heading).astype(np.float32)
+
+    def target_inputs(self, indices: np.ndarray, views: bool = False) -> np.ndarray:
+        """(N, 2 x target_points): the network's target input of frames `indices`, unaugmented: the
+        driven frames', or (`views`) their shifted views'."""
+        rows = self.index.iloc[np.asarray(indices, int)]
+        out = []
+        for r in rows.itertuples():
+            a, k = self._arrays(r.file), int(r.frame)
+            m = np.asarray(a["measurements"][k])
+            target = np.asarray(a[PREFIX + "target"][k] if views else m[TARGET_COLUMNS], np.float32)
+            if self.target_points == 2:
+                shift = np.asarray(a[SHIFT_KEY][k], float) if views else None
+                target = np.concatenate([target, self.previous_target(r.route, m, target, shift)])
+            out.append(target)
+        return np.stack(out) if out else np.zeros((0, 2 * self.target_points), np.float32)
+
     def _paths(self, file: str) -> tuple[np.ndarray, np.ndarray]:
         """The route's path labels and masks (computed on first use)."""
         if file not in self.paths:
@@ -239,6 +284,8 @@ class DrivingDataset(Dataset):
         bev_sem = np.asarray(a[v + "bev_semantics"][k])
         m = np.asarray(a["measurements"][k])
         target = np.asarray(a[v + "target"][k] if v else m[TARGET_COLUMNS], np.float32)
+        previous = None if self.target_points == 1 else \
+            self.previous_target(row.route, m, target, np.asarray(a[SHIFT_KEY][k], float) if v else None)
         wps = np.array(a[v + "waypoints"][k], np.float32)
         boxes = np.asarray(a[v + "boxes"][k][: int(a[v + "box_count"][k])], np.float32)
         if self.path is not None:
@@ -255,6 +302,8 @@ class DrivingDataset(Dataset):
             rgb, depth, sem = shift_image(rgb, cols), shift_image(depth, cols), shift_image(sem, cols)
             bev, bev_sem = rotate_bev(bev, yaw, nearest=False), rotate_bev(bev_sem, yaw, nearest=True)
             wps, target = rotate_points(wps, yaw), rotate_points(target[None], yaw)[0]
+            if previous is not None:
+                previous = rotate_points(previous[None], yaw)[0]
             if self.path is not None:
                 path = rotate_points(path, yaw)
             if len(boxes):
@@ -264,7 +313,7 @@ class DrivingDataset(Dataset):
         grid = self.bev_size // HEAD_STRIDE
         det = detection_targets(boxes, grid, self.pixels_per_meter, 16.0, 32.0)
         small = cv2.resize(bev_sem, (grid, grid), interpolation=cv2.INTER_NEAREST)
-        sample = {**network_inputs(rgb, bev, target, float(m[0]), self.bev_channels),
+        sample = {**network_inputs(rgb, bev, target, float(m[0]), self.bev_channels, previous),
                   "waypoints": torch.from_numpy(np.ascontiguousarray(wps)),
                   "depth": torch.from_numpy(np.clip(depth / DEPTH_SCALE, 0, 1)[None].astype(np.float32)),
                   "semantics": torch.from_numpy(sem.astype(np.int64)),

@@ -30,6 +30,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from agents.models.builders import build_from_checkpoint
+from agents.models.config import network_reads
 from agents.training.checkpoints import load_weights, read_meta
 from agents.training.losses import task_losses, weighted_total
 from agents.training.train import Trainer, TrainConfig, TrainError, in_layout
@@ -114,10 +115,10 @@ class Distiller(Trainer):
         if meta.get("preset") != cfg.preset:
             raise TrainError(f"{cfg.teacher}: the teacher was trained in preset {meta.get('preset')!r}, "
                              f"the student is {cfg.preset!r}; distil within one preset")
-        teacher_bev = meta.get("model_config", {}).get("bev_channels", 2)
-        if teacher_bev != self.model_cfg.bev_channels:
-            raise TrainError(f"{cfg.teacher}: the teacher reads {teacher_bev} LiDAR BEV channels, the student would read "
-                             f"{self.model_cfg.bev_channels}; distil with --bev-channels {teacher_bev}")
+        for name, theirs in network_reads(meta.get("model_config", {})).items():   # one batch feeds both networks
+            if theirs != getattr(self.model_cfg, name):
+                raise TrainError(f"{cfg.teacher}: the teacher reads {name} {theirs}, the student would read "
+                                 f"{getattr(self.model_cfg, name)}; distil with --{name.replace('_', '-')} {theirs}")
         self.teacher = in_layout(build_from_checkpoint(meta, cfg.teacher).to(self.device), cfg.memory_format)
         load_weights(cfg.teacher, self.teacher)
         self.teacher.eval()
@@ -143,7 +144,8 @@ class Distiller(Trainer):
         b = self.model_cfg.bev_size
         return {"rgb": torch.zeros(1, 3, h, w, device=self.device),
                 "bev": torch.zeros(1, self.model_cfg.bev_channels, b, b, device=self.device),
-                "target_point": torch.zeros(1, 2, device=self.device), "speed": torch.zeros(1, 1, device=self.device)}
+                "target_point": torch.zeros(1, 2 * self.model_cfg.target_points, device=self.device),
+                "speed": torch.zeros(1, 1, device=self.device)}
 
     def parameters(self):
         return [*self.model.parameters(), *self.projections.parameters()]

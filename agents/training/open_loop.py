@@ -35,11 +35,12 @@ import torch
 
 from agents.driving.controller import ControllerConfig, desired_speed
 from agents.models.builders import build_from_checkpoint
+from agents.models.config import network_reads
 from agents.models.path_plan import target_speed
 from agents.training.checkpoints import load_weights, read_meta
 from agents.training.dataset import DrivingDataset
 from agents.training.frames import FRAME_KINDS as KINDS
-from agents.training.frames import TARGET_COLUMNS, frame_kind
+from agents.training.frames import frame_kind
 from agents.training.view_shift import PREFIX, SHIFT_KEY
 
 RECOVERY_WAYPOINT = 1      # the label's second waypoint (1.0 s ahead) measures the correction
@@ -134,6 +135,24 @@ def pick_frames(kinds: np.ndarray, per_kind: int, seed: int) -> np.ndarray:
     return np.sort(np.concatenate(chosen)) if chosen else np.zeros(0, int)
 
 
+class FramesFor:
+    """One split of a collected folder read as each network reads it (its BEV channels and target points,
+    `network_reads`): a dataset per kind of input, built once; `any` for the labels, which all share."""
+
+    def __init__(self, root: str, split: str, view_shift: float = 0.0) -> None:
+        self.root, self.split, self.view_shift = root, split, view_shift
+        self.sets: dict[tuple, DrivingDataset] = {}
+        self.any = self.of({})
+
+    def of(self, meta: dict) -> DrivingDataset:
+        reads = network_reads(meta.get("model_config", {}))
+        key = tuple(sorted(reads.items()))
+        if key not in self.sets:
+            self.sets[key] = DrivingDataset(self.root, split=self.split, augment=None, view_shift=self.view_shift,
+                                            **reads)
+        return self.sets[key]
+
+
 def predict_waypoints(checkpoint: str | Path, meta: dict, dataset: DrivingDataset, indices: np.ndarray,
                       batch_size: int, brake_probability: float = 1.0,
                       targets: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -168,14 +187,14 @@ def open_loop(checkpoints: list[str], cfg: OpenLoopConfig) -> pd.DataFrame:
     metas = {checkpoint: read_meta(checkpoint) for checkpoint in checkpoints}   # a bad path fails first
     if cfg.views:
         return open_loop_views(checkpoints, metas, cfg)
-    dataset = DrivingDataset(cfg.data, split=cfg.split, augment=None)
-    labels = dataset.waypoint_labels()
+    frames = FramesFor(cfg.data, cfg.split)
+    labels = frames.any.waypoint_labels()
     kinds = frame_kind(labels[:, -1])
     indices = pick_frames(kinds, cfg.frames, cfg.seed)
     tables = []
     for checkpoint in checkpoints:
-        predicted, speeds = predict_waypoints(checkpoint, metas[checkpoint], dataset, indices, cfg.batch_size,
-                                              cfg.brake_probability)
+        predicted, speeds = predict_waypoints(checkpoint, metas[checkpoint], frames.of(metas[checkpoint]), indices,
+                                              cfg.batch_size, cfg.brake_probability)
         table = turn_table(labels[indices], predicted, kinds[indices], speeds)
         table.insert(0, "checkpoint", Path(checkpoint).name)
         tables.append(table)
@@ -185,24 +204,25 @@ def open_loop(checkpoints: list[str], cfg: OpenLoopConfig) -> pd.DataFrame:
 def open_loop_views(checkpoints: list[str], metas: dict, cfg: OpenLoopConfig) -> pd.DataFrame:
     """The recovery table of each checkpoint on the same views: of frames where the expert drove
     straight, up to `cfg.frames` a side the driven line lies on."""
-    dataset = DrivingDataset(cfg.data, split=cfg.split, augment=None, view_shift=1.0)
-    straight = frame_kind(dataset.waypoint_labels()[:, -1]) == "straight"
-    labels = dataset.per_frame(PREFIX + "waypoints")
-    shifts = dataset.per_frame(SHIFT_KEY)
+    views, frames = FramesFor(cfg.data, cfg.split, view_shift=1.0), FramesFor(cfg.data, cfg.split)
+    straight = frame_kind(views.any.waypoint_labels()[:, -1]) == "straight"
+    labels = views.any.per_frame(PREFIX + "waypoints")
+    shifts = views.any.per_frame(SHIFT_KEY)
     toward = labels[:, RECOVERY_WAYPOINT, 1]
     sides = np.where(~straight, "", np.where(toward > MIN_CORRECTION, "left",
                                              np.where(toward < -MIN_CORRECTION, "right", "")))
     indices = pick_frames(sides, cfg.frames, cfg.seed)     # "" (turns, small corrections) is no kind: not drawn
-    driven = DrivingDataset(cfg.data, split=cfg.split, augment=None) if cfg.by_input else None
     tables = []
     for checkpoint in checkpoints:
-        def predict(frames: DrivingDataset, targets: np.ndarray | None = None) -> np.ndarray:
-            return predict_waypoints(checkpoint, metas[checkpoint], frames, indices, cfg.batch_size,
+        view, driven = views.of(metas[checkpoint]), frames.of(metas[checkpoint])
+
+        def predict(dataset: DrivingDataset, targets: np.ndarray | None = None) -> np.ndarray:
+            return predict_waypoints(checkpoint, metas[checkpoint], dataset, indices, cfg.batch_size,
                                      cfg.brake_probability, targets)[0]
-        predicted = predict(dataset)
-        parts = {} if driven is None else {
-            "sensors": predict(dataset, driven.per_frame("measurements", indices)[:, TARGET_COLUMNS]),
-            "target": predict(driven, dataset.per_frame(PREFIX + "target", indices))}
+        predicted = predict(view)
+        parts = {} if not cfg.by_input else {
+            "sensors": predict(view, driven.target_inputs(indices)),
+            "target": predict(driven, view.target_inputs(indices, views=True))}
         table = recovery_table(labels[indices], predicted, shifts[indices], parts)
         table.insert(0, "checkpoint", Path(checkpoint).name)
         tables.append(table)

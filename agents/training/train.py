@@ -63,6 +63,7 @@ class TrainConfig:
     view_shift: float = 0.0           # probability of a training frame's shifted view (--data collected with views)
     plan: str = "waypoints"           # waypoints: TransFuser's; path: the path-and-speed arm (models/path_plan.py)
     bev_channels: int | None = None   # None: the preset's; 3 adds TransFuser's target-point disc to the LiDAR BEV
+    target_points: int | None = None  # None: the preset's (1); 2 adds the plan point before the target point
     resume: bool = False
     freeze_norm: bool = False         # BatchNorm on running statistics while training (see distributed())
     memory_format: str = "nchw"       # nchw | channels_last: the layout of the weights and image tensors (in_layout())
@@ -160,18 +161,18 @@ class Trainer:
             dist.init_process_group("nccl" if self.device.type == "cuda" else "gloo")
         self.dtype = autocast_dtype(cfg.precision, self.device)
         torch.manual_seed(cfg.seed)
-        overrides = {"plan": cfg.plan, **({} if cfg.bev_channels is None else {"bev_channels": cfg.bev_channels})}
+        overrides = {"plan": cfg.plan, **{k: v for k, v in (("bev_channels", cfg.bev_channels),
+                                                            ("target_points", cfg.target_points)) if v is not None}}
         self.model = in_layout(build_model(cfg.model, cfg.preset, **overrides).to(self.device), cfg.memory_format)
         self.model_cfg = self.model.cfg
         self.weights = plan_weights(cfg.weights, self.model_cfg.plan)
         root, path = Path(cfg.data), path_labels_for(self.model_cfg)
-        self.val_set = DrivingDataset(root, "val", cfg.val_fraction, self.model_cfg.bev_channels, augment=None,
-                                      path=path)
+        inputs = {"bev_channels": self.model_cfg.bev_channels, "target_points": self.model_cfg.target_points, "path": path}
+        self.val_set = DrivingDataset(root, "val", cfg.val_fraction, augment=None, **inputs)
         held_out = frozenset(str(route) for route in self.val_set.index.route.unique())   # --data's validation
-        parts = [DrivingDataset(root, "train", cfg.val_fraction, self.model_cfg.bev_channels, seed=cfg.seed, path=path,
-                                view_shift=cfg.view_shift),
-                 *(DrivingDataset(folder, "train", cfg.val_fraction, self.model_cfg.bev_channels, seed=cfg.seed,
-                                  path=path, held_out=held_out, view_shift=cfg.view_shift if has_views(folder) else 0.0)
+        parts = [DrivingDataset(root, "train", cfg.val_fraction, seed=cfg.seed, view_shift=cfg.view_shift, **inputs),
+                 *(DrivingDataset(folder, "train", cfg.val_fraction, seed=cfg.seed, held_out=held_out,
+                                  view_shift=cfg.view_shift if has_views(folder) else 0.0, **inputs)
                    for folder in map(Path, cfg.extra_data))]
         self.train_set = parts[0] if len(parts) == 1 else TrainingFrames(parts)
         if not len(self.train_set) or not len(self.val_set):

@@ -109,7 +109,8 @@ def _training_settings(args: argparse.Namespace) -> dict:
                 samples_per_epoch=args.samples_per_epoch, val_samples=args.val_samples,
                 max_steps_per_epoch=args.max_steps_per_epoch, freeze_norm=args.freeze_norm,
                 turn_share=args.turn_share, plan=args.plan, extra_data=tuple(args.extra_data),
-                memory_format=args.memory_format, view_shift=args.view_shift, bev_channels=args.bev_channels)
+                memory_format=args.memory_format, view_shift=args.view_shift, bev_channels=args.bev_channels,
+                target_points=args.target_points)
 
 
 def _train(args: argparse.Namespace) -> int:
@@ -326,6 +327,10 @@ def _add_training(p: argparse.ArgumentParser, model: str) -> None:
     p.add_argument("--bev-channels", type=int, default=None, choices=(2, 3),
                    help="LiDAR BEV channels the network reads (default: the preset's, 2); 3 adds TransFuser's "
                         "target-point disc (collected in every folder)")
+    p.add_argument("--target-points", type=int, default=None, choices=(1, 2),
+                   help="target points the waypoint GRU reads (default: the preset's, 1); 2 adds the plan point "
+                        "before the target point, so the line of route the ego should be on (rebuilt from the "
+                        "collection's suite for any collected folder; the world hands it to the agent)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its last epoch")
     p.add_argument("--freeze-norm", action="store_true",
                    help="BatchNorm on running statistics (exact multi-process CPU training; see docs/training.md)")

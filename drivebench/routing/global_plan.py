@@ -11,8 +11,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from drivebench.routing.planner import DenseRoute
+from drivebench.routing.planner import DenseRoute, plan_route
+from drivebench.routing.route_file import RouteSpec
+from drivebench.world.geometry import to_local, to_world
 from drivebench.world.town_model import Town
+from drivebench.world.towns import load_town
 
 PLANS = ("leaderboard", "route")
 PLAN_SAMPLE_DISTANCE = 50.0   # [m] the leaderboard's downsample_route(global_plan, 50)
@@ -70,6 +73,14 @@ def plan_indices(route: DenseRoute, town: Town, plan: str, route_waypoints: np.n
     raise ValueError(f"target plan {plan!r}: expected one of {', '.join(PLANS)}")
 
 
+def target_plan_points(route: RouteSpec, plan: str) -> np.ndarray:
+    """(P, 2) world points of a route's target plan, as the world builds them for its agent: what a
+    collected frame's target point is one of (its collection's recorded `target_plan`)."""
+    town = load_town(route.town)
+    dense = plan_route(town, route.waypoints, name=f"route {route.id}")
+    return dense.points[plan_indices(dense, town, plan, np.asarray(route.waypoints))]
+
+
 MATCH_DISTANCE = 0.05   # [m] a target point is one of the plan's points to within float rounding
 
 
@@ -81,3 +92,13 @@ def previous_plan_point(plan_points: np.ndarray, target: np.ndarray) -> np.ndarr
     gaps = np.linalg.norm(np.asarray(plan_points, float) - np.asarray(target, float)[:2], axis=1)
     j = int(np.argmin(gaps))
     return None if gaps[j] > MATCH_DISTANCE or j == 0 else np.asarray(plan_points[j - 1], float)
+
+
+def previous_target_point(plan_points: np.ndarray, target: np.ndarray, position: np.ndarray,
+                          heading: float) -> np.ndarray:
+    """The plan point before an ego-frame target point (x forward, y left; the ego at `position`
+    facing `heading`), in that ego frame: what a two-target-point network reads beside its target
+    (ModelConfig.target_points), computed by this one rule for the world's observation and for a
+    collected frame. The ego itself, (0, 0), where `previous_plan_point` finds none."""
+    previous = previous_plan_point(plan_points, to_world(np.asarray(target, float), np.asarray(position, float), heading))
+    return np.zeros(2) if previous is None else to_local(previous, np.asarray(position, float), heading)
