@@ -74,6 +74,8 @@ def test_a_collected_frame_s_points_are_on_the_plan_the_world_drove_by(folder):
         j = int(np.argmin(np.linalg.norm(plan - to_world(inputs[k, :2], pos, h), axis=1)))
         assert np.allclose(to_world(inputs[k, 2:], pos, h), plan[j - 1], atol=1e-3)
     assert torch.allclose(data[3]["target_point"], torch.from_numpy(inputs[3]))
+    with pytest.raises(ValueError, match="view_shift > 0"):
+        data.target_inputs(np.arange(3), views=True)
 
 
 def test_augmentation_and_views_move_both_points_as_one_rigid_pair(folder):

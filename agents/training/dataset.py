@@ -250,7 +250,10 @@ class DrivingDataset(Dataset):
 
     def target_inputs(self, indices: np.ndarray, views: bool = False) -> np.ndarray:
         """(N, 2 x target_points): the network's target input of frames `indices`, unaugmented: the
-        driven frames', or (`views`) their shifted views'."""
+        driven frames', or (`views`) their shifted views' (a dataset read with view_shift > 0)."""
+        if views and PREFIX + "target" not in self.keys:
+            raise ValueError(f"{self.root}: target_inputs(views=True) reads the shifted views; build the dataset with "
+                             "view_shift > 0 (a folder collected with --view-shift)")
         rows = self.index.iloc[np.asarray(indices, int)]
         out = []
         for r in rows.itertuples():
