@@ -22,7 +22,9 @@ With `--by-input` the same views are also driven with one input moved at a time:
 with the driven frame's own target point (`gain_sensors`: what the images and LiDAR alone bring back)
 and the driven frame's sensors with the view's target point (`gain_target`: what the target point
 alone brings back). TransFuser reads the target point only in its waypoint GRU, after the pooled
-features; the two columns tell which input the recovery that there is comes from.
+features; the two columns tell which input the recovery that there is comes from. A network with two
+target points (`--target-points 2`) has both moved together: the view's pair, or the driven frame's.
+Every checkpoint is fed the inputs it reads (its BEV channels and target points; `FramesFor`).
 """
 from __future__ import annotations
 
