@@ -78,6 +78,27 @@ def test_a_collected_frame_s_points_are_on_the_plan_the_world_drove_by(folder):
         data.target_inputs(np.arange(3), views=True)
 
 
+def test_the_dataset_gives_the_agent_s_input_for_the_same_state(folder):
+    """Preprocessing parity: a frame's point before its target, from its stored measurements (float32),
+    is the one the world hands the agent in that state."""
+    data = DrivingDataset(folder, "all", augment=None, target_points=2)
+    env = drivebench.make_env("mini", 1, seed=0, privileged=False)
+    obs, _ = env.reset(seed=0)
+    behind = 0
+    for step in range(250):
+        if step % 10 == 0:
+            m = np.zeros(len(MEASUREMENTS), np.float32)
+            m[MEASUREMENTS.index("x"):MEASUREMENTS.index("heading") + 1] = [*obs["position"], obs["heading"][0]]
+            m[TARGET_COLUMNS] = obs["target_point"]
+            ours = data.previous_target("1", m, obs["target_point"])
+            assert np.allclose(ours, obs["previous_target_point"], atol=1e-3)
+            behind += int(ours[0] < -1.0)          # a plan point behind the ego, not the start's (0, 0)
+        obs, _, terminated, truncated, _ = env.step(np.array([0.0, 0.5, 0.0]))
+        if terminated or truncated:
+            break
+    assert behind >= 3
+
+
 def test_augmentation_and_views_move_both_points_as_one_rigid_pair(folder):
     plain = DrivingDataset(folder, "all", augment=None, target_points=2)
     seg = np.linalg.norm(plain.target_inputs(np.arange(len(plain)))[:, :2] - plain.target_inputs(np.arange(len(plain)))[:, 2:],

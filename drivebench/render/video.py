@@ -12,7 +12,7 @@ import numpy as np
 from drivebench.render.town_map import LIGHT_BGR, draw_town
 from drivebench.sensors.camera import CameraSpec, render
 from drivebench.sensors.scene import scene_boxes
-from drivebench.world.geometry import box_corners
+from drivebench.world.geometry import box_corners, to_world
 
 SIZE = 320        # [px] square BEV panel
 SCALE = 4.0       # [px/m]: the BEV panel covers 80 m
@@ -41,9 +41,9 @@ class RouteVideo:
             cv2.circle(img, tuple(v.pts(p)), 3, (0, 200, 255), -1)
         e, params = world.ego, world.config.ego
         cv2.fillPoly(img, [v.pts(box_corners(e.position, e.heading, params.length, params.width)[0])], (0, 0, 255))
-        tp = env.target_point()
-        world_tp = e.position + np.array([[np.cos(e.heading), -np.sin(e.heading)],
-                                          [np.sin(e.heading), np.cos(e.heading)]]) @ tp
+        world_tp = to_world(env.target_point(), e.position, e.heading)      # the agent's target and the
+        previous = to_world(env.previous_target_point(), e.position, e.heading)   # plan point before it
+        cv2.line(img, tuple(v.pts(previous)), tuple(v.pts(world_tp)), (255, 0, 255), 1, cv2.LINE_AA)
         cv2.circle(img, tuple(v.pts(world_tp)), 5, (255, 0, 255), 2)
         predicted = getattr(agent, "predicted", None)
         if predicted is not None and len(predicted):
