@@ -52,7 +52,7 @@ def main() -> None:
     for n, route in enumerate(dataset.index.route.iloc[picked].astype(str)):
         position, heading = shifted_pose(*measurements[n, ix:ix + 3], shifts[n])
         target = to_world(view_targets[n], position, heading)
-        previous = previous_plan_point(dataset.plan_points(route), target)
+        previous = previous_plan_point(dataset.route_plans.points(route), target)
         if previous is None:
             continue      # a target beside the plan, or its first point (no plan point before it)
         offset, turn = place_from_line((*position, heading), previous, target)
@@ -77,7 +77,7 @@ def driven_offsets(dataset: DrivingDataset, every: int) -> None:
     for n, route in enumerate(dataset.index.route.iloc[picked].astype(str)):
         position, heading = m[n, ix:ix + 2], float(m[n, ix + 2])
         target = to_world(m[n, MEASUREMENTS.index("target_x"):MEASUREMENTS.index("target_y") + 1], position, heading)
-        previous = previous_plan_point(dataset.plan_points(route), target)
+        previous = previous_plan_point(dataset.route_plans.points(route), target)
         if previous is not None:
             rows.append((kinds[n] == "straight", *place_from_line((*position, heading), previous, target)))
     every_row = np.array(rows)

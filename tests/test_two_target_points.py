@@ -63,13 +63,13 @@ def test_a_collected_frame_s_points_are_on_the_plan_the_world_drove_by(folder):
     data = DrivingDataset(folder, "all", augment=None, target_points=2)
     for route in data.index.route.unique():
         env = DriveEnv(next(r for r in load_suite("mini") if str(r.id) == str(route)))
-        assert np.allclose(data.plan_points(str(route)), env.dense.points[env.plan_index])
+        assert np.allclose(data.route_plans.points(str(route)), env.dense.points[env.plan_index])
     inputs = data.target_inputs(np.arange(len(data)))
     m = data.per_frame("measurements")
     assert np.allclose(inputs[:, :2], m[:, TARGET_COLUMNS])
     ix = MEASUREMENTS.index("x")
     for k in range(0, len(data), 7):
-        plan = data.plan_points(str(data.index.route.iloc[k]))
+        plan = data.route_plans.points(str(data.index.route.iloc[k]))
         pos, h = m[k, ix:ix + 2].astype(float), float(m[k, ix + 2])
         j = int(np.argmin(np.linalg.norm(plan - to_world(inputs[k, :2], pos, h), axis=1)))
         assert np.allclose(to_world(inputs[k, 2:], pos, h), plan[j - 1], atol=1e-3)
@@ -90,7 +90,7 @@ def test_the_dataset_gives_the_agent_s_input_for_the_same_state(folder):
             m = np.zeros(len(MEASUREMENTS), np.float32)
             m[MEASUREMENTS.index("x"):MEASUREMENTS.index("heading") + 1] = [*obs["position"], obs["heading"][0]]
             m[TARGET_COLUMNS] = obs["target_point"]
-            ours = data.previous_target("1", m, obs["target_point"])
+            ours = data.route_plans.previous_target("1", m, obs["target_point"])
             assert np.allclose(ours, obs["previous_target_point"], atol=1e-3)
             behind += int(ours[0] < -1.0)          # a plan point behind the ego, not the start's (0, 0)
         obs, _, terminated, truncated, _ = env.step(np.array([0.0, 0.5, 0.0]))

@@ -15,7 +15,7 @@ the paper's reduced photometric jitter, and one geometric transform applied to e
   and waypoints as seen from a pose beside the ego, the speed and command the frame's own.
 - Two target points (`target_points` 2, ModelConfig.target_points): the frame's target point and the
   plan point before it, from its route's target plan rebuilt as the world builds it (the collection's
-  suite and recorded target plan; routing/global_plan.py, `previous_target_point`), in the frame's
+  suite and recorded target plan; route_plans.py), in the frame's
   ego frame or its shifted view's, and rotated with the target by the augmentation.
 - Path-and-speed labels (`path`, `path_mask`, `target_speed`) only for a network with that plan
   (`PathLabels`, from its config): computed once per route from the route's own poses and waypoints
@@ -40,10 +40,9 @@ from agents.driving.inputs import network_inputs
 from agents.models.path_plan import two_hot
 from agents.training.frames import MEASUREMENTS, TARGET_COLUMNS, read_archive, steps_between_frames
 from agents.training.path_labels import route_paths, target_speeds
-from agents.training.view_shift import PREFIX, SHIFT_KEY, shifted_pose
+from agents.training.route_plans import RoutePlans
+from agents.training.view_shift import PREFIX, SHIFT_KEY
 from drivebench.env import recorded_target_plan
-from drivebench.routing.global_plan import previous_target_point, target_plan_points
-from drivebench.routing.suites import load_suite
 
 ARRAYS = ("rgb", "depth", "semantics", "lidar_bev", "bev_semantics", "boxes", "box_count", "measurements",
           "waypoints", "step")
@@ -202,8 +201,8 @@ class DrivingDataset(Dataset):
         self.keys = ARRAYS + VIEW_ARRAYS if self.view_shift > 0 else ARRAYS
         if target_points not in (1, 2):
             raise ValueError(f"target_points {target_points}: expected 1 or 2")
-        self.target_points, self.suite, self.target_plan = target_points, str(meta["suite"]), recorded_target_plan(meta)
-        self.plans: dict[str, np.ndarray] = {}       # route id -> its target plan's world points (two target points)
+        self.target_points = target_points
+        self.route_plans = RoutePlans(self.root / "collect.json", str(meta["suite"]), recorded_target_plan(meta))
         self.routes: dict[str, dict[str, np.ndarray]] = {}
         self.paths: dict[str, tuple[np.ndarray, np.ndarray]] = {}
         self.epoch = 0
@@ -230,24 +229,6 @@ class DrivingDataset(Dataset):
             self.routes[file] = cached_route(self.root, file, self.keys)
         return self.routes[file]
 
-    def plan_points(self, route: str) -> np.ndarray:
-        """The route's target plan (world points), rebuilt once from the collection's suite."""
-        if route not in self.plans:
-            specs = {str(r.id): r for r in load_suite(self.suite)}
-            if route not in specs:
-                raise ValueError(f"{self.root / 'collect.json'}: suite {self.suite!r} has no route {route}; the "
-                                 "two target points rebuild each route's plan from it: re-collect the folder")
-            self.plans[route] = target_plan_points(specs[route], self.target_plan)
-        return self.plans[route]
-
-    def previous_target(self, route: str, measurements: np.ndarray, target: np.ndarray,
-                        shift: np.ndarray | None = None) -> np.ndarray:
-        """The plan point before a frame's target point, in the frame's ego frame, or in its shifted
-        view's (`shift`, the view's lateral offset and yaw; `target` then the view's own)."""
-        x, y, heading = (float(v) for v in measurements[MEASUREMENTS.index("x"):MEASUREMENTS.index("heading") + 1])
-        position, heading = (np.array([x, y]), heading) if shift is None else shifted_pose(x, y, heading, shift)
-        return previous_target_point(self.plan_points(str(route)), target, position, heading).astype(np.float32)
-
     def target_inputs(self, indices: np.ndarray, views: bool = False) -> np.ndarray:
         """(N, 2 x target_points): the network's target input of frames `indices`, unaugmented: the
         driven frames', or (`views`) their shifted views' (a dataset read with view_shift > 0)."""
@@ -262,7 +243,7 @@ class DrivingDataset(Dataset):
             target = np.asarray(a[PREFIX + "target"][k] if views else m[TARGET_COLUMNS], np.float32)
             if self.target_points == 2:
                 shift = np.asarray(a[SHIFT_KEY][k], float) if views else None
-                target = np.concatenate([target, self.previous_target(r.route, m, target, shift)])
+                target = np.concatenate([target, self.route_plans.previous_target(r.route, m, target, shift)])
             out.append(target)
         return np.stack(out) if out else np.zeros((0, 2 * self.target_points), np.float32)
 
@@ -288,7 +269,7 @@ class DrivingDataset(Dataset):
         m = np.asarray(a["measurements"][k])
         target = np.asarray(a[v + "target"][k] if v else m[TARGET_COLUMNS], np.float32)
         previous = None if self.target_points == 1 else \
-            self.previous_target(row.route, m, target, np.asarray(a[SHIFT_KEY][k], float) if v else None)
+            self.route_plans.previous_target(row.route, m, target, np.asarray(a[SHIFT_KEY][k], float) if v else None)
         wps = np.array(a[v + "waypoints"][k], np.float32)
         boxes = np.asarray(a[v + "boxes"][k][: int(a[v + "box_count"][k])], np.float32)
         if self.path is not None:
