@@ -11,7 +11,9 @@ feature that keeps where things are (a stage's map, the BEV decoder's map) can h
 `fused` vector, the global average pools of both streams that TransFuser's waypoint GRU reads, may not.
 The view's target point (x, y) is probed too: what the GRU's other input tells. Reference rows (no
 network): the view's own BEV road label and its LiDAR histogram's two channels, each averaged to 16 x 16,
-and the camera's road mask averaged to 12 x 48: what a linear probe finds where the road's place is given.
+and the camera's road mask averaged to 12 x 48: what a linear probe finds where the road's place is given;
+and the view's target point, alone and with the plan point before it (`--target-points 2`), each with the
+products of its coordinates (a quadratic probe): what one and two target points can tell of the shift.
 """
 from __future__ import annotations
 
@@ -26,6 +28,7 @@ import torch
 from agents.models.builders import build_from_checkpoint
 from agents.training.checkpoints import load_weights, read_meta
 from agents.training.dataset import DrivingDataset
+from agents.training.frames import frame_kind
 from agents.training.open_loop import FramesFor
 from agents.training.view_shift import PREFIX, SHIFT_KEY
 from drivebench.sensors.labels import ROAD as BEV_ROAD
@@ -76,15 +79,25 @@ def features_of(checkpoint: str, dataset: DrivingDataset, indices: np.ndarray, b
     return {k: np.concatenate(v) for k, v in out.items()}
 
 
-def reference_inputs(dataset: DrivingDataset, indices: np.ndarray) -> dict[str, np.ndarray]:
-    """Flattened maps that hold the road's place by construction (labels) or as sensed (inputs)."""
+def quadratic(x: np.ndarray) -> np.ndarray:
+    """x's columns and every product of two of them (with themselves)."""
+    k = x.shape[1]
+    return np.concatenate([x] + [x[:, i:i + 1] * x[:, j:j + 1] for i in range(k) for j in range(i, k)], 1)
+
+
+def reference_inputs(dataset: DrivingDataset, indices: np.ndarray, pairs: DrivingDataset) -> dict[str, np.ndarray]:
+    """Flattened maps that hold the road's place by construction (labels) or as sensed (inputs), and
+    the target inputs of one and of two points (`pairs`: the same views read with two target points)."""
+    two = pairs.target_inputs(indices, views=True).astype(np.float64)
     def pooled(key: str, size: tuple[int, int], pick) -> np.ndarray:
         return np.stack([cv2.resize(pick(m).astype(np.float32), size, interpolation=cv2.INTER_AREA).ravel()
                          for m in dataset.per_frame(PREFIX + key, indices)])
     return {"label: BEV road": pooled("bev_semantics", (16, 16), lambda m: m == BEV_ROAD),
             "input: LiDAR below": pooled("lidar_bev", (16, 16), lambda m: m[0]),
             "input: LiDAR above": pooled("lidar_bev", (16, 16), lambda m: m[1]),
-            "label: camera road": pooled("semantics", (48, 12), lambda m: m == ROAD)}
+            "label: camera road": pooled("semantics", (48, 12), lambda m: m == ROAD),
+            "input: target point, quadratic": quadratic(two[:, :2]),
+            "input: two target points, quadratic": quadratic(two)}
 
 
 def main() -> None:
@@ -93,13 +106,16 @@ def main() -> None:
     ap.add_argument("--data", required=True, help="a folder collected with --view-shift")
     ap.add_argument("--views", type=int, default=3000, help="validation views drawn (evenly, seed 0)")
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--straight", action="store_true", help="only views of frames where the expert drove straight")
     ap.add_argument("--csv", default=None)
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     frames = FramesFor(args.data, "val", view_shift=1.0)
     dataset = frames.any
     rng = np.random.default_rng(0)
-    indices = np.sort(rng.choice(len(dataset), min(args.views, len(dataset)), replace=False))
+    pool = np.flatnonzero(frame_kind(dataset.waypoint_labels()[:, -1]) == "straight") if args.straight \
+        else np.arange(len(dataset))
+    indices = np.sort(rng.choice(pool, min(args.views, len(pool)), replace=False))
     shifts = dataset.per_frame(SHIFT_KEY, indices)
     part = route_thirds(dataset.index.route.iloc[indices])
     rows = []
@@ -109,11 +125,11 @@ def main() -> None:
             rows.append({"checkpoint": checkpoint.rsplit("/", 1)[-1], "feature": name, "dims": x.shape[1],
                          "r2_shift": round(ridge_r2(x, shifts[:, 0], part), 3),
                          "r2_yaw": round(ridge_r2(x, shifts[:, 1], part), 3)})
-    for name, x in reference_inputs(dataset, indices).items():
+    for name, x in reference_inputs(dataset, indices, frames.of({"model_config": {"target_points": 2}})).items():
         rows.append({"checkpoint": "(no network)", "feature": name, "dims": x.shape[1],
                      "r2_shift": round(ridge_r2(x, shifts[:, 0], part), 3), "r2_yaw": round(ridge_r2(x, shifts[:, 1], part), 3)})
     table = pd.DataFrame(rows)
-    print(f"{len(indices)} validation views (fit / ridge / report routes: {np.bincount(part, minlength=3).tolist()} views)")
+    print(f"{len(indices)} validation views{' of straight driving' if args.straight else ''} (fit / ridge / report routes: {np.bincount(part, minlength=3).tolist()} views)")
     print(table.to_string(index=False))
     if args.csv:
         table.to_csv(args.csv, index=False)

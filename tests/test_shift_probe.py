@@ -32,3 +32,14 @@ def test_route_thirds_are_the_same_for_every_network_and_keep_a_route_together()
     routes = pd.Series(["1003", "1003", "1017", "1050", "1017"])
     a, b = probe.route_thirds(routes), probe.route_thirds(routes)
     assert (a == b).all() and a[0] == a[1] and a[2] == a[4]
+
+
+def test_a_quadratic_probe_holds_each_column_and_each_product_once():
+    probe = load_benchmark("shift_probe")
+    x = np.array([[1.0, 2.0], [3.0, -1.0]])
+    assert probe.quadratic(x).tolist() == [[1, 2, 1, 2, 4], [3, -1, 9, -3, 1]]
+    rng = np.random.default_rng(0)
+    many = rng.normal(size=(900, 2))
+    part = probe.route_thirds(pd.Series([f"r{i // 20}" for i in range(900)]))
+    y = many[:, 0] * many[:, 1]           # a product the quadratic probe reads and a linear one does not
+    assert probe.ridge_r2(probe.quadratic(many), y, part) > 0.99 > 0.1 > probe.ridge_r2(many, y, part)
