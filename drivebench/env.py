@@ -94,6 +94,7 @@ class DriveEnv(gym.Env):
         self.town = load_town(route.town)
         self.dense: DenseRoute = plan_route(self.town, route.waypoints, name=f"route {route.id}")
         self.plan_index = plan_indices(self.dense, self.town, options.target_plan, np.asarray(route.waypoints))
+        self.plan_points = self.dense.points[self.plan_index]   # the agent's global plan (world points)
         self.action_space = spaces.Box(np.array([-1, 0, 0], np.float32), np.array([1, 1, 1], np.float32))
         obs = {"speed": _box((1,), 0.0, 100.0), "position": _box((2,)),
                "heading": _box((1,), -np.pi, np.pi), "target_point": _box((2,)),
@@ -247,7 +248,7 @@ class DriveEnv(gym.Env):
         """The plan point before the target point (ego frame, or `pose`'s; the ego itself when none):
         with the target, the line of route the ego should be on (routing/global_plan.py)."""
         position, heading = ego_pose(self.world, pose)
-        return previous_target_point(self.dense.points[self.plan_index], self.target_point(pose), position, heading)
+        return previous_target_point(self.plan_points, self.target_point(pose), position, heading)
 
     def _observe(self) -> dict:
         ego = self.world.ego

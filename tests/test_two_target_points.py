@@ -63,7 +63,7 @@ def test_a_collected_frame_s_points_are_on_the_plan_the_world_drove_by(folder):
     data = DrivingDataset(folder, "all", augment=None, target_points=2)
     for route in data.index.route.unique():
         env = DriveEnv(next(r for r in load_suite("mini") if str(r.id) == str(route)))
-        assert np.allclose(data.route_plans.points(str(route)), env.dense.points[env.plan_index])
+        assert np.allclose(data.route_plans.points(str(route)), env.plan_points)
     inputs = data.target_inputs(np.arange(len(data)))
     m = data.per_frame("measurements")
     assert np.allclose(inputs[:, :2], m[:, TARGET_COLUMNS])

@@ -236,16 +236,17 @@ class DrivingDataset(Dataset):
             raise ValueError(f"{self.root}: target_inputs(views=True) reads the shifted views; build the dataset with "
                              "view_shift > 0 (a folder collected with --view-shift)")
         rows = self.index.iloc[np.asarray(indices, int)]
-        out = []
-        for r in rows.itertuples():
-            a, k = self._arrays(r.file), int(r.frame)
-            m = np.asarray(a["measurements"][k])
-            target = np.asarray(a[PREFIX + "target"][k] if views else m[TARGET_COLUMNS], np.float32)
-            if self.target_points == 2:
-                shift = np.asarray(a[SHIFT_KEY][k], float) if views else None
-                target = np.concatenate([target, self.route_plans.previous_target(r.route, m, target, shift)])
-            out.append(target)
+        out = [np.concatenate([p for p in self._target_pair(r.route, self._arrays(r.file), int(r.frame), views)
+                               if p is not None]) for r in rows.itertuples()]
         return np.stack(out) if out else np.zeros((0, 2 * self.target_points), np.float32)
+
+    def _target_pair(self, route: str, a: dict[str, np.ndarray], k: int, view: bool) -> tuple[np.ndarray, np.ndarray | None]:
+        """Frame k's target point and (two target points) the plan point before it, in its ego frame or its view's."""
+        m = np.asarray(a["measurements"][k])
+        target = np.asarray(a[PREFIX + "target"][k] if view else m[TARGET_COLUMNS], np.float32)
+        if self.target_points == 1:
+            return target, None
+        return target, self.route_plans.previous_target(route, m, target, np.asarray(a[SHIFT_KEY][k], float) if view else None)
 
     def _paths(self, file: str) -> tuple[np.ndarray, np.ndarray]:
         """The route's path labels and masks (computed on first use)."""
@@ -267,9 +268,7 @@ class DrivingDataset(Dataset):
         bev = np.asarray(a[v + "lidar_bev"][k][: self.bev_channels], np.float32)
         bev_sem = np.asarray(a[v + "bev_semantics"][k])
         m = np.asarray(a["measurements"][k])
-        target = np.asarray(a[v + "target"][k] if v else m[TARGET_COLUMNS], np.float32)
-        previous = None if self.target_points == 1 else \
-            self.route_plans.previous_target(row.route, m, target, np.asarray(a[SHIFT_KEY][k], float) if v else None)
+        target, previous = self._target_pair(row.route, a, k, bool(v))
         wps = np.array(a[v + "waypoints"][k], np.float32)
         boxes = np.asarray(a[v + "boxes"][k][: int(a[v + "box_count"][k])], np.float32)
         if self.path is not None:
