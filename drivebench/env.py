@@ -244,18 +244,20 @@ class DriveEnv(gym.Env):
         return target_point_at(self.dense.points, self.plan_index, self.progress, position, heading,
                                self.options.target_min_distance)
 
-    def previous_target_point(self, pose: Pose | None = None) -> np.ndarray:
+    def previous_target_point(self, pose: Pose | None = None, target: np.ndarray | None = None) -> np.ndarray:
         """The plan point before the target point (ego frame, or `pose`'s; the ego itself when none):
-        with the target, the line of route the ego should be on (routing/global_plan.py)."""
+        with the target, the line of route the ego should be on (routing/global_plan.py). `target`: that
+        pose's target point, when the caller has it (each observation computes it once)."""
         position, heading = ego_pose(self.world, pose)
-        return previous_target_point(self.plan_points, self.target_point(pose), position, heading)
+        target = self.target_point(pose) if target is None else target
+        return previous_target_point(self.plan_points, target, position, heading)
 
     def _observe(self) -> dict:
         ego = self.world.ego
+        target = self.target_point()
         obs = {"speed": np.array([ego.speed], np.float32), "position": ego.position.astype(np.float32),
-               "heading": np.array([ego.heading], np.float32),
-               "target_point": self.target_point().astype(np.float32),
-               "previous_target_point": self.previous_target_point().astype(np.float32)}
+               "heading": np.array([ego.heading], np.float32), "target_point": target.astype(np.float32),
+               "previous_target_point": self.previous_target_point(target=target).astype(np.float32)}
         if self.options.sensors:
             obs.update(self._sensors(obs["target_point"]))
         if self.options.privileged:
