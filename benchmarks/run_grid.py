@@ -265,11 +265,16 @@ def jobs(root: Path) -> list[Job]:
     # beyond the BEV's 32 m) and TransFuser reads it only in the waypoint GRU. TransFuser's own option draws
     # it into the LiDAR BEV as a disc (a third channel, in every collected folder): teacher_lamps_s0's recipe,
     # data, seed and budget with --bev-channels 3, read as pre-registered in docs/results.md ("Analysis: session 32")
+    # session 34: Table 4's Late and Geometric Fusion rows (issue 14 names them; unmeasured since the grid
+    # began) go before the disc arm, each trained and driven at evaluation seed 0 first, seeds 1-2 after it
+    fusion = ("latefusion", "geometricfusion")
+    for model in fusion:
+        grid += [train(f"{model}_lamps_s0", model, 0, LAMPS_DATA),
+                 evaluate(f"{model}_lamps_l6_s0", model, f"{model}_lamps_s0", 0)]
     grid += [train("teacher_lamps_disc_s0", "transfuser", 0, LAMPS_DATA, ("--bev-channels", "3")),
              evaluate("transfuser_lamps_disc_l6_s0", "transfuser", "teacher_lamps_disc_s0", 0)]
-    for model in ("latefusion", "geometricfusion"):
-        grid += [train(f"{model}_lamps_s0", model, 0, LAMPS_DATA)]
-        grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s) for s in EVAL_SEEDS]
+    grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s)
+             for model in fusion for s in EVAL_SEEDS if s != 0]
     # recovery data on/off (issue 13: the same recipe on data collected without the bursts)
     grid += [collect(f"{LAMPS_DATA}_norecovery", "none", TARGET_MIN_DISTANCE),
              train("teacher_lamps_norecovery_s0", "transfuser", 0, f"{LAMPS_DATA}_norecovery"),
