@@ -1,6 +1,9 @@
 """Why a learned agent stood: re-drive routes of a finished run with the same agent, weights and runtime
 (an evaluation is deterministic per route seed), and at every step ask the privileged expert what it
 would do in the same place: go, or stop, and for what (red light, a vehicle ahead, a walker, a yield).
+A standing step in which the ego touches something solid (the trace's contacts), or else stands on
+a sidewalk (off the road), is counted as that first: the expert's plan follows the route and does not
+see buildings and poles, so its "go" there says nothing about why a car that left the road stands.
 
     python benchmarks/why_stopped.py docs/results/transfuser_compact_mini_seed0 --routes 0,1 [--min-stand 5]
 
@@ -24,9 +27,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from agents.expert import ExpertAgent  # noqa: E402
 from drivebench.agent import RoutePlan, resolve  # noqa: E402
 from drivebench.env import make_env  # noqa: E402
+from drivebench.reports.route_end import solid_contacts  # noqa: E402
 from drivebench.runner.evaluate import read_run  # noqa: E402
 from drivebench.runner.trace import load_trace, trace_file  # noqa: E402
 from drivebench.sensors.rig import sensor_options  # noqa: E402
+from drivebench.world.contact_models import NOT_SOLID  # noqa: E402
 from drivebench.world.signals import LightCode  # noqa: E402
 from drivebench.world.traffic import idm_accel  # noqa: E402
 from drivebench.world.world import WorldConfig  # noqa: E402
@@ -76,9 +81,24 @@ def expert_verdict(expert: ExpertAgent, obs: dict) -> Verdict:
     return Verdict(accel, None if accel > WOULD_GO else why, dist, nearest)
 
 
-def category(verdict: Verdict, gate: Gate | None) -> str:
-    """Why this standing step: the expert stands too (its reason), creeps up to a road user close
-    ahead, or drives on (at a junction's signal, or elsewhere)."""
+def on_sidewalk(events: list[dict], steps: int) -> list[bool]:
+    """Per step, whether the ego touched a layout part it drives over (a sidewalk: off the road)."""
+    out = [False] * steps
+    for event in events:
+        if event["step"] < steps:
+            out[event["step"]] = any(c["other_type"] == "layout" and c.get("other_kind") in NOT_SOLID
+                                     for c in event["contacts"])
+    return out
+
+
+def category(verdict: Verdict, gate: Gate | None, touching: tuple[str, ...] = (), off_road: bool = False) -> str:
+    """Why this standing step: the ego touches something solid ("type:kind", what the trace's contacts
+    say) or stands on a sidewalk; else the expert stands too (its reason), creeps up to a road user
+    close ahead, or drives on (at a junction's signal, or elsewhere)."""
+    if touching:
+        return "touching " + ", ".join(sorted(touching))
+    if off_road:
+        return "on a sidewalk (off the road)"
     if verdict.binding is not None:
         return "expert stands too: " + verdict.binding
     if verdict.nearest < CLOSE_AHEAD:
@@ -138,6 +158,8 @@ def replay(folder: Path, route: str, images: Path | None = None, min_steps: int 
     agent.reset(plan)
     expert = ExpertAgent()
     expert.reset(plan)
+    contacts = solid_contacts(trace["events"], len(trace["x"]))
+    sidewalk = on_sidewalk(trace["events"], len(trace["x"]))
     steps, deviation, done, standing_for = [], 0.0, False, 0
     while not done and len(steps) < len(trace["x"]):
         standing_for = standing_for + 1 if float(obs["speed"][0]) < STANDING else 0
@@ -147,7 +169,8 @@ def replay(folder: Path, route: str, images: Path | None = None, min_steps: int 
             snapshot(held, images / f"route_{route}_t{env.world.time - min_steps / 10:06.1f}.png")
         verdict = expert_verdict(expert, obs)
         steps.append({"time": env.world.time, "speed": float(obs["speed"][0]), "verdict": verdict,
-                      "gate": next_gate(expert, obs), "rc": None})
+                      "gate": next_gate(expert, obs), "rc": None, "touching": tuple(contacts[len(steps)]),
+                      "off_road": sidewalk[len(steps)]})
         obs, _, term, trunc, info = env.step(agent.act(obs))
         done = term or trunc
         k = len(steps) - 1
@@ -184,13 +207,15 @@ def main() -> None:
     for route in args.routes.split(","):
         steps, deviation = replay(folder, route, args.images, int(args.min_stand * 10))
         standing = [s for s in steps if s["speed"] < STANDING]
-        would_go = sum(category(s["verdict"], s["gate"]).startswith("expert drives on") for s in standing)
+        names = [category(s["verdict"], s["gate"], s["touching"], s["off_road"]) for s in standing]
+        would_go = sum(name.startswith("expert drives on") for name in names)
+        off = sum(name.startswith(("touching", "on a sidewalk")) for name in names)
         print(f"route {route}: {len(steps)} steps replayed (largest distance to the run's trace {deviation:.3f} m); "
-              f"standing {len(standing) / max(len(steps), 1):.0%} of the time, the expert would have driven on "
+              f"standing {len(standing) / max(len(steps), 1):.0%} of the time, touching something solid or on a "
+              f"sidewalk in {off / max(len(standing), 1):.0%} of it, and on the road the expert would have driven on "
               f"(no road user within {CLOSE_AHEAD:.0f} m) in {would_go / max(len(standing), 1):.0%} of it")
         totals: dict[str, int] = {}
-        for st in standing:
-            name = category(st["verdict"], st["gate"])
+        for name in names:
             totals[name] = totals.get(name, 0) + 1
         for name, n in sorted(totals.items(), key=lambda kv: -kv[1]):
             print(f"  {n / 10:6.1f} s ({n / max(len(standing), 1):4.0%} of standing): {name}")
@@ -198,7 +223,8 @@ def main() -> None:
             s0, s2 = steps[first], steps[min(first + 20, first + length - 1)]
             print(f"  t {s0['time']:6.1f} s, {length / 10:5.1f} s standing, RC {s0['rc']:5.1f}: expert at start: "
                   f"{s0['verdict']}; after 2 s: {s2['verdict']} ({s0['gate'] or 'no junction'}; "
-                  f"after 2 s: {s2['gate'] or 'no junction'})")
+                  f"after 2 s: {s2['gate'] or 'no junction'}); touching after 2 s: "
+                  f"{', '.join(s2['touching']) or ('a sidewalk' if s2['off_road'] else 'nothing')}")
 
 
 if __name__ == "__main__":

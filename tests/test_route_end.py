@@ -36,8 +36,14 @@ def test_an_agent_that_asks_to_move_against_a_wall_is_pushing_against_it():
 
 def test_a_sidewalk_alone_holds_nothing_and_a_braking_agent_stands_by_its_choice():
     assert last_stand(trace(0.75, 0.0, [contact("sidewalk")])).cause == "asking to move"
-    end = last_stand(trace(0.0, 1.0, [contact("van", "vehicle")]))
-    assert end.cause == "braking" and end.held == 1.0 and end.stood_pushing == 0.0
+    end = last_stand(trace(0.0, 1.0, []))
+    assert end.cause == "braking" and end.held == 0.0 and end.stood_pushing == 0.0
+
+
+def test_an_agent_that_brakes_facing_what_it_hit_is_told_from_one_braking_on_open_road():
+    end = last_stand(trace(0.0, 1.0, [contact("sidewalk"), contact("building")]))
+    assert end.cause == "braking against something solid" and end.held == 1.0 and end.stood_pushing == 0.0
+    assert last_stand(trace(0.0, 1.0, [contact("sidewalk")])).cause == "braking"     # driven over, not hit
 
 
 def test_a_route_that_ended_moving_has_no_last_stand():

@@ -38,14 +38,21 @@ class LastStand:
 
     @property
     def cause(self) -> str:
-        """moving: the route ended with the ego moving (a timeout); braking: the agent stood by its
-        own choice; pushing against X: it asked to move and X held it; asking to move: it asked, and
-        touched nothing solid."""
-        if self.seconds == 0.0:
-            return "moving"
-        if self.asked <= 0.5:
-            return "braking"
-        return f"pushing against {self.held_by}" if self.held > 0.5 else "asking to move"
+        return stand_cause(self.seconds, self.asked, self.held, self.held_by)
+
+
+def stand_cause(seconds: float, asked: float, held: float, held_by: str) -> str:
+    """moving: the route ended with the ego moving (a timeout); braking: the agent stood by its own
+    choice, touching nothing solid; braking against something solid: by its own choice, touching
+    something solid most of the stand (a road exit that ended at a wall or pole, not a stop on open
+    road); pushing against X: it asked to move and X held it; asking to move: it asked, and touched
+    nothing solid. A pure function of a `route_ends.csv` row's columns (but X, which only the pushing
+    cause names)."""
+    if seconds == 0.0:
+        return "moving"
+    if asked <= 0.5:
+        return "braking against something solid" if held > 0.5 else "braking"
+    return f"pushing against {held_by}" if held > 0.5 else "asking to move"
 
 
 def solid_contacts(events: list[dict], steps: int) -> list[list[str]]:

@@ -1,0 +1,25 @@
+"""benchmarks/why_stopped.py's reading of a standing step: a car touching a wall stands for the wall,
+whatever the expert's plan (blind to buildings and poles) would do there."""
+from tests.benchmark_scripts import load_benchmark
+
+
+def test_touching_something_solid_comes_before_the_experts_verdict():
+    ws = load_benchmark("why_stopped")
+    go = ws.Verdict(accel=1.0, binding=None, distance=float("inf"), nearest=float("inf"))
+    red = ws.Verdict(accel=-3.0, binding="red light", distance=4.0, nearest=float("inf"))
+    assert ws.category(go, None, ("layout:building",)) == "touching layout:building"
+    assert ws.category(red, None, ("layout:pole", "layout:building")) == "touching layout:building, layout:pole"
+    assert ws.category(go, None, ("layout:building",), off_road=True) == "touching layout:building"
+    assert ws.category(go, None, off_road=True) == "on a sidewalk (off the road)"
+    assert ws.category(go, None) == "expert drives on: no junction within 50 m"
+    assert ws.category(red, None) == "expert stands too: red light"
+    gate = ws.Gate("signal", "green", 5.0)
+    assert ws.category(go, gate) == "expert drives on: signal green <= 10 m"
+
+
+def test_a_sidewalk_under_the_wheels_is_off_the_road_and_a_building_is_not_a_sidewalk():
+    ws = load_benchmark("why_stopped")
+    walk = {"other_type": "layout", "other_kind": "sidewalk"}
+    wall = {"other_type": "layout", "other_kind": "building"}
+    events = [{"step": 1, "contacts": [walk]}, {"step": 2, "contacts": [wall]}, {"step": 9, "contacts": [walk]}]
+    assert ws.on_sidewalk(events, 4) == [False, True, False, False]
