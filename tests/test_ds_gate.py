@@ -8,14 +8,14 @@ by a float rounding): the same weights and code on another CPU drive other route
 collision rule mini DS 14.03 on one machine, 10.81 on an AMD EPYC with AVX2 only), so a new run is gated
 against the mean over those runs with allowed drops at least the one-sided prediction bound (alpha
 0.001) of a new run from their scores; the route completion is gated the same way (`--max-rc-drop`),
-since routes 2 and 5 are finished in every committed run (route 2 at DS 0.1-5.3). Shipping new weights means committing a new
+since routes 0, 1 and 5 end at the same RC in every committed run (routes 0 and 1 at DS 1.6-7.1). The
+baseline is driven by the agents' controller version too (session 34). Shipping new weights means committing a new
 baseline and noise runs with them, which the first test checks so that a stale baseline fails loudly
 instead of gating the wrong thing.
 """
 from __future__ import annotations
 
 import json
-import re
 import subprocess
 import sys
 from pathlib import Path
@@ -23,6 +23,7 @@ from pathlib import Path
 import pytest
 
 from agents.driving.agent import shipped_weights
+from agents.driving.controller import CONTROLLER_VERSION
 from drivebench.runner.jobs import file_digest
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -34,7 +35,7 @@ MAX_DS_DROP = 2.0       # [DS points] on the suite's driving score, at least
 MAX_ROUTE_DROP = 20.0   # [DS points] on any one route, at least
 MAX_RC_DROP = 20.0      # [RC points] on the suite and on any one route, at least
 NOISE_ALPHA = 0.001     # probability that a run with nothing changed falls below the allowed drop
-FINISHED_ROUTE = 2      # a `mini` route the shipped LightFuser finishes in the baseline and every noise run
+STEADY_ROUTE = 1        # a `mini` route the shipped LightFuser ends at the same RC in the baseline and every noise run
 REMAKE = (f"rm -r {BASELINE.relative_to(ROOT)} {BASELINE.relative_to(ROOT)}_jitter* && "
           f"python benchmarks/make_ds_gate_baseline.py --agent {AGENT}")
 
@@ -56,6 +57,10 @@ def test_the_baseline_was_made_with_the_shipped_weights():
         assert runtime == "onnxruntime", (
             f"{folder}/run.json: the network ran in {runtime}, the agent's default is onnxruntime; "
             f"remake the baseline ({REMAKE}) and commit it")
+        controller = run["agent_provenance"].get("controller", 1)
+        assert controller == CONTROLLER_VERSION, (
+            f"{folder}/run.json: driven by controller version {controller}, the agents' is {CONTROLLER_VERSION} "
+            f"(agents/driving/controller.py); remake the baseline ({REMAKE}) and commit it")
 
 
 def test_the_committed_gate_fails_a_lightfuser_that_stops_driving(tmp_path):
@@ -72,31 +77,34 @@ def test_the_committed_gate_fails_a_lightfuser_that_stops_driving(tmp_path):
     assert not result.ok, result.report
 
 
-def test_the_committed_gate_fails_a_lightfuser_newly_stuck_on_a_route_it_always_finished(tmp_path):
-    """Route 2 of `mini` is finished in the baseline and every jittered run (session 31's weights), at DS
-    0.1-5.3: a LightFuser stuck half-way there loses next to no DS, which no DS bound can see, and the
-    completion gate fails it."""
+def test_the_committed_gate_fails_a_lightfuser_newly_stuck_half_way_on_a_route_it_always_ends_alike(tmp_path):
+    """Route 1 of `mini` ends at RC 55.5 in the baseline and every jittered run (session 34: controller
+    version 2), at DS 2-6: a LightFuser stuck half-way to there loses next to no DS, which no DS bound can
+    see, and the completion gate fails it."""
     import shutil
     from drivebench.reports.regress import regress
+    rcs = {json.loads((f / "records" / f"route_{STEADY_ROUTE}_rep0.json").read_text())["score_route"]
+           for f in (BASELINE, *NOISE)}
+    assert len(rcs) == 1, f"route {STEADY_ROUTE} ends at RC {sorted(rcs)} across the baseline and noise: pick another route"
     stuck = tmp_path / "stuck"
     shutil.copytree(BASELINE, stuck)
-    record = stuck / "records" / f"route_{FINISHED_ROUTE}_rep0.json"
+    record = stuck / "records" / f"route_{STEADY_ROUTE}_rep0.json"
     rec = json.loads(record.read_text())
-    assert rec["score_route"] == 100.0, f"route {FINISHED_ROUTE} is no longer finished in the baseline: pick another route"
-    rec["score_route"] = 50.0
+    was, half = rec["score_route"], rec["score_route"] / 2
+    rec["score_route"] = half                  # a route's DS is its RC x its penalty (records keep both)
     record.write_text(json.dumps(rec))
     results = json.loads((stuck / "results.json").read_text())
     scores = results["_checkpoint"]["global_record"]["scores"]
     routes = len(list((stuck / "records").glob("*.json")))
-    scores["score_route"] -= 50.0 / routes
-    scores["score_composed"] -= rec["score_penalty"] * 50.0 / routes
+    scores["score_route"] -= half / routes
+    scores["score_composed"] -= rec["score_penalty"] * half / routes
     (stuck / "results.json").write_text(json.dumps(results))
     gate = dict(max_ds_drop=MAX_DS_DROP, max_route_drop=MAX_ROUTE_DROP, noise=[str(n) for n in NOISE],
                 noise_alpha=NOISE_ALPHA)
     assert regress(str(BASELINE), str(stuck), **gate).ok          # the DS gate alone lets it through
     result = regress(str(BASELINE), str(stuck), **gate, max_rc_drop=MAX_RC_DROP)
-    assert not result.ok and f"route {FINISHED_ROUTE} (rep 0" in result.report
-    assert re.search(r"RC (99\.\d|100\.0) -> 50\.0", result.report), result.report   # the runs' mean, to rounding
+    assert not result.ok and f"route {STEADY_ROUTE} (rep 0" in result.report
+    assert f"RC {was:.1f} -> {half:.1f}" in result.report, result.report
 
 
 def test_the_shipped_lightfuser_drives_mini_no_worse_than_its_baseline(tmp_path):

@@ -33,7 +33,7 @@ def test_controller_straight_stop_turn_and_creep():
     for _ in range(int(cfg.stuck_time / cfg.dt) + 2):      # 55 s standing with "stay" waypoints
         out = c.control(np.zeros((4, 2)), speed=0.0)
     assert out.throttle > 0 and out.brake == 0             # creeping
-    blocked = c.control(np.zeros((4, 2)), speed=0.0, lidar=np.array([[0.5, 0.0, -1.5]]))  # 1.8 m ahead, 1.0 m up
+    blocked = c.control(np.zeros((4, 2)), speed=0.0, lidar=np.array([[3.5, 0.0, 1.0]]))  # ego frame: 1 m beyond the bumper, 1 m up
     assert blocked.brake == 1.0
 
 
@@ -149,8 +149,9 @@ def test_run_json_names_the_weights_that_drove(tmp_path):
     cfg = RunConfig(agent="lightfuser", suite="mini", checkpoint=str(path), out=str(tmp_path / "out"), resume=True)
     jobs = make_jobs(load_suite("mini")[:1], 1, 0)
     first = describe_run(cfg, jobs, LightFuserAgent, 1)
+    from agents.driving.controller import CONTROLLER_VERSION
     assert first["agent_provenance"] == {"weights": str(path), "weights_sha256": file_digest(path),
-                                         "runtime": "onnxruntime"}
+                                         "runtime": "onnxruntime", "controller": CONTROLLER_VERSION}
     from drivebench.code_version import code_commit
     assert first["code"] == code_commit() and code_commit()    # the commit (or version) that drove
     assert (first["target_min_distance"], first["target_plan"]) == (7.5, "route")  # what its data (none: old) used
@@ -296,3 +297,27 @@ def test_jitter_moves_the_waypoints_by_a_float_rounding_the_same_on_every_run(tm
     assert np.array_equal(diff[0], diff[1]) and not np.array_equal(diff[0][0], diff[0][1])
     with pytest.raises(ValueError, match="jitter_seed='x': expected an integer"):
         LightFuserAgent().setup({"checkpoint": path, "jitter_seed": "x"})
+
+
+def test_the_creeps_safety_box_sees_what_the_worlds_lidar_puts_just_ahead():
+    """The world's LiDAR points (ego frame, z above the ground) of a wall or a walker up to 1.85 m beyond
+    the bumper stop a creep, as TransFuser's box 0-3 m ahead of its sensor does; the ground, a wall 3 m
+    beyond the bumper or one beside the car's path do not (controller version 1 read these points as
+    sensor-frame ones and never saw anything)."""
+    from drivebench.sensors.lidar import LidarSpec, cast
+    from drivebench.sensors.scene import SceneBoxes
+    from drivebench.world.ego import VehicleParams
+
+    def box(x, y, length, width, height):
+        a = lambda v: np.array([v], float)
+        return SceneBoxes(np.array([[x, y]], float), a(0.0), a(length), a(width), a(0.0), a(height), np.array([1]))
+
+    bumper = VehicleParams().length / 2
+    c = WaypointController()
+    spec = LidarSpec()
+    seen = lambda scene: c.obstacle_ahead(cast(spec, scene, np.zeros(2), 0.0))
+    assert not seen(box(100.0, 40.0, 1.0, 1.0, 1.0))                        # ground only
+    assert seen(box(bumper + 1.0 + 0.5, 0.0, 1.0, 6.0, 3.0))                 # a wall whose face is 1 m beyond
+    assert seen(box(bumper + 1.5 + 0.25, 0.3, 0.5, 0.5, 1.8))                # a walker 1.5 m beyond
+    assert not seen(box(bumper + 3.0 + 0.5, 0.0, 1.0, 6.0, 3.0))             # a wall 3 m beyond
+    assert not seen(box(bumper + 1.0, 3.0, 2.0, 1.0, 3.0))                   # beside the path

@@ -118,7 +118,7 @@ class LearnedAgent(ReadsControllerPlan, Agent):
     def provenance(self) -> dict:
         self._ready()
         return {"weights": self.checkpoint, "weights_sha256": file_digest(Path(self.checkpoint)),
-                "runtime": self.network.name}
+                "runtime": self.network.name, **super().provenance()}
 
     def _ready(self) -> None:
         if self.model is None:

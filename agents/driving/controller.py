@@ -7,7 +7,13 @@ with its stuck detector and creeping (constants in ../shared/reference/models.md
   [-1, 1]; CARLA steers right for positive values, so a point to the left gives a negative steer;
 - the integral term is the mean of the last 20 errors (TransFuser's window);
 - stuck: after 55 s below 0.1 m/s, creep at 4 m/s for 1.5 s (the first creeping step with zero
-  steer); while creeping, a LiDAR point in the safety box just ahead brakes instead;
+  steer); while creeping, a LiDAR point in the safety box just ahead brakes instead. TransFuser's
+  box is 0-3 m ahead of its LiDAR sensor (mounted 1.3 m ahead of the car's centre, 2.5 m up),
+  +-1.066 m to the side, 0.5-1.45 m above the ground; the world's points are in the ego frame (x
+  from the car's centre, z above the ground, docs/world.md), so the box is 1.3-4.3 m ahead of the
+  centre, up to 1.85 m beyond the bumper (controller version 2, CONTROLLER_VERSION). Version 1
+  (until session 33) shifted the world's ego-frame points once more by the mount, which put the box
+  below the ground: the check never fired, and every creep drove on into what stood ahead;
 - steering is halved while braking or creeping (damped).
 
 `steering="pursuit"` (a diagnostic, not TransFuser's; `--agent-option steering=pursuit`) replaces the
@@ -37,6 +43,7 @@ from agents.expert.controller import ControllerParams as ExpertLookahead
 from drivebench.world.ego import Control, VehicleParams
 
 STEERINGS = ("angle", "pursuit")
+CONTROLLER_VERSION = 2    # 2: the creep's LiDAR safety box reads the world's ego-frame points (session 34)
 PURSUIT_NO_PLAN = 0.5   # [m] a plan whose aim point is nearer than this gives pursuit nothing to steer by
 
 
@@ -58,11 +65,12 @@ class ControllerConfig:
     creep_speed: float = 4.0          # [m/s]
     creep_time: float = 1.5           # [s]
     dt: float = 0.1                   # [s] between agent steps
-    # LiDAR safety box while creeping, in the ego frame (metres; z above the ground)
-    box_x: tuple[float, float] = (0.0, 3.0)
-    box_y: float = 1.07
+    # LiDAR safety box while creeping, in the ego frame of the world's points (metres: x ahead of the
+    # car's centre, TransFuser's 0-3 m ahead of a sensor mounted 1.3 m ahead of it; y to either side;
+    # z above the ground)
+    box_x: tuple[float, float] = (1.3, 4.3)
+    box_y: float = 1.066
     box_z: tuple[float, float] = (0.5, 1.45)
-    lidar_mount: tuple[float, float] = (1.3, 2.5)   # sensor x ahead of the centre, z above the ground
     steering: str = "angle"           # angle: TransFuser's PID; pursuit: the diagnostic above
     pursuit_min_aim: float = 2.5      # [m] pursuit aims at a waypoint at least this far (a near aim point
                                       # turns waypoint noise into steering; about half the car's length)
@@ -96,12 +104,16 @@ def desired_speed(waypoints: np.ndarray) -> np.ndarray:
 
 class ReadsControllerPlan:
     """Mixin for an agent that drives through a WaypointController: `Agent.plan_reading()` is the
-    controller's reading of the last plan (None before the first step of a route)."""
+    controller's reading of the last plan (None before the first step of a route), and its
+    provenance names the controller's version (run.json: which rules turned the plans into control)."""
 
     controller: WaypointController | None = None
 
     def plan_reading(self) -> tuple[float, bool] | None:
         return None if self.controller is None else self.controller.plan_reading()
+
+    def provenance(self) -> dict:
+        return {"controller": CONTROLLER_VERSION}
 
 
 class PID:
@@ -134,13 +146,13 @@ class WaypointController:
         return None if self.plan_speed is None else (self.plan_speed, bool(self.plan_stop))
 
     def obstacle_ahead(self, lidar: np.ndarray | None) -> bool:
-        """Any LiDAR point (sensor frame: x forward, y left, z up) in the safety box just ahead."""
+        """Any LiDAR point (the world's ego frame: x forward from the car's centre, y left, z above the
+        ground) in the safety box just ahead."""
         if lidar is None or not len(lidar):
             return False
         c = self.cfg
-        x = lidar[:, 0] + c.lidar_mount[0]
-        z = lidar[:, 2] + c.lidar_mount[1]
-        inside = (x > c.box_x[0]) & (x < c.box_x[1]) & (np.abs(lidar[:, 1]) < c.box_y) & (z > c.box_z[0]) & (z < c.box_z[1])
+        x, y, z = lidar[:, 0], lidar[:, 1], lidar[:, 2]
+        inside = (x > c.box_x[0]) & (x < c.box_x[1]) & (np.abs(y) < c.box_y) & (z > c.box_z[0]) & (z < c.box_z[1])
         return bool(inside.any())
 
     def control(self, waypoints: np.ndarray, speed: float, lidar: np.ndarray | None = None,

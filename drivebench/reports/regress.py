@@ -57,6 +57,9 @@ def _weights_line(base_run: dict, new_run: dict) -> list[str]:
     runtimes = [run.get("agent_provenance", {}).get("runtime") for run in (base_run, new_run)]  # read_run fills old runs
     if runtimes[0] != runtimes[1]:  # the same weights in another runtime: equal outputs to ~1e-7, not equal routes
         lines.append(f"network runtime: baseline {runtimes[0]}, results {runtimes[1]} (different)")
+    controllers = [run.get("agent_provenance", {}).get("controller") for run in (base_run, new_run)]
+    if controllers[0] != controllers[1]:   # the rules that turn plans into control (agents/driving/controller.py)
+        lines.append(f"controller version: baseline {controllers[0]}, results {controllers[1]} (different)")
     return lines
 
 

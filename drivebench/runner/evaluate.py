@@ -181,6 +181,7 @@ def read_run(path: str | Path) -> dict:
     run.setdefault("agent_options", {})         # ... or took --agent-option
     if "weights" in run["agent_provenance"]:    # learned agents ran PyTorch eager before they chose a runtime
         run["agent_provenance"].setdefault("runtime", "torch")
+        run["agent_provenance"].setdefault("controller", 1)   # ... and controller 1 before it was named
     return run
 
 
