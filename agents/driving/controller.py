@@ -40,6 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from agents.expert.controller import ControllerParams as ExpertLookahead
+from drivebench.sensors.lidar import LidarSpec
 from drivebench.world.ego import Control, VehicleParams
 
 STEERINGS = ("angle", "pursuit")
@@ -66,9 +67,9 @@ class ControllerConfig:
     creep_time: float = 1.5           # [s]
     dt: float = 0.1                   # [s] between agent steps
     # LiDAR safety box while creeping, in the ego frame of the world's points (metres: x ahead of the
-    # car's centre, TransFuser's 0-3 m ahead of a sensor mounted 1.3 m ahead of it; y to either side;
-    # z above the ground)
-    box_x: tuple[float, float] = (1.3, 4.3)
+    # car's centre, TransFuser's 0-3 m ahead of the sensor, which the world mounts 1.3 m ahead of it;
+    # y to either side; z above the ground)
+    box_x: tuple[float, float] = (LidarSpec.mount_x, LidarSpec.mount_x + 3.0)
     box_y: float = 1.066
     box_z: tuple[float, float] = (0.5, 1.45)
     steering: str = "angle"           # angle: TransFuser's PID; pursuit: the diagnostic above
