@@ -254,17 +254,19 @@ def jobs(root: Path) -> list[Job]:
              train("teacher_lamps_dagger2_s0", "transfuser", 0, LAMPS_DATA,
                    ("--extra-data", str(data / DAGGER_DATA), str(data / DAGGER2_DATA))),
              evaluate("transfuser_lamps_dagger2_l6_s0", "transfuser", "teacher_lamps_dagger2_s0", 0)]
+    # session 34: controller version 2 (agents/driving/controller.py): the creep's LiDAR safety box, which
+    # never fired before, reads the world's points. Every run above but DAgger-2's drove version 1. The
+    # shipped teacher (DAgger-2's registered baseline) and teacher_lamps_s0 (the two-target and disc arms')
+    # at evaluation seed 0 again, the same networks, seeds and world: what the fix changes, and the
+    # baselines those arms, which drive version 2, are read against (docs/results.md, "Analysis: session 34")
+    shipped_pair = (("transfuser", "teacher_lamps_dagger_s0"), ("lightfuser", "student_lamps_dagger_curriculum_s0"))
+    grid += [evaluate("transfuser_lamps_dagger_c2_l6_s0", "transfuser", "teacher_lamps_dagger_s0", 0),
+             evaluate("transfuser_lamps_c2_l6_s0", "transfuser", "teacher_lamps_s0", 0)]
     # session 33: moved alone, the target point gives every network its way back (open-loop --by-input), and one
     # point cannot tell a shift from a turn; the line through it and the plan point before it gives a view's
     # shift within 0.1 m in 83 % of straight views (benchmarks/route_line.py). teacher_lamps_s0's recipe, data,
     # seed and budget with --target-points 2; before the disc arm (measured, where the disc is not), read as
     # pre-registered in docs/results.md ("Analysis: session 33")
-    # session 34: controller version 2 (agents/driving/controller.py): the creep's LiDAR safety box, which
-    # never fired before, reads the world's points. Every run above drove version 1. teacher_lamps_s0 at
-    # evaluation seed 0 again (the same network, seeds and world) measures what the fix changes, and is the
-    # baseline the two-target and disc arms, which drive version 2, are read against (docs/results.md,
-    # "Analysis: session 34")
-    grid += [evaluate("transfuser_lamps_c2_l6_s0", "transfuser", "teacher_lamps_s0", 0)]
     grid += [train("teacher_lamps_tp2_s0", "transfuser", 0, LAMPS_DATA, ("--target-points", "2")),
              evaluate("transfuser_lamps_tp2_l6_s0", "transfuser", "teacher_lamps_tp2_s0", 0)]
     # session 32: the target point is the next route point at least 4 m ahead (median 20 m while moving, 28 %
@@ -277,10 +279,9 @@ def jobs(root: Path) -> list[Job]:
     for model in fusion:
         grid += [train(f"{model}_lamps_s0", model, 0, LAMPS_DATA),
                  evaluate(f"{model}_lamps_l6_s0", model, f"{model}_lamps_s0", 0)]
-    # the shipped pair with controller 2, what `drivebench evaluate --agent lightfuser` drives now, beside
-    # the fusion baselines that drive it (seed 0 here, seeds 1-2 below)
-    shipped_pair = (("transfuser", "teacher_lamps_dagger_s0"), ("lightfuser", "student_lamps_dagger_curriculum_s0"))
-    grid += [evaluate(f"{agent}_lamps_dagger_c2_l6_s0", agent, run, 0) for agent, run in shipped_pair]
+    # the shipped student with controller 2, what `drivebench evaluate --agent lightfuser` drives now, beside
+    # the fusion baselines that drive it (seed 0 here, the pair's seeds 1-2 below)
+    grid += [evaluate("lightfuser_lamps_dagger_c2_l6_s0", "lightfuser", "student_lamps_dagger_curriculum_s0", 0)]
     grid += [train("teacher_lamps_disc_s0", "transfuser", 0, LAMPS_DATA, ("--bev-channels", "3")),
              evaluate("transfuser_lamps_disc_l6_s0", "transfuser", "teacher_lamps_disc_s0", 0)]
     grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s)
