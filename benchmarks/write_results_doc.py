@@ -140,6 +140,14 @@ def seed_list(folders: list[str]) -> str:
     return ", ".join(str(load_folder(f)[1].get("seed", "?")) for f in folders)
 
 
+def controller_versions(folders: list[str]) -> str:
+    """The versions of TransFuser's controller a group's runs drove through ("1", "1,2"), as their
+    run.json's agent provenance records them (learned runs before it was named read 1; "" for drivers
+    without that controller, or runs of `expert-waypoints` from before it was named)."""
+    seen = {load_folder(f)[1].get("agent_provenance", {}).get("controller") for f in folders}
+    return ",".join(str(v) for v in sorted(v for v in seen if v is not None))
+
+
 def mean_std(values: pd.Series) -> str:
     return f"{values.mean():.2f} +- {values.std(ddof=0):.2f}" if len(values) > 1 else f"{values.mean():.2f}"
 
@@ -150,7 +158,8 @@ def overview_table(groups: dict[str, list[str]]) -> pd.DataFrame:
     for title, folders in groups.items():
         values, versions = group_values(folders)
         rows.append({"agent": title, "seeds": seed_list(folders), "rules": versions["scoring_rules"],
-                     "contact": versions["contact_model"], **{c: mean_std(values[c]) for c in SHORT}})
+                     "contact": versions["contact_model"], "ctrl": controller_versions(folders),
+                     **{c: mean_std(values[c]) for c in SHORT}})
     return pd.DataFrame(rows)
 
 
@@ -414,7 +423,9 @@ def main() -> None:
               "Every group, as it was measured. `rules`: the scoring rules' version the runs were scored by "
               "(docs/scoring.md; 1: sidewalk contacts counted as layout collisions, 2: as the leaderboard, not); "
               "`contact`: the world's contact model the runs drove in (docs/world.md; pin: every run before "
-              "session 13). Groups of different versions are not comparable:", "",
+              "session 13); `ctrl`: the version of TransFuser's controller a learned driver's plans went through "
+              "(agents/driving/controller.py; 1: the creep's LiDAR safety check never fired, every run before "
+              "session 34). Groups of different versions are not comparable:", "",
               markdown_table(overview_table(groups)), ""]
     for title, folders in groups.items():
         summary, scen, per_route = group_tables(folders)

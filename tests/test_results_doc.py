@@ -188,3 +188,12 @@ def test_road_exits_are_summed_over_seeds_and_a_run_without_any_counts_as_none(t
     assert doc.road_exits(folders[2:]).empty
     (tmp_path / "seed1" / "road_exits.csv").unlink()
     assert doc.road_exits(folders) is None
+
+
+def test_the_overview_names_the_controller_version_each_learned_group_drove():
+    doc = load_benchmark("write_results_doc")
+    gate = RESULTS / "lightfuser_compact_mini_seed0"
+    assert doc.controller_versions([str(gate)]) == "2"                                  # session 34's gate baseline
+    assert doc.controller_versions([str(RESULTS / "lightfuser_compact_mini_seed0_controller1")]) == "1"  # not named: 1
+    assert doc.controller_versions([str(gate), str(RESULTS / "lightfuser_compact_mini_seed0_controller1")]) == "1,2"
+    assert doc.controller_versions([str(RESULTS / "expert_waypoints_l6_s0")]) == ""    # named nothing, weights none
