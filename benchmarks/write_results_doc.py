@@ -177,7 +177,7 @@ def paper_table(table: dict, groups: dict[str, list[str]], commands: dict[str, s
     for row in table["rows"]:
         label = row["label"]
         if "missing" in row:
-            rows.append({"agent": label, "seeds": "", **{c: "not measured" if c == "DS" else "" for c in SHORT},
+            rows.append({"agent": label, "seeds": "", "ctrl": "", **{c: "not measured" if c == "DS" else "" for c in SHORT},
                          "val wp": "", "DS ratio": "", "target": ""})
             notes.append(f"- {label}: not measured yet: {row['missing']}")
             continue
@@ -188,7 +188,8 @@ def paper_table(table: dict, groups: dict[str, list[str]], commands: dict[str, s
             fraction = values["DS"].mean() / measured[of][0]["DS"].mean()
             ratio = f"{fraction:.3f} of {of}"
             target = target_verdict(fraction, at_least, groups_of[of], row["group"], groups)
-        rows.append({"agent": label, "seeds": seed_list(groups[row["group"]]), **{c: mean_std(values[c]) for c in SHORT},
+        rows.append({"agent": label, "seeds": seed_list(groups[row["group"]]), "ctrl": controller_versions(groups[row["group"]]),
+                     **{c: mean_std(values[c]) for c in SHORT},
                      "val wp": open_loop_waypoints(groups[row["group"]]), "DS ratio": ratio, "target": target})
         command = commands.get(row["group"])
         notes.append(f"- {label}: group \"{row['group']}\"" + (f"; `{command}`" if command else ""))
@@ -198,8 +199,11 @@ def paper_table(table: dict, groups: dict[str, list[str]], commands: dict[str, s
     open_loop = frame["val wp"].ne("").any()
     if not open_loop:
         frame = frame.drop(columns="val wp")
-    legend = open_loop and ("`val wp`: the validation waypoint loss (Smooth L1) of the weights the row drove, at the best "
-                            "epoch their card records (agents/weights), on their own data's validation routes.")
+    legend = " ".join(text for text in (
+        "`ctrl`: the version of TransFuser's controller the row's plans went through (agents/driving/controller.py; "
+        "1: its creep's LiDAR safety check never fired, every run before session 34; blank: a driver without it).",
+        open_loop and ("`val wp`: the validation waypoint loss (Smooth L1) of the weights the row drove, at the best "
+                       "epoch their card records (agents/weights), on their own data's validation routes.")) if text)
     head = [f"## {table['title']}", ""] + [line for text in (table.get("caption"), world and f"World: {world}.", legend)
                                             if text for line in (text, "")]
     return head + [markdown_table(frame), "", "Rows:", "", *notes, ""]
