@@ -45,7 +45,7 @@ def test_a_target_row_reports_its_ratio_and_whether_it_is_met(tmp_path):
     half_row = next(line for line in text.splitlines() if line.startswith("| Half |"))
     assert half_row.startswith("| Half | 0 |")            # the seeds its runs drove, not their count
     assert "0.500 of Base" in half_row and ">= 0.9: missed (95% interval [0.500, 0.500])" in half_row
-    assert "| Other |  | not measured |" in text and "- Other: not measured yet: grid job other_l6_s0" in text
+    assert "| Other |  |  | not measured |" in text and "- Other: not measured yet: grid job other_l6_s0" in text
     assert "`drivebench evaluate --agent half`" in text and "World: contact_model slide, ego_model bicycle, scoring_rules 2." in text
     rows[1]["target"]["at_least"] = 0.45
     assert ">= 0.45: met" in "\n".join(doc.paper_table(table(rows), groups, {}))
