@@ -147,6 +147,8 @@ def replay(folder: Path, route: str, images: Path | None = None, min_steps: int 
     agent_cls = resolve(run["agent"])
     agent = agent_cls()
     config = dict(run.get("agent_options", {}))
+    if "controller" in run["agent_provenance"]:    # the controller version that drove it (read_run: 1 before named)
+        config.setdefault("controller", run["agent_provenance"]["controller"])
     if run.get("checkpoint"):
         config["checkpoint"] = run["checkpoint"]
     agent.setup(config)
@@ -224,7 +226,18 @@ def main() -> None:
             print(f"  t {s0['time']:6.1f} s, {length / 10:5.1f} s standing, RC {s0['rc']:5.1f}: expert at start: "
                   f"{s0['verdict']}; after 2 s: {s2['verdict']} ({s0['gate'] or 'no junction'}; "
                   f"after 2 s: {s2['gate'] or 'no junction'}); touching after 2 s: "
-                  f"{', '.join(s2['touching']) or ('a sidewalk' if s2['off_road'] else 'nothing')}")
+                  f"{', '.join(s2['touching']) or ('a sidewalk' if s2['off_road'] else 'nothing')}"
+                  + green_share(steps[first:first + length]))
+
+
+def green_share(stand: list[dict], near: float = 10.0) -> str:
+    """How much of a stand the signal within `near` metres ahead on the route was green ("" when
+    there was none): a car that stands on through a green light did not read it."""
+    at_signal = [s for s in stand if s["gate"] is not None and s["gate"].kind == "signal" and s["gate"].distance <= near]
+    if not at_signal:
+        return ""
+    green = sum(s["gate"].light == "green" for s in at_signal)
+    return f"; a signal within {near:.0f} m for {len(at_signal) / 10:.1f} s of it, green for {green / 10:.1f} s"
 
 
 if __name__ == "__main__":

@@ -321,3 +321,22 @@ def test_the_creeps_safety_box_sees_what_the_worlds_lidar_puts_just_ahead():
     assert seen(box(bumper + 1.5 + 0.25, 0.3, 0.5, 0.5, 1.8))                # a walker 1.5 m beyond
     assert not seen(box(bumper + 3.0 + 0.5, 0.0, 1.0, 6.0, 3.0))             # a wall 3 m beyond
     assert not seen(box(bumper + 1.0, 3.0, 2.0, 1.0, 3.0))                   # beside the path
+
+
+def test_controller_version_1_is_kept_only_to_replay_its_runs_and_is_named_in_run_json(tmp_path):
+    """`--agent-option controller=1` reproduces the runs before session 34 (its safety box saw nothing),
+    the default is version 2, and an unknown version is refused with the option that fixes it."""
+    import pytest
+    from agents.driving.controller import CONTROLLER_VERSION, controller_config
+    from drivebench.sensors.lidar import LidarSpec, cast
+    from drivebench.sensors.scene import SceneBoxes
+    a = lambda v: np.array([v], float)
+    wall = cast(LidarSpec(), SceneBoxes(np.array([[3.95, 0.0]]), a(0.0), a(1.0), a(6.0), a(0.0), a(3.0), np.array([1])),
+                np.zeros(2), 0.0)
+    assert WaypointController(controller_config({})).obstacle_ahead(wall)
+    assert not WaypointController(controller_config({"controller": "1"})).obstacle_ahead(wall)
+    with pytest.raises(ValueError, match="--agent-option controller 3.*controller=2"):
+        controller_config({"controller": "3"})
+    agent = LightFuserAgent()
+    agent.setup({"checkpoint": str(random_checkpoint(tmp_path, "lightfuser")), "controller": "1"})
+    assert agent.provenance()["controller"] == 1 and CONTROLLER_VERSION == 2

@@ -23,3 +23,12 @@ def test_a_sidewalk_under_the_wheels_is_off_the_road_and_a_building_is_not_a_sid
     wall = {"other_type": "layout", "other_kind": "building"}
     events = [{"step": 1, "contacts": [walk]}, {"step": 2, "contacts": [wall]}, {"step": 9, "contacts": [walk]}]
     assert ws.on_sidewalk(events, 4) == [False, True, False, False]
+
+
+def test_a_stand_through_a_green_light_is_counted_and_one_far_from_any_signal_is_not():
+    ws = load_benchmark("why_stopped")
+    step = lambda light, d: {"gate": ws.Gate("signal", light, d)}
+    stand = [step("red", 4.0)] * 30 + [step("green", 4.0)] * 100 + [step("yellow", 4.0)] * 30
+    assert ws.green_share(stand) == "; a signal within 10 m for 16.0 s of it, green for 10.0 s"
+    assert ws.green_share([step("green", 30.0)] * 50 + [{"gate": None}] * 5) == ""
+    assert ws.green_share([{"gate": ws.Gate("stop", None, 3.0)}] * 50) == ""

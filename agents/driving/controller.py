@@ -13,7 +13,9 @@ with its stuck detector and creeping (constants in ../shared/reference/models.md
   from the car's centre, z above the ground, docs/world.md), so the box is 1.3-4.3 m ahead of the
   centre, up to 1.85 m beyond the bumper (controller version 2, CONTROLLER_VERSION). Version 1
   (until session 33) shifted the world's ego-frame points once more by the mount, which put the box
-  below the ground: the check never fired, and every creep drove on into what stood ahead;
+  below the ground: the check never fired, and every creep drove on into what stood ahead. It is kept
+  behind `--agent-option controller=1` only so that the runs it drove can be replayed exactly (a
+  replay of an earlier run reads the version from its run.json);
 - steering is halved while braking or creeping (damped).
 
 `steering="pursuit"` (a diagnostic, not TransFuser's; `--agent-option steering=pursuit`) replaces the
@@ -45,6 +47,7 @@ from drivebench.world.ego import Control, VehicleParams
 
 STEERINGS = ("angle", "pursuit")
 CONTROLLER_VERSION = 2    # 2: the creep's LiDAR safety box reads the world's ego-frame points (session 34)
+CONTROLLER_VERSIONS = (1, 2)
 PURSUIT_NO_PLAN = 0.5   # [m] a plan whose aim point is nearer than this gives pursuit nothing to steer by
 
 
@@ -73,6 +76,7 @@ class ControllerConfig:
     box_y: float = 1.066
     box_z: tuple[float, float] = (0.5, 1.45)
     steering: str = "angle"           # angle: TransFuser's PID; pursuit: the diagnostic above
+    version: int = CONTROLLER_VERSION  # 1 replays runs before session 34 (the module docstring)
     pursuit_min_aim: float = 2.5      # [m] pursuit aims at a waypoint at least this far (a near aim point
                                       # turns waypoint noise into steering; about half the car's length)
     vehicle: VehicleParams = VehicleParams()   # what pursuit converts a curvature to a wheel angle for
@@ -85,13 +89,18 @@ class ControllerConfig:
         if self.steering not in STEERINGS:
             raise ValueError(f"steering {self.steering!r}: expected one of {', '.join(STEERINGS)} "
                              "(--agent-option steering=pursuit)")
+        if self.version not in CONTROLLER_VERSIONS:
+            raise ValueError(f"controller {self.version!r}: expected one of {', '.join(map(str, CONTROLLER_VERSIONS))} "
+                             f"(--agent-option controller={CONTROLLER_VERSION}, the default)")
 
 
 def controller_config(options: dict) -> ControllerConfig:
-    """The controller an agent's options ask for (`--agent-option steering=pursuit`), refused with
-    the fix when unknown."""
+    """The controller an agent's options ask for (`--agent-option steering=pursuit`, `controller=1`),
+    refused with the fix when unknown."""
+    version = options.get("controller", CONTROLLER_VERSION)
     try:
-        return ControllerConfig(steering=options.get("steering", "angle"))
+        return ControllerConfig(steering=options.get("steering", "angle"),
+                                version=int(version) if str(version).isdigit() else version)
     except ValueError as e:
         raise ValueError(f"--agent-option {e}") from None
 
@@ -113,8 +122,10 @@ class ReadsControllerPlan:
     def plan_reading(self) -> tuple[float, bool] | None:
         return None if self.controller is None else self.controller.plan_reading()
 
+    controller_cfg: ControllerConfig
+
     def provenance(self) -> dict:
-        return {"controller": CONTROLLER_VERSION}
+        return {"controller": self.controller_cfg.version}
 
 
 class PID:
@@ -153,6 +164,9 @@ class WaypointController:
             return False
         c = self.cfg
         x, y, z = lidar[:, 0], lidar[:, 1], lidar[:, 2]
+        if c.version == 1:                 # read as sensor-frame points: a box below the ground, never entered
+            x, z, box_x = x + LidarSpec.mount_x, z + LidarSpec.mount_z, (0.0, 3.0)
+            return bool(((x > box_x[0]) & (x < box_x[1]) & (np.abs(y) < 1.07) & (z > c.box_z[0]) & (z < c.box_z[1])).any())
         inside = (x > c.box_x[0]) & (x < c.box_x[1]) & (np.abs(y) < c.box_y) & (z > c.box_z[0]) & (z < c.box_z[1])
         return bool(inside.any())
 

@@ -63,7 +63,7 @@ class ExpertWaypointsAgent(ReadsControllerPlan, Agent):
     def setup(self, config: dict | None = None) -> None:
         """`--agent-option steering=pursuit`: the expert's plan through pure pursuit instead (the
         control of the learned agents' pursuit diagnostic: what that steering does with a right plan)."""
-        if config and "steering" in config:
+        if config and ("steering" in config or "controller" in config):
             self.controller_cfg = controller_config(config)
         if config and "plan" in config:
             if config["plan"] not in PLANS:
