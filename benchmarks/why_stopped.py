@@ -27,11 +27,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from agents.expert import ExpertAgent  # noqa: E402
 from drivebench.agent import RoutePlan, resolve  # noqa: E402
 from drivebench.env import make_env  # noqa: E402
-from drivebench.reports.route_end import solid_contacts  # noqa: E402
+from drivebench.reports.route_end import on_sidewalk, solid_contacts  # noqa: E402
 from drivebench.runner.evaluate import read_run  # noqa: E402
 from drivebench.runner.trace import load_trace, trace_file  # noqa: E402
 from drivebench.sensors.rig import sensor_options  # noqa: E402
-from drivebench.world.contact_models import NOT_SOLID  # noqa: E402
 from drivebench.world.signals import LightCode  # noqa: E402
 from drivebench.world.traffic import idm_accel  # noqa: E402
 from drivebench.world.world import WorldConfig  # noqa: E402
@@ -79,16 +78,6 @@ def expert_verdict(expert: ExpertAgent, obs: dict) -> Verdict:
         if a < worst:
             worst, why, dist = a, ob.reason, ob.distance
     return Verdict(accel, None if accel > WOULD_GO else why, dist, nearest)
-
-
-def on_sidewalk(events: list[dict], steps: int) -> list[bool]:
-    """Per step, whether the ego touched a layout part it drives over (a sidewalk: off the road)."""
-    out = [False] * steps
-    for event in events:
-        if event["step"] < steps:
-            out[event["step"]] = any(c["other_type"] == "layout" and c.get("other_kind") in NOT_SOLID
-                                     for c in event["contacts"])
-    return out
 
 
 def category(verdict: Verdict, gate: Gate | None, touching: tuple[str, ...] = (), off_road: bool = False) -> str:

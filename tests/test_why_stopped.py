@@ -18,11 +18,11 @@ def test_touching_something_solid_comes_before_the_experts_verdict():
 
 
 def test_a_sidewalk_under_the_wheels_is_off_the_road_and_a_building_is_not_a_sidewalk():
-    ws = load_benchmark("why_stopped")
+    from drivebench.reports.route_end import on_sidewalk
     walk = {"other_type": "layout", "other_kind": "sidewalk"}
     wall = {"other_type": "layout", "other_kind": "building"}
     events = [{"step": 1, "contacts": [walk]}, {"step": 2, "contacts": [wall]}, {"step": 9, "contacts": [walk]}]
-    assert ws.on_sidewalk(events, 4) == [False, True, False, False]
+    assert on_sidewalk(events, 4) == [False, True, False, False]
 
 
 def test_a_stand_through_a_green_light_is_counted_and_one_far_from_any_signal_is_not():

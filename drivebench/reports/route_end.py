@@ -65,6 +65,16 @@ def solid_contacts(events: list[dict], steps: int) -> list[list[str]]:
     return out
 
 
+def on_sidewalk(events: list[dict], steps: int) -> list[bool]:
+    """Per step, whether the ego touched a layout part it drives over (a sidewalk: off the road)."""
+    out = [False] * steps
+    for event in events:
+        if event["step"] < steps:
+            out[event["step"]] = any(c["other_type"] == "layout" and c.get("other_kind") in NOT_SOLID
+                                     for c in event["contacts"])
+    return out
+
+
 def last_stand(trace: dict) -> LastStand:
     """The trailing run of steps below the blocked test's speed (0 s when the route ended moving)."""
     speed = np.asarray(trace["speed"], float)
