@@ -140,6 +140,11 @@ def seed_list(folders: list[str]) -> str:
     return ", ".join(str(load_folder(f)[1].get("seed", "?")) for f in folders)
 
 
+CTRL_LEGEND = ("`ctrl`: the version of TransFuser's controller a learned driver's plans went through "
+               "(agents/driving/controller.py; 1: its creep's LiDAR safety check never fired, every run before "
+               "session 34; blank: a driver without it).")
+
+
 def controller_versions(folders: list[str]) -> str:
     """The versions of TransFuser's controller a group's runs drove through ("1", "1,2"), as their
     run.json's agent provenance records them (learned runs before it was named read 1; "" for drivers
@@ -200,8 +205,7 @@ def paper_table(table: dict, groups: dict[str, list[str]], commands: dict[str, s
     if not open_loop:
         frame = frame.drop(columns="val wp")
     legend = " ".join(text for text in (
-        "`ctrl`: the version of TransFuser's controller the row's plans went through (agents/driving/controller.py; "
-        "1: its creep's LiDAR safety check never fired, every run before session 34; blank: a driver without it).",
+        CTRL_LEGEND,
         open_loop and ("`val wp`: the validation waypoint loss (Smooth L1) of the weights the row drove, at the best "
                        "epoch their card records (agents/weights), on their own data's validation routes.")) if text)
     head = [f"## {table['title']}", ""] + [line for text in (table.get("caption"), world and f"World: {world}.", legend)
@@ -427,9 +431,7 @@ def main() -> None:
               "Every group, as it was measured. `rules`: the scoring rules' version the runs were scored by "
               "(docs/scoring.md; 1: sidewalk contacts counted as layout collisions, 2: as the leaderboard, not); "
               "`contact`: the world's contact model the runs drove in (docs/world.md; pin: every run before "
-              "session 13); `ctrl`: the version of TransFuser's controller a learned driver's plans went through "
-              "(agents/driving/controller.py; 1: the creep's LiDAR safety check never fired, every run before "
-              "session 34). Groups of different versions are not comparable:", "",
+              "session 13). " + CTRL_LEGEND + " Groups of different versions are not comparable:", "",
               markdown_table(overview_table(groups)), ""]
     for title, folders in groups.items():
         summary, scen, per_route = group_tables(folders)

@@ -118,11 +118,10 @@ class ReadsControllerPlan:
     provenance names the controller's version (run.json: which rules turned the plans into control)."""
 
     controller: WaypointController | None = None
+    controller_cfg: ControllerConfig               # set by the agent's __init__ and setup
 
     def plan_reading(self) -> tuple[float, bool] | None:
         return None if self.controller is None else self.controller.plan_reading()
-
-    controller_cfg: ControllerConfig
 
     def provenance(self) -> dict:
         return {"controller": self.controller_cfg.version}
@@ -164,10 +163,10 @@ class WaypointController:
             return False
         c = self.cfg
         x, y, z = lidar[:, 0], lidar[:, 1], lidar[:, 2]
+        box_x, box_y = c.box_x, c.box_y
         if c.version == 1:                 # read as sensor-frame points: a box below the ground, never entered
-            x, z, box_x = x + LidarSpec.mount_x, z + LidarSpec.mount_z, (0.0, 3.0)
-            return bool(((x > box_x[0]) & (x < box_x[1]) & (np.abs(y) < 1.07) & (z > c.box_z[0]) & (z < c.box_z[1])).any())
-        inside = (x > c.box_x[0]) & (x < c.box_x[1]) & (np.abs(y) < c.box_y) & (z > c.box_z[0]) & (z < c.box_z[1])
+            x, z, box_x, box_y = x + LidarSpec.mount_x, z + LidarSpec.mount_z, (0.0, 3.0), 1.07
+        inside = (x > box_x[0]) & (x < box_x[1]) & (np.abs(y) < box_y) & (z > c.box_z[0]) & (z < c.box_z[1])
         return bool(inside.any())
 
     def control(self, waypoints: np.ndarray, speed: float, lidar: np.ndarray | None = None,

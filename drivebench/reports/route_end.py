@@ -55,24 +55,28 @@ def stand_cause(seconds: float, asked: float, held: float, held_by: str) -> str:
     return f"pushing against {held_by}" if held > 0.5 else "asking to move"
 
 
-def solid_contacts(events: list[dict], steps: int) -> list[list[str]]:
-    """Per step, the solid things the ego touched, as "type:kind" (sidewalks are driven over)."""
-    out: list[list[str]] = [[] for _ in range(steps)]
+def _per_step(events: list[dict], steps: int, read, empty):
+    """`read(contacts)` for every step with contact events, `empty()` for the others."""
+    out = [empty() for _ in range(steps)]
     for event in events:
         if event["step"] < steps:
-            out[event["step"]] = sorted({f"{c['other_type']}:{c.get('other_kind', '')}" for c in event["contacts"]
-                                         if not (c["other_type"] == "layout" and c.get("other_kind") in NOT_SOLID)})
+            out[event["step"]] = read(event["contacts"])
     return out
+
+
+def _driven_over(contact: dict) -> bool:
+    return contact["other_type"] == "layout" and contact.get("other_kind") in NOT_SOLID
+
+
+def solid_contacts(events: list[dict], steps: int) -> list[list[str]]:
+    """Per step, the solid things the ego touched, as "type:kind" (sidewalks are driven over)."""
+    return _per_step(events, steps, lambda contacts: sorted({f"{c['other_type']}:{c.get('other_kind', '')}"
+                                                              for c in contacts if not _driven_over(c)}), list)
 
 
 def on_sidewalk(events: list[dict], steps: int) -> list[bool]:
     """Per step, whether the ego touched a layout part it drives over (a sidewalk: off the road)."""
-    out = [False] * steps
-    for event in events:
-        if event["step"] < steps:
-            out[event["step"]] = any(c["other_type"] == "layout" and c.get("other_kind") in NOT_SOLID
-                                     for c in event["contacts"])
-    return out
+    return _per_step(events, steps, lambda contacts: any(_driven_over(c) for c in contacts), bool)
 
 
 def last_stand(trace: dict) -> LastStand:
