@@ -259,15 +259,18 @@ def jobs(root: Path) -> list[Job]:
     # shipped teacher (DAgger-2's registered baseline) and teacher_lamps_s0 (the two-target and disc arms')
     # at evaluation seed 0 again, the same networks, seeds and world: what the fix changes, and the
     # baselines those arms, which drive version 2, are read against (docs/results.md, "Analysis: session 34")
+    # (session 35: behind the two-target arm's training, which reads train_lamps_s0: trained while that data
+    # is on the machine, a run needs no second collection; an evaluation needs no data on any machine)
     shipped_pair = (("transfuser", "teacher_lamps_dagger_s0"), ("lightfuser", "student_lamps_dagger_curriculum_s0"))
-    grid += [evaluate("transfuser_lamps_dagger_c2_l6_s0", "transfuser", "teacher_lamps_dagger_s0", 0),
-             evaluate("transfuser_lamps_c2_l6_s0", "transfuser", "teacher_lamps_s0", 0)]
+    baselines_c2 = [evaluate("transfuser_lamps_dagger_c2_l6_s0", "transfuser", "teacher_lamps_dagger_s0", 0),
+                    evaluate("transfuser_lamps_c2_l6_s0", "transfuser", "teacher_lamps_s0", 0)]
     # session 33: moved alone, the target point gives every network its way back (open-loop --by-input), and one
     # point cannot tell a shift from a turn; the line through it and the plan point before it gives a view's
     # shift within 0.1 m in 83 % of straight views (benchmarks/route_line.py). teacher_lamps_s0's recipe, data,
     # seed and budget with --target-points 2; before the disc arm (measured, where the disc is not), read as
     # pre-registered in docs/results.md ("Analysis: session 33")
     grid += [train("teacher_lamps_tp2_s0", "transfuser", 0, LAMPS_DATA, ("--target-points", "2")),
+             *baselines_c2,
              evaluate("transfuser_lamps_tp2_l6_s0", "transfuser", "teacher_lamps_tp2_s0", 0)]
     # session 32: the target point is the next route point at least 4 m ahead (median 20 m while moving, 28 %
     # beyond the BEV's 32 m) and TransFuser reads it only in the waypoint GRU. TransFuser's own option draws
