@@ -108,6 +108,18 @@ def test_a_trace_without_the_other_s_state_gives_the_ego_s_side_only(route):
     assert c.plan == "go" and c.ego_speed == pytest.approx(5.0)
 
 
+def test_a_walker_hit_with_the_ego_on_a_sidewalk_says_so_and_one_on_the_road_does_not(route):
+    town, dense = route
+    trace, xy, h = drive(dense, 2.0, 1.0)
+    contact(trace, 5002, "pedestrian", xy + 2.0 * np.array([np.cos(h), np.sin(h)]), h, 1.2)
+    hit = record("collisions_pedestrian", 5002, "walker.pedestrian")
+    (on_road,) = collisions(hit, trace, town, dense)
+    trace["events"][-1]["contacts"].append({"other_type": "layout", "other_id": 7, "other_kind": "sidewalk",
+                                            "position": [0.0, 0.0], "map_geometry": True})
+    (on_kerb,) = collisions(hit, trace, town, dense)
+    assert not on_road.on_sidewalk and on_kerb.on_sidewalk and on_kerb.other == "pedestrian"
+
+
 def test_infractions_that_are_not_collisions_are_not_rows(route):
     town, dense = route
     trace, _, _ = drive(dense, 5.0, 2.5)
@@ -164,7 +176,7 @@ def test_compare_counts_collisions_side_by_side_and_marks_a_run_without_them(tmp
     from drivebench.reports.compare import compare
     mini = Path(__file__).resolve().parents[1] / "docs" / "results" / "lightfuser_compact_mini_seed0_session13"
     header = ",".join(["route", "rep", *Collision.__dataclass_fields__, "where", "by", "plan"]) + "\n"
-    row = "3,0,12.0,120,vehicle,car,2.0,2.0,1.5,road,0.1,0.0,{},2.0,0.0,False,{},{},go\n"
+    row = "3,0,12.0,120,vehicle,car,2.0,2.0,1.5,road,0.1,0.0,{},2.0,0.0,False,False,{},{},go\n"
     folders = []
     for name, rows in (("a", [(5.0, "front", "ego"), (3.0, "front", "ego")]), ("b", [(170.0, "rear", "other")]),
                        ("c", None)):
@@ -183,18 +195,26 @@ def test_lane_time_counts_moving_seconds_off_the_route_and_the_text_sets_collisi
     from types import SimpleNamespace
     from drivebench.reports.collision import lane_time_frame, off_route_text
     from drivebench.runner.trace import COLUMNS, TraceWriter
+    from drivebench.world.world import Contact
     town, dense = route
     made, _, h = drive(dense, 5.0, 2.5)
     left = np.array([-np.sin(made["heading"]), np.cos(made["heading"])]).T
     made["x"], made["y"] = (np.stack([made["x"], made["y"]], 1) + left * (np.arange(60) >= 30)[:, None] * 3.0).T
     writer = TraceWriter()
+    kerb = Contact(other_type="layout", other_id=7, other_kind="sidewalk", position=(0.0, 0.0), map_geometry=True)
     for k in range(60):
         row = {c: 0.0 for c in COLUMNS} | {c: float(made[c][k]) for c in made if c in COLUMNS}
-        writer.add(tuple(row[c] for c in COLUMNS), SimpleNamespace(contacts=[], crossings=[], stop_zones=[]))
+        contacts = [kerb] if k >= 45 else []        # on the kerb for the last quarter
+        writer.add(tuple(row[c] for c in COLUMNS), SimpleNamespace(contacts=contacts, crossings=[], stop_zones=[]))
     (tmp_path / "traces").mkdir()
     writer.save(tmp_path / "traces" / "route_0_rep0.npz")
     lane = lane_time_frame(tmp_path, {"suite": "mini"}, [record("collisions_vehicle", 1, "vehicle.car")])
-    assert lane[["moving_s", "off_route_s"]].values.tolist() == [[6.0, 3.0]]     # 3 m to the left for half of it
-    hits = pd.DataFrame({"other": ["vehicle", "vehicle", "pedestrian"], "route_offset": [3.0, 0.2, -2.0]})
+    assert lane[["moving_s", "off_route_s", "sidewalk_s"]].values.tolist() == [[6.0, 3.0, 1.5]]  # 3 m left for half
+    hits = pd.DataFrame({"other": ["vehicle", "vehicle", "pedestrian"], "route_offset": [3.0, 0.2, -2.0],
+                         "on_sidewalk": [False, False, True]})
     text = off_route_text(hits, lane)
-    assert "for 50.0% of its moving time" in text and "vehicle: 1 of 2" in text and "pedestrian: 1 of 1" in text
+    assert "for 50.0% of its moving time, on a sidewalk for 25.0%" in text
+    assert "vehicle: 1 of 2 collisions off its route, 0 on a sidewalk" in text
+    assert "pedestrian: 1 of 1 collisions off its route, 1 on a sidewalk" in text
+    old = off_route_text(hits.drop(columns="on_sidewalk"), lane.drop(columns="sidewalk_s"))   # a pre-session-35 table
+    assert "sidewalk" not in old and "vehicle: 1 of 2 collisions off its route" in old

@@ -11,6 +11,10 @@ the trace).
 
 The other's state (centre, heading, speed) is in the trace's contact events from session 22 on
 (`world.Contact.other_position`...); an older trace gives the ego's side of each collision only.
+
+Whether the ego was on a sidewalk when it hit (its contacts at that step) tells a walker who did not
+give way on the road from one the ego met where walkers walk: in session 35, 71-88 % of the learned
+drivers' pedestrian collisions were on a sidewalk, after a road exit.
 """
 from __future__ import annotations
 
@@ -22,6 +26,7 @@ import numpy as np
 import pandas as pd
 
 from drivebench.reports.road_exit import place_of, route_point, route_traces
+from drivebench.reports.route_end import on_sidewalk
 from drivebench.reports.trace_tables import saved_table, table_of
 from drivebench.routing.global_plan import road_options
 from drivebench.routing.planner import DenseRoute
@@ -43,7 +48,7 @@ OFF_ROUTE = 1.75             # [m] half a 3.5 m lane: farther from its route the
 MOVING = 0.5                 # [m/s] the ego's time above this speed is the exposure off and on its route
 SAMPLE_EVERY = 5             # trace steps between exposure samples (0.5 s)
 COLLISIONS = "collisions.csv"   # the frame's name in a committed results folder
-LANE_TIME = "lane_time.csv"     # per route: moving seconds, and how many of them off its route
+LANE_TIME = "lane_time.csv"     # per route: moving seconds, how many of them off its route, on a sidewalk
 KEYS = {"collisions_vehicle": "vehicle", "collisions_pedestrian": "pedestrian", "collisions_layout": "layout"}
 ID = re.compile(r"id=(\d+)")
 
@@ -64,6 +69,7 @@ class Collision:
     ego_closing: float | None     # [m/s] the ego's velocity toward the other's centre
     other_closing: float | None   # [m/s] the other's velocity toward the ego's centre
     plan_stop_before: bool | None = None   # whether the agent read that plan as a stop; None: no plan
+    on_sidewalk: bool = False     # the ego touched a sidewalk at that step (off the road, where walkers walk)
 
     @property
     def where(self) -> str:
@@ -139,6 +145,7 @@ def collisions(record: RouteRecord, trace: dict, town: Town, route: DenseRoute) 
     xy = np.stack([trace["x"], trace["y"]], 1).astype(float)
     heading, speed = np.asarray(trace["heading"], float), np.asarray(trace["speed"], float)
     events = {e["step"]: e for e in trace["events"] if e["contacts"]}
+    sidewalk = on_sidewalk(trace["events"], len(times))
     options = None
     out = []
     for inf in record.infractions:
@@ -159,7 +166,7 @@ def collisions(record: RouteRecord, trace: dict, town: Town, route: DenseRoute) 
                              round(float(speed[before]), 2), None if plan is None else round(plan[0], 2),
                              place_of(town, route, options, i), round(float(offset), 2),
                              *other_state(c, xy[step], float(heading[step]), float(speed[pre])),
-                             None if plan is None else plan[1]))
+                             None if plan is None else plan[1], sidewalk[step]))
     return out
 
 
@@ -189,9 +196,9 @@ def collision_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -
 
 
 def lane_time_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -> pd.DataFrame:
-    """Per route with a trace: the seconds the ego moved (above MOVING m/s) and how many of them it was
-    more than OFF_ROUTE metres off its route (sampled every SAMPLE_EVERY steps): the exposure that
-    says whether collisions off the route are more than the time spent there."""
+    """Per route with a trace: the seconds the ego moved (above MOVING m/s), how many of them it was
+    more than OFF_ROUTE metres off its route and how many on a sidewalk (sampled every SAMPLE_EVERY
+    steps): the exposure that says whether collisions there are more than the time spent there."""
     rows = []
     for r, _, route, trace in route_traces(folder, run, records):
         xy = np.stack([trace["x"], trace["y"]], 1).astype(float)
@@ -199,19 +206,25 @@ def lane_time_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -
         completion = trace["route_completion"]
         off = sum(abs(route.lateral_offset(xy[k], route_point(route, xy[k], float(completion[k])))) > OFF_ROUTE
                   for k in moving)
+        sidewalk = on_sidewalk(trace["events"], len(trace["speed"]))
         rows.append({"route": r.route_id, "rep": r.repetition, "moving_s": round(len(moving) * SAMPLE_EVERY * DT, 1),
-                     "off_route_s": round(int(off) * SAMPLE_EVERY * DT, 1)})
-    return pd.DataFrame(rows, columns=["route", "rep", "moving_s", "off_route_s"])
+                     "off_route_s": round(int(off) * SAMPLE_EVERY * DT, 1),
+                     "sidewalk_s": round(sum(sidewalk[k] for k in moving) * SAMPLE_EVERY * DT, 1)})
+    return pd.DataFrame(rows, columns=["route", "rep", "moving_s", "off_route_s", "sidewalk_s"])
 
 
 def off_route_text(hits: pd.DataFrame, lane_time: pd.DataFrame) -> str:
-    """Per kind of collision: the share with the ego off its route, against the share of its moving
-    time it spent there."""
+    """Per kind of collision: the share with the ego off its route (and on a sidewalk), against the
+    share of its moving time it spent there. Tables written before session 35 have no sidewalk columns."""
     moving = float(lane_time["moving_s"].sum())
-    exposure = float(lane_time["off_route_s"].sum()) / moving if moving else float("nan")
-    lines = [f"the ego was more than {OFF_ROUTE} m off its route for {exposure:.1%} of its moving time"]
+    def share(column: str) -> str:
+        return f"{float(lane_time[column].sum()) / moving:.1%}" if moving else "nan"
+    sidewalk = "sidewalk_s" in lane_time and "on_sidewalk" in hits
+    lines = [f"the ego was more than {OFF_ROUTE} m off its route for {share('off_route_s')} of its moving time"
+             + (f", on a sidewalk for {share('sidewalk_s')}" if sidewalk else "")]
     for other, g in hits.groupby("other"):
-        lines.append(f"  {other}: {int((g['route_offset'].abs() > OFF_ROUTE).sum())} of {len(g)} collisions off its route")
+        on = f", {int(g['on_sidewalk'].astype(bool).sum())} on a sidewalk" if sidewalk else ""
+        lines.append(f"  {other}: {int((g['route_offset'].abs() > OFF_ROUTE).sum())} of {len(g)} collisions off its route{on}")
     return "\n".join(lines)
 
 
