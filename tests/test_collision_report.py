@@ -141,6 +141,11 @@ def test_counts_group_by_other_side_and_who(route):
     counts = collision_counts([pd.DataFrame(rows)]).set_index(["where", "by"])
     assert counts.loc[("front", "ego"), "collisions"] == 2 and counts.loc[("rear", "other"), "collisions"] == 1
     assert counts.loc[("rear", "other"), "ego standing"] == 1
+    assert "ego on a sidewalk" not in counts                       # a table from before session 35
+    kerb = pd.DataFrame([r | {"on_sidewalk": k} for r, k in zip(rows, (True, False, False))])
+    counts = collision_counts([kerb]).set_index(["where", "by"])
+    assert counts.loc[("front", "ego"), "ego on a sidewalk"] == 1 and counts.loc[("rear", "other"), "ego on a sidewalk"] == 0
+    assert "ego on a sidewalk" not in collision_counts([kerb, pd.DataFrame(rows)])   # one frame does not say
 
 
 @pytest.mark.parametrize("no_reading", [False, True])

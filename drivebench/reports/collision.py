@@ -240,15 +240,19 @@ def collisions_of(folder: str | Path, run: dict, records: list[RouteRecord]) -> 
 
 def collision_counts(frames: list[pd.DataFrame]) -> pd.DataFrame:
     """Collisions per (other, where, by) summed over runs (seeds): how many, how many with the ego
-    standing, with its plan asking to stop a second before, and the median speeds."""
+    standing, with its plan asking to stop a second before, on a sidewalk (when every frame says: tables
+    written before session 35 do not), and the median speeds."""
     frame = pd.concat(frames)
-    columns = ["other", "where", "by", "collisions", "ego standing", "plan stop 1 s before", "ego speed (median)",
-               "other speed (median)"]
+    sidewalk = all("on_sidewalk" in f.columns for f in frames)
+    columns = ["other", "where", "by", "collisions", "ego standing", "plan stop 1 s before",
+               *(["ego on a sidewalk"] if sidewalk else []), "ego speed (median)", "other speed (median)"]
     if frame.empty:
         return pd.DataFrame(columns=columns)
-    frame = frame.assign(standing=frame["ego_speed"] < STILL, stop=frame["plan"] == "stop")
+    frame = frame.assign(standing=frame["ego_speed"] < STILL, stop=frame["plan"] == "stop",
+                         kerb=frame["on_sidewalk"].astype(bool) if sidewalk else False)
     out = (frame.groupby(["other", "where", "by"])
            .agg(collisions=("route", "size"), standing=("standing", "sum"), stop=("stop", "sum"),
+                **({"kerb": ("kerb", "sum")} if sidewalk else {}),
                 ego=("ego_speed", "median"), speed=("other_speed", "median")).reset_index())
     out.columns = columns
     out = out.sort_values(["other", "collisions"], ascending=[True, False]).round(2)
