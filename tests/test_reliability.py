@@ -382,3 +382,18 @@ def test_the_same_weights_in_another_checkout_resume_the_same_run_and_other_weig
     assert run_differences(here, run("/work/run/agents/weights/candidates/t.safetensors", "9999")) == [
         "checkpoint", "agent_provenance"]
     assert run_differences({"agent": "expert"}, {"agent": "expert", "seed": 1}) == ["seed"]
+
+
+def test_a_worker_whose_parent_is_gone_stops_without_logging_a_simulator_fault(tmp_path):
+    """A session's end kills the evaluation's parent; its workers' next heartbeat meets a closed pipe.
+    That is no fault of the route: the worker exits (SystemExit, which run_logged does not catch or log)."""
+    import multiprocessing
+    from drivebench.runner.worker import parent_beat
+    parent, child = multiprocessing.Pipe()
+    beat = parent_beat(child)
+    beat("act", 1.0, 2.0)
+    assert parent.recv() == ("act", 1.0, 2.0, [])         # a live parent hears it
+    parent.close()
+    with pytest.raises(SystemExit):
+        for _ in range(100):                               # the OS may buffer a send or two first
+            beat("act", 1.0, 2.0, [{"key": "x"}] * 1000)

@@ -164,12 +164,23 @@ def run_logged(job: Job, cfg: WorkerConfig, beat=lambda *a: None) -> RouteRecord
         raise
 
 
+def parent_beat(conn):
+    """The heartbeat a worker sends its parent through `conn`. A parent that is gone (killed, as a
+    session's end kills an evaluation) closes the pipe: the worker then stops at once, without writing
+    a simulator fault to the route's log (SystemExit passes run_logged by); `--resume` drives the route again."""
+    def beat(phase: str, sim_time: float, rc: float, infractions: list | None = None) -> None:
+        try:
+            conn.send((phase, sim_time, rc, infractions or []))
+        except (BrokenPipeError, EOFError, ConnectionResetError):
+            sys.exit(1)
+    return beat
+
+
 def worker_main(job: Job, cfg: WorkerConfig, conn) -> None:
     """Entry point of a worker process: run the job, report through `conn`. Ctrl-C is the parent's
     to handle (it stops the workers and says how to resume), so a worker ignores it."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    def beat(phase: str, sim_time: float, rc: float, infractions: list | None = None) -> None:
-        conn.send((phase, sim_time, rc, infractions or []))
+    beat = parent_beat(conn)
     try:
         record = run_logged(job, cfg, beat)
     except Exception:  # noqa: BLE001 - logged by run_logged; the parent retries or records the failure
