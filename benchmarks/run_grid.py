@@ -250,9 +250,9 @@ def jobs(root: Path) -> list[Job]:
     # that as it was. A second iteration, the shipped teacher driving 21 other training routes (every 6th
     # from the 3rd), both DAgger folders beside the expert's frames; teacher_lamps_dagger_s0's recipe, seed
     # and budget, read against it at evaluation seed 0 as pre-registered in docs/results.md ("Analysis: session 31")
+    dagger2_extra = ("--extra-data", str(data / DAGGER_DATA), str(data / DAGGER2_DATA))
     grid += [collect_dagger(DAGGER2_DATA, "teacher_lamps_dagger_s0", ",".join(dagger_routes(offset=3))),
-             train("teacher_lamps_dagger2_s0", "transfuser", 0, LAMPS_DATA,
-                   ("--extra-data", str(data / DAGGER_DATA), str(data / DAGGER2_DATA))),
+             train("teacher_lamps_dagger2_s0", "transfuser", 0, LAMPS_DATA, dagger2_extra),
              evaluate("transfuser_lamps_dagger2_l6_s0", "transfuser", "teacher_lamps_dagger2_s0", 0)]
     # session 34: controller version 2 (agents/driving/controller.py): the creep's LiDAR safety box, which
     # never fired before, reads the world's points. Every run above but DAgger-2's drove version 1. The
@@ -269,9 +269,18 @@ def jobs(root: Path) -> list[Job]:
     # shift within 0.1 m in 83 % of straight views (benchmarks/route_line.py). teacher_lamps_s0's recipe, data,
     # seed and budget with --target-points 2; before the disc arm (measured, where the disc is not), read as
     # pre-registered in docs/results.md ("Analysis: session 33")
+    # session 35: DAgger-2 passed its registered bars and the amendment's (docs/results.md, "Analysis: session
+    # 35"), so its curriculum student follows, distilled as the shipped student was (the DAgger frames added
+    # as its teacher had them) while the three data folders it reads are on the machine, before the
+    # evaluations that need none; its evaluations, the teacher's seeds 1-2 and the shipped pair's
+    # controller-2 seeds decide which pair ships (pre-registered there)
     grid += [train("teacher_lamps_tp2_s0", "transfuser", 0, LAMPS_DATA, ("--target-points", "2")),
+             distill("student_lamps_dagger2_curriculum_s0", "curriculum", "teacher_lamps_dagger2_s0", 0, LAMPS_DATA,
+                     dagger2_extra),
              *baselines_c2,
-             evaluate("transfuser_lamps_tp2_l6_s0", "transfuser", "teacher_lamps_tp2_s0", 0)]
+             evaluate("transfuser_lamps_tp2_l6_s0", "transfuser", "teacher_lamps_tp2_s0", 0),
+             *(evaluate(f"transfuser_lamps_dagger2_l6_s{s}", "transfuser", "teacher_lamps_dagger2_s0", s) for s in (1, 2)),
+             evaluate("lightfuser_lamps_dagger2_l6_s0", "lightfuser", "student_lamps_dagger2_curriculum_s0", 0)]
     # session 32: the target point is the next route point at least 4 m ahead (median 20 m while moving, 28 %
     # beyond the BEV's 32 m) and TransFuser reads it only in the waypoint GRU. TransFuser's own option draws
     # it into the LiDAR BEV as a disc (a third channel, in every collected folder): teacher_lamps_s0's recipe,
@@ -285,12 +294,15 @@ def jobs(root: Path) -> list[Job]:
     # the shipped student with controller 2, what `drivebench evaluate --agent lightfuser` drives now, beside
     # the fusion baselines that drive it (seed 0 here, the pair's seeds 1-2 below)
     grid += [evaluate("lightfuser_lamps_dagger_c2_l6_s0", "lightfuser", "student_lamps_dagger_curriculum_s0", 0)]
+    # which pair ships: the DAgger-2 student's seeds 1-2 and the shipped pair's with controller 2, before the disc arm
+    grid += [evaluate(f"lightfuser_lamps_dagger2_l6_s{s}", "lightfuser", "student_lamps_dagger2_curriculum_s0", s)
+             for s in (1, 2)]
+    grid += [evaluate(f"{agent}_lamps_dagger_c2_l6_s{s}", agent, run, s)
+             for s in EVAL_SEEDS if s != 0 for agent, run in shipped_pair]
     grid += [train("teacher_lamps_disc_s0", "transfuser", 0, LAMPS_DATA, ("--bev-channels", "3")),
              evaluate("transfuser_lamps_disc_l6_s0", "transfuser", "teacher_lamps_disc_s0", 0)]
     grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s)
              for model in fusion for s in EVAL_SEEDS if s != 0]
-    grid += [evaluate(f"{agent}_lamps_dagger_c2_l6_s{s}", agent, run, s)
-             for s in EVAL_SEEDS if s != 0 for agent, run in shipped_pair]
     # recovery data on/off (issue 13: the same recipe on data collected without the bursts)
     grid += [collect(f"{LAMPS_DATA}_norecovery", "none", TARGET_MIN_DISTANCE),
              train("teacher_lamps_norecovery_s0", "transfuser", 0, f"{LAMPS_DATA}_norecovery"),
