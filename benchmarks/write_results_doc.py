@@ -466,8 +466,9 @@ def main() -> None:
             if all(path.exists() for path in lane_time):
                 frames = [saved_collisions(f) for f in folders]
                 text = off_route_text(pd.concat(frames), pd.concat([pd.read_csv(path) for path in lane_time]))
-                lines += ["Off its route (`lane_time.csv`: moving seconds per route, and how many of them the ego's "
-                          "centre was more than 1.75 m off its route):", "", *[f"- {line.strip()}" for line in
+                lines += ["Off its route (`lane_time.csv`: moving seconds per route, how many of them the ego's "
+                          "centre was more than 1.75 m off its route, and in tables written since session 35 how many "
+                          "it touched a sidewalk):", "", *[f"- {line.strip()}" for line in
                                                                                text.splitlines()], ""]
         lines += ["DS per route and seed (`min`: the route's worst seed):", "", markdown_table(per_route), ""]
     path = Path(args.out)
