@@ -223,3 +223,36 @@ def test_lane_time_counts_moving_seconds_off_the_route_and_the_text_sets_collisi
     assert "pedestrian: 1 of 1 collisions off its route, 1 on a sidewalk" in text
     old = off_route_text(hits.drop(columns="on_sidewalk"), lane.drop(columns="sidewalk_s"))   # a pre-session-35 table
     assert "sidewalk" not in old and "vehicle: 1 of 2 collisions off its route" in old
+
+
+def test_compare_sets_where_collisions_happened_beside_the_time_spent_there(tmp_path):
+    """A run with the session-35 tables, one from before (no sidewalk columns: "-", not 0) and one with
+    neither table ("-" throughout)."""
+    import shutil
+    from pathlib import Path
+    from drivebench.reports.collision import COLLISIONS, LANE_TIME, Collision
+    from drivebench.reports.compare import compare
+    mini = Path(__file__).resolve().parents[1] / "docs" / "results" / "lightfuser_compact_mini_seed0_session13"
+    header = ",".join(["route", "rep", *Collision.__dataclass_fields__, "where", "by", "plan"]) + "\n"
+    hit = "3,0,12.0,120,pedestrian,pedestrian,2.0,2.0,1.5,road,{},1.2,5.0,2.0,0.0,False,{},front,ego,go\n"
+    folders = []
+    for name, offsets, lane in (("a", [(-3.0, True), (0.2, False)], "3,0,100.0,20.0,10.0\n"),
+                                ("b", [(-3.0, None)], "3,0,50.0,5.0\n"), ("c", None, None)):
+        folder = tmp_path / name
+        shutil.copytree(mini, folder, ignore=shutil.ignore_patterns("traces", COLLISIONS, LANE_TIME))
+        if offsets is not None:
+            rows = [hit.format(o, k) for o, k in offsets]
+            if offsets[0][1] is None:                                  # a table from before session 35
+                header_b = header.replace(",on_sidewalk", "")
+                rows = [r.replace(",None,", ",") for r in rows]
+                (folder / COLLISIONS).write_text(header_b + "".join(rows))
+                (folder / LANE_TIME).write_text("route,rep,moving_s,off_route_s\n" + lane)
+            else:
+                (folder / COLLISIONS).write_text(header + "".join(rows))
+                (folder / LANE_TIME).write_text("route,rep,moving_s,off_route_s,sidewalk_s\n" + lane)
+        folders.append(str(folder))
+    lines = compare(folders).split("where the collisions happened")[1].splitlines()[2:]
+    table = {line.rsplit(None, 3)[0].strip(): line.split()[-3:] for line in lines}
+    assert table["moving (s)"] == ["100", "50", "-"] and table["on a sidewalk (s)"] == ["10", "-", "-"]
+    assert table["pedestrian: collisions"] == ["2", "1", "-"] and table["pedestrian: off its route"] == ["1", "1", "-"]
+    assert table["pedestrian: on a sidewalk"] == ["1", "-", "-"]

@@ -228,6 +228,27 @@ def off_route_text(hits: pd.DataFrame, lane_time: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def exposure(hits: pd.DataFrame, lane_time: pd.DataFrame) -> pd.Series:
+    """One run's collisions by kind, off its route and on a sidewalk, beside the moving seconds it spent
+    there: the figures `off_route_text` words, as one column (no sidewalk rows for tables written before
+    session 35, which lack them)."""
+    sidewalk = "sidewalk_s" in lane_time and "on_sidewalk" in hits
+    out = {"moving (s)": lane_time["moving_s"].sum(), "off its route (s)": lane_time["off_route_s"].sum()}
+    if sidewalk:
+        out["on a sidewalk (s)"] = lane_time["sidewalk_s"].sum()
+    for other, g in hits.groupby("other"):
+        out[f"{other}: collisions"] = len(g)
+        out[f"{other}: off its route"] = int((g["route_offset"].abs() > OFF_ROUTE).sum())
+        if sidewalk:
+            out[f"{other}: on a sidewalk"] = int(g["on_sidewalk"].astype(bool).sum())
+    return pd.Series(out, dtype=float)
+
+
+def lane_time_of(folder: str | Path, run: dict, records: list[RouteRecord]) -> pd.DataFrame | None:
+    """From the run's traces where it has them, else from its committed `lane_time.csv`, else None."""
+    return table_of(folder, LANE_TIME, lambda: lane_time_frame(folder, run, records))
+
+
 def saved_collisions(folder: str | Path) -> pd.DataFrame | None:
     """A results folder's committed `collisions.csv`, or None."""
     return saved_table(folder, COLLISIONS)

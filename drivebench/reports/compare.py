@@ -5,7 +5,7 @@ from typing import Callable
 
 import pandas as pd
 
-from drivebench.reports.collision import collision_counts, collisions_of
+from drivebench.reports.collision import collision_counts, collisions_of, exposure, lane_time_of
 from drivebench.reports.road_exit import exit_counts, road_exits_of
 from drivebench.reports.route_end import cause_counts, route_ends_of
 from drivebench.reports.scenario_table import compare_scenarios
@@ -19,13 +19,14 @@ COUNTS = INFRACTION_SHORT
 def compare(folders: list[str], png: str | None = None) -> str:
     """The comparison as text; with `png` a folder, also the runs' scenario heat maps there."""
     names = [chr(ord("A") + k) for k in range(len(folders))]
-    frames, summaries, runs, ends, exits, hits = [], [], {}, {}, {}, {}
+    frames, summaries, runs, ends, exits, hits, lanes = [], [], {}, {}, {}, {}, {}
     for name, folder in zip(names, folders):
         results, run, records = load_run(folder)
         runs[name] = records
         ends[name] = route_ends_of(folder, records)
         exits[name] = road_exits_of(folder, run, records)
         hits[name] = collisions_of(folder, run, records)
+        lanes[name] = lane_time_of(folder, run, records)
         f = route_frame(records)
         if f.empty:
             f = pd.DataFrame(columns=["route", "repetition", "town", "DS", "RC", "IS"] + list(COUNTS))
@@ -46,7 +47,8 @@ def compare(folders: list[str], png: str | None = None) -> str:
         from drivebench.reports.plots import write_scenario_comparison
         out += "".join(f"\nwrote {p}" for p in write_scenario_comparison(runs, png))
     out += f"\n\nscenarios (infractions within 15 s of the trigger):\n{scenarios}" if scenarios else ""
-    return out + ends_side_by_side(ends) + exits_side_by_side(exits) + collisions_side_by_side(hits)
+    return (out + ends_side_by_side(ends) + exits_side_by_side(exits) + collisions_side_by_side(hits)
+            + exposure_side_by_side(hits, lanes))
 
 
 def side_by_side(counts: dict[str, pd.Series | None]) -> pd.DataFrame:
@@ -90,3 +92,25 @@ def collisions_side_by_side(hits: dict[str, pd.DataFrame | None]) -> str:
     return counted_side_by_side(hits, collision_counts, ["other", "where", "by"], "collisions",
                                 "who ran into whom (the counted collisions, from the traces; where: the other around "
                                 "the ego, by: who closed the gap; -: a run with neither traces nor collisions.csv)")
+
+
+def exposure_side_by_side(hits: dict[str, pd.DataFrame | None], lanes: dict[str, pd.DataFrame | None]) -> str:
+    """Where the collisions happened (off the route, on a sidewalk) beside the time spent there, a
+    column per run ("-": a run without the tables; "" when no run has them)."""
+    columns = {name: exposure(hits[name], lanes[name]) for name in hits
+               if hits[name] is not None and lanes.get(name) is not None}
+    if not columns:
+        return ""
+    found = {k for c in columns.values() for k in c.index}
+    times = [k for k in ("moving (s)", "off its route (s)", "on a sidewalk (s)") if k in found]
+    rows = times + sorted(found - set(times))
+
+    def cell(column: pd.Series, row: str) -> str:
+        if row in column:
+            return f"{round(float(column[row]), 1):g}"
+        knows_sidewalk = "on a sidewalk (s)" in column
+        return "-" if "sidewalk" in row and not knows_sidewalk else "0"     # an older table / none of a kind
+    table = pd.DataFrame({name: [cell(columns[name], r) if name in columns else "-" for r in rows]
+                          for name in hits}, index=rows)
+    return ("\n\nwhere the collisions happened, beside the moving time spent there (off its route: more than "
+            f"1.75 m from it; -: a run without collisions.csv and lane_time.csv):\n{table.to_string()}")
