@@ -215,23 +215,24 @@ def lane_time_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -
 
 def off_route_text(hits: pd.DataFrame, lane_time: pd.DataFrame) -> str:
     """Per kind of collision: the share with the ego off its route (and on a sidewalk), against the
-    share of its moving time it spent there. Tables written before session 35 have no sidewalk columns."""
-    moving = float(lane_time["moving_s"].sum())
-    def share(column: str) -> str:
-        return f"{float(lane_time[column].sum()) / moving:.1%}" if moving else "nan"
-    sidewalk = "sidewalk_s" in lane_time and "on_sidewalk" in hits
-    lines = [f"the ego was more than {OFF_ROUTE} m off its route for {share('off_route_s')} of its moving time"
-             + (f", on a sidewalk for {share('sidewalk_s')}" if sidewalk else "")]
-    for other, g in hits.groupby("other"):
-        on = f", {int(g['on_sidewalk'].astype(bool).sum())} on a sidewalk" if sidewalk else ""
-        lines.append(f"  {other}: {int((g['route_offset'].abs() > OFF_ROUTE).sum())} of {len(g)} collisions off its route{on}")
+    share of its moving time it spent there (`exposure`'s figures in words)."""
+    e = exposure(hits, lane_time)
+    moving = e["moving (s)"]
+    def share(row: str) -> str:
+        return f"{e[row] / moving:.1%}" if moving else "nan"
+    sidewalk = "on a sidewalk (s)" in e
+    lines = [f"the ego was more than {OFF_ROUTE} m off its route for {share('off its route (s)')} of its moving time"
+             + (f", on a sidewalk for {share('on a sidewalk (s)')}" if sidewalk else "")]
+    for other in sorted(hits["other"].unique()):
+        on = f", {int(e[f'{other}: on a sidewalk'])} on a sidewalk" if sidewalk else ""
+        lines.append(f"  {other}: {int(e[f'{other}: off its route'])} of {int(e[f'{other}: collisions'])} "
+                     f"collisions off its route{on}")
     return "\n".join(lines)
 
 
 def exposure(hits: pd.DataFrame, lane_time: pd.DataFrame) -> pd.Series:
     """One run's collisions by kind, off its route and on a sidewalk, beside the moving seconds it spent
-    there: the figures `off_route_text` words, as one column (no sidewalk rows for tables written before
-    session 35, which lack them)."""
+    there, as one column (no sidewalk rows for tables written before session 35, which lack them)."""
     sidewalk = "sidewalk_s" in lane_time and "on_sidewalk" in hits
     out = {"moving (s)": lane_time["moving_s"].sum(), "off its route (s)": lane_time["off_route_s"].sum()}
     if sidewalk:
