@@ -59,8 +59,9 @@ def run_bands(folder: str | Path) -> pd.DataFrame:
                          f"{folder}` on a run with traces (session 35 or later)")
     walkers = hits[(hits["other"] == "pedestrian") & hits["on_sidewalk"].astype(bool)]
     n = len(BANDS) - 1
-    km, count = np.zeros(n), np.zeros(n, int)
+    km, count, traced = np.zeros(n), np.zeros(n, int), 0
     for r, town, _, trace in route_traces(folder, run, records):
+        traced += 1
         speed = np.asarray(trace["speed"], float)
         xy = np.stack([trace["x"], trace["y"]], 1).astype(float)
         sidewalk = np.asarray(on_sidewalk(trace["events"], len(speed)), bool)
@@ -70,6 +71,9 @@ def run_bands(folder: str | Path) -> pd.DataFrame:
         mine = walkers[(walkers["route"].astype(str) == str(r.route_id)) & (walkers["rep"] == r.repetition)]
         steps = np.clip(mine["step"].to_numpy(int), 0, len(speed) - 1)
         np.add.at(count, band_of(walk_line_distance(town, xy[steps])), 1)
+    if not traced:
+        raise SystemExit(f"{folder}: no traces (traces/route_*_rep*.npz); pass the `drivebench evaluate --out` "
+                         "folder of a run on this machine: committed results folders keep no traces")
     return pd.DataFrame({"band": band_names(), "km": km.round(3), "hits": count})
 
 
