@@ -8,8 +8,8 @@ drives explains.
     python benchmarks/sidewalk_walkers.py runs/transfuser_lamps_dagger2_l6_s0 runs/transfuser_lamps_dagger_c2_l6_s0
 
 Reads each folder's traces (an evaluation with traces on this machine) and its collisions (the same
-table `drivebench report` writes); the sampling is the collision report's exposure sampling (moving
-steps, every SAMPLE_EVERY-th), so the kilometres add up to its "on a sidewalk" time times the speed.
+table `drivebench report` writes); the sampling is the collision report's exposure sampling
+(`moving_samples`), so the kilometres add up to its "on a sidewalk" time times the speed.
 """
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from drivebench.reports.collision import DT, MOVING, SAMPLE_EVERY, collisions_of  # noqa: E402
+from drivebench.reports.collision import DT, SAMPLE_EVERY, collisions_of, moving_samples  # noqa: E402
 from drivebench.reports.road_exit import route_traces  # noqa: E402
 from drivebench.reports.route_end import on_sidewalk  # noqa: E402
 from drivebench.reports.tables import load_run  # noqa: E402
@@ -65,7 +65,7 @@ def run_bands(folder: str | Path) -> pd.DataFrame:
         speed = np.asarray(trace["speed"], float)
         xy = np.stack([trace["x"], trace["y"]], 1).astype(float)
         sidewalk = np.asarray(on_sidewalk(trace["events"], len(speed)), bool)
-        moving = np.flatnonzero(speed > MOVING)[::SAMPLE_EVERY]
+        moving = moving_samples(trace)
         samples = moving[sidewalk[moving]]
         np.add.at(km, band_of(walk_line_distance(town, xy[samples])), speed[samples] * SAMPLE_EVERY * DT / 1000.0)
         mine = walkers[(walkers["route"].astype(str) == str(r.route_id)) & (walkers["rep"] == r.repetition)]

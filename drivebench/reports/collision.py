@@ -195,6 +195,11 @@ def collision_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -
     return pd.DataFrame(rows, columns=columns)
 
 
+def moving_samples(trace: dict) -> np.ndarray:
+    """The trace steps the exposure figures sample: every SAMPLE_EVERY-th step above MOVING m/s."""
+    return np.flatnonzero(np.asarray(trace["speed"], float) > MOVING)[::SAMPLE_EVERY]
+
+
 def lane_time_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -> pd.DataFrame:
     """Per route with a trace: the seconds the ego moved (above MOVING m/s), how many of them it was
     more than OFF_ROUTE metres off its route and how many on a sidewalk (sampled every SAMPLE_EVERY
@@ -202,7 +207,7 @@ def lane_time_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -
     rows = []
     for r, _, route, trace in route_traces(folder, run, records):
         xy = np.stack([trace["x"], trace["y"]], 1).astype(float)
-        moving = np.flatnonzero(np.asarray(trace["speed"], float) > MOVING)[::SAMPLE_EVERY]
+        moving = moving_samples(trace)
         completion = trace["route_completion"]
         off = sum(abs(route.lateral_offset(xy[k], route_point(route, xy[k], float(completion[k])))) > OFF_ROUTE
                   for k in moving)
