@@ -299,14 +299,16 @@ def jobs(root: Path) -> list[Job]:
              for s in (1, 2)]
     grid += [evaluate(f"{agent}_lamps_dagger_c2_l6_s{s}", agent, run, s)
              for s in EVAL_SEEDS if s != 0 for agent, run in shipped_pair]
+    # recovery data on/off (issue 13: the same recipe on data collected without the bursts, read against
+    # teacher_lamps_s0 with controller 2); session 37: before the disc arm, since it is the one item issue 13
+    # still names unmeasured, and the evaluations that wait on no training run go ahead of its collection
+    grid += [collect(f"{LAMPS_DATA}_norecovery", "none", TARGET_MIN_DISTANCE),
+             train("teacher_lamps_norecovery_s0", "transfuser", 0, f"{LAMPS_DATA}_norecovery"),
+             evaluate("transfuser_lamps_norecovery_l6_s0", "transfuser", "teacher_lamps_norecovery_s0", 0)]
     grid += [train("teacher_lamps_disc_s0", "transfuser", 0, LAMPS_DATA, ("--bev-channels", "3")),
              evaluate("transfuser_lamps_disc_l6_s0", "transfuser", "teacher_lamps_disc_s0", 0)]
     grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s)
              for model in fusion for s in EVAL_SEEDS if s != 0]
-    # recovery data on/off (issue 13: the same recipe on data collected without the bursts)
-    grid += [collect(f"{LAMPS_DATA}_norecovery", "none", TARGET_MIN_DISTANCE),
-             train("teacher_lamps_norecovery_s0", "transfuser", 0, f"{LAMPS_DATA}_norecovery"),
-             evaluate("transfuser_lamps_norecovery_l6_s0", "transfuser", "teacher_lamps_norecovery_s0", 0)]
     # the target rule on its own (session 12: both 4 m networks drove worse than the 7.5 m one, with the
     # world and plan also differing in one pair): the same world, plan and recipe with the 7.5 m rule
     grid += [collect(f"{LAMPS_DATA}_target75", "perturb", 7.5),
