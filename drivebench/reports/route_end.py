@@ -79,12 +79,19 @@ def on_sidewalk(events: list[dict], steps: int) -> list[bool]:
     return _per_step(events, steps, lambda contacts: any(_driven_over(c) for c in contacts), bool)
 
 
-def last_stand(trace: dict) -> LastStand:
-    """The trailing run of steps below the blocked test's speed (0 s when the route ended moving)."""
-    speed = np.asarray(trace["speed"], float)
+def stand_start(speed: np.ndarray) -> int:
+    """The first step of the trailing run of steps below the blocked test's speed (len(speed) when the
+    route ended moving)."""
     first = len(speed)
     while first > 0 and speed[first - 1] < AgentBlocked.MIN_SPEED:
         first -= 1
+    return first
+
+
+def last_stand(trace: dict) -> LastStand:
+    """The trailing run of steps below the blocked test's speed (0 s when the route ended moving)."""
+    speed = np.asarray(trace["speed"], float)
+    first = stand_start(speed)
     n = len(speed) - first
     standing = speed < AgentBlocked.MIN_SPEED
     asked = (np.asarray(trace["throttle"]) > ASKS_TO_MOVE) & (np.asarray(trace["brake"]) < 0.5)
