@@ -24,7 +24,7 @@ import pandas as pd
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from drivebench.reports.collision import OFF_ROUTE, plan_at  # noqa: E402
-from drivebench.reports.road_exit import place_of, route_point, route_traces  # noqa: E402
+from drivebench.reports.road_exit import missing_traces, place_of, route_point, route_traces  # noqa: E402
 from drivebench.reports.route_end import last_stand, stand_start  # noqa: E402
 from drivebench.reports.tables import load_run  # noqa: E402
 from drivebench.routing.global_plan import road_options  # noqa: E402
@@ -44,11 +44,11 @@ def plan_through(trace: dict, first: int) -> tuple[float, float]:
 def stand_rows(folder: str | Path) -> pd.DataFrame:
     """One row per blocked route with a trace in `folder`: where its last stand began and what the plan said."""
     _, run, records = load_run(folder)
-    rows, traced = [], 0
-    for r, town, route, trace in route_traces(folder, run, records):
-        traced += 1
-        if not r.status.endswith(BLOCKED):
-            continue
+    if message := missing_traces(folder, records):
+        raise SystemExit(message)
+    rows = []
+    blocked = [r for r in records if r.status.endswith(BLOCKED)]
+    for r, town, route, trace in route_traces(folder, run, blocked):
         speed = np.asarray(trace["speed"], float)
         first = min(stand_start(speed), len(speed) - 1)
         xy = np.array([trace["x"][first], trace["y"][first]], float)
@@ -59,9 +59,6 @@ def stand_rows(folder: str | Path) -> pd.DataFrame:
                      "place": place_of(town, route, road_options(route, town), i),
                      "offset_m": round(float(route.lateral_offset(xy, i)), 2), "completion": round(completion, 1),
                      "plan_speed": round(plan_speed, 2), "plan_stop": round(plan_stop, 2)})
-    if not traced:
-        raise SystemExit(f"{folder}: no traces (traces/route_*_rep*.npz); pass the `drivebench evaluate --out` "
-                         "folder of a run on this machine: committed results folders keep no traces")
     return pd.DataFrame(rows, columns=["route", "rep", "cause", "place", "offset_m", "completion", "plan_speed",
                                        "plan_stop"])
 

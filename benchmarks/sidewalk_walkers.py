@@ -23,7 +23,7 @@ import pandas as pd
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from drivebench.reports.collision import DT, SAMPLE_EVERY, collisions_of, moving_samples  # noqa: E402
-from drivebench.reports.road_exit import route_traces  # noqa: E402
+from drivebench.reports.road_exit import missing_traces, route_traces  # noqa: E402
 from drivebench.reports.route_end import on_sidewalk  # noqa: E402
 from drivebench.reports.tables import load_run  # noqa: E402
 from drivebench.world.geometry import point_segment_distance  # noqa: E402
@@ -53,15 +53,16 @@ def band_names() -> list[str]:
 def run_bands(folder: str | Path) -> pd.DataFrame:
     """Per band: sidewalk km driven (moving samples) and pedestrian collisions with the ego on a sidewalk."""
     _, run, records = load_run(folder)
+    if message := missing_traces(folder, records):
+        raise SystemExit(message)
     hits = collisions_of(folder, run, records)
     if hits is None or "on_sidewalk" not in hits:
         raise SystemExit(f"{folder}: no collisions table with an on_sidewalk column; run `drivebench report "
                          f"{folder}` on a run with traces (session 35 or later)")
     walkers = hits[(hits["other"] == "pedestrian") & hits["on_sidewalk"].astype(bool)]
     n = len(BANDS) - 1
-    km, count, traced = np.zeros(n), np.zeros(n, int), 0
+    km, count = np.zeros(n), np.zeros(n, int)
     for r, town, _, trace in route_traces(folder, run, records):
-        traced += 1
         speed = np.asarray(trace["speed"], float)
         xy = np.stack([trace["x"], trace["y"]], 1).astype(float)
         sidewalk = np.asarray(on_sidewalk(trace["events"], len(speed)), bool)
@@ -71,9 +72,6 @@ def run_bands(folder: str | Path) -> pd.DataFrame:
         mine = walkers[(walkers["route"].astype(str) == str(r.route_id)) & (walkers["rep"] == r.repetition)]
         steps = np.clip(mine["step"].to_numpy(int), 0, len(speed) - 1)
         np.add.at(count, band_of(walk_line_distance(town, xy[steps])), 1)
-    if not traced:
-        raise SystemExit(f"{folder}: no traces (traces/route_*_rep*.npz); pass the `drivebench evaluate --out` "
-                         "folder of a run on this machine: committed results folders keep no traces")
     return pd.DataFrame({"band": band_names(), "km": km.round(3), "hits": count})
 
 

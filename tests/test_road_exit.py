@@ -129,6 +129,9 @@ def test_the_frame_reads_a_written_trace_against_its_suite_s_route(route, tmp_pa
     assert frame[["route", "status", "place", "side", "by"]].values.tolist() == [["0", "got blocked", "road", "right", "plan"]]
     none = road_exit_frame(tmp_path, {"suite": "mini"}, records[1:])
     assert none.empty and list(none.columns) == list(frame.columns)
+    from drivebench.reports.road_exit import missing_traces
+    assert missing_traces(tmp_path, records) is None                      # one of the two has its trace
+    assert "no traces" in missing_traces(tmp_path, records[1:])           # a folder without its routes' traces
 
 
 def test_compare_counts_road_exits_side_by_side_and_marks_a_run_without_them(tmp_path):

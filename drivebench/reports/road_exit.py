@@ -186,6 +186,15 @@ def route_traces(folder: str | Path, run: dict, records: list[RouteRecord]):
         yield r, town, plan_route(town, spec.waypoints, name=f"route {spec.id}"), load_trace(path)
 
 
+def missing_traces(folder: str | Path, records: list[RouteRecord]) -> str | None:
+    """What to tell a reader of traces given a folder that holds none of its routes' (committed results
+    folders keep none), else None."""
+    if any(trace_file(folder, r.route_id, r.repetition).exists() for r in records):
+        return None
+    return (f"{folder}: no traces (traces/route_*_rep*.npz); pass the `drivebench evaluate --out` folder of a "
+            "run on this machine: committed results folders keep no traces")
+
+
 def road_exit_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -> pd.DataFrame:
     """One row per road exit of every route whose trace is in `folder`/traces (none: an empty frame
     with the columns, so that a written CSV says "no exit" rather than nothing)."""
