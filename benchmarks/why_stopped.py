@@ -9,7 +9,8 @@ see buildings and poles, so its "go" there says nothing about why a car that lef
 
 The replay is checked against the run's trace (the ego's position at every step; a deviation is
 reported, since the rest would then describe another drive). Prints every stand of at least
-`--min-stand` seconds with the expert's verdict at its start and after 2 s, and per route the share
+`--min-stand` seconds with the expert's verdict at its start and after 2 s, the nearest road user
+within 15 m in any direction after 2 s (where it is, its speed, which way it faces), and per route the share
 of standing time in which the expert would have driven on.
 """
 from __future__ import annotations
@@ -31,6 +32,8 @@ from drivebench.reports.route_end import on_sidewalk, solid_contacts  # noqa: E4
 from drivebench.runner.evaluate import read_run  # noqa: E402
 from drivebench.runner.trace import load_trace, trace_file  # noqa: E402
 from drivebench.sensors.rig import sensor_options  # noqa: E402
+from drivebench.world.actor_tables import VehicleColumn, WalkerColumn  # noqa: E402
+from drivebench.world.geometry import to_local  # noqa: E402
 from drivebench.world.signals import LightCode  # noqa: E402
 from drivebench.world.traffic import idm_accel  # noqa: E402
 from drivebench.world.world import WorldConfig  # noqa: E402
@@ -39,6 +42,7 @@ STANDING = 0.5        # [m/s] below this the ego stands (the leaderboard's block
 WOULD_GO = 0.3        # [m/s^2] the expert's planned acceleration above which it would drive on
 CLOSE_AHEAD = 8.0     # [m] a road user this close ahead: the expert's "go" only closes the gap
 GATE_REACH = 50.0     # [m] how far ahead a junction entry is looked for
+AROUND = 15.0         # [m] how far around the ego the nearest road user is named, in any direction
 SNAPSHOT_AT = 10      # [steps] into a stand at which the network's view is kept
 
 
@@ -111,6 +115,30 @@ def next_gate(expert: ExpertAgent, obs: dict) -> Gate | None:
     return None
 
 
+def nearest_road_user(obs: dict, reach: float = AROUND) -> str:
+    """The nearest vehicle or walker within `reach` of the ego in any direction, where it is in the
+    ego frame (ahead / behind, left / right, in metres), its speed and which way it faces relative to
+    the ego: the expert's corridor sees only what is on the route ahead, and a car that stands
+    mid-turn facing a bus in the other lane, which has stopped for it, is a stand neither would leave."""
+    ego, heading = np.asarray(obs["position"], float), float(obs["heading"][0])
+    priv = obs["privileged"]
+    vehicles = priv["vehicles"][: int(np.ravel(priv["vehicle_count"])[0])]
+    walkers = priv["walkers"][: int(np.ravel(priv["walker_count"])[0])]
+    rows = [("vehicle", r[VehicleColumn.X], r[VehicleColumn.Y], r[VehicleColumn.HEADING], r[VehicleColumn.SPEED])
+            for r in vehicles]
+    rows += [("walker", r[WalkerColumn.X], r[WalkerColumn.Y], r[WalkerColumn.HEADING], r[WalkerColumn.SPEED])
+             for r in walkers]
+    best, found = reach, "no road user"
+    for kind, x, y, yaw, speed in rows:
+        fwd, left = to_local(np.array([x, y], float), ego, heading)
+        dist = float(np.hypot(fwd, left))
+        if dist < best:
+            facing = np.degrees((float(yaw) - heading + np.pi) % (2 * np.pi) - np.pi)
+            best, found = dist, (f"{kind} {round(fwd, 1) + 0.0:+.1f} m ahead, {round(left, 1) + 0.0:+.1f} m left, {float(speed):.1f} m/s, "
+                                 f"facing {facing:+.0f} deg")
+    return found if found == "no road user" else f"{found} (nearest within {reach:.0f} m)"
+
+
 def snapshot(obs: dict, path: Path, scale: int = 4) -> None:
     """What the network saw: the camera panorama above the LiDAR BEV histogram, enlarged."""
     import cv2
@@ -160,7 +188,7 @@ def replay(folder: Path, route: str, images: Path | None = None, min_steps: int 
             snapshot(held, images / f"route_{route}_t{env.world.time - min_steps / 10:06.1f}.png")
         verdict = expert_verdict(expert, obs)
         steps.append({"time": env.world.time, "speed": float(obs["speed"][0]), "verdict": verdict,
-                      "gate": next_gate(expert, obs), "rc": None, "touching": tuple(contacts[len(steps)]),
+                      "gate": next_gate(expert, obs), "around": nearest_road_user(obs), "rc": None, "touching": tuple(contacts[len(steps)]),
                       "off_road": sidewalk[len(steps)]})
         obs, _, term, trunc, info = env.step(agent.act(obs))
         done = term or trunc
@@ -215,7 +243,8 @@ def main() -> None:
             print(f"  t {s0['time']:6.1f} s, {length / 10:5.1f} s standing, RC {s0['rc']:5.1f}: expert at start: "
                   f"{s0['verdict']}; after 2 s: {s2['verdict']} ({s0['gate'] or 'no junction'}; "
                   f"after 2 s: {s2['gate'] or 'no junction'}); touching after 2 s: "
-                  f"{', '.join(s2['touching']) or ('a sidewalk' if s2['off_road'] else 'nothing')}"
+                  f"{', '.join(s2['touching']) or ('a sidewalk' if s2['off_road'] else 'nothing')}; "
+                  f"around after 2 s: {s2['around']}"
                   + green_share(steps[first:first + length]))
 
 

@@ -32,3 +32,22 @@ def test_a_stand_through_a_green_light_is_counted_and_one_far_from_any_signal_is
     assert ws.green_share(stand) == "; a signal within 10 m for 16.0 s of it, green for 10.0 s"
     assert ws.green_share([step("green", 30.0)] * 50 + [{"gate": None}] * 5) == ""
     assert ws.green_share([{"gate": ws.Gate("stop", None, 3.0)}] * 50) == ""
+
+
+def test_the_nearest_road_user_is_named_in_the_ego_frame_in_any_direction():
+    import numpy as np
+    ws = load_benchmark("why_stopped")
+    vehicles = np.zeros((4, 10), np.float32)
+    vehicles[0, 1:5] = [10.0, 6.0, np.pi, 0.0]      # 6 m ahead of the ego (it faces +y), crossing to its left
+    vehicles[1, 1:5] = [10.0, -20.0, 0.0, 5.0]      # 20 m behind: beyond reach
+    walkers = np.zeros((2, 6), np.float32)
+    walkers[0, 1:5] = [3.0, 12.0, 0.0, 1.2]         # 12 m ahead, 7 m left: farther than the car
+    obs = {"position": np.array([10.0, 0.0]), "heading": np.array([np.pi / 2]),
+           "privileged": {"vehicles": vehicles, "vehicle_count": np.array([2]), "walkers": walkers,
+                          "walker_count": np.array([1])}}
+    named = ws.nearest_road_user(obs)
+    assert named.startswith("vehicle +6.0 m ahead, +0.0 m left, 0.0 m/s, facing +90 deg"), named
+    obs["privileged"]["vehicle_count"] = np.array([0])
+    assert ws.nearest_road_user(obs).startswith("walker +12.0 m ahead, +7.0 m left, 1.2 m/s")
+    obs["privileged"]["walker_count"] = np.array([0])
+    assert ws.nearest_road_user(obs) == "no road user"
