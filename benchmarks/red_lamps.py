@@ -6,10 +6,14 @@ open loop on collected frames.
 
 A signal head's lit red or yellow lamp is semantic class 3 (drivebench/sensors/scene.py), so each
 frame's semantic label says how many pixels of it the camera gives the network. Then, on the frames of
-four groups (standing with a red lamp in view or none; moving above 2 m/s where the expert slows
-hard, with a red lamp in view or none), what the expert's plan and the network's plan do:
-- standing: the share of frames on which TransFuser's controller brakes (desired speed below
-  0.4 m/s) for the expert's plan and for the network's, the network's by the lamp's pixel count;
+six groups (standing with a red lamp in view or none; moving off from a standstill, with a red lamp in
+view or none; moving above 2 m/s where the expert slows hard, with a red lamp in view or none), what
+the expert's plan and the network's plan do:
+- standing (the expert's plan stays within 3 m) and moving off (below 0.5 m/s, the expert's plan
+  leaves: a green light, a queue that starts): the share of frames on which TransFuser's controller
+  brakes (desired speed below 0.4 m/s) for the expert's plan and for the network's, the network's by
+  the lamp's pixel count. A network that brakes where the expert moves off waits for the stuck creep
+  in closed loop (`benchmarks/light_crossings.py`);
 - slowing: the plan's reach, its last waypoint's distance over speed x 2 s (1: it keeps its speed;
   the frames are those where the expert's is below 0.5), its median and the share below 0.5.
 With a lamp in view, each pixel-count bin gives the network's share and the expert's, and its frames.
@@ -33,6 +37,7 @@ from drivebench.scoring.records import write_csv_atomic
 from drivebench.sensors.scene import RED_LIGHT
 
 MOVING = 2.0            # [m/s] a moving frame
+STANDSTILL = 0.5        # [m/s] below this a frame whose expert plan leaves is a move-off
 SLOWING_REACH = 0.5     # the expert's plan reaches less than this share of speed x its horizon: it slows hard
 PIXEL_BINS = ((1, 2), (3, 4), (5, 8), (9, 10**6))
 HORIZON = WAYPOINTS * WAYPOINT_DT   # [s] the last waypoint's time
@@ -55,10 +60,12 @@ def reach(waypoints: np.ndarray, speed: np.ndarray) -> np.ndarray:
 
 
 def frame_groups(labels: np.ndarray, speed: np.ndarray, red: np.ndarray) -> dict[str, np.ndarray]:
-    """Boolean masks of the four groups over the frames."""
+    """Boolean masks of the six groups over the frames."""
     standing = np.linalg.norm(labels[:, -1], axis=1) < MOVING_FORWARD
+    moving_off = (speed < STANDSTILL) & ~standing
     slowing = (speed > MOVING) & (reach(labels, speed) < SLOWING_REACH)
     return {"standing, red lamp in view": standing & (red > 0), "standing, no red lamp": standing & (red == 0),
+            "moving off, red lamp in view": moving_off & (red > 0), "moving off, no red lamp": moving_off & (red == 0),
             "slowing, red lamp in view": slowing & (red > 0), "slowing, no red lamp": slowing & (red == 0)}
 
 
@@ -67,7 +74,7 @@ def group_row(group: str, expert: np.ndarray, network: np.ndarray, network_speed
     """One group's row: frames, then braking (standing groups) or reach (slowing groups) of the expert's
     plans and the network's on them, and for groups with a lamp in view the network's by pixel count."""
     row: dict = {"frames": group, "n": len(expert)}
-    if group.startswith("standing"):
+    if group.startswith(("standing", "moving off")):
         brake = ControllerConfig().brake_speed
         network_stops, expert_stops = network_speed < brake, desired_speed(expert) < brake
         row |= {"expert_brakes": round(float(expert_stops.mean()), 3),
