@@ -31,13 +31,12 @@ import torch
 from agents.driving.controller import ControllerConfig, desired_speed
 from agents.training.checkpoints import read_meta
 from agents.training.dataset import DrivingDataset, cached_route
-from agents.training.frames import MEASUREMENTS, MOVING_FORWARD, WAYPOINT_DT, WAYPOINTS
+from agents.training.frames import MEASUREMENTS, MOVING_FORWARD, WAYPOINT_DT, WAYPOINTS, move_off_frames
 from agents.training.open_loop import FramesFor, predict_waypoints
 from drivebench.scoring.records import write_csv_atomic
 from drivebench.sensors.scene import RED_LIGHT
 
 MOVING = 2.0            # [m/s] a moving frame
-STANDSTILL = 0.5        # [m/s] below this a frame whose expert plan leaves is a move-off
 SLOWING_REACH = 0.5     # the expert's plan reaches less than this share of speed x its horizon: it slows hard
 PIXEL_BINS = ((1, 2), (3, 4), (5, 8), (9, 10**6))
 HORIZON = WAYPOINTS * WAYPOINT_DT   # [s] the last waypoint's time
@@ -62,7 +61,7 @@ def reach(waypoints: np.ndarray, speed: np.ndarray) -> np.ndarray:
 def frame_groups(labels: np.ndarray, speed: np.ndarray, red: np.ndarray) -> dict[str, np.ndarray]:
     """Boolean masks of the six groups over the frames."""
     standing = np.linalg.norm(labels[:, -1], axis=1) < MOVING_FORWARD
-    moving_off = (speed < STANDSTILL) & ~standing
+    moving_off = move_off_frames(labels, speed)
     slowing = (speed > MOVING) & (reach(labels, speed) < SLOWING_REACH)
     return {"standing, red lamp in view": standing & (red > 0), "standing, no red lamp": standing & (red == 0),
             "moving off, red lamp in view": moving_off & (red > 0), "moving off, no red lamp": moving_off & (red == 0),

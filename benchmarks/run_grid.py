@@ -305,6 +305,13 @@ def jobs(root: Path) -> list[Job]:
     grid += [collect(f"{LAMPS_DATA}_norecovery", "none", TARGET_MIN_DISTANCE),
              train("teacher_lamps_norecovery_s0", "transfuser", 0, f"{LAMPS_DATA}_norecovery"),
              evaluate("transfuser_lamps_norecovery_l6_s0", "transfuser", "teacher_lamps_norecovery_s0", 0)]
+    # session 38: the networks brake on 0.20-0.31 of the expert's move-offs (benchmarks/red_lamps.py; about 1 %
+    # of the frames), stand through green lights, and the stuck creep then makes a third to over half of their
+    # red-light infractions (benchmarks/light_crossings.py): teacher_lamps_s0's recipe, data, seed and budget
+    # with --move-off-share 0.05, read as pre-registered in docs/results.md ("Analysis: session 38"); before
+    # the disc arm, since it answers a cause measured in closed loop
+    grid += [train("teacher_lamps_moveoff_s0", "transfuser", 0, LAMPS_DATA, ("--move-off-share", "0.05")),
+             evaluate("transfuser_lamps_moveoff_l6_s0", "transfuser", "teacher_lamps_moveoff_s0", 0)]
     grid += [train("teacher_lamps_disc_s0", "transfuser", 0, LAMPS_DATA, ("--bev-channels", "3")),
              evaluate("transfuser_lamps_disc_l6_s0", "transfuser", "teacher_lamps_disc_s0", 0)]
     grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s)

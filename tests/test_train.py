@@ -117,6 +117,30 @@ def test_a_turn_share_outside_0_1_is_refused_before_training(data, tmp_path):
         train(TrainConfig(data=str(data), out=str(tmp_path / "run"), epochs=1, turn_share=1.5))
 
 
+def test_a_move_off_is_a_standstill_the_experts_plan_leaves():
+    from agents.training.frames import move_off_frames
+    ahead = lambda d: np.stack([np.linspace(d / 4, d, 4), np.zeros(4)], axis=1)
+    labels = np.stack([ahead(4.0), ahead(4.0), ahead(1.0), ahead(12.0)])
+    speed = np.array([0.0, 0.49, 0.0, 6.0])
+    assert move_off_frames(labels, speed).tolist() == [True, True, False, False]   # standing; driving
+
+
+def test_a_move_off_share_favours_those_frames_and_one_share_at_most_is_taken(data, tmp_path):
+    from agents.training.dataset import DrivingDataset
+    from agents.training.frames import MEASUREMENTS, move_off_frames
+    from agents.training.train import favoured_frames
+    dataset = DrivingDataset(data)
+    cfg = TrainConfig(data=str(data), move_off_share=0.2)
+    favoured, share = favoured_frames(cfg, dataset)
+    speed = dataset.per_frame("measurements")[:, MEASUREMENTS.index("speed")]
+    assert share == 0.2 and favoured.tolist() == move_off_frames(dataset.waypoint_labels(), speed).tolist()
+    assert favoured_frames(TrainConfig(data=str(data)), dataset) == (None, None)
+    with pytest.raises(TrainError, match="give one of them"):
+        favoured_frames(TrainConfig(turn_share=0.3, move_off_share=0.1), dataset)
+    with pytest.raises(TrainError, match="--move-off-share 0.0"):
+        train(TrainConfig(data=str(data), out=str(tmp_path / "run"), epochs=1, move_off_share=0.0))
+
+
 @pytest.mark.parametrize("turn_share", [None, 0.5])
 def test_an_epoch_of_drawn_samples_runs_that_many_steps(data, tmp_path, turn_share):
     cfg = TrainConfig(data=str(data), out=str(tmp_path / "run"), epochs=1, batch_size=4, samples_per_epoch=8,

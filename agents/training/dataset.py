@@ -327,3 +327,6 @@ class TrainingFrames(ConcatDataset):
 
     def waypoint_labels(self) -> np.ndarray:
         return np.concatenate([part.waypoint_labels() for part in self.parts])
+
+    def per_frame(self, key: str) -> np.ndarray:
+        return np.concatenate([part.per_frame(key) for part in self.parts])

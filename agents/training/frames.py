@@ -36,6 +36,7 @@ MAX_BOXES = 64
 TURN_LATERAL = 1.0      # [m] the expert's last waypoint this far to a side: a turning frame
 STRAIGHT_LATERAL = 0.3  # [m] within this: a straight frame
 MOVING_FORWARD = 3.0    # [m] a last waypoint nearer than this: a standing (or stopping) frame
+STANDSTILL = 0.5        # [m/s] below this, a frame whose last waypoint is not near is a move-off
 FRAME_KINDS = ("left", "right", "straight", "standing")
 
 
@@ -65,6 +66,14 @@ def frame_kind(last: np.ndarray) -> np.ndarray:
     kind[moving & (np.abs(y) < STRAIGHT_LATERAL)] = "straight"
     kind[~moving] = "standing"
     return kind
+
+
+def move_off_frames(labels: np.ndarray, speed: np.ndarray) -> np.ndarray:
+    """Per frame, whether the expert leaves a standstill over the label's 2 s: below STANDSTILL now,
+    its last waypoint (labels (N, WAYPOINTS, 2)) at least MOVING_FORWARD away (a green light, a queue
+    that starts). About 1 % of the frames as driven, where standing ones are about half."""
+    return (np.asarray(speed, float) < STANDSTILL) & (np.linalg.norm(np.asarray(labels, float)[:, -1], axis=1)
+                                                       >= MOVING_FORWARD)
 
 
 def future_positions(poses: np.ndarray, step: int, steps_per_label: int) -> np.ndarray | None:

@@ -25,7 +25,7 @@ from agents.models.attention import redraw_favor_features
 from agents.models.builders import build_model
 from agents.training.checkpoints import (config_dict, load_state, load_weights, save_state, save_weights)
 from agents.training.dataset import DrivingDataset, TrainingFrames, path_labels_for
-from agents.training.frames import frame_kind
+from agents.training.frames import MEASUREMENTS, frame_kind, move_off_frames
 from agents.training.losses import LossWeights, plan_weights, task_losses, weighted_total
 from drivebench.code_version import code_commit
 from drivebench.env import recorded_target_plan, recorded_target_rule
@@ -60,6 +60,7 @@ class TrainConfig:
     val_samples: int | None = None           # validate on this many frames, evenly spaced (the same every epoch)
     max_steps_per_epoch: int | None = None   # smoke runs and tests
     turn_share: float | None = None   # share of each epoch's frames drawn from turning ones (None: as they come)
+    move_off_share: float | None = None  # share drawn from move-offs (frames.move_off_frames; None: as they come)
     view_shift: float = 0.0           # probability of a training frame's shifted view (--data collected with views)
     plan: str = "waypoints"           # waypoints: TransFuser's; path: the path-and-speed arm (models/path_plan.py)
     bev_channels: int | None = None   # None: the preset's; 3 adds TransFuser's target-point disc to the LiDAR BEV
@@ -184,9 +185,7 @@ class Trainer:
                 raise TrainError(f"{part.root}: frames are {part.image_size} / BEV {part.bev_size}, "
                                  f"the {cfg.preset} {cfg.model} reads {self.model_cfg.image_size} / BEV "
                                  f"{self.model_cfg.bev_size}; collect with --preset {cfg.preset}")
-        if cfg.turn_share is not None and not 0.0 < cfg.turn_share < 1.0:
-            raise TrainError(f"--turn-share {cfg.turn_share}: expected a share between 0 and 1 (exclusive)")
-        self.turning = turning_frames(self.train_set) if cfg.turn_share is not None else None
+        self.favoured, self.favoured_share = favoured_frames(cfg, self.train_set)
         self.setup()
         self.net: nn.Module = self.model
         if self.world > 1:
@@ -262,7 +261,7 @@ class Trainer:
         see the same global batches as one; validation: in order, on rank 0."""
         if shuffle:
             dataset = epoch_draw(dataset, self.cfg.samples_per_epoch, self.cfg.seed, self.epoch,
-                                 self.turning, self.cfg.turn_share)
+                                 self.favoured, self.favoured_share)
             sampler = DistributedSampler(dataset, self.world, self.rank, shuffle=True, seed=self.cfg.seed,
                                          drop_last=len(dataset) > self.cfg.batch_size)
             sampler.set_epoch(self.epoch)
@@ -414,22 +413,42 @@ def turning_frames(dataset: DrivingDataset) -> np.ndarray:
     return np.isin(frame_kind(dataset.waypoint_labels()[:, -1]), ("left", "right"))
 
 
-def epoch_draw(dataset, samples: int | None, seed: int, epoch: int, turning: np.ndarray | None = None,
-               turn_share: float | None = None):
+def favoured_frames(cfg: TrainConfig, dataset: DrivingDataset) -> tuple[np.ndarray | None, float | None]:
+    """(per frame of the set, whether an epoch draws it from the favoured share; that share) for
+    `--turn-share` or `--move-off-share` (one at most), (None, None) for frames as they come."""
+    shares = {flag: share for flag, share in (("--turn-share", cfg.turn_share), ("--move-off-share", cfg.move_off_share))
+              if share is not None}
+    if len(shares) > 1:
+        raise TrainError("--turn-share and --move-off-share: give one of them (each sets the share of an epoch "
+                         "drawn from its frames)")
+    for flag, share in shares.items():
+        if not 0.0 < share < 1.0:
+            raise TrainError(f"{flag} {share}: expected a share between 0 and 1 (exclusive)")
+    if cfg.turn_share is not None:
+        return turning_frames(dataset), cfg.turn_share
+    if cfg.move_off_share is not None:
+        speed = dataset.per_frame("measurements")[:, MEASUREMENTS.index("speed")]
+        return move_off_frames(dataset.waypoint_labels(), speed), cfg.move_off_share
+    return None, None
+
+
+def epoch_draw(dataset, samples: int | None, seed: int, epoch: int, favoured: np.ndarray | None = None,
+               share: float | None = None):
     """The frames of one epoch when the data is larger than an epoch's budget: `samples` distinct
     frames drawn from the whole set, a new draw for every (seed, epoch), so that over the epochs
     training sees all of it; the whole set when `samples` is None or not smaller.
 
-    With `turn_share`, that share of the epoch's frames is drawn from the turning ones (`turning`,
-    per frame) and the rest from the others: turns are about a tenth of the frames as driven, and
-    the networks trained on them as they come make 0.5-0.7 of the expert's lateral offset in them
-    (`drivebench open-loop`). Validation stays as driven."""
+    With `share`, that share of the epoch's frames is drawn from the `favoured` ones (per frame) and
+    the rest from the others: turns (`--turn-share`) are about a tenth of the frames as driven, and the
+    networks trained on them as they come make 0.5-0.7 of the expert's lateral offset in them
+    (`drivebench open-loop`); move-offs (`--move-off-share`) about 1 %, and the networks brake on 0.20-0.31
+    of them (`benchmarks/red_lamps.py`). Validation stays as driven."""
     generator = torch.Generator().manual_seed(seed * 100_003 + epoch)
-    if turn_share is not None:
+    if share is not None:
         size = epoch_size(len(dataset), samples)
-        turns, others = np.flatnonzero(turning), np.flatnonzero(~turning)
-        want = min(int(round(size * turn_share)), len(turns))
-        pick = np.r_[turns[torch.randperm(len(turns), generator=generator)[:want].numpy()],
+        chosen, others = np.flatnonzero(favoured), np.flatnonzero(~favoured)
+        want = min(int(round(size * share)), len(chosen))
+        pick = np.r_[chosen[torch.randperm(len(chosen), generator=generator)[:want].numpy()],
                      others[torch.randperm(len(others), generator=generator)[:size - want].numpy()]]
         return Subset(dataset, sorted(pick.tolist()))
     if samples is None or samples >= len(dataset):

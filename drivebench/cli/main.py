@@ -108,7 +108,7 @@ def _training_settings(args: argparse.Namespace) -> dict:
                 device=args.device, precision=args.precision, resume=args.resume,
                 samples_per_epoch=args.samples_per_epoch, val_samples=args.val_samples,
                 max_steps_per_epoch=args.max_steps_per_epoch, freeze_norm=args.freeze_norm,
-                turn_share=args.turn_share, plan=args.plan, extra_data=tuple(args.extra_data),
+                turn_share=args.turn_share, move_off_share=args.move_off_share, plan=args.plan, extra_data=tuple(args.extra_data),
                 memory_format=args.memory_format, view_shift=args.view_shift, bev_channels=args.bev_channels,
                 target_points=args.target_points)
 
@@ -315,6 +315,9 @@ def _add_training(p: argparse.ArgumentParser, model: str) -> None:
     p.add_argument("--turn-share", type=float, default=None,
                    help="draw this share of each epoch from frames where the expert turns (default: as driven, "
                         "about 0.11 here; see `drivebench open-loop`)")
+    p.add_argument("--move-off-share", type=float, default=None,
+                   help="draw this share of each epoch from frames where the expert leaves a standstill (a green "
+                        "light, a queue that starts; default: as driven, about 0.01 here; see benchmarks/red_lamps.py)")
     p.add_argument("--view-shift", type=float, default=0.0, metavar="P",
                    help="draw a training frame's shifted view (collect --view-shift) with probability P: recovery "
                         "labels from poses beside the driven line (default 0: the frames as driven)")
