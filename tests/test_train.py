@@ -135,6 +135,9 @@ def test_a_move_off_share_favours_those_frames_and_one_share_at_most_is_taken(da
     speed = dataset.per_frame("measurements")[:, MEASUREMENTS.index("speed")]
     assert share == 0.2 and favoured.tolist() == move_off_frames(dataset.waypoint_labels(), speed).tolist()
     assert favoured_frames(TrainConfig(data=str(data)), dataset) == (None, None)
+    from agents.training.dataset import TrainingFrames
+    both = TrainingFrames([dataset, dataset])                   # --extra-data's frames: the same per-frame rows
+    assert favoured_frames(cfg, both)[0].tolist() == favoured.tolist() * 2
     with pytest.raises(TrainError, match="give one of them"):
         favoured_frames(TrainConfig(turn_share=0.3, move_off_share=0.1), dataset)
     with pytest.raises(TrainError, match="--move-off-share 0.0"):
