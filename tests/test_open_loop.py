@@ -72,7 +72,7 @@ def test_red_lamps_groups_and_rows_read_braking_and_reach():
     speed = np.array([0.0, 0.0, 5.0, 5.0, 5.0])
     red = np.array([4, 0, 12, 0, 3])
     groups = lamps.frame_groups(labels, speed, red)
-    assert [np.flatnonzero(m).tolist() for m in groups.values()] == [[0], [1], [2], [3]]
+    assert [np.flatnonzero(m).tolist() for m in groups.values()] == [[0], [1], [], [], [2], [3]]   # no move-off
     assert np.allclose(lamps.reach(labels[2:], speed[2:]), [0.3, 0.3, 1.0])
     row = lamps.group_row("standing, red lamp in view", labels[[0, 0]], np.stack([standing, keeping]),
                           np.array([0.0, 5.0]), speed[[0, 0]], np.array([2, 4]))
@@ -82,6 +82,23 @@ def test_red_lamps_groups_and_rows_read_braking_and_reach():
                           np.zeros(2), speed[[2, 3]], red[[2, 3]])
     assert row["expert_reach"] == 0.3 and row["network_reach"] == 0.65 and row["network_slows"] == 0.5
     assert "1-2 px" not in row
+
+
+def test_red_lamps_tells_a_move_off_from_standing_and_reads_it_like_standing():
+    """A frame below walking pace whose expert plan leaves is a move-off: does the controller brake on
+    each plan there, as on a standing frame."""
+    from tests.benchmark_scripts import load_benchmark
+    lamps = load_benchmark("red_lamps")
+    plan_to = lambda d: np.stack([np.linspace(d / 4, d, 4), np.zeros(4)], axis=1)   # noqa: E731
+    labels = np.stack([plan_to(0.5), plan_to(4.0), plan_to(4.0), plan_to(4.0), plan_to(30.0)])
+    groups = lamps.frame_groups(labels, np.array([0.0, 0.2, 0.2, 5.0, 8.0]), np.array([3, 0, 5, 0, 0]))
+    assert [np.flatnonzero(m).tolist() for m in groups.values()] == [[0], [], [2], [1], [], [3]]
+    expert = np.stack([plan_to(4.0)] * 4)                      # 2 m/s desired: the controller drives
+    network = np.stack([plan_to(0.5)] * 3 + [plan_to(4.0)])    # 0.25 m/s: it brakes
+    row = lamps.group_row("moving off, red lamp in view", expert, network, np.array([0.25, 0.25, 0.25, 2.0]),
+                          np.zeros(4), np.array([1, 2, 3, 12]))
+    assert row["expert_brakes"] == 0.0 and row["network_brakes"] == 0.75
+    assert row["1-2 px"] == "1.00 / 0.00 (2)" and row["9-more px"] == "0.00 / 0.00 (1)"
 
 
 def test_open_loop_errors_keep_the_side_of_a_lateral_error():
