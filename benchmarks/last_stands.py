@@ -25,11 +25,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from drivebench.reports.collision import OFF_ROUTE, plan_at  # noqa: E402
 from drivebench.reports.road_exit import missing_traces, place_of, route_point, route_traces  # noqa: E402
-from drivebench.reports.route_end import last_stand, stand_start  # noqa: E402
+from drivebench.reports.route_end import BLOCKED, last_stand, stand_start  # noqa: E402
 from drivebench.reports.tables import load_run  # noqa: E402
 from drivebench.routing.global_plan import road_options  # noqa: E402
-
-BLOCKED = "got blocked"   # the end of the record's status the leaderboard gives a blocked route
 
 
 def plan_through(trace: dict, first: int) -> tuple[float, float]:
@@ -47,7 +45,7 @@ def stand_rows(folder: str | Path) -> pd.DataFrame:
     if message := missing_traces(folder, records):
         raise SystemExit(message)
     rows = []
-    blocked = [r for r in records if r.status.endswith(BLOCKED)]
+    blocked = [r for r in records if r.status == BLOCKED]
     for r, town, route, trace in route_traces(folder, run, blocked):
         speed = np.asarray(trace["speed"], float)
         first = min(stand_start(speed), len(speed) - 1)

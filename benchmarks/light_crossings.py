@@ -27,7 +27,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from agents.driving.controller import ControllerConfig  # noqa: E402
 from drivebench.reports.road_exit import missing_traces  # noqa: E402
-from drivebench.reports.route_end import ASKS_TO_MOVE, stand_start  # noqa: E402
+from drivebench.reports.route_end import ASKS_TO_MOVE, BLOCKED, stand_start  # noqa: E402
 from drivebench.reports.tables import load_run  # noqa: E402
 from drivebench.runner.trace import load_trace, trace_file  # noqa: E402
 
@@ -100,7 +100,7 @@ def run_summary(folder: str | Path) -> dict:
         for row in rows:
             key = f"{row['state']} {row['entry']}"
             counts[key] = counts.get(key, 0) + 1
-        if r.status.endswith("got blocked"):
+        if r.status == BLOCKED:
             blocked += 1
             chained += ends_in_creep_junction(trace, rows)
     red = counts["red driven"] + counts["red creep"]

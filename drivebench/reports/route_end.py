@@ -22,7 +22,8 @@ from drivebench.scoring.records import RouteRecord
 from drivebench.world.contact_models import NOT_SOLID
 
 ASKS_TO_MOVE = 0.05   # throttle above which (with the brake off) the agent asks to move
-FAILED_BY_TIME = ("Failed - Agent got blocked", "Failed - Agent timed out")
+BLOCKED = "Failed - Agent got blocked"   # the record status of a route the leaderboard ends as blocked
+FAILED_BY_TIME = (BLOCKED, "Failed - Agent timed out")
 END_COLUMNS = ["route", "rep", "status", "stood", "stood_pushing", "last_stand_s", "asked", "touching", "cause"]
 ROUTE_ENDS = "route_ends.csv"   # the frame's name in a committed results folder (its traces are not committed)
 
