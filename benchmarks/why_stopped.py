@@ -124,19 +124,19 @@ def nearest_road_user(obs: dict, reach: float = AROUND) -> str:
     priv = obs["privileged"]
     vehicles = priv["vehicles"][: int(np.ravel(priv["vehicle_count"])[0])]
     walkers = priv["walkers"][: int(np.ravel(priv["walker_count"])[0])]
-    rows = [("vehicle", r[VehicleColumn.X], r[VehicleColumn.Y], r[VehicleColumn.HEADING], r[VehicleColumn.SPEED])
-            for r in vehicles]
-    rows += [("walker", r[WalkerColumn.X], r[WalkerColumn.Y], r[WalkerColumn.HEADING], r[WalkerColumn.SPEED])
-             for r in walkers]
-    best, found = reach, "no road user"
-    for kind, x, y, yaw, speed in rows:
-        fwd, left = to_local(np.array([x, y], float), ego, heading)
-        dist = float(np.hypot(fwd, left))
-        if dist < best:
-            facing = np.degrees((float(yaw) - heading + np.pi) % (2 * np.pi) - np.pi)
-            best, found = dist, (f"{kind} {round(fwd, 1) + 0.0:+.1f} m ahead, {round(left, 1) + 0.0:+.1f} m left, {float(speed):.1f} m/s, "
-                                 f"facing {facing:+.0f} deg")
-    return found if found == "no road user" else f"{found} (nearest within {reach:.0f} m)"
+    kinds = ["vehicle"] * len(vehicles) + ["walker"] * len(walkers)
+    xy = np.concatenate([vehicles[:, [VehicleColumn.X, VehicleColumn.Y]], walkers[:, [WalkerColumn.X, WalkerColumn.Y]]])
+    yaw = np.concatenate([vehicles[:, VehicleColumn.HEADING], walkers[:, WalkerColumn.HEADING]])
+    speed = np.concatenate([vehicles[:, VehicleColumn.SPEED], walkers[:, WalkerColumn.SPEED]])
+    local = to_local(xy.astype(float), ego, heading)
+    dist = np.hypot(local[:, 0], local[:, 1])
+    if not len(dist) or dist.min() >= reach:
+        return "no road user"
+    i = int(dist.argmin())
+    fwd, left = np.round(local[i], 1) + 0.0          # + 0.0: no "-0.0"
+    facing = np.degrees((float(yaw[i]) - heading + np.pi) % (2 * np.pi) - np.pi)
+    return (f"{kinds[i]} {fwd:+.1f} m ahead, {left:+.1f} m left, {float(speed[i]):.1f} m/s, facing {facing:+.0f} deg "
+            f"(nearest within {reach:.0f} m)")
 
 
 def snapshot(obs: dict, path: Path, scale: int = 4) -> None:
@@ -186,10 +186,10 @@ def replay(folder: Path, route: str, images: Path | None = None, min_steps: int 
             held = obs                     # 1 s into a stand: written if the stand lasts min_steps
         if images is not None and standing_for == min_steps:
             snapshot(held, images / f"route_{route}_t{env.world.time - min_steps / 10:06.1f}.png")
-        verdict = expert_verdict(expert, obs)
-        steps.append({"time": env.world.time, "speed": float(obs["speed"][0]), "verdict": verdict,
-                      "gate": next_gate(expert, obs), "around": nearest_road_user(obs), "rc": None, "touching": tuple(contacts[len(steps)]),
-                      "off_road": sidewalk[len(steps)]})
+        verdict, speed = expert_verdict(expert, obs), float(obs["speed"][0])
+        steps.append({"time": env.world.time, "speed": speed, "verdict": verdict, "gate": next_gate(expert, obs),
+                      "around": nearest_road_user(obs) if speed < STANDING else None,   # read in stands only
+                      "rc": None, "touching": tuple(contacts[len(steps)]), "off_road": sidewalk[len(steps)]})
         obs, _, term, trunc, info = env.step(agent.act(obs))
         done = term or trunc
         k = len(steps) - 1
