@@ -45,28 +45,27 @@ def creep_steps(trace: dict) -> np.ndarray:
     return stop & (np.asarray(trace["throttle"], float) > ASKS_TO_MOVE) & (np.asarray(trace["brake"], float) <= 0.0)
 
 
+def carried_by_creep(creep: np.ndarray, speed: np.ndarray, step: int, reach: int, stuck_speed: float) -> bool:
+    """A creep step within `reach` steps up to `step`, with no stand after it (walking back from the line,
+    a creep step is met before a standing one)."""
+    k = min(step, len(creep) - 1)
+    for j in range(k, max(k - reach, 0) - 1, -1):
+        if creep[j]:
+            return True
+        if j < k and speed[j] < stuck_speed:
+            return False                   # stood again after any creep: it drove off on its own plan
+    return False
+
+
 def crossings(trace: dict, dt: float = ControllerConfig.dt, stuck_speed: float = ControllerConfig.stuck_speed
               ) -> list[dict]:
     """Each signal stop line the ego crossed: its step, light, state and whether the creep carried it."""
     creep = creep_steps(trace)
     speed = np.asarray(trace["speed"], float)
     reach = int(round(CREEP_REACH / dt))
-    rows = []
-    for event in trace["events"]:
-        for c in event.get("crossings", []):
-            if c.get("kind") != "light":
-                continue
-            k = int(event["step"])
-            by_creep = False
-            for j in range(k, max(k - reach, 0) - 1, -1):
-                if creep[min(j, len(creep) - 1)]:
-                    by_creep = True
-                    break
-                if speed[min(j, len(speed) - 1)] < stuck_speed and j < k:
-                    break                  # stood again after any creep: it drove off on its own plan
-            rows.append({"step": k, "light": int(c["id"]), "state": str(c["state"]),
-                         "entry": "creep" if by_creep else "driven"})
-    return rows
+    return [{"step": int(event["step"]), "light": int(c["id"]), "state": str(c["state"]),
+             "entry": "creep" if carried_by_creep(creep, speed, int(event["step"]), reach, stuck_speed) else "driven"}
+            for event in trace["events"] for c in event.get("crossings", []) if c.get("kind") == "light"]
 
 
 def driven_between(trace: dict, first: int, last: int) -> float:
