@@ -305,6 +305,10 @@ def jobs(root: Path) -> list[Job]:
     grid += [collect(f"{LAMPS_DATA}_norecovery", "none", TARGET_MIN_DISTANCE),
              train("teacher_lamps_norecovery_s0", "transfuser", 0, f"{LAMPS_DATA}_norecovery"),
              evaluate("transfuser_lamps_norecovery_l6_s0", "transfuser", "teacher_lamps_norecovery_s0", 0)]
+    # Table 4's fusion baselines at evaluation seeds 1-2 (issue 14 asks for three); session 39: before the
+    # move-off and disc arms, which no issue names, so that what the issues ask for is measured first
+    grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s)
+             for model in fusion for s in EVAL_SEEDS if s != 0]
     # session 38: the networks brake on 0.20-0.31 of the expert's move-offs (benchmarks/red_lamps.py; about 1 %
     # of the frames), stand through green lights, and the stuck creep then makes a third to over half of their
     # red-light infractions (benchmarks/light_crossings.py): teacher_lamps_s0's recipe, data, seed and budget
@@ -314,8 +318,6 @@ def jobs(root: Path) -> list[Job]:
              evaluate("transfuser_lamps_moveoff_l6_s0", "transfuser", "teacher_lamps_moveoff_s0", 0)]
     grid += [train("teacher_lamps_disc_s0", "transfuser", 0, LAMPS_DATA, ("--bev-channels", "3")),
              evaluate("transfuser_lamps_disc_l6_s0", "transfuser", "teacher_lamps_disc_s0", 0)]
-    grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s)
-             for model in fusion for s in EVAL_SEEDS if s != 0]
     # the target rule on its own (session 12: both 4 m networks drove worse than the 7.5 m one, with the
     # world and plan also differing in one pair): the same world, plan and recipe with the 7.5 m rule
     grid += [collect(f"{LAMPS_DATA}_target75", "perturb", 7.5),

@@ -10,6 +10,7 @@ one cut short by a crash) is refused, naming the file, rather than half re-score
 """
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 from drivebench.runner.evaluate import RUN_FILE, RunError, read_run, write_results
@@ -17,7 +18,7 @@ from drivebench.runner.trace import load_trace, trace_file
 from drivebench.scoring.criteria import SCORING_RULES, Collisions, Infraction
 from drivebench.scoring.penalties import penalties
 from drivebench.scoring.records import (RouteRecord, infraction_json, infraction_score, read_json,
-                                        scenario_outcomes, write_json_atomic)
+                                        record_infractions, scenario_outcomes, write_json_atomic)
 from drivebench.world.ego import EgoState
 from drivebench.world.world import PROP_ID_BASE, Contact, LaneStatus, StepEvents
 
@@ -61,10 +62,9 @@ def rescore_record(rec: RouteRecord, trace: dict | None, penalty_preset: str, so
                            "(cut short by a crash?); evaluate the route again")
         collisions = [infraction_json(i) for i in replay_collisions(trace)]
     infractions = sorted(kept + collisions, key=lambda i: i["time"])
-    found = [Infraction(i["key"], i["message"], tuple(i["position"]), i["time"]) for i in infractions]
-    return RouteRecord(**{**rec.to_json(), "infractions": infractions,
-                          "score_penalty": infraction_score(found, rec.outside_percentage, penalties(penalty_preset)),
-                          "scenarios": scenario_outcomes(rec.scenarios, infractions)})
+    out = replace(rec, infractions=infractions, scenarios=scenario_outcomes(rec.scenarios, infractions))
+    return replace(out, score_penalty=infraction_score(record_infractions(out), rec.outside_percentage,
+                                                       penalties(penalty_preset)))
 
 
 def rescore(folder: str | Path, out: str | Path, penalty_preset: str | None = None) -> dict:

@@ -96,6 +96,11 @@ def infraction_json(inf: Infraction) -> dict:
             "time": float(inf.time)}
 
 
+def record_infractions(rec: "RouteRecord") -> list[Infraction]:
+    """A record's infractions as the criteria found them (the record stores them as JSON)."""
+    return [Infraction(i["key"], i["message"], tuple(i["position"]), i["time"]) for i in rec.infractions]
+
+
 def infraction_score(infractions: list[Infraction], outside_percentage: float, p: Penalties) -> float:
     """IS = product of one coefficient per event, times (1 - off-route percentage / 100)."""
     score = 1.0

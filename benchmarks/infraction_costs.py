@@ -1,0 +1,111 @@
+"""What each infraction type costs a run's driving score: the DS the run would have had with that
+type forgiven (its coefficient 1, or no time off the route lanes), every route's completion as it was
+driven. DS = mean over routes of RC x IS and IS is a product of one coefficient per event, so the
+gain of forgiving a type is where the score goes, type by type; `RC only` forgives every infraction
+(mean RC) and `IS only` completes every route with the IS it drove (100 x mean IS): the two sides
+of the product.
+
+    python benchmarks/infraction_costs.py docs/results/transfuser_lamps_dagger2_l6_s0 [--creep runs/...]
+
+A lower bound on what the type costs, not a prediction: a driver without those infractions would
+also drive on from where it was blocked or timed out, and would meet others. `--creep FOLDER...`
+(evaluation folders with traces) adds `red creep`: only the red lights that TransFuser's stuck creep
+carried the ego over (`benchmarks/light_crossings.py`) forgiven, a red-light event per such crossing.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+import pandas as pd
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from light_crossings import crossings  # noqa: E402
+from drivebench.reports.road_exit import missing_traces  # noqa: E402
+from drivebench.reports.tables import load_run  # noqa: E402
+from drivebench.runner.evaluate import read_run  # noqa: E402
+from drivebench.runner.trace import load_trace, trace_file  # noqa: E402
+from drivebench.scoring.penalties import Penalties, penalties  # noqa: E402
+from drivebench.scoring.records import RouteRecord, infraction_score, record_infractions  # noqa: E402
+
+PENALISED = ("collisions_pedestrian", "collisions_vehicle", "collisions_layout", "red_light", "stop_infraction",
+             "outside_route_lanes")
+SHORT = {"collisions_pedestrian": "Ped", "collisions_vehicle": "Veh", "collisions_layout": "Lay",
+         "red_light": "Red", "stop_infraction": "Stop", "outside_route_lanes": "Off"}
+
+
+def forgiven_is(rec: RouteRecord, p: Penalties, forgive: str | None = None, fewer_red: int = 0) -> float:
+    """The route's IS with every `forgive` event counted at coefficient 1 (`outside_route_lanes`: no
+    time off the lanes) and `fewer_red` of its red-light events left out."""
+    found = record_infractions(rec)
+    if fewer_red:
+        reds = [i for i, inf in enumerate(found) if inf.key == "red_light"][:fewer_red]
+        found = [inf for i, inf in enumerate(found) if i not in reds]
+    outside = 0.0 if forgive == "outside_route_lanes" else rec.outside_percentage
+    if forgive and forgive != "outside_route_lanes":
+        p = replace(p, **{forgive: 1.0})
+    return infraction_score(found, outside, p)
+
+
+def driving_score(records: list[RouteRecord], total: int, scores: list[float]) -> float:
+    """The leaderboard's DS of these routes with these IS (a route that never ran counts 0)."""
+    return sum(r.score_route * s for r, s in zip(records, scores)) / max(total, 1)
+
+
+def creep_reds(folder: str | Path, records: list[RouteRecord]) -> dict[str, int]:
+    """Per route (`route_id/repetition`): the red lights the stuck creep carried the ego over."""
+    if message := missing_traces(folder, records):
+        raise SystemExit(message)
+    counts = {}
+    for r in records:
+        rows = crossings(load_trace(trace_file(folder, r.route_id, r.repetition)))
+        counts[route_key(r)] = sum(row["state"] == "red" and row["entry"] == "creep" for row in rows)
+    return counts
+
+
+def run_costs(folder: str | Path, creep: dict[str, int] | None = None) -> dict:
+    """DS as driven and the DS gained by forgiving each type, on one evaluation folder."""
+    _, _, records = load_run(folder)
+    run = read_run(Path(folder) / "run.json")
+    p, total = penalties(run["penalties"]), int(run["all_jobs"])
+    driven = driving_score(records, total, [r.score_penalty for r in records])
+    row = {"run": Path(folder).name, "DS": round(driven, 2),
+           "RC only": round(sum(r.score_route for r in records) / max(total, 1), 2),
+           "IS only": round(100.0 * sum(r.score_penalty for r in records) / max(total, 1), 2)}
+    for key in PENALISED:
+        forgiven = driving_score(records, total, [forgiven_is(r, p, key) for r in records])
+        row[f"+{SHORT[key]}"] = round(forgiven - driven, 2)
+    if creep is not None:
+        forgiven = driving_score(records, total, [forgiven_is(r, p, fewer_red=creep.get(route_key(r), 0))
+                                                  for r in records])
+        row["+red creep"] = round(forgiven - driven, 2)
+    return row
+
+
+def route_key(rec: RouteRecord) -> str:
+    return f"{rec.route_id}/{rec.repetition}"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("folders", nargs="+", help="evaluation folders (records and run.json)")
+    parser.add_argument("--creep", action="store_true",
+                        help="also forgive only the creep's red lights (the folders must hold traces)")
+    args = parser.parse_args()
+    pd.set_option("display.width", 250)
+    rows = []
+    for folder in args.folders:
+        creep = None
+        if args.creep:
+            _, _, records = load_run(folder)
+            creep = creep_reds(folder, records)
+        rows.append(run_costs(folder, creep))
+    print(pd.DataFrame(rows).to_string(index=False))
+
+
+if __name__ == "__main__":
+    main()
