@@ -65,6 +65,7 @@ FIRST_PAIR = (("lightfuser", "student_curriculum_s0"), ("transfuser", "teacher_s
 ARMS = ("none", "full", "step", "ramp", "task", "feature")
 DAGGER_DATA = "train_lamps_dagger_t0"   # teacher_lamps_s0 driving, the expert labelling (agents/training/dagger.py)
 DAGGER2_DATA = "train_lamps_dagger_t1"  # the second iteration: teacher_lamps_dagger_s0 driving other routes
+DAGGER3_DATA = "train_lamps_dagger_t2"  # the third: teacher_lamps_dagger2_s0 driving every 6th route from the 1st
 LAMPS_DATA = "train_lamps_s0"   # collected on the world with directional lamps and far signal heads
 
 
@@ -309,6 +310,17 @@ def jobs(root: Path) -> list[Job]:
     # move-off and disc arms, which no issue names, so that what the issues ask for is measured first
     grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s)
              for model in fusion for s in EVAL_SEEDS if s != 0]
+    # session 39: vehicle collisions cost the learned drivers the most score (benchmarks/infraction_costs.py),
+    # most of them out of the ego's lane, at 3.1-3.3 a moving minute left of its route against 0.07-0.13 on it
+    # (benchmarks/side_of_route.py); on-policy labels are what took vehicle collisions down 3-4x before
+    # (DAgger-1). A third DAgger iteration: DAgger-2's teacher driving 21 other training routes (every 6th from
+    # the 1st), the three DAgger folders beside the expert's frames, the same recipe, seed and budget, read
+    # against DAgger-2 at evaluation seed 0 as pre-registered in docs/results.md ("Analysis: session 39"),
+    # after what the issues ask for and before the move-off and disc arms
+    dagger3_extra = ("--extra-data", str(data / DAGGER_DATA), str(data / DAGGER2_DATA), str(data / DAGGER3_DATA))
+    grid += [collect_dagger(DAGGER3_DATA, "teacher_lamps_dagger2_s0", ",".join(dagger_routes(offset=1))),
+             train("teacher_lamps_dagger3_s0", "transfuser", 0, LAMPS_DATA, dagger3_extra),
+             evaluate("transfuser_lamps_dagger3_l6_s0", "transfuser", "teacher_lamps_dagger3_s0", 0)]
     # session 38: the networks brake on 0.20-0.31 of the expert's move-offs (benchmarks/red_lamps.py; about 1 %
     # of the frames), stand through green lights, and the stuck creep then makes a third to over half of their
     # red-light infractions (benchmarks/light_crossings.py): teacher_lamps_s0's recipe, data, seed and budget
