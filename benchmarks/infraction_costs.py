@@ -27,7 +27,6 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from light_crossings import crossings  # noqa: E402
 from drivebench.reports.road_exit import missing_traces  # noqa: E402
 from drivebench.reports.tables import load_run  # noqa: E402
-from drivebench.runner.evaluate import read_run  # noqa: E402
 from drivebench.runner.trace import load_trace, trace_file  # noqa: E402
 from drivebench.scoring.penalties import Penalties, penalties  # noqa: E402
 from drivebench.scoring.records import RouteRecord, infraction_score, record_infractions  # noqa: E402
@@ -40,7 +39,8 @@ SHORT = {"collisions_pedestrian": "Ped", "collisions_vehicle": "Veh", "collision
 
 def forgiven_is(rec: RouteRecord, p: Penalties, forgive: str | None = None, fewer_red: int = 0) -> float:
     """The route's IS with every `forgive` event counted at coefficient 1 (`outside_route_lanes`: no
-    time off the lanes) and `fewer_red` of its red-light events left out."""
+    time off the lanes) and `fewer_red` of its red-light events left out (which ones does not matter:
+    each multiplies by the same coefficient)."""
     found = record_infractions(rec)
     if fewer_red:
         reds = [i for i, inf in enumerate(found) if inf.key == "red_light"][:fewer_red]
@@ -67,10 +67,10 @@ def creep_reds(folder: str | Path, records: list[RouteRecord]) -> dict[str, int]
     return counts
 
 
-def run_costs(folder: str | Path, creep: dict[str, int] | None = None) -> dict:
-    """DS as driven and the DS gained by forgiving each type, on one evaluation folder."""
-    _, _, records = load_run(folder)
-    run = read_run(Path(folder) / "run.json")
+def run_costs(folder: str | Path, creep: bool = False) -> dict:
+    """DS as driven and the DS gained by forgiving each type, on one evaluation folder (`creep`: also
+    only the creep's red lights, from the folder's traces)."""
+    _, run, records = load_run(folder)
     p, total = penalties(run["penalties"]), int(run["all_jobs"])
     driven = driving_score(records, total, [r.score_penalty for r in records])
     row = {"run": Path(folder).name, "DS": round(driven, 2),
@@ -79,9 +79,9 @@ def run_costs(folder: str | Path, creep: dict[str, int] | None = None) -> dict:
     for key in PENALISED:
         forgiven = driving_score(records, total, [forgiven_is(r, p, key) for r in records])
         row[f"+{SHORT[key]}"] = round(forgiven - driven, 2)
-    if creep is not None:
-        forgiven = driving_score(records, total, [forgiven_is(r, p, fewer_red=creep.get(route_key(r), 0))
-                                                  for r in records])
+    if creep:
+        reds = creep_reds(folder, records)
+        forgiven = driving_score(records, total, [forgiven_is(r, p, fewer_red=reds[route_key(r)]) for r in records])
         row["+red creep"] = round(forgiven - driven, 2)
     return row
 
@@ -97,13 +97,7 @@ def main() -> None:
                         help="also forgive only the creep's red lights (the folders must hold traces)")
     args = parser.parse_args()
     pd.set_option("display.width", 250)
-    rows = []
-    for folder in args.folders:
-        creep = None
-        if args.creep:
-            _, _, records = load_run(folder)
-            creep = creep_reds(folder, records)
-        rows.append(run_costs(folder, creep))
+    rows = [run_costs(folder, args.creep) for folder in args.folders]
     print(pd.DataFrame(rows).to_string(index=False))
 
 

@@ -44,3 +44,9 @@ def test_a_committed_run_scores_its_leaderboard_ds_and_forgiving_all_leaves_its_
     assert all(g >= 0 for g in gains) and max(gains) > 0
     # each gain is at most what forgiving every type gives (the product's other factors stay)
     assert sum(gains) <= row["RC only"] - row["DS"] + 1e-6
+
+
+def test_the_creeps_red_lights_need_the_runs_traces_and_say_so():
+    ic = load_benchmark("infraction_costs")
+    with pytest.raises(SystemExit, match="no traces"):
+        ic.run_costs(RESULTS / "transfuser_lamps_dagger2_l6_s0", creep=True)
