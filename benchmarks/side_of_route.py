@@ -27,6 +27,7 @@ from drivebench.reports.collision import DT, OFF_ROUTE, SAMPLE_EVERY, collisions
 from drivebench.reports.road_exit import missing_traces, place_of, route_point, route_traces  # noqa: E402
 from drivebench.reports.tables import load_run  # noqa: E402
 from drivebench.routing.global_plan import road_options  # noqa: E402
+from drivebench.scoring.records import RouteRecord  # noqa: E402
 
 IN_LANE = 0.5   # [m] closer to the route's line than this the ego is on it
 SIDES = ("right, out of lane", "right", "on the line", "left", "left, out of lane")
@@ -37,9 +38,8 @@ def side(offset: np.ndarray | float) -> np.ndarray:
     return np.digitize(offset, [-OFF_ROUTE, -IN_LANE, IN_LANE, OFF_ROUTE])
 
 
-def exposure_frame(folder: str | Path) -> pd.DataFrame:
+def exposure_frame(folder: str | Path, run: dict, records: list[RouteRecord]) -> pd.DataFrame:
     """One row per moving sample of every traced route: its place and side."""
-    results, run, records = load_run(folder)
     rows = []
     for _, town, route, trace in route_traces(folder, run, records):
         xy = np.stack([trace["x"], trace["y"]], 1).astype(float)
@@ -60,7 +60,7 @@ def gathered(folders: list[str], other: str = "vehicle") -> tuple[pd.DataFrame, 
         _, run, records = load_run(folder)
         if message := missing_traces(folder, records):
             raise SystemExit(message)
-        time.append(exposure_frame(folder))
+        time.append(exposure_frame(folder, run, records))
         found = collisions_of(folder, run, records)
         hits.append(found[found["other"] == other])
     hits = pd.concat(hits)
