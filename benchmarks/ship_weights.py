@@ -12,7 +12,7 @@ writes, for the run's model M (transfuser, lightfuser, ...):
 
 A candidate (a run shipped with `--out agents/weights/candidates --name RUN`, committed because the run's
 folder does not outlive its machine) is promoted from its committed files: the same weights and logs,
-its card with the candidate it came from.
+its card with the candidate it came from; the weights it replaces become the candidate of their run.
 """
 from __future__ import annotations
 
@@ -107,8 +107,25 @@ def ship(run: Path, out: Path, name: str | None = None) -> Path:
     return out / f"{name}.safetensors"
 
 
+def demote(shipped: Path, candidates: Path) -> Path | None:
+    """Keep the weights shipped as `shipped` (OUT/MODEL_PRESET.safetensors) as the candidate named by
+    their run, with their card (less `promoted_from`) and logs, so that the results driven with them
+    can be driven again once others ship. None where nothing is shipped there."""
+    if not shipped.exists():
+        return None
+    card = json.loads(shipped.with_suffix(".json").read_text())
+    name = Path(card["run"]).name
+    candidates.mkdir(parents=True, exist_ok=True)
+    copy_files(shipped, {log: shipped.with_suffix(f".{log}.csv") for log in LOGS}, candidates, name)
+    card.pop("promoted_from", None)
+    (candidates / f"{name}.json").write_text(json.dumps(card, indent=1) + "\n")
+    return candidates / f"{name}.safetensors"
+
+
 def promote(candidate: Path, out: Path) -> Path:
-    """Copy a committed candidate (RUN.safetensors with RUN.json and its logs) to OUT/MODEL_PRESET.*."""
+    """Copy a committed candidate (RUN.safetensors with RUN.json and its logs) to OUT/MODEL_PRESET.*, the
+    weights shipped there before kept as the candidate of their run (`demote`). The candidate's own files
+    stay: the commands that drove it name them, and git stores the same bytes once."""
     card_path = candidate.with_suffix(".json")
     if not card_path.exists():
         raise SystemExit(f"{candidate}: no card {card_path.name} beside it; a candidate is written by "
@@ -116,6 +133,7 @@ def promote(candidate: Path, out: Path) -> Path:
     card = json.loads(card_path.read_text())
     name = f"{card['model']}_{card['preset']}"
     out.mkdir(parents=True, exist_ok=True)
+    demote(out / f"{name}.safetensors", candidate.parent)
     copy_files(candidate, {log: candidate.with_suffix(f".{log}.csv") for log in LOGS}, out, name)
     card["promoted_from"] = candidate.name
     (out / f"{name}.json").write_text(json.dumps(card, indent=1) + "\n")

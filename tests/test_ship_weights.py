@@ -61,3 +61,25 @@ def test_a_candidate_is_promoted_with_its_weights_logs_and_card(tmp_path):
     (candidates / "teacher_x_s0.json").unlink()
     with pytest.raises(SystemExit, match="no card teacher_x_s0.json"):
         ship_weights.promote(candidates / "teacher_x_s0.safetensors", tmp_path)
+
+
+def test_promoting_keeps_the_weights_it_replaces_as_their_runs_candidate_and_the_candidate_itself(tmp_path):
+    candidates = tmp_path / "candidates"
+    candidates.mkdir()
+    for suffix, text in ((".safetensors", "new"), (".epochs.csv", "epoch\n2\n"), (".steps.csv", "step\n20\n")):
+        (candidates / f"teacher_new_s0{suffix}").write_text(text)
+    (candidates / "teacher_new_s0.json").write_text(json.dumps({"model": "transfuser", "preset": "compact",
+                                                                 "run": "checkpoints/teacher_new_s0"}))
+    for suffix, text in ((".safetensors", "old"), (".epochs.csv", "epoch\n1\n"), (".steps.csv", "step\n10\n")):
+        (tmp_path / f"transfuser_compact{suffix}").write_text(text)
+    (tmp_path / "transfuser_compact.json").write_text(json.dumps({"model": "transfuser", "preset": "compact",
+                                                                   "run": "/m/checkpoints/teacher_old_s0",
+                                                                   "promoted_from": "teacher_old_s0.safetensors"}))
+    shipped = ship_weights.promote(candidates / "teacher_new_s0.safetensors", tmp_path)
+    assert shipped.read_text() == "new"
+    assert (candidates / "teacher_old_s0.safetensors").read_text() == "old"
+    assert (candidates / "teacher_old_s0.steps.csv").read_text() == "step\n10\n"
+    kept = json.loads((candidates / "teacher_old_s0.json").read_text())
+    assert kept["run"] == "/m/checkpoints/teacher_old_s0" and "promoted_from" not in kept
+    assert (candidates / "teacher_new_s0.safetensors").read_text() == "new"     # the commands that drove it still work
+    assert ship_weights.demote(tmp_path / "lightfuser_compact.safetensors", candidates) is None
