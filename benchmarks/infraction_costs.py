@@ -29,7 +29,7 @@ from drivebench.reports.road_exit import missing_traces  # noqa: E402
 from drivebench.reports.tables import load_run  # noqa: E402
 from drivebench.runner.trace import load_trace, trace_file  # noqa: E402
 from drivebench.scoring.penalties import Penalties, penalties  # noqa: E402
-from drivebench.scoring.records import RouteRecord, infraction_score, record_infractions  # noqa: E402
+from drivebench.scoring.records import RouteRecord, infraction_score, infractions_from_json  # noqa: E402
 
 PENALISED = ("collisions_pedestrian", "collisions_vehicle", "collisions_layout", "red_light", "stop_infraction",
              "outside_route_lanes")
@@ -41,7 +41,7 @@ def forgiven_is(rec: RouteRecord, p: Penalties, forgive: str | None = None, fewe
     """The route's IS with every `forgive` event counted at coefficient 1 (`outside_route_lanes`: no
     time off the lanes) and `fewer_red` of its red-light events left out (which ones does not matter:
     each multiplies by the same coefficient)."""
-    found = record_infractions(rec)
+    found = infractions_from_json(rec.infractions)
     if fewer_red:
         reds = [i for i, inf in enumerate(found) if inf.key == "red_light"][:fewer_red]
         found = [inf for i, inf in enumerate(found) if i not in reds]

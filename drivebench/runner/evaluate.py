@@ -25,9 +25,10 @@ from drivebench.runner.lock import RunLock
 from drivebench.runner.progress import RunProgress
 from drivebench.runner.worker import WorkerConfig, record_path, worker_main
 from drivebench.scoring.penalties import penalties
-from drivebench.scoring.criteria import SCORING_RULES, Infraction
+from drivebench.scoring.criteria import SCORING_RULES
 from drivebench.scoring.records import (STATUS_AGENT_CRASHED, STATUS_SIM_CRASHED, RouteRecord, checkpoint,
-                                        infraction_score, read_json, write_csv_atomic, write_json_atomic)
+                                        infraction_score, infractions_from_json, read_json, write_csv_atomic,
+                                        write_json_atomic)
 from drivebench.scoring.statistics import route_frame
 from drivebench.sensors.rig import sensor_options
 from drivebench.world.towns import load_town
@@ -236,7 +237,7 @@ def failed_record(running: RunningJob, status: str, message: str, penalty_preset
     """The record the parent writes for a job whose worker hung or died: what its heartbeats said
     (RC, game time, infractions so far); its trace up to the last flush stays in traces/."""
     job, r = running.job, running.job.route
-    found = [Infraction(i["key"], i["message"], tuple(i["position"]), i["time"]) for i in running.infractions]
+    found = infractions_from_json(running.infractions)
     return RouteRecord(route_id=r.id, index=job.index, repetition=job.repetition, seed=job.seed, town=r.town,
                        weather=r.weather.weather, daylight=r.weather.daylight, status=status, route_length=r.length,
                        score_route=running.rc, score_penalty=infraction_score(found, 0.0, penalties(penalty_preset)),

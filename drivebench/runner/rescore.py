@@ -18,7 +18,7 @@ from drivebench.runner.trace import load_trace, trace_file
 from drivebench.scoring.criteria import SCORING_RULES, Collisions, Infraction
 from drivebench.scoring.penalties import penalties
 from drivebench.scoring.records import (RouteRecord, infraction_json, infraction_score, read_json,
-                                        record_infractions, scenario_outcomes, write_json_atomic)
+                                        infractions_from_json, scenario_outcomes, write_json_atomic)
 from drivebench.world.ego import EgoState
 from drivebench.world.world import PROP_ID_BASE, Contact, LaneStatus, StepEvents
 
@@ -63,7 +63,7 @@ def rescore_record(rec: RouteRecord, trace: dict | None, penalty_preset: str, so
         collisions = [infraction_json(i) for i in replay_collisions(trace)]
     infractions = sorted(kept + collisions, key=lambda i: i["time"])
     out = replace(rec, infractions=infractions, scenarios=scenario_outcomes(rec.scenarios, infractions))
-    return replace(out, score_penalty=infraction_score(record_infractions(out), rec.outside_percentage,
+    return replace(out, score_penalty=infraction_score(infractions_from_json(infractions), rec.outside_percentage,
                                                        penalties(penalty_preset)))
 
 

@@ -96,9 +96,9 @@ def infraction_json(inf: Infraction) -> dict:
             "time": float(inf.time)}
 
 
-def record_infractions(rec: "RouteRecord") -> list[Infraction]:
-    """A record's infractions as the criteria found them (the record stores them as JSON)."""
-    return [Infraction(i["key"], i["message"], tuple(i["position"]), i["time"]) for i in rec.infractions]
+def infractions_from_json(items: list[dict]) -> list[Infraction]:
+    """Infractions as the criteria found them, from `infraction_json`'s form (a record's, a heartbeat's)."""
+    return [Infraction(i["key"], i["message"], tuple(i["position"]), i["time"]) for i in items]
 
 
 def infraction_score(infractions: list[Infraction], outside_percentage: float, p: Penalties) -> float:
