@@ -119,8 +119,8 @@ def test_figure_5_of_the_shipped_runs_is_drawn_from_git_alone(tmp_path):
     from agents.training.figures import activation_epochs, plot_training, run_label
     weights = Path(__file__).resolve().parents[1] / "agents" / "weights"
     student, teacher = weights / "lightfuser_compact.safetensors", weights / "transfuser_compact.json"
-    assert run_label(student) == "student_lamps_dagger_curriculum_s0 (curriculum)"
-    assert run_label(teacher) == "teacher_lamps_dagger_s0 (supervised)"
+    assert run_label(student) == "student_lamps_dagger2_curriculum_s0 (curriculum)"
+    assert run_label(teacher) == "teacher_lamps_dagger2_s0 (supervised)"
     assert activation_epochs([str(student), str(teacher)]) == {11.0: ["depth"], 21.0: ["bev", "semantics"]}
     path = plot_training([str(teacher), str(student)], str(tmp_path / "fig5.png"))
     assert path.stat().st_size > 10_000

@@ -8,7 +8,7 @@ by a float rounding): the same weights and code on another CPU drive other route
 collision rule mini DS 14.03 on one machine, 10.81 on an AMD EPYC with AVX2 only), so a new run is gated
 against the mean over those runs with allowed drops at least the one-sided prediction bound (alpha
 0.001) of a new run from their scores; the route completion is gated the same way (`--max-rc-drop`),
-since routes 0, 1 and 5 end at the same RC in every committed run (routes 0 and 1 at DS 1.6-7.1). The
+since routes 2 and 5 end at the same RC in every committed run (session 39's baseline: 83.3 and 100). The
 baseline is driven by the agents' controller version too (session 34). Shipping new weights means committing a new
 baseline and noise runs with them, which the first test checks so that a stale baseline fails loudly
 instead of gating the wrong thing.
@@ -35,7 +35,7 @@ MAX_DS_DROP = 2.0       # [DS points] on the suite's driving score, at least
 MAX_ROUTE_DROP = 20.0   # [DS points] on any one route, at least
 MAX_RC_DROP = 20.0      # [RC points] on the suite and on any one route, at least
 NOISE_ALPHA = 0.001     # probability that a run with nothing changed falls below the allowed drop
-STEADY_ROUTE = 1        # a `mini` route the shipped LightFuser ends at the same RC in the baseline and every noise run
+STEADY_ROUTE = 2        # a `mini` route the shipped LightFuser ends at the same RC in the baseline and every noise run
 REMAKE = (f"rm -r {BASELINE.relative_to(ROOT)} {BASELINE.relative_to(ROOT)}_jitter* && "
           f"python benchmarks/make_ds_gate_baseline.py --agent {AGENT}")
 
@@ -78,9 +78,9 @@ def test_the_committed_gate_fails_a_lightfuser_that_stops_driving(tmp_path):
 
 
 def test_the_committed_gate_fails_a_lightfuser_newly_stuck_half_way_on_a_route_it_always_ends_alike(tmp_path):
-    """Route 1 of `mini` ends at RC 55.5 in the baseline and every jittered run (session 34: controller
-    version 2), at DS 2-6: a LightFuser stuck half-way to there loses next to no DS, which no DS bound can
-    see, and the completion gate fails it."""
+    """Route 2 of `mini` ends at RC 83.3 in the baseline and every jittered run (session 39: the DAgger-2
+    student), blocked: a LightFuser stuck half-way to there loses a few DS points on one route, which the
+    suite's DS bound lets through, and the completion gate fails it."""
     import shutil
     from drivebench.reports.regress import regress
     rcs = {json.loads((f / "records" / f"route_{STEADY_ROUTE}_rep0.json").read_text())["score_route"]
