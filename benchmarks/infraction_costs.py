@@ -29,7 +29,7 @@ from drivebench.reports.road_exit import missing_traces  # noqa: E402
 from drivebench.reports.tables import load_run  # noqa: E402
 from drivebench.runner.trace import load_trace, trace_file  # noqa: E402
 from drivebench.scoring.penalties import Penalties, penalties  # noqa: E402
-from drivebench.scoring.records import RouteRecord, infraction_score, infractions_from_json  # noqa: E402
+from drivebench.scoring.records import RouteRecord, global_record, infraction_score, infractions_from_json  # noqa: E402
 
 PENALISED = ("collisions_pedestrian", "collisions_vehicle", "collisions_layout", "red_light", "stop_infraction",
              "outside_route_lanes")
@@ -52,8 +52,10 @@ def forgiven_is(rec: RouteRecord, p: Penalties, forgive: str | None = None, fewe
 
 
 def driving_score(records: list[RouteRecord], total: int, scores: list[float]) -> float:
-    """The leaderboard's DS of these routes with these IS (a route that never ran counts 0)."""
-    return sum(r.score_route * s for r, s in zip(records, scores)) / max(total, 1)
+    """The leaderboard's DS of these routes with these IS (a route that never ran counts 0): the global
+    record's own mean, on the records with their IS replaced."""
+    redone = [replace(r, score_penalty=s) for r, s in zip(records, scores)]
+    return global_record(redone, total)["scores"]["score_composed"]
 
 
 def creep_reds(folder: str | Path, records: list[RouteRecord]) -> dict[str, int]:
