@@ -9,9 +9,12 @@ collision rule mini DS 14.03 on one machine, 10.81 on an AMD EPYC with AVX2 only
 against the mean over those runs with allowed drops at least the one-sided prediction bound (alpha
 0.001) of a new run from their scores; the route completion is gated the same way (`--max-rc-drop`),
 since routes 2 and 5 end at the same RC in every committed run (session 39's baseline: 83.3 and 100). The
-baseline is driven by the agents' controller version too (session 34). Shipping new weights means committing a new
-baseline and noise runs with them, which the first test checks so that a stale baseline fails loudly
-instead of gating the wrong thing.
+baseline is driven by the agents' controller version too (session 34). Routes are gated one by one only
+where every committed run ends them alike (routes 2 and 5 here): session 40's clean-clone CI on another
+AMD EPYC drove route 1 blocked at RC 14.6, finished in six of the seven committed runs, and a normal
+bound from their spread failed it with nothing changed (`..._machine1`, kept as a test). Shipping new
+weights means committing a new baseline and noise runs with them, which the first test checks so that a
+stale baseline fails loudly instead of gating the wrong thing.
 """
 from __future__ import annotations
 
@@ -30,6 +33,7 @@ ROOT = Path(__file__).resolve().parents[1]
 AGENT = "lightfuser"
 BASELINE = ROOT / "docs" / "results" / f"{AGENT}_compact_mini_seed0"
 NOISE = sorted(BASELINE.parent.glob(f"{BASELINE.name}_jitter*"))
+MACHINES = sorted(BASELINE.parent.glob(f"{BASELINE.name}_machine*"))   # the baseline's command on other hosts
 MIN_NOISE_RUNS = 4
 MAX_DS_DROP = 2.0       # [DS points] on the suite's driving score, at least
 MAX_ROUTE_DROP = 20.0   # [DS points] on any one route, at least
@@ -64,9 +68,9 @@ def test_the_baseline_was_made_with_the_shipped_weights():
 
 
 def test_the_committed_gate_fails_a_lightfuser_that_stops_driving(tmp_path):
-    """What the gate can catch with the committed noise (docs/results.md: its suite bar lies below 0,
-    so only the stable route can fail it): a run that scores nothing on any route must fail, or the
-    noise has made the gate one that cannot fail."""
+    """What the gate can catch with the committed noise (session 39's baseline: a suite DS below 8.87,
+    and the routes every run ends alike, 2 and 5): a run that scores nothing on any route must fail, or
+    the noise has made the gate one that cannot fail."""
     from drivebench.reports.regress import regress
     from tests.test_reliability import planted
     routes = len(list((BASELINE / "records").glob("*.json")))
@@ -105,6 +109,20 @@ def test_the_committed_gate_fails_a_lightfuser_newly_stuck_half_way_on_a_route_i
     result = regress(str(BASELINE), str(stuck), **gate, max_rc_drop=MAX_RC_DROP)
     assert not result.ok and f"route {STEADY_ROUTE} (rep 0" in result.report
     assert f"RC {was:.1f} -> {half:.1f}" in result.report, result.report
+
+
+@pytest.mark.parametrize("machine", MACHINES, ids=[m.name for m in MACHINES])
+def test_the_committed_gate_passes_the_baselines_command_run_on_another_machine(machine):
+    """Runs of this test's own command on other hosts with nothing changed (session 40, `_machine1`: route
+    1 blocked at RC 14.6 where every committed run but one finished it) must pass: a gate that fails
+    them fails CI by chance."""
+    from drivebench.reports.regress import regress
+    run = json.loads((machine / "run.json").read_text())
+    assert run["agent_provenance"]["weights_sha256"] == file_digest(shipped_weights(AGENT)), (
+        f"{machine}: driven by other weights than the shipped ones; rename it with its baseline when shipping")
+    result = regress(str(BASELINE), str(machine), max_ds_drop=MAX_DS_DROP, max_route_drop=MAX_ROUTE_DROP,
+                     noise=[str(n) for n in NOISE], noise_alpha=NOISE_ALPHA, max_rc_drop=MAX_RC_DROP)
+    assert result.ok, result.report
 
 
 def test_the_shipped_lightfuser_drives_mini_no_worse_than_its_baseline(tmp_path):

@@ -320,6 +320,31 @@ def test_noise_runs_widen_the_gate_only_where_the_noise_moves_the_score(base_and
     assert not small.ok and "more than 2.000" in small.report
 
 
+def test_a_route_the_noise_runs_end_otherwise_is_gated_only_through_the_suite(base_and_partial, tmp_path):
+    """Session 40's false alarm: a route finished in all runs but one (a normal bound from their spread
+    is about 30 points below 100) ended blocked early on another machine with nothing changed; such a
+    route is a mixture, so it is not gated alone, while a route every run ends alike still is, and
+    the run's host difference is reported."""
+    base, _ = base_and_partial
+    ref = planted_completion(base, tmp_path / "ref", [100.0, 100.0, 100.0])
+    noise = [str(planted_completion(base, tmp_path / f"jitter{k}", [rc, 100.0, 100.0]))
+             for k, rc in enumerate((100.0, 100.0, 68.7, 100.0, 100.0, 100.0))]
+    blocked = planted_completion(base, tmp_path / "blocked", [14.6, 100.0, 100.0])
+    run_info = json.loads((blocked / "run.json").read_text())
+    host = {**run_info["environment"], "cpu": "another CPU"}
+    (blocked / "run.json").write_text(json.dumps({**run_info, "environment": host}))
+    gate = dict(max_ds_drop=20.0, max_route_drop=20.0, max_rc_drop=30.0, noise=noise)  # one route: 1/3 of the suite
+    result = regress(str(ref), str(blocked), **gate)
+    assert result.ok, result.report
+    assert "the 1 route(s) the noise runs end otherwise, allowed inf, only through the suite" in result.report
+    assert f"host: cpu: {run_info['environment']['cpu']} -> another CPU" in result.report
+    stuck = planted_completion(base, tmp_path / "stuck", [100.0, 50.0, 100.0])   # route 1: 100 in every run
+    failed = regress(str(ref), str(stuck), **gate)
+    assert not failed.ok and "route 1 (rep 0" in failed.report
+    stopped = planted_completion(base, tmp_path / "stopped", [0.0, 0.0, 0.0])
+    assert not regress(str(ref), str(stopped), **gate).ok
+
+
 def test_a_new_run_is_gated_against_the_noises_mean_not_the_baselines_own_draw(base_and_partial, tmp_path):
     """The baseline is one draw of the runs with nothing changed: when it happens to be the lowest,
     gating against it would let a run as low pass however tight the other draws lie."""
@@ -382,6 +407,8 @@ def test_the_same_weights_in_another_checkout_resume_the_same_run_and_other_weig
     assert run_differences(here, run("/work/run/agents/weights/candidates/t.safetensors", "9999")) == [
         "checkpoint", "agent_provenance"]
     assert run_differences({"agent": "expert"}, {"agent": "expert", "seed": 1}) == ["seed"]
+    host = {**here, "environment": {"cpu": "another CPU", "libraries": {"onnxruntime": "0.1"}}}
+    assert run_differences(here, host) == []        # a parked run resumes on the next machine
 
 
 def test_a_worker_whose_parent_is_gone_stops_without_logging_a_simulator_fault(tmp_path):

@@ -6,10 +6,13 @@ A learned agent's closed loop turns a float rounding of another CPU into other r
 moved 14.0 -> 10.8 with the same weights and code on another machine), so a fixed tolerance either
 fails on noise or is too loose everywhere. With `--noise RUN...` (the baseline's command with the
 network's output jittered by a float rounding, `--agent-option jitter_seed=K`) the allowed drops are
-at least the one-sided prediction bound of a new run from the scores of the baseline and those runs
-(Student's t at `--noise-alpha`, times their std and sqrt(1 + 1/n)), for the suite and for each
-route: a route that no jitter moves stays gated tightly, a chaotic one loosely, and few noise runs
-give a wide bound, as they should.
+at least the one-sided prediction bound of a new run from the suite scores of the baseline and those
+runs (Student's t at `--noise-alpha`, times their std and sqrt(1 + 1/n)); few noise runs give a wide
+bound, as they should. Routes are gated one by one only where every run ends them alike: a route
+some run ends otherwise is a mixture (finished in most runs, blocked early in a few), not a normal
+draw, and a bound from a few runs does not hold for it (session 40: the shipped LightFuser's `mini`
+route 1, RC 100 in six runs and 68.7 in one, a normal bound of 29.6, ended blocked at 14.6 on another
+machine with nothing changed), so such a route counts only through the suite's score.
 
 With `--max-rc-drop` the route completion is gated the same way, for the suite and each route. A
 learned driver's DS moves with every collision a float rounding adds or removes, while whether it
@@ -25,8 +28,11 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from drivebench.environment import environment_differences
 from drivebench.reports.tables import load_run
 from drivebench.scoring.statistics import route_frame
+
+STEADY = 0.01   # [points] a route's std over the baseline and its noise runs up to this: it ends alike in each
 
 # run.json fields two runs must share to be compared (the checkpoint may differ: that is what is gated)
 COMPARABLE_KEYS = ("agent", "suite_digest", "seed", "repetitions", "penalties", "scoring_rules", "scenarios",
@@ -63,6 +69,13 @@ def _weights_line(base_run: dict, new_run: dict) -> list[str]:
     return lines
 
 
+def _environment_line(base_run: dict, new_run: dict) -> list[str]:
+    """Where the two runs' hosts differ (CPU, libraries), when both recorded theirs: a learned agent's
+    routes differ across hosts with nothing else changed, which is what the noise runs allow for."""
+    differences = environment_differences(base_run.get("environment"), new_run.get("environment"))
+    return [f"host: {'; '.join(differences)}"] if differences else []
+
+
 # each gated metric: its column in the per-route table, its global score in the leaderboard's record,
 # the report's name for it and the option that sets its allowed drop
 METRICS = {"DS": ("score_composed", "driving score", "--max-ds-drop"),
@@ -91,6 +104,12 @@ class Noise:
 
     def std(self, metric: str = "DS") -> float:
         return float(np.std(self.suite[metric], ddof=1))
+
+    def moved(self, metric: str = "DS") -> pd.Series:
+        """Per (route, repetition), whether any of the runs ended it otherwise than the rest: such a route's
+        score under float noise is not a normal draw (the shipped LightFuser's `mini` route 1: RC 100 in six
+        runs, 68.7 in one, 14.6 on another CPU, blocked), so no bound from a few runs holds for it alone."""
+        return self.route_std[metric].fillna(0.0) > STEADY
 
     def factor(self, alpha: float) -> float:
         """Standard deviations a new run may fall below the mean with probability alpha (prediction
@@ -192,8 +211,8 @@ def _route_columns(table: pd.DataFrame, metric: str, spread: Noise | None, k: fl
     table[f"{metric}_ref"] = (spread.route_mean[metric].reindex(table.index).fillna(base).round(3) if spread
                               else base)
     if max_route_drop is not None:
-        noisy = k * spread.route_std[metric].reindex(table.index).fillna(0.0) if spread else 0.0
-        table[f"{metric}_allowed"] = np.round(np.maximum(max_route_drop, noisy), 1)
+        moved = spread.moved(metric).reindex(table.index).fillna(False).to_numpy(bool) if spread else False
+        table[f"{metric}_allowed"] = np.where(moved, np.inf, max_route_drop)
 
 
 def _gate(metric: str, table: pd.DataFrame, base_res: dict, new_res: dict, spread: Noise | None, k: float,
@@ -218,7 +237,9 @@ def _bar_line(metric: str, bar: SuiteBar, spread: Noise | None, alpha: float, pe
     else:
         source, chance = f"{bar.reference:.2f} (the baseline's)", ""
     ref_column = f"{metric}_ref" if spread else f"{metric}_base"
-    routes = (f"; per route, more than {metric}_allowed below {ref_column} fails" if per_route
+    moved = (f" (the {int(spread.moved(metric).sum())} route(s) the noise runs end otherwise, allowed inf, only "
+             "through the suite)" if spread and per_route else "")
+    routes = (f"; per route, more than {metric}_allowed below {ref_column} fails{moved}" if per_route
               else "; routes are not gated one by one")
     return (f"{METRICS[metric][1]}: {metric} {source}; allowed drop {bar.allowed:.2f} ({bar.why}), so a suite "
             f"{metric} below {bar.reference - bar.allowed:.2f} fails{chance}{routes}")
@@ -276,7 +297,7 @@ def regress(baseline: str, results: str, max_ds_drop: float, max_route_drop: flo
     worst = table.sort_values("drop", ascending=False).reset_index()
     lines = [f"baseline {baseline}: DS {ds_base:.3f} ({len(base_rec)} routes)",
              f"results  {results}: DS {ds_new:.3f} ({ds_new - ds_base:+.3f}, {len(new_rec)} routes)",
-             *_weights_line(base_run, new_run)]
+             *_weights_line(base_run, new_run), *_environment_line(base_run, new_run)]
     lines += [_bar_line(metric, bar, spread, noise_alpha, gated[metric][1] is not None) for metric, bar in bars.items()]
     lines += ["", "largest per-route drops:", worst.head(10).to_string(index=False), ""]
     lines += [f"FAIL: {f}" for f in failures] or ["PASS: no regression beyond the allowed drops"]

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from drivebench import __version__
 from drivebench.code_version import code_commit
+from drivebench.environment import environment
 from drivebench.agent import resolve
 from drivebench.env import TARGET_MIN_DISTANCE, TARGET_PLAN, scenario_triggers
 from drivebench.routing.planner import RoutePlanningError, plan_route
@@ -139,7 +140,7 @@ def describe_run(cfg: RunConfig, jobs: list[Job], agent_cls, all_jobs: int) -> d
             "agent_provenance": provenance, "shard": cfg.shard,
             "jobs": [{"index": j.index, "route": j.route.id, "repetition": j.repetition, "seed": j.seed}
                      for j in jobs], "all_jobs": all_jobs, "drivebench_version": __version__,
-            "code": code_commit()}
+            "code": code_commit(), "environment": environment()}
 
 
 SAME_RUN_KEYS = ("agent", "suite_digest", "routes", "repetitions", "seed", "penalties", "scoring_rules",
