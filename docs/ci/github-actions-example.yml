@@ -25,7 +25,8 @@ jobs:
         # EDIT: a results folder of your agent on `mini`, committed to your repository. A learned
         # agent's routes move with the runner's CPU; commit a few re-runs of the baseline's command
         # with `--agent-option jitter_seed=K` (if your agent has such an option) and add
-        # `--noise baselines/mini_jitter*` so the allowed drops cover that noise
+        # `--noise baselines/mini_jitter*` so the allowed drops cover that noise (then only the routes
+        # every one of those runs ends alike are gated one by one; the others count through the suite)
         run: drivebench regress --baseline baselines/mini --results runs/ci --max-ds-drop 5 --max-route-drop 20 --max-rc-drop 20
       - uses: actions/upload-artifact@v4
         if: always()
