@@ -100,7 +100,7 @@ def ship(run: Path, out: Path, name: str | None = None) -> Path:
             "size_mb": round(size_mb, 2), "run": str(run),
             "commands": [collect_command(data) for data in (meta["data"], *meta.get("extra_data", ()))]
             + [training_command(meta["train_config"])],
-            "code": meta.get("code"), "data": meta["data"],
+            "code": meta.get("code"), "environment": meta.get("environment"), "data": meta["data"],
             **({"extra_data": meta["extra_data"]} if "extra_data" in meta else {}), "train_config": meta["train_config"],
             "model_config": meta["model_config"]}
     (out / f"{name}.json").write_text(json.dumps(card, indent=1) + "\n")

@@ -8,6 +8,7 @@ import pytest
 
 from agents.training.collect import CollectConfig, CollectError, collect
 from agents.training.frames import MEASUREMENTS, WAYPOINTS, read_archive
+from drivebench.environment import environment
 from drivebench.world.geometry import to_local
 
 SHORT = dict(suite="mini", routes="0", max_steps=260)
@@ -64,8 +65,13 @@ def test_same_seed_same_frames_and_resume_fills_in_a_missing_route(tmp_path, dat
     a, b = read_archive(out / "routes" / "route_0.npz"), read_archive(again / "routes" / "route_0.npz")
     assert all(np.array_equal(a[k], b[k]) for k in a)
     (again / "routes" / "route_0.json").unlink()                  # as if killed before the route finished
+    config = again / "collect.json"
+    written = json.loads(config.read_text())
+    other_host = {**written["environment"][0], "cpu": "another CPU"}  # the first part written on another machine
+    config.write_text(json.dumps({**written, "environment": [other_host]}))
     collect(CollectConfig(out=str(again), resume=True, **SHORT), progress=False)
     assert np.array_equal(read_archive(again / "routes" / "route_0.npz")["rgb"], a["rgb"])
+    assert json.loads(config.read_text())["environment"] == [other_host, environment()]   # every host that wrote
 
 
 def test_an_existing_collection_is_not_overwritten_nor_resumed_with_other_settings(dataset):

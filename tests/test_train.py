@@ -11,6 +11,7 @@ from agents.models.builders import build_model
 from agents.training.checkpoints import CheckpointError, load_weights, read_meta
 from agents.training.collect import CollectConfig, collect
 from agents.training.train import TrainConfig, TrainError, in_layout, train
+from drivebench.environment import environment
 
 
 @pytest.fixture(scope="module")
@@ -31,6 +32,7 @@ def test_training_logs_every_task_and_keeps_checkpoints_with_their_config(data, 
     meta = read_meta(tmp_path / "run" / "best.safetensors")
     assert meta["model"] == "transfuser" and meta["preset"] == "compact"
     assert meta["data"]["folder"] == str(data) and meta["model_config"]["image_size"] == [48, 192]
+    assert meta["environment"] == environment()             # the host that wrote it
     model = build_model("transfuser", "compact")
     load_weights(tmp_path / "run" / "best.safetensors", model)
 

@@ -42,6 +42,7 @@ from agents.training.frames import (COMMANDS, MEASUREMENTS, WAYPOINT_DT, WAYPOIN
 from agents.training.view_shift import ViewShift, shift_rng, shifted_pose, waypoints_seen_from
 from drivebench.agent import RoutePlan
 from drivebench.code_version import code_commit
+from drivebench.environment import environment
 from drivebench.env import (TARGET_MIN_DISTANCE, TARGET_PLAN, DriveEnv, EnvOptions, recorded_target_plan,
                             recorded_target_rule, scenario_triggers)
 from drivebench.routing.global_plan import PLANS
@@ -252,7 +253,8 @@ def describe(cfg: CollectConfig) -> dict:
             "measurements": list(MEASUREMENTS), "waypoints": WAYPOINTS, "waypoint_dt": WAYPOINT_DT,
             "lidar": "BEV histogram at the preset's bev_size (points not kept)",
             "views": asdict(ViewShift()) if cfg.view_shift else None,
-            "code": [code_commit()]}   # every commit that wrote to the folder (a resume may add one)
+            "code": [code_commit()],   # every commit that wrote to the folder (a resume may add one)
+            "environment": [environment()]}   # ... and every host (CPU, library versions)
 
 
 def prepare(cfg: CollectConfig, run: dict) -> Path:
@@ -276,7 +278,8 @@ def prepare(cfg: CollectConfig, run: dict) -> Path:
         if diff:
             raise CollectError(f"{out}: --resume with other settings than the collection there: " +
                                ", ".join(f"{k} {old.get(k)!r} -> {run.get(k)!r}" for k in diff))
-        run = {**run, "code": old.get("code", []) + [c for c in run["code"] if c not in old.get("code", [])]}
+        run = {**run, **{key: old.get(key, []) + [c for c in run[key] if c not in old.get(key, [])]
+                         for key in ("code", "environment")}}
     out.mkdir(parents=True, exist_ok=True)
     tmp = existing.with_name(CONFIG_FILE + ".tmp")
     tmp.write_text(json.dumps(run, indent=1))

@@ -28,6 +28,7 @@ from agents.training.dataset import DrivingDataset, TrainingFrames, path_labels_
 from agents.training.frames import MEASUREMENTS, frame_kind, move_off_frames
 from agents.training.losses import LossWeights, plan_weights, task_losses, weighted_total
 from drivebench.code_version import code_commit
+from drivebench.environment import environment
 from drivebench.env import recorded_target_plan, recorded_target_rule
 from drivebench.runner.jobs import file_digest
 
@@ -200,7 +201,8 @@ class Trainer:
         self.epoch, self.step, self.best = 0, 0, math.inf
         self.resumed_data: dict | None = None    # the data the checkpoint resumed from was trained on
         self.meta = {"model": cfg.model, "preset": cfg.preset, "model_config": config_dict(self.model_cfg),
-                     "train_config": config_dict(cfg), "data": data_meta(root), "code": code_commit()}
+                     "train_config": config_dict(cfg), "data": data_meta(root), "code": code_commit(),
+                     "environment": environment()}   # the host that wrote the checkpoint (a resumed run: the last)
         if cfg.extra_data:
             self.meta["extra_data"] = [data_meta(Path(folder)) for folder in cfg.extra_data]
         self._prepare()
