@@ -203,10 +203,9 @@ def _suite_bar(metric: str, base_res: dict, new_res: dict, spread: Noise | None,
     return SuiteBar(reference, allowed, why, failure)
 
 
-def _route_columns(table: pd.DataFrame, metric: str, spread: Noise | None, k: float,
-                   max_route_drop: float | None) -> None:
+def _route_columns(table: pd.DataFrame, metric: str, spread: Noise | None, max_route_drop: float | None) -> None:
     """Adds METRIC_ref (the noise's per-route mean, else the baseline's) and, with a per-route
-    allowance, METRIC_allowed (at least `max_route_drop`, or the noise's per-route bound) to `table`."""
+    allowance, METRIC_allowed (`max_route_drop`; inf on a route the noise runs end otherwise) to `table`."""
     base = table[f"{metric}_base"]
     table[f"{metric}_ref"] = (spread.route_mean[metric].reindex(table.index).fillna(base).round(3) if spread
                               else base)
@@ -220,7 +219,7 @@ def _gate(metric: str, table: pd.DataFrame, base_res: dict, new_res: dict, sprea
     """One metric's gate, for the suite and (with a per-route allowance) for each route; adds the
     metric's reference and allowance columns to `table` for the report (which ranks routes by DS_ref)."""
     bar = _suite_bar(metric, base_res, new_res, spread, k, max_drop)
-    _route_columns(table, metric, spread, k, max_route_drop)
+    _route_columns(table, metric, spread, max_route_drop)
     per_route = _route_failures(table, metric) if max_route_drop is not None else []
     return bar, ([bar.failure] if bar.failure else []) + per_route
 
