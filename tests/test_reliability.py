@@ -397,6 +397,24 @@ def test_the_contact_model_is_recorded_and_a_resume_with_another_is_refused(shor
         run(short_suite, out, agent="tests.fake_agents:KerbAgent", routes="2", resume=True, contact_model="slide")
 
 
+def test_a_resumed_run_keeps_the_commit_and_host_it_began_with_and_names_each_later_writer(short_suite, tmp_path):  # noqa: F811
+    from drivebench.code_version import code_commit
+    from drivebench.environment import environment
+    out = tmp_path / "parked"
+    run(short_suite, out, agent="tests.fake_agents:KerbAgent", routes="1,2")
+    began = {**json.loads((out / "run.json").read_text()), "code": "0ld", "environment": {"cpu": "old CPU"}}
+    (out / "run.json").write_text(json.dumps(began))                 # as if begun elsewhere by other code
+    run(short_suite, out, agent="tests.fake_agents:KerbAgent", routes="1,2", resume=True)
+    assert json.loads((out / "run.json").read_text()) == began       # finished: its file stays as it is
+    (out / "records" / "route_2_rep0.json").unlink()                  # parked with a route left to drive
+    for _ in range(2):
+        run(short_suite, out, agent="tests.fake_agents:KerbAgent", routes="1,2", resume=True)
+        (out / "records" / "route_2_rep0.json").unlink()
+    resumed = json.loads((out / "run.json").read_text())
+    assert resumed["code"] == "0ld" and resumed["environment"] == {"cpu": "old CPU"}
+    assert resumed["resumed_by"] == [{"code": code_commit(), "environment": environment()}]   # named once
+
+
 def test_the_same_weights_in_another_checkout_resume_the_same_run_and_other_weights_do_not():
     from drivebench.runner.evaluate import run_differences
     def run(path: str, digest: str) -> dict:

@@ -262,8 +262,24 @@ def evaluate(cfg: RunConfig, progress: bool = True) -> dict:
     run = describe_run(cfg, jobs, agent_cls, len(all_jobs))
     out = prepare_out(cfg, run)
     with RunLock(out):
+        run = continued_run(out / RUN_FILE, run, jobs)
         write_json_atomic(out / RUN_FILE, run)
         return drive_jobs(cfg, out, run, jobs, progress)
+
+
+def continued_run(path: Path, run: dict, jobs: list[Job]) -> dict:
+    """The run.json to write: `run` for a new run. A resumed run keeps the commit and host it was begun
+    with (its first routes' own), and this writer's, where it has routes left to drive and is not one of
+    the writers already named, is added to `resumed_by`; a finished run's file stays as it is."""
+    if not path.exists():
+        return run
+    old = read_json(path)
+    if all(record_path(path.parent, job).exists() for job in jobs):
+        return old
+    writer = {"code": run["code"], "environment": run["environment"]}
+    earlier = [{"code": old.get("code"), "environment": old.get("environment")}, *old.get("resumed_by", [])]
+    return {**run, "code": old.get("code"), "environment": old.get("environment"),
+            "resumed_by": old.get("resumed_by", []) + ([writer] if writer not in earlier else [])}
 
 
 @dataclass
