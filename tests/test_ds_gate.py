@@ -12,7 +12,9 @@ since routes 2 and 5 end at the same RC in every committed run (session 39's bas
 baseline is driven by the agents' controller version too (session 34). Routes are gated one by one only
 where every committed run ends them alike (routes 2 and 5 here): session 40's clean-clone CI on another
 AMD EPYC drove route 1 blocked at RC 14.6, finished in six of the seven committed runs, and a normal
-bound from their spread failed it with nothing changed (`..._machine1`, kept as a test). Shipping new
+bound from their spread failed it with nothing changed (`..._machine1`, kept as a test); of six more
+jittered runs on that host (`_jitter7-12`, now part of the noise) the old rule failed four (route 5's DS
+100 -> 60 in three, route 1 in one). Shipping new
 weights means committing a new baseline and noise runs with them, which the first test checks so that a
 stale baseline fails loudly instead of gating the wrong thing.
 """
@@ -68,9 +70,9 @@ def test_the_baseline_was_made_with_the_shipped_weights():
 
 
 def test_the_committed_gate_fails_a_lightfuser_that_stops_driving(tmp_path):
-    """What the gate can catch with the committed noise (session 39's baseline: a suite DS below 8.87,
-    and the routes every run ends alike, 2 and 5): a run that scores nothing on any route must fail, or
-    the noise has made the gate one that cannot fail."""
+    """What the gate can catch with the committed noise (session 39's baseline and 12 jittered runs: a
+    suite DS below 7.97 or RC below 59.2, and the RC of routes 2 and 5, which every run ends alike): a run
+    that scores nothing on any route must fail, or the noise has made the gate one that cannot fail."""
     from drivebench.reports.regress import regress
     from tests.test_reliability import planted
     routes = len(list((BASELINE / "records").glob("*.json")))
