@@ -310,6 +310,18 @@ def jobs(root: Path) -> list[Job]:
     # move-off and disc arms, which no issue names, so that what the issues ask for is measured first
     grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s)
              for model in fusion for s in EVAL_SEEDS if s != 0]
+    # session 42: the fusion rows are read over seeds 0-2 against teacher_lamps_s0 with controller 2 (registered
+    # in docs/results.md, "Analysis: session 37"), which had seed 0 only: its seeds 1-2 with controller 2
+    grid += [evaluate(f"transfuser_lamps_c2_l6_s{s}", "transfuser", "teacher_lamps_s0", s)
+             for s in EVAL_SEEDS if s != 0]
+    # session 42: the pipeline from an empty folder in one go on quiet cores (issue 13's 3 hours, the teacher's
+    # and the student's 60 minutes: until now only a sum of stages run in different sessions), as a third
+    # training seed of the corrected-world pair (the spread training seeds make: issue 14), each driven at
+    # evaluation seed 0 with controller 2 beside teacher_lamps_s0's 8.95 and seed 1's pair
+    grid += [train("teacher_lamps_s2", "transfuser", 2, LAMPS_DATA),
+             distill("student_lamps_curriculum_s2", "curriculum", "teacher_lamps_s2", 2),
+             evaluate("transfuser_lamps_t2_l6_s0", "transfuser", "teacher_lamps_s2", 0),
+             evaluate("lightfuser_lamps_t2_l6_s0", "lightfuser", "student_lamps_curriculum_s2", 0)]
     # session 39: vehicle collisions cost the learned drivers the most score (benchmarks/infraction_costs.py),
     # most of them out of the ego's lane, at 3.1-3.3 a moving minute left of its route against 0.07-0.13 on it
     # (benchmarks/side_of_route.py); on-policy labels are what took vehicle collisions down 3-4x before
