@@ -101,60 +101,88 @@ class Job:
     argv: list[str]
     output: str          # the folder the job fills
     kind: str            # collect | train | evaluate
+    committed: bool = True   # whether what git holds of it (weights, a result folder) counts as done
 
     def done(self, root: Path) -> bool:
         out = root / self.output
         if self.kind == "train":
             last = out / "last.json"
             finished = last.exists() and json.loads(last.read_text())["epoch"] >= int(BUDGET[1])
-            return finished or committed_weights(self.name) is not None
+            return finished or (self.committed and committed_weights(self.name) is not None)
         if self.kind == "evaluate":
-            return any(all_routes_done(folder / "results.json") for folder in (out, COMMITTED_RESULTS / self.name))
+            folders = (out, COMMITTED_RESULTS / self.name) if self.committed else (out,)
+            return any(all_routes_done(folder / "results.json") for folder in folders)
         return (out / "index.parquet").exists() and (out / "collect.json").exists()
 
 
-def jobs(root: Path) -> list[Job]:
-    data, ck, runs = root / "data", root / "checkpoints", root / "runs"
+@dataclass(frozen=True)
+class Recipes:
+    """The project's commands as jobs writing under `root`: the grid's and the pipeline's one home.
+    `committed`: a run's weights may be the committed copy (the grid, across machines); the pipeline
+    from an empty folder reads only what it trained itself (`committed=False`)."""
+    root: Path
+    committed: bool = True
 
-    def weights(run: str) -> Path:
+    def weights(self, run: str) -> Path:
         """A run's best checkpoint: the local one once it exists, else the committed copy, else
         where the run will write it (the job before makes it)."""
-        local = ck / run / "best.safetensors"
-        return local if local.exists() else (committed_weights(run) or local)
+        local = self.root / "checkpoints" / run / "best.safetensors"
+        if local.exists() or not self.committed:
+            return local
+        return committed_weights(run) or local
 
-    def collect(name: str, recovery: str, target: float = TARGET_MIN_DISTANCE, views: bool = False) -> Job:
+    def collect(self, name: str, recovery: str, target: float = TARGET_MIN_DISTANCE, views: bool = False) -> Job:
         # `pin`: the contact model train_lamps_s0 was collected in (session 11), so that a re-collection
         # gives its frames again (benchmarks/data_manifest.py) and the 7.5 m A/B differs in the rule only
-        return Job(name, ["collect", "--suite", "training", "--out", str(data / name), "--workers", "2",
+        return Job(name, ["collect", "--suite", "training", "--out", str(self.root / "data" / name), "--workers", "2",
                           "--seed", "0", "--recovery", recovery, "--target-min-distance", str(target),
                           "--contact-model", "pin", *(["--view-shift"] if views else []), "--resume", "--quiet"],
-                   f"data/{name}", "collect")
+                   f"data/{name}", "collect", self.committed)
 
-    def collect_dagger(name: str, driver: str, routes: str) -> Job:
+    def collect_dagger(self, name: str, driver: str, routes: str) -> Job:
         # DAgger (agents/training/dagger.py): the driver in the evaluation's world (the default contact
         # model), the expert labelling; no recovery bursts; the 4 m target rule of the driver's data
-        return Job(name, ["collect", "--suite", "training", "--out", str(data / name), "--workers", "2", "--seed", "0",
-                          "--recovery", "none", "--driver", str(weights(driver)), "--routes", routes,
+        return Job(name, ["collect", "--suite", "training", "--out", str(self.root / "data" / name), "--workers", "2",
+                          "--seed", "0", "--recovery", "none", "--driver", str(self.weights(driver)), "--routes", routes,
                           "--target-min-distance", str(TARGET_MIN_DISTANCE), "--resume", "--quiet"],
-                   f"data/{name}", "collect")
+                   f"data/{name}", "collect", self.committed)
 
-    def train(name: str, model: str, seed: int, dataset: str = LAMPS_DATA, extra: tuple[str, ...] = ()) -> Job:
-        return Job(name, ["train", "--model", model, "--preset", "compact", "--data", str(data / dataset),
-                          "--out", str(ck / name), *BUDGET, *LAYOUT, "--seed", str(seed), *extra, "--resume"],
-                   f"checkpoints/{name}", "train")
+    def train(self, name: str, model: str, seed: int, dataset: str = LAMPS_DATA, extra: tuple[str, ...] = ()) -> Job:
+        return Job(name, ["train", "--model", model, "--preset", "compact", "--data", str(self.root / "data" / dataset),
+                          "--out", str(self.root / "checkpoints" / name), *BUDGET, *LAYOUT, "--seed", str(seed), *extra,
+                          "--resume"], f"checkpoints/{name}", "train", self.committed)
 
-    def distill(name: str, regime: str, teacher: str, seed: int, dataset: str = LAMPS_DATA,
+    def distill(self, name: str, regime: str, teacher: str, seed: int, dataset: str = LAMPS_DATA,
                 extra: tuple[str, ...] = ()) -> Job:
-        return Job(name, ["distill", "--teacher", str(weights(teacher)), "--preset", "compact",
-                          "--data", str(data / dataset), "--out", str(ck / name), "--regime", regime, *BUDGET,
-                          *LAYOUT, "--seed", str(seed), *extra, "--resume"], f"checkpoints/{name}", "train")
+        return Job(name, ["distill", "--teacher", str(self.weights(teacher)), "--preset", "compact",
+                          "--data", str(self.root / "data" / dataset), "--out", str(self.root / "checkpoints" / name),
+                          "--regime", regime, *BUDGET, *LAYOUT, "--seed", str(seed), *extra, "--resume"],
+                   f"checkpoints/{name}", "train", self.committed)
 
-    def evaluate(name: str, agent: str, checkpoint: str | None, seed: int, suite: str = "longest6-like",
+    def evaluate(self, name: str, agent: str, checkpoint: str | None, seed: int, suite: str = "longest6-like",
                  extra: tuple[str, ...] = ()) -> Job:
-        ckpt = ["--checkpoint", str(weights(checkpoint))] if checkpoint else []
+        ckpt = ["--checkpoint", str(self.weights(checkpoint))] if checkpoint else []
         return Job(name, ["evaluate", "--agent", agent, *ckpt, "--suite", suite, "--seed", str(seed), *extra,
-                          "--workers", "2", "--out", str(runs / name), "--resume", "--quiet"], f"runs/{name}",
-                   "evaluate")
+                          "--workers", "2", "--out", str(self.root / "runs" / name), "--resume", "--quiet"],
+                   f"runs/{name}", "evaluate", self.committed)
+
+
+def pipeline(root: Path, seed: int) -> list[Job]:
+    """Issue 13's pipeline from an empty folder (collect -> teacher -> curriculum student, <= 3 h), the
+    corrected-world recipe with training seed `seed`: the data without the shifted views (only a run
+    with --view-shift reads them), and each stage done only by what this root holds, so committed
+    weights of the same run's name neither skip a stage nor become the student's teacher."""
+    make = Recipes(root, committed=False)
+    return [make.collect(LAMPS_DATA, "perturb"),
+            make.train(f"teacher_lamps_s{seed}", "transfuser", seed),
+            make.distill(f"student_lamps_curriculum_s{seed}", "curriculum", f"teacher_lamps_s{seed}", seed)]
+
+
+def jobs(root: Path) -> list[Job]:
+    make = Recipes(root)
+    collect, collect_dagger, train, distill, evaluate = (make.collect, make.collect_dagger, make.train,
+                                                         make.distill, make.evaluate)
+    data = root / "data"
 
     # the first shipped pair (shipped in agents/weights until session 31, now the candidates of its runs'
     # names) on longest6-like over the evaluation seeds: Table 4's learned rows for what `drivebench
@@ -514,13 +542,16 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--root", type=Path, default=REPO, help="where data/, checkpoints/ and runs/ live")
     p.add_argument("--only", default=None, help="comma-separated job names")
+    p.add_argument("--pipeline", type=int, default=None, metavar="SEED",
+                   help="instead of the grid, the pipeline from an empty folder (collect -> teacher -> curriculum "
+                        "student) with training seed SEED, each stage timed; issue 13's 3 h (docs/training.md)")
     p.add_argument("--list", action="store_true", help="print the jobs and whether each is done")
     p.add_argument("--park", action="store_true",
                    help=f"copy each unfinished training run's resume files into {PARKED.relative_to(REPO)}/RUN, and "
                         f"each unfinished evaluation's finished routes into {PARKED_RUNS.relative_to(REPO)}/JOB, to commit")
     args = p.parse_args()
     root = args.root.resolve()
-    todo = jobs(root)
+    todo = jobs(root) if args.pipeline is None else pipeline(root, args.pipeline)
     if args.only:
         names = set(args.only.split(","))
         todo = [j for j in todo if j.name in names]
@@ -535,6 +566,7 @@ def main() -> None:
         return
     logs = root / "runs" / "grid_logs"
     logs.mkdir(parents=True, exist_ok=True)
+    began = time.time()
     while (j := next_job(todo, root)) is not None:
         start = time.time()
         if unpark(j, root):
@@ -554,6 +586,8 @@ def main() -> None:
                 subprocess.call([sys.executable, str(REPO / "benchmarks" / "data_manifest.py"),
                                  str(root / j.output), "--check", str(manifest)], cwd=REPO,
                                 env={**os.environ, "PYTHONPATH": str(REPO)})   # this checkout's code, as the jobs'
+    print(f"{time.strftime('%H:%M:%S')} nothing left to run; this call ran {(time.time() - began) / 60:.1f} min",
+          flush=True)
 
 
 if __name__ == "__main__":

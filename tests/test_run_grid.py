@@ -1,5 +1,6 @@
 """The grid resumes across machines: committed weights count as a finished run, data is collected
 again only for a job that still needs it."""
+import functools
 import json
 from pathlib import Path
 
@@ -197,3 +198,23 @@ def test_a_collection_waits_behind_a_training_run_that_does_not_read_it(tmp_path
     (tmp_path / "checkpoints" / "t" / "last.json").write_text(json.dumps({"epoch": 30}))
     assert not run_grid.deferred(collect_b, todo[1:], tmp_path)
     assert run_grid.next_job(todo, tmp_path) is collect_b                   # its reader is next: collect it now
+
+
+def test_the_pipeline_from_an_empty_folder_is_the_grids_recipe_and_reads_only_what_it_made(tmp_path, monkeypatch):
+    shipped = tmp_path / "weights"                                          # committed weights of the same run names
+    ship(shipped / "candidates", "teacher_lamps_s2", "checkpoints/teacher_lamps_s2")
+    ship(shipped / "candidates", "student_lamps_curriculum_s2", "checkpoints/student_lamps_curriculum_s2")
+    monkeypatch.setattr(run_grid, "committed_weights", functools.partial(run_grid.committed_weights, shipped=shipped))
+    root = tmp_path / "root"
+    collect, teacher, student = run_grid.pipeline(root, seed=2)
+    assert not any(job.done(root) for job in (collect, teacher, student))   # committed copies do not skip a stage
+    local_teacher = root / "checkpoints" / "teacher_lamps_s2" / "best.safetensors"
+    assert student.argv[student.argv.index("--teacher") + 1] == str(local_teacher)   # nor become its teacher
+    grid = {job.name: job for job in run_grid.jobs(root)}
+    assert grid["teacher_lamps_s2"].done(root)                              # ... as they do in the grid
+    assert grid["student_lamps_curriculum_s2"].argv[student.argv.index("--teacher") + 1] != str(local_teacher)
+    assert teacher.argv == grid["teacher_lamps_s2"].argv                    # one home for the recipe
+    assert [a for a in grid[run_grid.LAMPS_DATA].argv if a != "--view-shift"] == collect.argv
+    (root / "checkpoints" / "teacher_lamps_s2").mkdir(parents=True)
+    (root / "checkpoints" / "teacher_lamps_s2" / "last.json").write_text(json.dumps({"epoch": 30}))
+    assert teacher.done(root) and not student.done(root)
