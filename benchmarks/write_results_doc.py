@@ -193,6 +193,13 @@ def paper_table(table: dict, groups: dict[str, list[str]], commands: dict[str, s
             fraction = values["DS"].mean() / measured[of][0]["DS"].mean()
             ratio = f"{fraction:.3f} of {of}"
             target = target_verdict(fraction, at_least, groups_of[of], row["group"], groups)
+        elif "ratio" in row:             # a reference read with no bar (e.g. a baseline against its teacher)
+            of = row["ratio"]["of"]
+            fraction = values["DS"].mean() / measured[of][0]["DS"].mean()
+            ratio = f"{fraction:.3f} of {of}"
+            paper = f"; the paper's {float(row['ratio']['paper']):.3f}" if "paper" in row["ratio"] else ""
+            read = ratio_interval(groups_of[of], row["group"], groups)
+            target = f"no bar {read[1] if read else '(point estimate, no paired interval)'}{paper}"
         rows.append({"agent": label, "seeds": seed_list(groups[row["group"]]), "ctrl": controller_versions(groups[row["group"]]),
                      **{c: mean_std(values[c]) for c in SHORT},
                      "val wp": open_loop_waypoints(groups[row["group"]]), "DS ratio": ratio, "target": target})
@@ -288,16 +295,27 @@ def target_verdict(fraction: float, at_least: float, of_group: str, group: str, 
     """Whether a row's DS ratio meets its target, from the paired bootstrap's interval on the ratio
     where the two groups drove the same routes and seeds: met when the whole interval is at or above
     it, missed when the whole interval is below, not shown when it straddles the target."""
+    read = ratio_interval(of_group, group, groups)
+    if read is None:                     # other routes or seeds: only the point estimate can be given
+        return f">= {at_least:g}: {'met' if fraction >= at_least else 'missed'} (point estimate, no paired interval)"
+    (low, high), text = read
+    verdict = "met" if low >= at_least else "missed" if high < at_least else "not shown"
+    return f">= {at_least:g}: {verdict} {text}"
+
+
+def ratio_interval(of_group: str, group: str, groups: dict[str, list[str]]) -> tuple[tuple[float, float], str] | None:
+    """The paired bootstrap's interval on DS(group) / DS(of_group) over the seeds both drove, and that
+    interval as the table prints it (naming those seeds where they are fewer than the rows drove);
+    None where the two drove other routes or no seed in common."""
     try:
         cut, common = on_common_seeds(of_group, group, groups)
         res = bootstrap_pair(of_group, group, cut)
-    except PairRefused:                  # other routes or seeds: only the point estimate can be given
-        return f">= {at_least:g}: {'met' if fraction >= at_least else 'missed'} (point estimate, no paired interval)"
+    except PairRefused:
+        return None
     low, high = res.ratio_interval
-    verdict = "met" if low >= at_least else "missed" if high < at_least else "not shown"
     where = "" if all(len(cut[t]) == len(groups[t]) for t in cut) else \
         f" on seed{'s' if len(common) > 1 else ''} {', '.join(map(str, common))}, those both rows drove"
-    return f">= {at_least:g}: {verdict} ({res.level:.0%} interval [{low:.3f}, {high:.3f}]{where})"
+    return (low, high), f"({res.level:.0%} interval [{low:.3f}, {high:.3f}]{where})"
 
 
 def compare_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
@@ -370,8 +388,11 @@ def read_spec(path: str) -> dict:
                 raise SystemExit(f"{where}: give a label and one of group (a group's title) or missing (why not yet)")
             if "group" in row and row["group"] not in titles:
                 raise SystemExit(f"{where}: no group titled {row['group']!r}")
-            if "target" in row and row["target"].get("of") not in labels - {row["label"]}:
-                raise SystemExit(f"{where}: target.of must be the label of another measured row of this table")
+            for key in ("target", "ratio"):
+                if key in row and row[key].get("of") not in labels - {row["label"]}:
+                    raise SystemExit(f"{where}: {key}.of must be the label of another measured row of this table")
+            if "target" in row and "ratio" in row:
+                raise SystemExit(f"{where}: give target (a ratio with a bar) or ratio (without one), not both")
     for k, e in enumerate(spec.get("latency", [])):
         missing = [key for key in ("title", "command", "profile") if key not in e]
         if missing:
@@ -383,7 +404,7 @@ def read_spec(path: str) -> dict:
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--spec", default=None, help="a JSON file: {tables: [{title, caption, rows: [{label, group | missing, target: {of, at_least}}]}], "
+    p.add_argument("--spec", default=None, help="a JSON file: {tables: [{title, caption, rows: [{label, group | missing, target: {of, at_least} | ratio: {of, paper}}]}], "
                         "groups: [{title, folders, command}], pairs: [[A, B]] (bootstrap), compare: [[A, B]] (route by "
                         "route), latency: [{title, command, profile}]}")
     p.add_argument("--group", action="append", default=[], help="TITLE=folder,folder,...")

@@ -51,6 +51,18 @@ def test_a_target_row_reports_its_ratio_and_whether_it_is_met(tmp_path):
     assert ">= 0.45: met" in "\n".join(doc.paper_table(table(rows), groups, {}))
 
 
+
+def test_a_ratio_row_reports_its_ratio_and_interval_without_a_bar(tmp_path):
+    """A baseline read against its reference (Table 4's fusion rows against their teacher): the ratio
+    and its interval, no verdict, and the paper's ratio beside it."""
+    doc = load_benchmark("write_results_doc")
+    groups = {"base": [str(SLIDE)], "half": [str(halved_copy(tmp_path))]}
+    rows = [{"label": "Base", "group": "base"}, {"label": "Half", "group": "half", "ratio": {"of": "Base", "paper": 0.475}}]
+    text = "\n".join(doc.paper_table(table(rows), groups, {}))
+    half_row = next(line for line in text.splitlines() if line.startswith("| Half |"))
+    assert "0.500 of Base" in half_row and "no bar (95% interval [0.500, 0.500]); the paper's 0.475" in half_row
+    assert "met" not in half_row and "missed" not in half_row
+
 def with_weights_digest(tmp_path: Path, digest: str) -> Path:
     """The slide run as if driven by other weights (its run.json names them by content)."""
     folder = tmp_path / f"weights_{digest}"
@@ -132,6 +144,7 @@ def test_a_table_of_two_worlds_is_refused():
     ({"label": "A"}, "one of group"),
     ({"label": "A", "group": "nobody"}, "no group titled 'nobody'"),
     ({"label": "A", "group": "g", "target": {"of": "Later", "at_least": 0.9}}, "target.of"),
+    ({"label": "A", "group": "g", "ratio": {"of": "A"}}, "ratio.of"),
 ])
 def test_a_bad_table_row_names_the_file_and_the_row(tmp_path, row, message):
     doc = load_benchmark("write_results_doc")
