@@ -336,12 +336,13 @@ def jobs(root: Path) -> list[Job]:
              evaluate("transfuser_lamps_norecovery_l6_s0", "transfuser", "teacher_lamps_norecovery_s0", 0)]
     # Table 4's fusion baselines at evaluation seeds 1-2 (issue 14 asks for three); session 39: before the
     # move-off and disc arms, which no issue names, so that what the issues ask for is measured first
-    grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s)
-             for model in fusion for s in EVAL_SEEDS if s != 0]
     # session 42: the fusion rows are read over seeds 0-2 against teacher_lamps_s0 with controller 2 (registered
-    # in docs/results.md, "Analysis: session 37"), which had seed 0 only: its seeds 1-2 with controller 2
-    grid += [evaluate(f"transfuser_lamps_c2_l6_s{s}", "transfuser", "teacher_lamps_s0", s)
-             for s in EVAL_SEEDS if s != 0]
+    # in docs/results.md, "Analysis: session 37"), which had seed 0 only: its seeds 1-2 with controller 2.
+    # Session 44: seed by seed, the reference beside the fusion rows, so that a session that ends between two
+    # seeds leaves every row of the read on the same seeds (the order decides no read)
+    for s in EVAL_SEEDS[1:]:
+        grid += [evaluate(f"{model}_lamps_l6_s{s}", model, f"{model}_lamps_s0", s) for model in fusion]
+        grid += [evaluate(f"transfuser_lamps_c2_l6_s{s}", "transfuser", "teacher_lamps_s0", s)]
     # session 42: the pipeline from an empty folder in one go on quiet cores (issue 13's 3 hours, the teacher's
     # and the student's 60 minutes: until now only a sum of stages run in different sessions), as a third
     # training seed of the corrected-world pair (the spread training seeds make: issue 14), each driven at
