@@ -355,6 +355,10 @@ def jobs(root: Path) -> list[Job]:
     # the three training seeds are read through the same controller at the same evaluation seed
     grid += [evaluate("transfuser_lamps_t1_c2_l6_s0", "transfuser", "teacher_lamps_s1", 0),
              evaluate("lightfuser_lamps_t1_c2_l6_s0", "lightfuser", "student_lamps_curriculum_s1", 0)]
+    # session 45: the first training seed's student with controller 2 (driven with controller 1 in session 16;
+    # its teacher's controller-2 run is transfuser_lamps_c2_l6_s0), so both networks' three training seeds are
+    # read through one controller
+    grid += [evaluate("lightfuser_lamps_c2_l6_s0", "lightfuser", "student_lamps_curriculum_s0", 0)]
     # session 39: vehicle collisions cost the learned drivers the most score (benchmarks/infraction_costs.py),
     # most of them out of the ego's lane, at 3.1-3.3 a moving minute left of its route against 0.07-0.13 on it
     # (benchmarks/side_of_route.py); on-policy labels are what took vehicle collisions down 3-4x before
