@@ -136,7 +136,11 @@ def collision_table(folders: list[str]) -> pd.DataFrame | None:
 
 
 def seed_list(folders: list[str]) -> str:
-    """The evaluation seeds a group's runs drove ("0, 1, 2"), as their run.json records them."""
+    """The evaluation seeds a group's runs drove ("0, 1, 2"), as their run.json records them; for a
+    group of one evaluation seed driven by several trainings, their training seeds too."""
+    keys = folder_seeds(folders) if all("seed" in load_folder(f)[1] for f in folders) else []
+    if keys and isinstance(keys[0], tuple):
+        return f"{keys[0][0]} (training seeds {', '.join(str(t) for _, t in keys)})"
     return ", ".join(str(load_folder(f)[1].get("seed", "?")) for f in folders)
 
 
@@ -231,9 +235,24 @@ def bootstrap_pair(a: str, b: str, groups: dict[str, list[str]]):
     return _bootstrap(a, b, tuple(groups[a]), tuple(groups[b]))
 
 
-def folder_seeds(folders: list[str] | tuple[str, ...]) -> list[int]:
-    """The evaluation seed of each result folder (its run.json), in the folders' order."""
-    return [int(load_folder(folder)[1]["seed"]) for folder in folders]
+def training_seed(folder: str) -> int | None:
+    """The training seed of the committed weights a result folder drove (their card's train_config);
+    None for a rule-based agent or weights not committed."""
+    digest = load_folder(folder)[1].get("agent_provenance", {}).get("weights_sha256")
+    seed = (committed_cards().get(digest) or {}).get("train_config", {}).get("seed") if digest else None
+    return None if seed is None else int(seed)
+
+
+def folder_seeds(folders: list[str] | tuple[str, ...]) -> list:
+    """What pairs each result folder with another group's, in the folders' order: its evaluation seed
+    (its run.json); in a group that drove one evaluation seed with several trainings of a recipe (the
+    spread training seeds make), (evaluation seed, training seed), so that two such groups pair
+    training seed by training seed."""
+    seeds = [int(load_folder(folder)[1]["seed"]) for folder in folders]
+    if len(set(seeds)) == len(seeds):
+        return seeds
+    keyed = [(seed, training_seed(folder)) for seed, folder in zip(seeds, folders)]
+    return keyed if all(t is not None for _, t in keyed) else seeds
 
 
 def by_seed(folders: list[str] | tuple[str, ...]) -> list[str]:
@@ -275,6 +294,12 @@ def _bootstrap(a: str, b: str, folders_a: tuple[str, ...], folders_b: tuple[str,
     return paired_bootstrap(ma, mb)
 
 
+def seed_kind(folders: list[str]) -> str:
+    """What a group's runs differ by: evaluation seeds, or training seeds at one evaluation seed."""
+    keys = folder_seeds(folders)
+    return f"training seeds (evaluation seed {keys[0][0]} each)" if keys and isinstance(keys[0], tuple) else "seeds"
+
+
 def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
     """A paired bootstrap (over routes and seeds) of the DS difference of two groups."""
     try:
@@ -282,7 +307,7 @@ def pair_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
     except PairRefused as refused:
         raise SystemExit(str(refused)) from None
     return [f"## DS({a}) - DS({b}): paired bootstrap", "",
-            f"Over {res.seeds} seeds x {res.routes} routes, {res.resamples} replicates drawing seeds and routes "
+            f"Over {res.seeds} {seed_kind(groups[a])} x {res.routes} routes, {res.resamples} replicates drawing seeds and routes "
             f"with replacement (`drivebench/reports/bootstrap.py`), {res.level:.0%} percentile intervals:", "",
             "| | estimate | interval |", "| --- | --- | --- |",
             f"| DS({a}) | {res.mean_a:.2f} | |", f"| DS({b}) | {res.mean_b:.2f} | |",

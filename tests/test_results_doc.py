@@ -210,3 +210,30 @@ def test_the_overview_names_the_controller_version_each_learned_group_drove():
     assert doc.controller_versions([str(RESULTS / "lightfuser_compact_mini_seed0_controller1")]) == "1"  # not named: 1
     assert doc.controller_versions([str(gate), str(RESULTS / "lightfuser_compact_mini_seed0_controller1")]) == "1,2"
     assert doc.controller_versions([str(RESULTS / "expert_waypoints_l6_s0")]) == ""    # named nothing, weights none
+
+
+def test_groups_of_training_seeds_at_one_evaluation_seed_pair_training_seed_by_training_seed(tmp_path, monkeypatch):
+    """The spread training seeds make (issue 14): a teacher's and a student's trainings, each driven at
+    evaluation seed 0, pair by the training seed their weights' cards record; a group that drove one
+    seed twice with weights of no card is still refused."""
+    doc = load_benchmark("write_results_doc")
+    half = halved_copy(tmp_path)
+    folders = {}
+    for name, source, digest in (("t0", SLIDE, "aa"), ("t1", SLIDE, "bb"), ("s0", half, "cc"), ("s1", half, "dd")):
+        folder = tmp_path / name
+        shutil.copytree(source, folder)
+        run = json.loads((folder / "run.json").read_text())
+        run["agent_provenance"]["weights_sha256"] = digest
+        (folder / "run.json").write_text(json.dumps(run))
+        folders[name] = str(folder)
+    cards = {"aa": {"train_config": {"seed": 0}}, "bb": {"train_config": {"seed": 1}},
+             "cc": {"train_config": {"seed": 0}}, "dd": {"train_config": {"seed": 1}}}
+    monkeypatch.setattr(doc, "committed_cards", lambda: cards)
+    groups = {"teachers": [folders["t1"], folders["t0"]], "students": [folders["s0"], folders["s1"]]}
+    assert doc.seed_list(groups["teachers"]) == "0 (training seeds 1, 0)"
+    res = doc.bootstrap_pair("teachers", "students", groups)
+    assert res.seeds == 2 and res.ratio == pytest.approx(0.5, abs=1e-3)
+    assert "Over 2 training seeds (evaluation seed 0 each) x" in "\n".join(doc.pair_section("teachers", "students", groups))
+    cards["dd"] = {}
+    with pytest.raises(doc.PairRefused):
+        doc.bootstrap_pair("teachers", "students without cards", {**groups, "students without cards": groups["students"]})
