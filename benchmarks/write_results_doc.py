@@ -366,7 +366,7 @@ def compare_section(a: str, b: str, groups: dict[str, list[str]]) -> list[str]:
     table["B-A.DS"] = (table["B.DS"] - table["A.DS"]).round(1)
     seeds = len(groups[a])
     lines = ["## Route by route: A against B", "", f"A: {a}.", "", f"B: {b}.", "",
-             f"`drivebench compare` over {seeds} seed{'s' if seeds > 1 else ''}: per route the mean DS across seeds, the infractions "
+             f"`drivebench compare` over {seeds} {seed_kind(groups[a]) if seeds > 1 else 'seed'}: per route the mean DS across seeds, the infractions "
              "summed over seeds (ped, veh, lay: collisions; red, stop; dev: route deviations; tout: timeouts; "
              "blk: blocked) and how many seeds completed the route:", "", markdown_table(table), ""]
     scen = side_by_side(scenarios)
