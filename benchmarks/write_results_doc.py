@@ -54,12 +54,13 @@ MARKER = "<!-- everything above is written by benchmarks/write_results_doc.py; h
 def group_tables(folders: list[str]) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
     """(summary mean +- std across seeds, scenario table summed, per-route DS per seed)."""
     values, scenarios, routes = [], [], {}
-    for folder in folders:
-        results, run, records = load_folder(folder)
-        values.append(pd.Series([float(v) for v in results["values"]], index=LABELS, name=f"seed {run['seed']}"))
+    for folder, key in zip(folders, folder_seeds(folders)):
+        results, _, records = load_folder(folder)
+        name = f"seed {key[0]}, training seed {key[1]}" if isinstance(key, tuple) else f"seed {key}"
+        values.append(pd.Series([float(v) for v in results["values"]], index=LABELS, name=name))
         scenarios.append(scenario_table(records))
         frame = route_frame(records).set_index("route")
-        routes[f"seed {run['seed']}"] = frame["DS"]
+        routes[name] = frame["DS"]
     table = pd.concat(values, axis=1)
     summary = pd.DataFrame({"metric": LABELS,
                             "mean": table.mean(axis=1).round(3).values,
