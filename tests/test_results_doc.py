@@ -63,10 +63,10 @@ def test_a_ratio_row_reports_its_ratio_and_interval_without_a_bar(tmp_path):
     assert "0.500 of Base" in half_row and "no bar (95% interval [0.500, 0.500]); the paper's 0.475" in half_row
     assert "met" not in half_row and "missed" not in half_row
 
-def with_weights_digest(tmp_path: Path, digest: str) -> Path:
-    """The slide run as if driven by other weights (its run.json names them by content)."""
+def with_weights_digest(tmp_path: Path, digest: str, source: Path = SLIDE) -> Path:
+    """A run (the slide run by default) as if driven by other weights (its run.json names them by content)."""
     folder = tmp_path / f"weights_{digest}"
-    shutil.copytree(SLIDE, folder)
+    shutil.copytree(source, folder)
     run = json.loads((folder / "run.json").read_text())
     run["agent_provenance"]["weights_sha256"] = digest
     (folder / "run.json").write_text(json.dumps(run))
@@ -218,14 +218,8 @@ def test_groups_of_training_seeds_at_one_evaluation_seed_pair_training_seed_by_t
     seed twice with weights of no card is still refused."""
     doc = load_benchmark("write_results_doc")
     half = halved_copy(tmp_path)
-    folders = {}
-    for name, source, digest in (("t0", SLIDE, "aa"), ("t1", SLIDE, "bb"), ("s0", half, "cc"), ("s1", half, "dd")):
-        folder = tmp_path / name
-        shutil.copytree(source, folder)
-        run = json.loads((folder / "run.json").read_text())
-        run["agent_provenance"]["weights_sha256"] = digest
-        (folder / "run.json").write_text(json.dumps(run))
-        folders[name] = str(folder)
+    folders = {name: str(with_weights_digest(tmp_path, digest, source))
+               for name, source, digest in (("t0", SLIDE, "aa"), ("t1", SLIDE, "bb"), ("s0", half, "cc"), ("s1", half, "dd"))}
     cards = {"aa": {"train_config": {"seed": 0}}, "bb": {"train_config": {"seed": 1}},
              "cc": {"train_config": {"seed": 0}}, "dd": {"train_config": {"seed": 1}}}
     monkeypatch.setattr(doc, "committed_cards", lambda: cards)
