@@ -1,5 +1,5 @@
-"""Write the measured part of docs/results.md from committed result folders; the hand-written
-analysis below the marker line is kept as it is.
+"""Write the measured part of docs/results.md, and docs/results_by_run.md beside it, from committed
+result folders; the hand-written analysis below docs/results.md's marker line is kept as it is.
 
     python benchmarks/write_results_doc.py --spec docs/results/groups.json   # how docs/results.md is made
 
@@ -17,13 +17,16 @@ every route per seed; with `--pair A|B`, a paired bootstrap interval on DS(A) - 
 The page opens with the paper's tables over the current world (the spec's `tables`): each row is a
 group, or a row not measured yet with the reason, so that what is missing is as plain as what is
 there; a row with a `target` shows its DS as a fraction of another row's and whether the issue's
-target is met. Then Table 6 (latency), the bootstrap pairs, and every group ever run, newest world first.
+target is met. Then Table 6 (latency), the bootstrap pairs, and an overview of every group ever run,
+newest world first. The long part, teacher and student route by route and each group's own tables, goes
+to the run-by-run page (`--runs-out`), so that the results page stays one a reader can scroll.
 """
 from __future__ import annotations
 
 import argparse
 import functools
 import json
+import os
 from pathlib import Path
 
 import pandas as pd
@@ -438,6 +441,9 @@ def main() -> None:
     p.add_argument("--pair", action="append", default=[],
                    help="A|B: a paired bootstrap interval on DS(A) - DS(B) and DS(B) / DS(A), A and B group titles")
     p.add_argument("--out", default="docs/results.md")
+    p.add_argument("--runs-out", default=None,
+                   help="the run-by-run page (route-by-route pairs, each group's own tables); default: beside --out, "
+                        "named OUT_by_run.md (docs/results_by_run.md)")
     args = p.parse_args()
     commands = dict(c.split("=", 1) for c in args.command)
     groups = {spec.split("=", 1)[0]: spec.split("=", 1)[1].split(",") for spec in args.group}
@@ -455,6 +461,7 @@ def main() -> None:
         for t in (a, b):
             if t not in groups:
                 p.error(f"pair {a!r} | {b!r}: no group titled {t!r}")
+    runs_path = Path(args.runs_out) if args.runs_out else Path(args.out).with_name(Path(args.out).stem + "_by_run.md")
     lines = ["# Results", "",
              "Machine: the project's 2-core x86-64 machine, no GPU. Each seed's figures are its leaderboard "
              "global record (DS, RC, IS; infractions per km; off-road as % of the distance); mean and "
@@ -464,64 +471,87 @@ def main() -> None:
     tables = spec.get("tables", []) if args.spec else []
     if tables:
         lines += ["Contents: " + "; ".join(t["title"] for t in tables) + "; Table 6 (latency); the bootstrap "
-                  "pairs; teacher and student route by route (A against B); every run (overview, then each group); the analysis "
-                  "of each session.", ""]
+                  "pairs; every run (an overview); the analysis of each session. Teacher and student route by "
+                  f"route (A against B) and each group's own tables (scenarios, route ends, road exits, collisions, "
+                  f"DS per route) are in [{runs_path.name}]({runs_path.name}).", ""]
     for table in tables:
         lines += paper_table(table, groups, commands)
     if args.spec and spec.get("latency"):
         lines += latency_section(spec["latency"])
     for a, b in pairs:
         lines += pair_section(a, b, groups)
-    for a, b in compares:
-        lines += compare_section(a, b, groups)
     lines += ["## Every run", "",
-              "Every group, as it was measured. `rules`: the scoring rules' version the runs were scored by "
+              "Every group, as it was measured; each group's own tables, under its title, are in "
+              f"[{runs_path.name}]({runs_path.name}). `rules`: the scoring rules' version the runs were scored by "
               "(docs/scoring.md; 1: sidewalk contacts counted as layout collisions, 2: as the leaderboard, not); "
               "`contact`: the world's contact model the runs drove in (docs/world.md; pin: every run before "
               "session 13). " + CTRL_LEGEND + " Groups of different versions are not comparable:", "",
               markdown_table(overview_table(groups)), ""]
+    by_run = ["# Results run by run", "",
+              f"Written with [{Path(args.out).name}]({Path(args.out).name}) by `benchmarks/write_results_doc.py` from the same "
+              "result folders: first teacher and student route by route (the `compare` pairs), then every group "
+              "with its command, its summary, scenarios, how its unfinished routes ended, its road exits and "
+              "collisions, and its DS per route and seed. Columns as in the results page.", ""]
+    for a, b in compares:
+        by_run += compare_section(a, b, groups)
     for title, folders in groups.items():
-        summary, scen, per_route = group_tables(folders)
-        lines += [f"## {title}", ""]
-        if title in commands:
-            lines += [f"Command: `{commands[title]}`", ""]
-        lines += ["Result folders: " + ", ".join(f"`{f}`" for f in folders) + ".", "",
-                  markdown_table(summary), ""]
-        if not scen.empty:
-            lines += ["Scenarios met (summed over seeds) and the infractions within 15 s of their trigger:", "",
-                      markdown_table(scen), ""]
-        ends = route_ends(folders)
-        if ends is not None:
-            lines += ["How the blocked and timed-out routes ended, summed over seeds (`route_ends.csv` in the folders, "
-                      "written from the run's traces by `drivebench report RUN --route-ends CSV`; pushing: the "
-                      "agent asked to move during its last stand while touching what it names):", "",
-                      markdown_table(ends), ""]
-        exits = road_exits(folders)
-        if exits is not None:
-            lines += ["Where the ego's centre left the road for 1 s or more, summed over seeds (`road_exits.csv` in the "
-                      "folders, from `drivebench report RUN --road-exits CSV`; a turn is a junction's, a bend a "
-                      "corner of the road; side: of the turn, else of the route):", "",
-                      markdown_table(exits) if not exits.empty else "No road exits.", ""]
-        hits = collision_table(folders)
-        if hits is not None:
-            lines += ["The collisions the rules counted, summed over seeds (`collisions.csv` in the folders, from "
-                      "`drivebench report RUN --collisions CSV`; where: the other's centre around the ego; by: who "
-                      "closed the gap, `unknown` for traces written before session 22 kept the other's state; plan "
-                      "stop: the agent's plan asked to stop 1 s before):", "",
-                      markdown_table(hits) if not hits.empty else "No collisions.", ""]
-            lane_time = [Path(f) / LANE_TIME for f in folders]
-            if all(path.exists() for path in lane_time):
-                frames = [saved_collisions(f) for f in folders]
-                text = off_route_text(pd.concat(frames), pd.concat([pd.read_csv(path) for path in lane_time]))
-                lines += ["Off its route (`lane_time.csv`: moving seconds per route, how many of them the ego's "
-                          "centre was more than 1.75 m off its route, and in tables written since session 35 how many "
-                          "it touched a sidewalk):", "", *[f"- {line.strip()}" for line in
-                                                                               text.splitlines()], ""]
-        lines += ["DS per route and seed (`min`: the route's worst seed):", "", markdown_table(per_route), ""]
+        by_run += group_section(title, folders, commands.get(title))
     path = Path(args.out)
     kept = path.read_text().split(MARKER, 1)[1] if path.exists() and MARKER in path.read_text() else "\n"
-    path.write_text("\n".join(lines) + "\n" + MARKER + kept)
-    print(f"wrote {path}")
+    write_atomic(path, "\n".join(lines) + "\n" + MARKER + kept)
+    write_atomic(runs_path, "\n".join(by_run) + "\n")
+    print(f"wrote {path} and {runs_path}")
+
+
+def write_atomic(path: Path, text: str) -> None:
+    """Write, then rename: a killed run leaves the old page, never half of one."""
+    partial = path.with_name(path.name + ".partial")
+    partial.write_text(text)
+    os.replace(partial, path)
+
+
+def saved_table(table: pd.DataFrame | None, when_empty: str, caption: str) -> list[str]:
+    """A table read from CSVs the folders may hold: nothing where they do not (runs before the report)."""
+    if table is None:
+        return []
+    return [caption, "", markdown_table(table) if not table.empty else when_empty, ""]
+
+
+def group_section(title: str, folders: list[str], command: str | None) -> list[str]:
+    """One group's own tables: its summary, scenarios, route ends, road exits, collisions and DS per route."""
+    summary, scen, per_route = group_tables(folders)
+    lines = [f"## {title}", ""]
+    if command:
+        lines += [f"Command: `{command}`", ""]
+    lines += ["Result folders: " + ", ".join(f"`{f}`" for f in folders) + ".", "",
+              markdown_table(summary), ""]
+    if not scen.empty:
+        lines += ["Scenarios met (summed over seeds) and the infractions within 15 s of their trigger:", "",
+                  markdown_table(scen), ""]
+    lines += saved_table(route_ends(folders), "No blocked or timed-out routes.",
+                         "How the blocked and timed-out routes ended, summed over seeds (`route_ends.csv` in the folders, "
+                         "written from the run's traces by `drivebench report RUN --route-ends CSV`; pushing: the "
+                         "agent asked to move during its last stand while touching what it names):")
+    lines += saved_table(road_exits(folders), "No road exits.",
+                         "Where the ego's centre left the road for 1 s or more, summed over seeds (`road_exits.csv` in the "
+                         "folders, from `drivebench report RUN --road-exits CSV`; a turn is a junction's, a bend a "
+                         "corner of the road; side: of the turn, else of the route):")
+    hits = collision_table(folders)
+    lines += saved_table(hits, "No collisions.",
+                         "The collisions the rules counted, summed over seeds (`collisions.csv` in the folders, from "
+                         "`drivebench report RUN --collisions CSV`; where: the other's centre around the ego; by: who "
+                         "closed the gap, `unknown` for traces written before session 22 kept the other's state; plan "
+                         "stop: the agent's plan asked to stop 1 s before):")
+    if hits is not None:
+        lane_time = [Path(f) / LANE_TIME for f in folders]
+        if all(path.exists() for path in lane_time):
+            frames = [saved_collisions(f) for f in folders]
+            text = off_route_text(pd.concat(frames), pd.concat([pd.read_csv(path) for path in lane_time]))
+            lines += ["Off its route (`lane_time.csv`: moving seconds per route, how many of them the ego's "
+                      "centre was more than 1.75 m off its route, and in tables written since session 35 how many "
+                      "it touched a sidewalk):", "", *[f"- {line.strip()}" for line in text.splitlines()], ""]
+    lines += ["DS per route and seed (`min`: the route's worst seed):", "", markdown_table(per_route), ""]
+    return lines
 
 
 if __name__ == "__main__":

@@ -40,7 +40,8 @@ def test_runs_that_do_not_pair_are_refused():
 
 
 def test_the_results_document_is_made_from_its_committed_spec(tmp_path):
-    """docs/results.md regenerates from docs/results/groups.json (the measured part, byte for byte),
+    """docs/results.md and docs/results_by_run.md regenerate from docs/results/groups.json (the measured
+    part, byte for byte, written atomically),
     and a spec naming a folder without results is refused by file and entry."""
     import json
     import subprocess
@@ -54,6 +55,8 @@ def test_the_results_document_is_made_from_its_committed_spec(tmp_path):
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert out.read_text() == (root / "docs" / "results.md").read_text()
+    assert (tmp_path / "results_by_run.md").read_text() == (root / "docs" / "results_by_run.md").read_text()
+    assert not list(tmp_path.glob("*.partial"))
     bad = tmp_path / "bad.json"
     bad.write_text(json.dumps({"groups": [{"title": "x", "folders": [str(tmp_path / "none")]}]}))
     done = subprocess.run([*script, "--spec", str(bad), "--out", str(out)], cwd=root, capture_output=True, text=True)
