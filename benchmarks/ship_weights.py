@@ -23,36 +23,10 @@ from pathlib import Path
 
 from agents.training.checkpoints import read_meta
 from agents.training.train import collection_settings
+from drivebench.cli.training_flags import command_line
 from drivebench.env import recorded_target_plan, recorded_target_rule
 
 MAX_MB = 25.0
-TRAIN_FLAGS = ("model", "preset", "data", "out", "epochs", "batch_size", "lr", "seed", "samples_per_epoch",
-               "val_samples", "precision", "turn_share")
-
-
-def training_command(train_config: dict) -> str:
-    """The `drivebench train` / `distill` command that the recorded settings come from."""
-    distill = bool(train_config.get("teacher"))
-    words = ["drivebench", "distill" if distill else "train"]
-    if distill:
-        words += ["--teacher", train_config["teacher"], "--regime", train_config["regime"]]
-    for key in TRAIN_FLAGS:
-        value = train_config.get(key)
-        if value is not None:
-            words += ["--" + key.replace("_", "-"), str(value)]
-    if train_config.get("plan", "waypoints") != "waypoints":
-        words += ["--plan", train_config["plan"]]
-    if train_config.get("freeze_norm"):
-        words.append("--freeze-norm")
-    if train_config.get("memory_format", "nchw") != "nchw":
-        words += ["--memory-format", train_config["memory_format"]]
-    if train_config.get("view_shift"):
-        words += ["--view-shift", str(train_config["view_shift"])]
-    for folder in train_config.get("extra_data") or ():
-        words += ["--extra-data", folder]
-    return " ".join(words)
-
-
 def recorded_collection(data: dict) -> dict:
     """A checkpoint's record of its data, with what the folder's collect.json adds where the folder
     is still on this machine (runs trained before the record kept the collection's routes, contact
@@ -99,7 +73,7 @@ def ship(run: Path, out: Path, name: str | None = None) -> Path:
     card = {"model": meta["model"], "preset": meta["preset"], "epoch": meta.get("epoch"), "val": meta.get("val"),
             "size_mb": round(size_mb, 2), "run": str(run),
             "commands": [collect_command(data) for data in (meta["data"], *meta.get("extra_data", ()))]
-            + [training_command(meta["train_config"])],
+            + [command_line(meta["train_config"])],
             "code": meta.get("code"), "environment": meta.get("environment"), "data": meta["data"],
             **({"extra_data": meta["extra_data"]} if "extra_data" in meta else {}), "train_config": meta["train_config"],
             "model_config": meta["model_config"]}

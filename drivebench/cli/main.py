@@ -7,6 +7,7 @@ import sys
 import time
 from pathlib import Path
 
+from drivebench.cli.training_flags import add_distill_flags, add_training_flags, training_settings
 from drivebench.world.contact_models import CONTACT_MODELS, DEFAULT_CONTACT_MODEL
 from drivebench.world.ego import DEFAULT_EGO_MODEL, EGO_MODELS
 
@@ -101,21 +102,9 @@ def _epoch_printer():
     return progress
 
 
-def _training_settings(args: argparse.Namespace) -> dict:
-    """The TrainConfig fields that `train` and `distill` share, from their shared flags."""
-    return dict(model=args.model, preset=args.preset, data=args.data, out=args.out, epochs=args.epochs,
-                batch_size=args.batch_size, lr=args.lr, workers=args.workers, seed=args.seed,
-                device=args.device, precision=args.precision, resume=args.resume,
-                samples_per_epoch=args.samples_per_epoch, val_samples=args.val_samples,
-                max_steps_per_epoch=args.max_steps_per_epoch, freeze_norm=args.freeze_norm,
-                turn_share=args.turn_share, move_off_share=args.move_off_share, plan=args.plan, extra_data=tuple(args.extra_data),
-                memory_format=args.memory_format, view_shift=args.view_shift, bev_channels=args.bev_channels,
-                target_points=args.target_points)
-
-
 def _train(args: argparse.Namespace) -> int:
     from agents.training.train import TrainConfig, train
-    cfg = TrainConfig(**_training_settings(args))
+    cfg = TrainConfig(**training_settings(args))
     result = train(cfg, _epoch_printer())
     print(f"trained {result['epochs']} epochs; best validation waypoint loss {result['best_val_waypoints']:.4f}; "
           f"checkpoints and loss logs in {result['out']}")
@@ -124,7 +113,7 @@ def _train(args: argparse.Namespace) -> int:
 
 def _distill(args: argparse.Namespace) -> int:
     from agents.training.distill import DistillConfig, distill
-    cfg = DistillConfig(**_training_settings(args), teacher=args.teacher, regime=args.regime)
+    cfg = DistillConfig(**training_settings(args), teacher=args.teacher, regime=args.regime)
     result = distill(cfg, _epoch_printer())
     print(f"distilled {result['epochs']} epochs ({args.regime}); best validation waypoint loss "
           f"{result['best_val_waypoints']:.4f}; checkpoints and loss logs in {result['out']}")
@@ -291,54 +280,6 @@ def _add_executor(p: argparse.ArgumentParser) -> None:
                         "with --workers CPUs")
 
 
-def _add_training(p: argparse.ArgumentParser, model: str) -> None:
-    """The flags `train` and `distill` share."""
-    p.add_argument("--model", default=model, help="transfuser | lightfuser | latefusion | geometricfusion")
-    p.add_argument("--preset", default="compact")
-    p.add_argument("--data", required=True, help="a folder made by `drivebench collect`")
-    p.add_argument("--out", required=True, help="checkpoint folder, e.g. checkpoints/NAME")
-    p.add_argument("--epochs", type=int, default=30)
-    p.add_argument("--batch-size", type=int, default=16)
-    p.add_argument("--lr", type=float, default=1e-4)
-    p.add_argument("--workers", type=int, default=0, help="DataLoader worker processes")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--device", default="auto", help="auto | cpu | cuda")
-    p.add_argument("--precision", default="auto", help="auto (fp16 AMP on CUDA, fp32 on CPU) | fp32 | bf16")
-    p.add_argument("--samples-per-epoch", type=int, default=None,
-                   help="an epoch is this many frames drawn anew from the whole training set (default: all)")
-    p.add_argument("--val-samples", type=int, default=None,
-                   help="validate on this many frames spread evenly over the validation routes (default: all)")
-    p.add_argument("--max-steps-per-epoch", type=int, default=None, help="cap (smoke runs)")
-    p.add_argument("--extra-data", nargs="+", default=[], metavar="FOLDER",
-                   help="collected folders whose training routes join --data's (e.g. DAgger data from collect "
-                        "--driver); validation stays on --data's routes")
-    p.add_argument("--turn-share", type=float, default=None,
-                   help="draw this share of each epoch from frames where the expert turns (default: as driven, "
-                        "about 0.11 here; see `drivebench open-loop`)")
-    p.add_argument("--move-off-share", type=float, default=None,
-                   help="draw this share of each epoch from frames where the expert leaves a standstill (a green "
-                        "light, a queue that starts; default: as driven, about 0.01 here; see benchmarks/red_lamps.py)")
-    p.add_argument("--view-shift", type=float, default=0.0, metavar="P",
-                   help="draw a training frame's shifted view (collect --view-shift) with probability P: recovery "
-                        "labels from poses beside the driven line (default 0: the frames as driven)")
-    p.add_argument("--plan", default="waypoints", choices=("waypoints", "path"),
-                   help="waypoints: TransFuser's four timed waypoints (the paper's); path: an arm that predicts the "
-                        "path and a target speed instead (TransFuser++'s split; agents/models/path_plan.py)")
-    p.add_argument("--memory-format", default="nchw", choices=("nchw", "channels_last"),
-                   help="layout of the image tensors; channels_last is oneDNN's for CPU convolutions (faster "
-                        "steps here, the same losses to float rounding; docs/performance.md)")
-    p.add_argument("--bev-channels", type=int, default=None, choices=(2, 3),
-                   help="LiDAR BEV channels the network reads (default: the preset's, 2); 3 adds TransFuser's "
-                        "target-point disc (collected in every folder)")
-    p.add_argument("--target-points", type=int, default=None, choices=(1, 2),
-                   help="target points the waypoint GRU reads (default: the preset's, 1); 2 adds the plan point "
-                        "before the target point, so the line of route the ego should be on (rebuilt from the "
-                        "collection's suite for any collected folder; the world hands it to the agent)")
-    p.add_argument("--resume", action="store_true", help="continue the run in --out from its last epoch")
-    p.add_argument("--freeze-norm", action="store_true",
-                   help="BatchNorm on running statistics (exact multi-process CPU training; see docs/training.md)")
-
-
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="drivebench", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -425,14 +366,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=_collect)
 
     p = sub.add_parser("train", help="supervised multi-task training on a collected folder")
-    _add_training(p, "transfuser")
+    add_training_flags(p, "transfuser")
     p.set_defaults(run=_train)
 
     p = sub.add_parser("distill", help="distil a student from a trained teacher (curriculum KD, Eq. 1-3)")
-    p.add_argument("--teacher", required=True, help="the teacher's checkpoint (.safetensors from `drivebench train`)")
-    p.add_argument("--regime", default="curriculum",
-                   help="curriculum | full | none; ablation arms: step | ramp | task | feature")
-    _add_training(p, "lightfuser")
+    add_distill_flags(p)
     p.set_defaults(run=_distill)
 
     p = sub.add_parser("open-loop", help="networks' waypoints against the expert's, per kind of frame (turning, straight)")
