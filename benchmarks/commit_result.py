@@ -14,7 +14,7 @@ replaced; a measured one only with `--replace-row`, e.g. a one-seed row by its t
 the old group staying on the page), and a bootstrap pair and a route-by-route comparison against
 other groups; the grid's parked copy of the unfinished run (docs/results/in_progress/JOB) goes. Then
 `python benchmarks/write_results_doc.py --spec docs/results/groups.json --out docs/results.md`
-redraws the page. A group title that exists already, or a run that has not finished, is refused.
+redraws the page (and docs/results_by_run.md, each group's own tables). A group title that exists already, or a run that has not finished, is refused.
 """
 from __future__ import annotations
 
