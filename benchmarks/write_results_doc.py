@@ -26,7 +26,6 @@ from __future__ import annotations
 import argparse
 import functools
 import json
-import os
 from pathlib import Path
 
 import pandas as pd
@@ -39,7 +38,7 @@ from drivebench.reports.route_end import cause_counts, saved_route_ends
 from drivebench.reports.scenario_table import scenario_table, side_by_side, summed
 from drivebench.reports.tables import INFRACTION_SHORT, load_run, markdown_table
 from drivebench.runner.jobs import file_digest
-from drivebench.scoring.records import LABELS, STATUS_COMPLETED
+from drivebench.scoring.records import LABELS, STATUS_COMPLETED, write_text_atomic
 from drivebench.world.contact_models import BEFORE_CONTACT_MODELS
 from drivebench.world.ego import BEFORE_EGO_MODELS
 from drivebench.scoring.statistics import route_frame
@@ -498,16 +497,9 @@ def main() -> None:
         by_run += group_section(title, folders, commands.get(title))
     path = Path(args.out)
     kept = path.read_text().split(MARKER, 1)[1] if path.exists() and MARKER in path.read_text() else "\n"
-    write_atomic(path, "\n".join(lines) + "\n" + MARKER + kept)
-    write_atomic(runs_path, "\n".join(by_run) + "\n")
+    write_text_atomic(path, "\n".join(lines) + "\n" + MARKER + kept)
+    write_text_atomic(runs_path, "\n".join(by_run) + "\n")
     print(f"wrote {path} and {runs_path}")
-
-
-def write_atomic(path: Path, text: str) -> None:
-    """Write, then rename: a killed run leaves the old page, never half of one."""
-    partial = path.with_name(path.name + ".partial")
-    partial.write_text(text)
-    os.replace(partial, path)
 
 
 def saved_table(table: pd.DataFrame | None, when_empty: str, caption: str) -> list[str]:

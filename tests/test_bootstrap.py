@@ -56,7 +56,7 @@ def test_the_results_document_is_made_from_its_committed_spec(tmp_path):
     assert done.returncode == 0, done.stderr
     assert out.read_text() == (root / "docs" / "results.md").read_text()
     assert (tmp_path / "results_by_run.md").read_text() == (root / "docs" / "results_by_run.md").read_text()
-    assert not list(tmp_path.glob("*.partial"))
+    assert not list(tmp_path.glob(".*.tmp"))   # written via a temporary file, then renamed
     bad = tmp_path / "bad.json"
     bad.write_text(json.dumps({"groups": [{"title": "x", "folders": [str(tmp_path / "none")]}]}))
     done = subprocess.run([*script, "--spec", str(bad), "--out", str(out)], cwd=root, capture_output=True, text=True)

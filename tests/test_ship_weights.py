@@ -26,7 +26,21 @@ def test_a_dagger_folder_is_collected_again_with_its_driver_routes_and_contact_m
     assert command[command.index("--contact-model") + 1] == "pin"
 
 
-def test_a_card_names_the_views_its_data_had():
+def test_the_training_command_names_its_extra_data():
+    config = {"model": "transfuser", "preset": "compact", "data": "data/a", "out": "checkpoints/t", "epochs": 30,
+              "seed": 0, "extra_data": ["data/dagger"]}
+    command = ship_weights.command_line(config).split()
+    assert command[:2] == ["drivebench", "train"] and command[command.index("--extra-data") + 1] == "data/dagger"
+
+
+def test_a_card_names_the_layout_and_the_views_its_run_and_data_had():
+    config = {"model": "transfuser", "preset": "compact", "data": "data/a", "out": "checkpoints/t", "epochs": 30,
+              "seed": 0, "memory_format": "channels_last", "view_shift": 0.5}
+    command = ship_weights.command_line(config).split()
+    assert command[command.index("--memory-format") + 1] == "channels_last"
+    assert command[command.index("--view-shift") + 1] == "0.5"
+    plain = ship_weights.command_line({**config, "memory_format": "nchw", "view_shift": 0.0}).split()
+    assert "--memory-format" not in plain and "--view-shift" not in plain
     data = {"folder": "gone", "suite": "training", "preset": "compact", "seed": 0, "recovery": "perturb",
             "target_min_distance": 4.0, "target_plan": "leaderboard"}
     assert "--view-shift" in ship_weights.collect_command({**data, "views": {"max_lateral": 1.5}}).split()

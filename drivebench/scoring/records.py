@@ -185,6 +185,14 @@ def write_json_atomic(path: str | Path, data: dict) -> None:
     os.replace(tmp, path)
 
 
+def write_text_atomic(path: str | Path, text: str) -> None:
+    """Write text via a temporary file and a rename: a killed writer leaves the old file, never half of one."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
 def write_csv_atomic(path: str | Path, frame) -> None:
     """Write a pandas frame as CSV (no index), via a temporary file and a rename."""
     path = Path(path)
