@@ -21,7 +21,6 @@ from __future__ import annotations
 import argparse
 import copy
 import json
-import os
 import shutil
 import subprocess
 import sys
@@ -30,7 +29,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from drivebench.scoring.records import all_routes_done  # noqa: E402
+from drivebench.scoring.records import all_routes_done, write_text_atomic  # noqa: E402
 
 SPEC = REPO / "docs" / "results" / "groups.json"
 COPIED = ("records", "results.json", "routes.csv", "run.json")
@@ -114,9 +113,7 @@ def main() -> None:
         if parked.exists():
             shutil.rmtree(parked)
             print(f"{parked}: the parked copy of its unfinished part removed")
-    tmp = SPEC.with_suffix(".tmp.json")
-    tmp.write_text(json.dumps(spec, indent=2) + "\n")
-    os.replace(tmp, SPEC)
+    write_text_atomic(SPEC, json.dumps(spec, indent=2) + "\n")
     print(f"{SPEC}: group {args.title!r} added")
 
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import shutil
 from pathlib import Path
 
@@ -25,6 +26,7 @@ from agents.training.checkpoints import read_meta
 from agents.training.train import collection_settings
 from drivebench.cli.training_flags import command_line
 from drivebench.env import recorded_target_plan, recorded_target_rule
+from drivebench.scoring.records import write_text_atomic
 
 MAX_MB = 25.0
 def recorded_collection(data: dict) -> dict:
@@ -53,10 +55,13 @@ LOGS = ("epochs", "steps")
 
 
 def copy_files(weights: Path, logs: dict[str, Path], out: Path, name: str) -> None:
-    """The weights and loss logs as OUT/NAME.safetensors and OUT/NAME.LOG.csv (the card is written apart)."""
-    shutil.copyfile(weights, out / f"{name}.safetensors")
-    for log, path in logs.items():
-        shutil.copyfile(path, out / f"{name}.{log}.csv")
+    """The weights and loss logs as OUT/NAME.safetensors and OUT/NAME.LOG.csv (the card is written apart),
+    each copied to a temporary name and renamed, so that a killed copy leaves no half of a file."""
+    for source, dest in [(weights, out / f"{name}.safetensors"),
+                         *((path, out / f"{name}.{log}.csv") for log, path in logs.items())]:
+        tmp = dest.with_name(f".{dest.name}.tmp")
+        shutil.copyfile(source, tmp)
+        os.replace(tmp, dest)
 
 
 def ship(run: Path, out: Path, name: str | None = None) -> Path:
@@ -77,7 +82,7 @@ def ship(run: Path, out: Path, name: str | None = None) -> Path:
             "code": meta.get("code"), "environment": meta.get("environment"), "data": meta["data"],
             **({"extra_data": meta["extra_data"]} if "extra_data" in meta else {}), "train_config": meta["train_config"],
             "model_config": meta["model_config"]}
-    (out / f"{name}.json").write_text(json.dumps(card, indent=1) + "\n")
+    write_text_atomic(out / f"{name}.json", json.dumps(card, indent=1) + "\n")
     return out / f"{name}.safetensors"
 
 
@@ -92,7 +97,7 @@ def demote(shipped: Path, candidates: Path) -> Path | None:
     candidates.mkdir(parents=True, exist_ok=True)
     copy_files(shipped, {log: shipped.with_suffix(f".{log}.csv") for log in LOGS}, candidates, name)
     card.pop("promoted_from", None)
-    (candidates / f"{name}.json").write_text(json.dumps(card, indent=1) + "\n")
+    write_text_atomic(candidates / f"{name}.json", json.dumps(card, indent=1) + "\n")
     return candidates / f"{name}.safetensors"
 
 
@@ -110,7 +115,7 @@ def promote(candidate: Path, out: Path) -> Path:
     demote(out / f"{name}.safetensors", candidate.parent)
     copy_files(candidate, {log: candidate.with_suffix(f".{log}.csv") for log in LOGS}, out, name)
     card["promoted_from"] = candidate.name
-    (out / f"{name}.json").write_text(json.dumps(card, indent=1) + "\n")
+    write_text_atomic(out / f"{name}.json", json.dumps(card, indent=1) + "\n")
     return out / f"{name}.safetensors"
 
 

@@ -83,3 +83,4 @@ def test_promoting_keeps_the_weights_it_replaces_as_their_runs_candidate_and_the
     assert kept["run"] == "/m/checkpoints/teacher_old_s0" and "promoted_from" not in kept
     assert (candidates / "teacher_new_s0.safetensors").read_text() == "new"     # the commands that drove it still work
     assert ship_weights.demote(tmp_path / "lightfuser_compact.safetensors", candidates) is None
+    assert not list(tmp_path.rglob(".*.tmp"))       # every file written under a temporary name, then renamed
