@@ -18,15 +18,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import shutil
 from pathlib import Path
 
 from agents.training.checkpoints import read_meta
 from agents.training.train import collection_settings
 from drivebench.cli.training_flags import command_line
 from drivebench.env import recorded_target_plan, recorded_target_rule
-from drivebench.scoring.records import write_text_atomic
+from drivebench.scoring.records import copy_file_atomic, write_text_atomic
 
 MAX_MB = 25.0
 def recorded_collection(data: dict) -> dict:
@@ -57,11 +55,9 @@ LOGS = ("epochs", "steps")
 def copy_files(weights: Path, logs: dict[str, Path], out: Path, name: str) -> None:
     """The weights and loss logs as OUT/NAME.safetensors and OUT/NAME.LOG.csv (the card is written apart),
     each copied to a temporary name and renamed, so that a killed copy leaves no half of a file."""
-    for source, dest in [(weights, out / f"{name}.safetensors"),
-                         *((path, out / f"{name}.{log}.csv") for log, path in logs.items())]:
-        tmp = dest.with_name(f".{dest.name}.tmp")
-        shutil.copyfile(source, tmp)
-        os.replace(tmp, dest)
+    copy_file_atomic(weights, out / f"{name}.safetensors")
+    for log, path in logs.items():
+        copy_file_atomic(path, out / f"{name}.{log}.csv")
 
 
 def ship(run: Path, out: Path, name: str | None = None) -> Path:

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -174,31 +176,42 @@ def read_json(path: str | Path) -> dict:
                          "corrupt: delete it (a record is re-driven by --resume) or restore it") from err
 
 
-def write_json_atomic(path: str | Path, data: dict) -> None:
-    """Write JSON with sorted keys and indent 4, via a temporary file and a rename."""
+def replace_atomically(path: str | Path, write: Callable[[Path], None]) -> None:
+    """Call `write` on a temporary file beside `path`, then rename it to `path`: a killed writer leaves
+    the old file, never half of one."""
     path = Path(path)
     tmp = path.with_name(f".{path.name}.tmp")
-    with open(tmp, "w") as f:
-        json.dump(data, f, indent=4, sort_keys=True, default=_plain)
-        f.flush()
-        os.fsync(f.fileno())
+    try:
+        write(tmp)
+    except BaseException:
+        tmp.unlink(missing_ok=True)     # a failed write leaves neither half a file nor its leftovers
+        raise
     os.replace(tmp, path)
+
+
+def write_json_atomic(path: str | Path, data: dict) -> None:
+    """Write JSON with sorted keys and indent 4 (flushed to disk before the rename)."""
+    def write(tmp: Path) -> None:
+        with open(tmp, "w") as f:
+            json.dump(data, f, indent=4, sort_keys=True, default=_plain)
+            f.flush()
+            os.fsync(f.fileno())
+    replace_atomically(path, write)
 
 
 def write_text_atomic(path: str | Path, text: str) -> None:
-    """Write text via a temporary file and a rename: a killed writer leaves the old file, never half of one."""
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
+    """Write text via a temporary file and a rename."""
+    replace_atomically(path, lambda tmp: tmp.write_text(text))
 
 
 def write_csv_atomic(path: str | Path, frame) -> None:
     """Write a pandas frame as CSV (no index), via a temporary file and a rename."""
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.tmp")
-    frame.to_csv(tmp, index=False)
-    os.replace(tmp, path)
+    replace_atomically(path, lambda tmp: frame.to_csv(tmp, index=False))
+
+
+def copy_file_atomic(source: str | Path, path: str | Path) -> None:
+    """Copy a file via a temporary file and a rename (weights and logs shipped beside their card)."""
+    replace_atomically(path, lambda tmp: shutil.copyfile(source, tmp))
 
 
 def _plain(value):
